@@ -1,0 +1,81 @@
+cmake_minimum_required(VERSION 3.16)
+project(arena VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ARENA_BUILD_TESTS "Build the tests" ON)
+option(ARENA_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(ARENA_BUILD_APPS "Build the arena command-line tool" ON)
+option(ARENA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(ARENA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(octomap REQUIRED)
+find_package(ompl REQUIRED)
+find_package(Pagmo REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+include(GNUInstallDirs)
+
+# The library: every source under src/, one folder per concept, mirrored by include/arena/.
+file(GLOB_RECURSE ARENA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(arena SHARED ${ARENA_SOURCES})
+add_library(arena::arena ALIAS arena)
+target_compile_options(arena PRIVATE -Wall -Wextra)
+target_include_directories(arena
+  PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(arena SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
+target_link_libraries(arena
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE ${OCTOMAP_LIBRARIES} ${OMPL_LIBRARIES} Pagmo::pagmo yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(arena PRIVATE ARENA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+set_target_properties(arena PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  EXPORT_NAME arena)
+
+if(ARENA_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+  file(GLOB ARENA_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
+  add_executable(arena_cli ${ARENA_APP_SOURCES})
+  set_target_properties(arena_cli PROPERTIES OUTPUT_NAME arena)
+  target_compile_options(arena_cli PRIVATE -Wall -Wextra)
+  target_link_libraries(arena_cli PRIVATE arena CLI11::CLI11 nlohmann_json::nlohmann_json)
+  install(TARGETS arena_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+# Install and export the CMake package arena::arena.
+include(CMakePackageConfigHelpers)
+install(TARGETS arena EXPORT arenaTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/arena DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY share/ DESTINATION ${CMAKE_INSTALL_DATADIR}/arena OPTIONAL)
+install(EXPORT arenaTargets NAMESPACE arena:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/arena)
+configure_package_config_file(cmake/arenaConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/arenaConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/arena)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/arenaConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/arenaConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/arenaConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/arena)
+
+if(ARENA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ARENA_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,11 @@
+find_package(benchmark REQUIRED)
+file(GLOB ARENA_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(source ${ARENA_BENCH_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_include_directories(${name} SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(${name} PRIVATE arena benchmark::benchmark Pagmo::pagmo)
+  target_compile_definitions(${name} PRIVATE ARENA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ARENA_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+endforeach()

@@ -1,0 +1,31 @@
+#pragma once
+/// @file Small geometric value types shared by every part of arena.
+
+#include <Eigen/Core>
+
+namespace arena {
+
+using Vec3 = Eigen::Vector3d;
+using Index3 = Eigen::Vector3i;
+
+/// An axis-aligned box [min, max] in metres (the planning bounds, a map's extent).
+struct Box3 {
+  Vec3 min = Vec3::Zero();
+  Vec3 max = Vec3::Zero();
+
+  bool contains(const Vec3& p) const {
+    return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();
+  }
+  Vec3 size() const { return max - min; }
+  /// The box grown by `margin` on every side.
+  Box3 expanded(double margin) const { return {min.array() - margin, max.array() + margin}; }
+  bool valid() const { return (min.array() < max.array()).all(); }
+};
+
+/// A fixed end of the trajectory: position and speed norm (paper Sec. IV-A, (x_a, y_a, z_a, v_a)).
+struct Waypoint {
+  Vec3 position = Vec3::Zero();
+  double speed = 0.0;
+};
+
+}  // namespace arena

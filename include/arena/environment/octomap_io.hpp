@@ -1,0 +1,18 @@
+#pragma once
+/// @file Reading and writing Octomap files. The only place in arena that sees Octomap types.
+
+#include <string>
+
+#include "arena/environment/voxel_map.hpp"
+
+namespace arena {
+
+/// Loads an Octomap binary (.bt) or full (.ot) OcTree file. Occupied leaves (by the tree's occupancy
+/// threshold) become `occupied`, free leaves `known_free`. Throws InvalidInput naming the file when it is
+/// missing, truncated, not an Octomap, not an OcTree, or holds no occupied voxel.
+VoxelMap loadOctomap(const std::string& path);
+
+/// Writes `map` as a binary Octomap (.bt) at its resolution. Throws InvalidInput if the file cannot be written.
+void saveOctomap(const VoxelMap& map, const std::string& path);
+
+}  // namespace arena

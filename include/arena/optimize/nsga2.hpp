@@ -1,0 +1,66 @@
+#pragma once
+/// @file NSGA-II (Deb, Pratap, Agarwal & Meyarivan, IEEE TEC 2002) with Deb's constrained domination,
+/// SBX crossover and polynomial mutation with pagmo's default parameters.
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "arena/optimize/problem.hpp"
+
+namespace arena {
+
+/// How infeasible individuals are compared.
+enum class ConstraintHandling {
+  constrained_domination,  ///< Deb 2002: feasible beats infeasible; between infeasible, less violation wins
+  death_penalty,           ///< the authors' code: every objective of an infeasible individual = largest double
+};
+
+struct Nsga2Settings {
+  int generations = 1000;               ///< N_gen
+  int population = 40;                  ///< N_pop (>= 4, a multiple of 4 like pagmo's nsga2)
+  double crossover_probability = 0.95;  ///< cr
+  double crossover_distribution = 10.0; ///< eta_c
+  double mutation_probability = 0.01;   ///< m, per variable
+  double mutation_distribution = 50.0;  ///< eta_m
+  std::uint64_t seed = 1;
+  int threads = 1;                      ///< > 1: batch evaluation of each generation's offspring in parallel
+  ConstraintHandling constraint_handling = ConstraintHandling::constrained_domination;
+  double time_limit_s = 0.0;            ///< > 0: anytime deadline, checked between generations
+};
+
+struct Individual {
+  std::vector<double> x;
+  std::vector<double> objectives;
+  double violation = 0.0;
+  bool feasible() const { return violation <= 0.0; }
+};
+
+/// Called after each generation with (generation, population); return false to stop early.
+using Nsga2Observer = std::function<bool(int generation, const std::vector<Individual>& population)>;
+
+struct Nsga2Result {
+  std::vector<Individual> population;  ///< the final population
+  int generations_run = 0;
+  std::size_t evaluations = 0;
+  bool deadline_reached = false;
+  bool stopped_by_observer = false;
+};
+
+/// Runs NSGA-II. `initial` seeds the first individuals (clipped to the bounds); the rest of the population is
+/// drawn uniformly in the bounds. Throws InvalidInput on bad settings (naming the field) or mis-sized
+/// individuals. Deterministic for a given seed when threads == 1, and also for threads > 1 (evaluation is
+/// the only parallel part).
+Nsga2Result runNsga2(const MultiObjectiveProblem& problem, const std::vector<std::vector<double>>& initial,
+                     const Nsga2Settings& settings, const Nsga2Observer& observer = {});
+
+/// Indices of the feasible, mutually non-dominated individuals of `population`, without duplicates
+/// (identical objective vectors keep the first).
+std::vector<std::size_t> paretoFront(const std::vector<Individual>& population);
+
+/// Fast non-dominated sorting (Deb 2002) under constrained domination: the front index of each individual.
+std::vector<int> nonDominatedRanks(const std::vector<Individual>& population);
+
+}  // namespace arena

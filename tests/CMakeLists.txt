@@ -1,0 +1,35 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per file tests/<area>/test_<name>.cpp, named <area>_<name>.
+file(GLOB_RECURSE ARENA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+foreach(source ${ARENA_TEST_SOURCES})
+  get_filename_component(area ${source} DIRECTORY)
+  get_filename_component(area ${area} NAME)
+  get_filename_component(name ${source} NAME_WE)
+  string(REPLACE "test_" "" name ${name})
+  set(target test_${area}_${name})
+  add_executable(${target} ${source})
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  target_include_directories(${target} SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(${target} PRIVATE arena GTest::gtest GTest::gtest_main
+    ${OCTOMAP_LIBRARIES} Pagmo::pagmo yaml-cpp nlohmann_json::nlohmann_json)
+  target_compile_definitions(${target} PRIVATE
+    ARENA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    ARENA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ARENA_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    ARENA_CLI="$<$<TARGET_EXISTS:arena_cli>:$<TARGET_FILE:arena_cli>>")
+  if(TARGET arena_cli)
+    add_dependencies(${target} arena_cli)
+  endif()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
+endforeach()
+
+# The exported package, checked by a consumer project built against an install of this build.
+add_test(NAME package_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DARENA_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+set_tests_properties(package_consumer PROPERTIES LABELS package)
