@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs what arena needs to build, test and benchmark, from Debian 12's archive only. Idempotent:
+# packages already present are not fetched again. Run as root (or with sudo available).
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev libpagmo-dev libompl-dev liboctomap-dev libdynamicedt3d-dev
+  libboost-filesystem-dev libboost-serialization-dev libboost-system-dev libboost-program-options-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libtbb-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
