@@ -1,0 +1,38 @@
+#pragma once
+/// @file Basis functions at fixed parameters, computed once per (control-point count, degree, parameters),
+/// so that evaluating a curve at its samples is a small sparse product.
+
+#include <memory>
+#include <vector>
+
+namespace arena {
+
+class BasisTable {
+ public:
+  /// N_{i,p}, N'_{i,p}, N''_{i,p} at each parameter, on the clamped uniform knot vector on [0, 1].
+  BasisTable(int control_points, int degree, std::vector<double> parameters);
+
+  /// `samples` parameters u_j = j / (samples - 1), plus (if `with_knots`) every distinct interior knot,
+  /// appended after the samples. Shared and cached (thread-safe).
+  static std::shared_ptr<const BasisTable> uniform(int control_points, int degree, int samples, bool with_knots = false);
+
+  int controlPointCount() const { return control_points_; }
+  int degree() const { return degree_; }
+  int size() const { return static_cast<int>(parameters_.size()); }
+  double parameter(int j) const { return parameters_[j]; }
+  const std::vector<double>& knots() const { return knots_; }
+  /// Index of the first of the degree + 1 control points that influence parameter j.
+  int firstIndex(int j) const { return first_[j]; }
+  /// 3 (degree + 1) values at parameter j: N, then N', then N'' for control points firstIndex(j) ... + degree.
+  const double* values(int j) const { return &values_[static_cast<std::size_t>(j) * 3 * (degree_ + 1)]; }
+
+ private:
+  int control_points_;
+  int degree_;
+  std::vector<double> knots_;
+  std::vector<double> parameters_;
+  std::vector<int> first_;
+  std::vector<double> values_;
+};
+
+}  // namespace arena

@@ -1,0 +1,39 @@
+#pragma once
+/// @file The one time rule of arena, used for the time cost, the energy Δt, the exported timestamps and the
+/// dense checks alike.
+///
+/// The paper's time cost (eq. time_cost) is Σ d_i / |v_{i+1}|, infinite when the goal speed is 0. arena uses
+/// instead, for the segment between samples i and i+1 of chord length d_i and speeds v_i, v_{i+1}:
+///
+///     Δt_i = d_i / max((v_i + v_{i+1}) / 2, v_floor)
+///
+/// i.e. the mean speed of the segment, floored at v_floor (the `min_speed` parameter, also the lower bound
+/// of the interior control-point speeds). It is finite for zero start and goal speeds, and as the samples
+/// get denser it converges to t = ∫ ds / max(v(s), v_floor), so a dense re-evaluation agrees with the
+/// optimiser's value up to the sampling error. (Without a floor, a speed that falls linearly to 0 at the
+/// goal makes the integral diverge logarithmically: more samples, longer durations.)
+
+#include <algorithm>
+
+#include "arena/core/geometry.hpp"
+
+namespace arena {
+
+/// Δt of one segment (see the file comment).
+inline double segmentDuration(double length, double speed_a, double speed_b, double speed_floor) {
+  return length / std::max(0.5 * (speed_a + speed_b), speed_floor);
+}
+
+/// Acceleration of a vehicle that follows the path P(u) with speed v(u) along it (v a function of the
+/// position on the path): a = v dv/ds T + v² κ N, with dv/ds = v'(u) / |P'(u)|. `dP`, `ddP` are P'(u) and
+/// P''(u); `v`, `dv` are v(u) and v'(u). Zero where |P'| = 0 (no direction defined).
+inline Vec3 pathAcceleration(const Vec3& dP, const Vec3& ddP, double v, double dv) {
+  const double sigma2 = dP.squaredNorm();
+  if (!(sigma2 > 0.0)) return Vec3::Zero();
+  const double inv_sigma2 = 1.0 / sigma2;
+  // Tangential part v dv/ds T = v v' P' / σ²; normal part v² (P'' - (P''·P') P'/σ²) / σ².
+  const double along = ddP.dot(dP) * inv_sigma2;
+  return (v * dv * inv_sigma2) * dP + (v * v * inv_sigma2) * (ddP - along * dP);
+}
+
+}  // namespace arena

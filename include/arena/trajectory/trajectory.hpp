@@ -1,0 +1,57 @@
+#pragma once
+/// @file The 4D NURBS trajectory of the paper (Sec. IV-A): control points (x, y, z, v) with weights.
+
+#include <vector>
+
+#include "arena/core/geometry.hpp"
+#include "arena/trajectory/nurbs_curve.hpp"
+
+namespace arena {
+
+/// One control point of the 4D curve: position, speed norm v, weight w.
+struct ControlPoint {
+  Vec3 position = Vec3::Zero();
+  double speed = 0.0;
+  double weight = 1.0;
+};
+
+/// The state of the vehicle at one curve parameter u.
+struct TrajectorySample {
+  double t = 0.0;   ///< s, by the time rule of time_parametrisation.hpp (0 at the start)
+  double u = 0.0;
+  Vec3 position = Vec3::Zero();
+  double speed = 0.0;                     ///< the curve's 4th coordinate, m/s
+  Vec3 velocity = Vec3::Zero();           ///< speed times the unit tangent
+  Vec3 acceleration = Vec3::Zero();       ///< v dv/ds T + v² κ N
+};
+
+struct SampledTrajectory {
+  std::vector<TrajectorySample> samples;
+  double duration() const { return samples.empty() ? 0.0 : samples.back().t; }
+  double length() const;  ///< sum of chords between samples
+};
+
+class Trajectory {
+ public:
+  /// Takes a 4D curve (x, y, z, v). Throws InvalidInput if the dimension is not 4 or a control speed is
+  /// negative.
+  explicit Trajectory(NurbsCurve curve);
+
+  /// Degree p with a clamped uniform knot vector on [0, 1].
+  static Trajectory fromControlPoints(int degree, const std::vector<ControlPoint>& points);
+
+  const NurbsCurve& curve() const { return curve_; }
+  int degree() const { return curve_.degree(); }
+  std::vector<ControlPoint> controlPoints() const;
+
+  /// Position, speed, velocity and acceleration at u (t left at 0: time needs the samples before u).
+  TrajectorySample state(double u) const;
+
+  /// `count` >= 2 samples at u_j = j / (count - 1), timed by segmentDuration with `speed_floor`.
+  SampledTrajectory sample(int count, double speed_floor) const;
+
+ private:
+  NurbsCurve curve_;
+};
+
+}  // namespace arena

@@ -1,0 +1,57 @@
+#include "arena/trajectory/basis_table.hpp"
+
+#include <algorithm>
+#include <map>
+#include <mutex>
+#include <tuple>
+
+#include "arena/core/error.hpp"
+#include "arena/trajectory/basis.hpp"
+
+namespace arena {
+
+BasisTable::BasisTable(int control_points, int degree, std::vector<double> parameters)
+    : control_points_(control_points),
+      degree_(degree),
+      knots_(clampedUniformKnots(control_points, degree)),
+      parameters_(std::move(parameters)) {
+  require(degree >= 1 && degree <= 7, "degree", degree, "must be between 1 and 7");
+  const int p = degree_;
+  first_.resize(parameters_.size());
+  values_.resize(parameters_.size() * 3 * (p + 1));
+  double ders[3 * 8];
+  for (std::size_t j = 0; j < parameters_.size(); ++j) {
+    const double u = std::clamp(parameters_[j], 0.0, 1.0);
+    require(parameters_[j] == u, "basis parameter", parameters_[j], "must lie in [0, 1]");
+    const int span = findSpan(control_points_ - 1, p, u, knots_.data());
+    const int order = std::min(2, p);
+    basisFunctionDerivatives(span, u, p, order, knots_.data(), ders);
+    first_[j] = span - p;
+    double* out = &values_[j * 3 * (p + 1)];
+    for (int k = 0; k < 3; ++k)
+      for (int i = 0; i <= p; ++i) out[k * (p + 1) + i] = (k <= order) ? ders[k * (p + 1) + i] : 0.0;
+  }
+}
+
+std::shared_ptr<const BasisTable> BasisTable::uniform(int control_points, int degree, int samples, bool with_knots) {
+  require(samples >= 2, "samples", samples, "need at least 2 samples");
+  static std::mutex mutex;
+  static std::map<std::tuple<int, int, int, bool>, std::shared_ptr<const BasisTable>> cache;
+  const auto key = std::make_tuple(control_points, degree, samples, with_knots);
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
+  std::vector<double> parameters(samples);
+  for (int j = 0; j < samples; ++j) parameters[j] = static_cast<double>(j) / (samples - 1);
+  parameters.back() = 1.0;
+  if (with_knots) {
+    const auto knots = clampedUniformKnots(control_points, degree);
+    for (std::size_t i = degree + 1; i + degree + 1 < knots.size(); ++i)
+      if (knots[i] != knots[i - 1]) parameters.push_back(knots[i]);
+  }
+  auto table = std::make_shared<const BasisTable>(control_points, degree, std::move(parameters));
+  cache.emplace(key, table);
+  return table;
+}
+
+}  // namespace arena

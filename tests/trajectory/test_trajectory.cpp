@@ -1,0 +1,133 @@
+// The 4D trajectory: the time rule, kinematics against finite differences, the design vector.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "arena/core/error.hpp"
+#include "arena/trajectory/design_vector.hpp"
+#include "arena/trajectory/time_parametrisation.hpp"
+#include "arena/trajectory/trajectory.hpp"
+
+namespace arena {
+namespace {
+
+std::vector<ControlPoint> wavyPoints(std::uint64_t seed, int count) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> jitter(-3, 3), speed(0.3, 2.0), weight(0.5, 2.0);
+  std::vector<ControlPoint> pts(count);
+  for (int i = 0; i < count; ++i) {
+    pts[i].position = Vec3(5.0 * i, jitter(rng), 10 + jitter(rng));
+    pts[i].speed = (i == 0 || i == count - 1) ? 0.0 : speed(rng);
+    pts[i].weight = weight(rng);
+  }
+  return pts;
+}
+
+TEST(TimeRule, HandWorkedSegments) {
+  EXPECT_DOUBLE_EQ(segmentDuration(3.0, 1.0, 2.0, 0.1), 2.0);   // 3 m at a mean of 1.5 m/s
+  EXPECT_DOUBLE_EQ(segmentDuration(1.0, 0.0, 0.0, 0.1), 10.0);  // both ends at rest: the floor speed
+  EXPECT_DOUBLE_EQ(segmentDuration(1.0, 0.0, 0.1, 0.1), 10.0);  // mean 0.05 < floor 0.1
+  EXPECT_DOUBLE_EQ(segmentDuration(0.0, 0.0, 0.0, 0.1), 0.0);
+}
+
+TEST(TimeRule, StraightLineAtConstantSpeed) {
+  // Collinear points, constant speed 2: duration = length / 2, acceleration 0.
+  std::vector<ControlPoint> pts;
+  for (int i = 0; i < 6; ++i) pts.push_back({Vec3(2.0 * i, 0, 0), 2.0, 1.0});
+  const auto traj = Trajectory::fromControlPoints(3, pts);
+  const auto s = traj.sample(200, 0.1);
+  EXPECT_NEAR(s.length(), 10.0, 1e-9);
+  EXPECT_NEAR(s.duration(), 5.0, 1e-9);
+  for (const auto& x : s.samples) {
+    EXPECT_NEAR(x.acceleration.norm(), 0.0, 1e-9);
+    EXPECT_NEAR(x.velocity.x(), 2.0, 1e-9);
+  }
+}
+
+TEST(TimeRule, FiniteForZeroEndSpeedsAndConvergent) {
+  const auto traj = Trajectory::fromControlPoints(3, wavyPoints(11, 10));
+  const double t50 = traj.sample(50, 0.1).duration();
+  const double t2000 = traj.sample(2000, 0.1).duration();
+  const double t8000 = traj.sample(8000, 0.1).duration();
+  EXPECT_TRUE(std::isfinite(t50));
+  // Converges as the samples get denser (the floored integral exists).
+  EXPECT_LT(std::abs(t8000 - t2000), 0.01 * t2000);
+}
+
+TEST(Kinematics, AccelerationMatchesFiniteDifferencesOfVelocityInTime) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    for (int degree : {2, 3, 5}) {
+      const auto traj = Trajectory::fromControlPoints(degree, wavyPoints(seed, 12));
+      const auto dense = traj.sample(20001, 1e-9);
+      double worst = 0.0, scale = 0.0;
+      for (std::size_t j = 200; j + 200 < dense.samples.size(); j += 97) {
+        const auto& a = dense.samples[j - 1];
+        const auto& b = dense.samples[j + 1];
+        const Vec3 fd = (b.velocity - a.velocity) / (b.t - a.t);
+        worst = std::max(worst, (fd - dense.samples[j].acceleration).norm());
+        scale = std::max(scale, dense.samples[j].acceleration.norm());
+      }
+      EXPECT_LT(worst, 0.01 * scale) << "seed " << seed << " degree " << degree;
+    }
+  }
+}
+
+TEST(Kinematics, VelocityIsSpeedAlongTheTangent) {
+  const auto traj = Trajectory::fromControlPoints(3, wavyPoints(5, 8));
+  for (double u : {0.1, 0.5, 0.9}) {
+    const auto s = traj.state(u);
+    EXPECT_NEAR(s.velocity.norm(), s.speed, 1e-12);
+    const Eigen::MatrixXd d = traj.curve().derivatives(u, 1);
+    EXPECT_NEAR(s.velocity.normalized().dot(Vec3(d.row(1).head<3>().transpose()).normalized()), 1.0, 1e-12);
+  }
+}
+
+TEST(DesignVector, LayoutOfThePaper) {
+  const DesignVectorLayout layout(12);
+  EXPECT_EQ(layout.dimension(), 62u);  // 12 interior points x 5 + two end weights
+  EXPECT_EQ(layout.interiorIndex(1), 1u);
+  EXPECT_EQ(layout.interiorIndex(12), 56u);
+  EXPECT_EQ(layout.goalWeightIndex(), 61u);
+  const auto pts = wavyPoints(9, 14);
+  const auto z = layout.encode(pts);
+  EXPECT_DOUBLE_EQ(z[0], pts[0].weight);
+  EXPECT_DOUBLE_EQ(z[1], pts[1].position.x());
+  EXPECT_DOUBLE_EQ(z[4], pts[1].speed);
+  EXPECT_DOUBLE_EQ(z[5], pts[1].weight);
+  EXPECT_DOUBLE_EQ(z[61], pts[13].weight);
+  const Waypoint start{pts.front().position, pts.front().speed}, goal{pts.back().position, pts.back().speed};
+  const auto back = layout.decode(z.data(), start, goal);
+  ASSERT_EQ(back.size(), pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    EXPECT_EQ(back[i].position, pts[i].position);
+    EXPECT_EQ(back[i].speed, pts[i].speed);
+    EXPECT_EQ(back[i].weight, pts[i].weight);
+  }
+}
+
+TEST(DesignVector, Bounds) {
+  const DesignVectorLayout layout(2);
+  DesignBounds b;
+  b.position = {Vec3(-1, -2, -3), Vec3(1, 2, 3)};
+  std::vector<double> lo, hi;
+  layout.bounds(b, lo, hi);
+  const std::vector<double> elo = {0.5, -1, -2, -3, 0.1, 0.5, -1, -2, -3, 0.1, 0.5, 0.5};
+  const std::vector<double> ehi = {2, 1, 2, 3, 2, 2, 1, 2, 3, 2, 2, 2};
+  EXPECT_EQ(lo, elo);
+  EXPECT_EQ(hi, ehi);
+  b.min_speed = 0.0;
+  EXPECT_THROW(layout.bounds(b, lo, hi), InvalidInput);
+  EXPECT_THROW(DesignVectorLayout(0), InvalidInput);
+}
+
+TEST(TrajectoryInput, RejectsNegativeSpeedsAndWrongDimension) {
+  auto pts = wavyPoints(1, 6);
+  pts[2].speed = -1.0;
+  EXPECT_THROW(Trajectory::fromControlPoints(3, pts), InvalidInput);
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(4, 3);
+  EXPECT_THROW(Trajectory(NurbsCurve::clampedUniform(2, P, Eigen::VectorXd::Ones(4))), InvalidInput);
+}
+
+}  // namespace
+}  // namespace arena
