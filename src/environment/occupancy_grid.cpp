@@ -1,0 +1,186 @@
+#include "arena/environment/occupancy_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "arena/core/error.hpp"
+
+namespace arena {
+
+namespace {
+
+/// Largest grid accepted (voxels): 2^33 bits is 1 GiB of bitset.
+constexpr double kMaxVoxels = 8589934592.0;
+/// Index range accepted per axis (Octomap keys span [-32768, 32767]; this leaves room for finer lattices).
+constexpr double kMaxIndex = 1073741824.0;
+
+std::string formatBox(const Box3& box) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "[(" << box.min.x() << ", " << box.min.y() << ", " << box.min.z() << "), (" << box.max.x() << ", "
+      << box.max.y() << ", " << box.max.z() << ")]";
+  return out.str();
+}
+
+/// Distance along one axis from coordinate x to the closed interval [i r, (i+1) r].
+inline double axisDistance(int i, double x, double r) {
+  const double lo = i * r;
+  const double hi = lo + r;
+  return std::max({lo - x, 0.0, x - hi});
+}
+
+/// Position of the first set bit in [first, last] (inclusive), or -1.
+std::int64_t findFirstSet(const std::vector<std::uint64_t>& bits, std::int64_t first, std::int64_t last) {
+  if (first > last) return -1;
+  std::int64_t word = first >> 6;
+  const std::int64_t last_word = last >> 6;
+  std::uint64_t w = bits[word] & (~std::uint64_t{0} << (first & 63));
+  while (true) {
+    if (w != 0) {
+      const std::int64_t pos = (word << 6) + __builtin_ctzll(w);
+      return pos <= last ? pos : -1;
+    }
+    if (++word > last_word) return -1;
+    w = bits[word];
+  }
+}
+
+/// Position of the last set bit in [first, last] (inclusive), or -1.
+std::int64_t findLastSet(const std::vector<std::uint64_t>& bits, std::int64_t first, std::int64_t last) {
+  if (first > last) return -1;
+  std::int64_t word = last >> 6;
+  const std::int64_t first_word = first >> 6;
+  const int shift = 63 - static_cast<int>(last & 63);
+  std::uint64_t w = bits[word] & (~std::uint64_t{0} >> shift);
+  while (true) {
+    if (w != 0) {
+      const std::int64_t pos = (word << 6) + 63 - __builtin_clzll(w);
+      return pos >= first ? pos : -1;
+    }
+    if (--word < first_word) return -1;
+    w = bits[word];
+  }
+}
+
+}  // namespace
+
+OccupancyGrid::OccupancyGrid(const VoxelMap& map, const Box3& region, UnknownSpace unknown)
+    : voxel_size_(map.resolution) {
+  const std::string source = map.source.empty() ? std::string("map") : "map '" + map.source + "'";
+  require(std::isfinite(voxel_size_) && voxel_size_ > 0.0, source + " resolution", voxel_size_,
+          "must be a positive number of metres");
+  if (!region.min.allFinite() || !region.max.allFinite() || !region.valid()) {
+    throw InvalidInput("occupancy region = " + formatBox(region) + ": must be finite with min < max on every axis");
+  }
+  // Every voxel whose closed cube meets the closed region: i r <= max and (i+1) r >= min.
+  double count = 1.0;
+  Index3 max_index;
+  for (int a = 0; a < 3; ++a) {
+    const double lo = std::ceil(region.min[a] / voxel_size_) - 1.0;
+    const double hi = std::floor(region.max[a] / voxel_size_);
+    if (std::abs(lo) > kMaxIndex || std::abs(hi) > kMaxIndex) {
+      throw InvalidInput("occupancy region = " + formatBox(region) + ": too far from the origin for voxels of " +
+                         describe(voxel_size_) + " m");
+    }
+    min_index_[a] = static_cast<int>(lo);
+    max_index[a] = static_cast<int>(hi);
+    dims_[a] = max_index[a] - min_index_[a] + 1;
+    count *= dims_[a];
+  }
+  if (count > kMaxVoxels) {
+    throw InvalidInput("occupancy region = " + formatBox(region) + ": covers " + describe(count) +
+                       " voxels of " + describe(voxel_size_) + " m, more than the limit of 2^33");
+  }
+  const auto total = static_cast<std::size_t>(count);
+  bits_.assign((total + 63) / 64, 0);
+
+  const auto linear = [this](const Index3& v) -> std::int64_t {
+    const Index3 d = v - min_index_;
+    if ((d.array() < 0).any() || (d.array() >= dims_.array()).any()) return -1;
+    return (static_cast<std::int64_t>(d.z()) * dims_.y() + d.y()) * dims_.x() + d.x();
+  };
+  if (unknown == UnknownSpace::occupied) {
+    // Everything is an obstacle except what the map knows to be free; occupied voxels win over free ones.
+    std::fill(bits_.begin(), bits_.end(), ~std::uint64_t{0});
+    if (total % 64 != 0) bits_.back() = (std::uint64_t{1} << (total % 64)) - 1;
+    for (const Index3& v : map.known_free) {
+      const std::int64_t b = linear(v);
+      if (b >= 0) bits_[b >> 6] &= ~(std::uint64_t{1} << (b & 63));
+    }
+  }
+  for (const Index3& v : map.occupied) {
+    const std::int64_t b = linear(v);
+    if (b >= 0) bits_[b >> 6] |= std::uint64_t{1} << (b & 63);
+  }
+  for (std::uint64_t w : bits_) occupied_count_ += static_cast<std::size_t>(__builtin_popcountll(w));
+}
+
+bool OccupancyGrid::occupied(const Index3& voxel) const {
+  const Index3 d = voxel - min_index_;
+  if ((d.array() < 0).any() || (d.array() >= dims_.array()).any()) return false;
+  const std::int64_t b = (static_cast<std::int64_t>(d.z()) * dims_.y() + d.y()) * dims_.x() + d.x();
+  return (bits_[b >> 6] >> (b & 63)) & 1U;
+}
+
+double OccupancyGrid::distanceToOccupied(const Vec3& p, double cap) const {
+  if (!(cap > 0.0)) return cap;
+  // A non-finite point has no meaningful clearance; report contact so every caller treats it as a collision.
+  if (!p.allFinite()) return 0.0;
+  const double r = voxel_size_;
+
+  // Voxels whose cube may come closer than `cap`: i r <= x + cap and (i+1) r >= x - cap, clipped to the grid.
+  int lo[3];
+  int hi[3];
+  for (int a = 0; a < 3; ++a) {
+    const double gmin = min_index_[a];
+    const double gmax = min_index_[a] + dims_[a] - 1;
+    const double l = std::max(std::ceil((p[a] - cap) / r) - 1.0, gmin);
+    const double h = std::min(std::floor((p[a] + cap) / r), gmax);
+    if (!(l <= h)) return cap;
+    lo[a] = static_cast<int>(l);
+    hi[a] = static_cast<int>(h);
+  }
+
+  double best2 = cap * cap;
+  const double x = p.x();
+  // The voxel column containing x, clipped to [lo, hi + 1]: rows are searched rightwards from it and leftwards
+  // from the one before it, each stopping at the first occupied voxel (the nearest in that row).
+  const double cx = std::floor(x / r);
+  const int ic = static_cast<int>(std::min(std::max(cx, static_cast<double>(lo[0])), hi[0] + 1.0));
+  for (int k = lo[2]; k <= hi[2]; ++k) {
+    const double dz = axisDistance(k, p.z(), r);
+    const double dz2 = dz * dz;
+    if (dz2 >= best2) continue;
+    const std::int64_t plane = static_cast<std::int64_t>(k - min_index_.z()) * dims_.y();
+    for (int j = lo[1]; j <= hi[1]; ++j) {
+      const double dy = axisDistance(j, p.y(), r);
+      const double rem = best2 - dz2 - dy * dy;
+      if (rem <= 0.0) continue;
+      const std::int64_t row = (plane + (j - min_index_.y())) * dims_.x() - min_index_.x();
+      // Only voxels within sqrt(rem) along x can improve the best distance.
+      const double reach = std::sqrt(rem);
+      const int right_end = static_cast<int>(std::min(std::floor((x + reach) / r), static_cast<double>(hi[0])));
+      const int left_end = static_cast<int>(std::max(std::ceil((x - reach) / r) - 1.0, static_cast<double>(lo[0])));
+      double dx = -1.0;
+      if (ic <= right_end) {
+        const std::int64_t b = findFirstSet(bits_, row + std::max(ic, left_end), row + right_end);
+        if (b >= 0) dx = axisDistance(static_cast<int>(b - row), x, r);
+      }
+      if (ic - 1 >= left_end) {
+        const std::int64_t b = findLastSet(bits_, row + left_end, row + std::min(ic - 1, right_end));
+        if (b >= 0) {
+          const double d = axisDistance(static_cast<int>(b - row), x, r);
+          if (dx < 0.0 || d < dx) dx = d;
+        }
+      }
+      if (dx >= 0.0) {
+        const double d2 = dz2 + dy * dy + dx * dx;
+        if (d2 < best2) best2 = d2;
+      }
+    }
+  }
+  return std::min(std::sqrt(best2), cap);
+}
+
+}  // namespace arena
