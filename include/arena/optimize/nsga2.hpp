@@ -20,7 +20,7 @@ enum class ConstraintHandling {
 
 struct Nsga2Settings {
   int generations = 1000;               ///< N_gen
-  int population = 40;                  ///< N_pop (>= 4, a multiple of 4 like pagmo's nsga2)
+  int population = 40;                  ///< N_pop: a multiple of 4 and >= 5 (so >= 8), as pagmo's nsga2
   double crossover_probability = 0.95;  ///< cr
   double crossover_distribution = 10.0; ///< eta_c
   double mutation_probability = 0.01;   ///< m, per variable

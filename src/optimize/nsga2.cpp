@@ -1,0 +1,753 @@
+// NSGA-II (Deb, Pratap, Agarwal & Meyarivan, "A fast and elitist multiobjective genetic algorithm: NSGA-II",
+// IEEE TEC 6(2), 2002) with Deb's constrained domination, and the variation operators of pagmo2's nsga2
+// (binary tournament on rank then crowding, SBX crossover, polynomial mutation).
+//
+// Layout: the population and its offspring live in 2N fixed "slots" (flat arrays of x, objectives, violation);
+// each generation writes the N offspring into the N slots the previous selection left free, sorts the 2N
+// slots and keeps N of them. Every buffer is allocated once per run.
+
+#include "arena/optimize/nsga2.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <condition_variable>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <random>
+#include <string>
+#include <thread>
+
+#include "arena/core/error.hpp"
+
+namespace arena {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kLargest = std::numeric_limits<double>::max();
+
+// ---------------------------------------------------------------------------------------------------------
+// Random numbers: one std::mt19937_64 in the main thread; draws are done by hand (not by the standard
+// distributions) so that a seed gives the same run with every standard library.
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : engine_(seed) {}
+
+  /// Uniform in [0, 1), 53 random bits.
+  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+
+  /// A fair coin, one bit of a buffered 64-bit word per call.
+  bool coin() {
+    if (bits_left_ == 0) {
+      bits_ = engine_();
+      bits_left_ = 64;
+    }
+    const bool heads = (bits_ & 1u) != 0;
+    bits_ >>= 1;
+    --bits_left_;
+    return heads;
+  }
+
+  /// Uniform integer in [0, n), n <= 2^32 (Lemire's multiply-and-reject method, unbiased).
+  std::uint32_t below(std::uint32_t n) {
+    std::uint64_t product = static_cast<std::uint64_t>(static_cast<std::uint32_t>(engine_() >> 32)) * n;
+    auto low = static_cast<std::uint32_t>(product);
+    if (low < n) {
+      const std::uint32_t threshold = static_cast<std::uint32_t>(-n) % n;
+      while (low < threshold) {
+        product = static_cast<std::uint64_t>(static_cast<std::uint32_t>(engine_() >> 32)) * n;
+        low = static_cast<std::uint32_t>(product);
+      }
+    }
+    return static_cast<std::uint32_t>(product >> 32);
+  }
+
+  /// Fisher-Yates shuffle.
+  void shuffle(std::uint32_t* values, std::size_t count) {
+    for (std::size_t i = count; i > 1; --i) {
+      const std::uint32_t j = below(static_cast<std::uint32_t>(i));
+      std::swap(values[i - 1], values[j]);
+    }
+  }
+
+ private:
+  std::mt19937_64 engine_;
+  std::uint64_t bits_ = 0;
+  int bits_left_ = 0;
+};
+
+/// x^k for a small positive integer k, by squaring.
+inline double integerPower(double x, unsigned k) {
+  double result = 1.0;
+  while (k != 0) {
+    if (k & 1u) result *= x;
+    x *= x;
+    k >>= 1;
+  }
+  return result;
+}
+
+/// The exponent eta + 1 of SBX and polynomial mutation; integer exponents take the exact fast path.
+struct DistributionExponent {
+  explicit DistributionExponent(double eta) : value(eta + 1.0), inverse(1.0 / (eta + 1.0)) {
+    integral = value == std::floor(value) && value <= 64.0;
+    if (integral) integer = static_cast<unsigned>(value);
+  }
+  double power(double x) const { return integral ? integerPower(x, integer) : std::pow(x, value); }
+  double root(double x) const { return std::pow(x, inverse); }
+  double value, inverse;
+  bool integral = false;
+  unsigned integer = 0;
+};
+
+// ---------------------------------------------------------------------------------------------------------
+// Variation operators, with the semantics of pagmo2's sbx_crossover_impl / polynomial_mutation_impl.
+
+struct Operators {
+  Operators(const Nsga2Settings& settings, const double* lower, const double* upper, std::size_t dimension)
+      : lower(lower),
+        upper(upper),
+        dimension(dimension),
+        crossover_probability(settings.crossover_probability),
+        mutation_probability(settings.mutation_probability),
+        crossover_exponent(settings.crossover_distribution),
+        mutation_exponent(settings.mutation_distribution),
+        mutation_log_complement(std::log1p(-settings.mutation_probability)) {}
+
+  /// Simulated binary crossover (Deb & Agrawal 1995) as pagmo applies it: with probability cr the pair is
+  /// crossed; then each variable is crossed with probability 1/2 (when the parents differ by > 1e-14), both
+  /// children drawn from the spread factor of the lower bound, clipped, and given to the children in random order.
+  void crossover(const double* parent1, const double* parent2, double* child1, double* child2,
+                 Random& random) const {
+    std::memcpy(child1, parent1, dimension * sizeof(double));
+    std::memcpy(child2, parent2, dimension * sizeof(double));
+    if (!(random.uniform() < crossover_probability)) return;
+    for (std::size_t i = 0; i < dimension; ++i) {
+      if (!random.coin()) continue;
+      if (!(std::abs(parent1[i] - parent2[i]) > 1e-14) || lower[i] == upper[i]) continue;
+      const double y1 = std::min(parent1[i], parent2[i]);
+      const double y2 = std::max(parent1[i], parent2[i]);
+      const double u = random.uniform();
+      const double beta = 1.0 + 2.0 * (y1 - lower[i]) / (y2 - y1);
+      const double alpha = 2.0 - 1.0 / crossover_exponent.power(beta);
+      const double beta_q = u < 1.0 / alpha ? crossover_exponent.root(u * alpha)
+                                            : crossover_exponent.root(1.0 / (2.0 - u * alpha));
+      double c1 = 0.5 * ((y1 + y2) - beta_q * (y2 - y1));
+      double c2 = 0.5 * ((y1 + y2) + beta_q * (y2 - y1));
+      c1 = std::min(std::max(c1, lower[i]), upper[i]);
+      c2 = std::min(std::max(c2, lower[i]), upper[i]);
+      if (random.coin()) {
+        child1[i] = c1;
+        child2[i] = c2;
+      } else {
+        child1[i] = c2;
+        child2[i] = c1;
+      }
+    }
+  }
+
+  /// Polynomial mutation (Deb & Goyal 1996) as pagmo applies it, each variable with probability m. The
+  /// mutated variables are found by geometric skipping (one draw per mutation instead of one per variable),
+  /// which gives each variable the same independent probability m.
+  void mutate(double* child, Random& random) const {
+    if (!(mutation_probability > 0.0)) return;
+    std::size_t j = 0;
+    while (true) {
+      if (mutation_probability < 1.0) {
+        const double skip = std::floor(std::log(1.0 - random.uniform()) / mutation_log_complement);
+        if (!(skip < static_cast<double>(dimension - j))) return;
+        j += static_cast<std::size_t>(skip);
+      }
+      if (j >= dimension) return;
+      if (lower[j] != upper[j]) mutateOne(child[j], lower[j], upper[j], random.uniform());
+      ++j;
+    }
+  }
+
+  void mutateOne(double& y, double yl, double yu, double u) const {
+    const double span = yu - yl;
+    double delta_q;
+    if (u < 0.5) {
+      const double xy = 1.0 - (y - yl) / span;
+      const double val = 2.0 * u + (1.0 - 2.0 * u) * mutation_exponent.power(xy);
+      delta_q = mutation_exponent.root(val) - 1.0;
+    } else {
+      const double xy = 1.0 - (yu - y) / span;
+      const double val = 2.0 * (1.0 - u) + 2.0 * (u - 0.5) * mutation_exponent.power(xy);
+      delta_q = 1.0 - mutation_exponent.root(val);
+    }
+    y = std::min(std::max(y + delta_q * span, yl), yu);
+  }
+
+  const double* lower;
+  const double* upper;
+  std::size_t dimension;
+  double crossover_probability, mutation_probability;
+  DistributionExponent crossover_exponent, mutation_exponent;
+  double mutation_log_complement;
+};
+
+// ---------------------------------------------------------------------------------------------------------
+// Non-dominated sorting and crowding distance over "items" 0..count-1 with flat keys (count x M) and
+// violations. Constrained domination (Deb 2002, Sec. VI): a feasible item dominates an infeasible one; of
+// two infeasible items the one with the smaller violation dominates; two feasible items compare by Pareto
+// dominance of their keys (minimised).
+
+class Sorter {
+ public:
+  void reserve(std::size_t capacity, std::size_t objectives) {
+    objectives_ = objectives;
+    order_.assign(capacity, 0);
+    sorted_keys_.assign(capacity * objectives, 0.0);
+    sorted_rank_.assign(capacity, 0);
+    front_start_.assign(capacity + 2, 0);
+    front_members_.assign(capacity, 0);
+    entries_.assign(capacity, Entry{});
+  }
+
+  /// Ranks the items (0 = non-dominated). `violation` may be null (all feasible). Fronts are then
+  /// available through frontCount()/front(k), members in ascending lexicographic key order (feasible
+  /// fronts) or index order (infeasible fronts).
+  void rank(std::size_t count, const double* keys, const double* violation, int* rank_out) {
+    const std::size_t M = objectives_;
+    // Feasible items first, sorted lexicographically; infeasible ones after, by violation.
+    std::size_t feasible = 0;
+    for (std::size_t i = 0; i < count; ++i)
+      if (violation == nullptr || violation[i] <= 0.0) order_[feasible++] = static_cast<std::uint32_t>(i);
+    std::size_t infeasible_end = feasible;
+    for (std::size_t i = 0; i < count; ++i)
+      if (violation != nullptr && !(violation[i] <= 0.0)) order_[infeasible_end++] = static_cast<std::uint32_t>(i);
+
+    std::sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(feasible),
+              [keys, M](std::uint32_t a, std::uint32_t b) {
+                const double* ka = keys + a * M;
+                const double* kb = keys + b * M;
+                for (std::size_t m = 0; m < M; ++m) {
+                  if (ka[m] < kb[m]) return true;
+                  if (kb[m] < ka[m]) return false;
+                }
+                return a < b;
+              });
+    for (std::size_t p = 0; p < feasible; ++p)
+      std::memcpy(&sorted_keys_[p * M], keys + order_[p] * M, M * sizeof(double));
+
+    // In lexicographic order an item can only be dominated by items before it, so one forward pass gives
+    // each item its rank: one more than the largest rank among the items dominating it.
+    int fronts = 0;
+    for (std::size_t j = 0; j < feasible; ++j) {
+      const double* kj = &sorted_keys_[j * M];
+      int r = 0;
+      for (std::size_t i = j; i-- > 0;) {
+        if (sorted_rank_[i] < r) continue;
+        if (dominatesEarlier(&sorted_keys_[i * M], kj, M)) r = sorted_rank_[i] + 1;
+      }
+      sorted_rank_[j] = r;
+      fronts = std::max(fronts, r + 1);
+    }
+    for (std::size_t p = 0; p < feasible; ++p) rank_out[order_[p]] = sorted_rank_[p];
+
+    // Infeasible items: one front per distinct violation, after all feasible fronts.
+    std::sort(order_.begin() + static_cast<std::ptrdiff_t>(feasible),
+              order_.begin() + static_cast<std::ptrdiff_t>(infeasible_end),
+              [violation](std::uint32_t a, std::uint32_t b) {
+                return violation[a] < violation[b] || (violation[a] == violation[b] && a < b);
+              });
+    for (std::size_t p = feasible; p < infeasible_end; ++p) {
+      if (p == feasible || violation[order_[p]] != violation[order_[p - 1]]) ++fronts;
+      rank_out[order_[p]] = fronts - 1;
+    }
+    front_count_ = static_cast<std::size_t>(fronts);
+
+    // Fronts as a compressed list, by a stable counting sort of order_ on rank.
+    std::fill(front_start_.begin(), front_start_.begin() + static_cast<std::ptrdiff_t>(front_count_ + 1), 0);
+    for (std::size_t p = 0; p < count; ++p) ++front_start_[static_cast<std::size_t>(rank_out[order_[p]]) + 1];
+    for (std::size_t k = 0; k < front_count_; ++k) front_start_[k + 1] += front_start_[k];
+    for (std::size_t p = 0; p < count; ++p) {
+      const auto k = static_cast<std::size_t>(rank_out[order_[p]]);
+      front_members_[front_start_[k]++] = order_[p];
+    }
+    for (std::size_t k = front_count_; k > 0; --k) front_start_[k] = front_start_[k - 1];
+    front_start_[0] = 0;
+  }
+
+  std::size_t frontCount() const { return front_count_; }
+  const std::uint32_t* front(std::size_t k) const { return &front_members_[front_start_[k]]; }
+  std::size_t frontSize(std::size_t k) const { return front_start_[k + 1] - front_start_[k]; }
+
+  /// Crowding distance (Deb 2002, Sec. III-B) of `members` (item indices) over their keys, written to
+  /// crowding[item]. The extreme items of every objective get infinity; an objective whose range on the
+  /// front is zero or not finite adds nothing to the interior items.
+  void crowding(const std::uint32_t* members, std::size_t size, const double* keys, double* crowding_out) {
+    const std::size_t M = objectives_;
+    for (std::size_t t = 0; t < size; ++t) crowding_out[members[t]] = 0.0;
+    if (size == 0) return;
+    for (std::size_t m = 0; m < M; ++m) {
+      for (std::size_t t = 0; t < size; ++t)
+        entries_[t] = Entry{keys[members[t] * M + m], members[t], static_cast<std::uint32_t>(t)};
+      std::sort(entries_.begin(), entries_.begin() + static_cast<std::ptrdiff_t>(size),
+                [](const Entry& a, const Entry& b) {
+                  return a.key < b.key || (a.key == b.key && a.position < b.position);
+                });
+      crowding_out[entries_[0].item] = kInfinity;
+      crowding_out[entries_[size - 1].item] = kInfinity;
+      const double range = entries_[size - 1].key - entries_[0].key;
+      if (!(range > 0.0) || !std::isfinite(range)) continue;
+      for (std::size_t t = 1; t + 1 < size; ++t)
+        crowding_out[entries_[t].item] += (entries_[t + 1].key - entries_[t - 1].key) / range;
+    }
+  }
+
+  /// Reorders `members` by decreasing crowding (ties keep their order).
+  void sortByCrowding(std::uint32_t* members, std::size_t size, const double* crowding) {
+    for (std::size_t t = 0; t < size; ++t)
+      entries_[t] = Entry{crowding[members[t]], members[t], static_cast<std::uint32_t>(t)};
+    std::sort(entries_.begin(), entries_.begin() + static_cast<std::ptrdiff_t>(size),
+              [](const Entry& a, const Entry& b) {
+                return a.key > b.key || (a.key == b.key && a.position < b.position);
+              });
+    for (std::size_t t = 0; t < size; ++t) members[t] = entries_[t].item;
+  }
+
+ private:
+  /// Whether `a`, lexicographically not after `b`, Pareto-dominates `b` (the first key is already <=).
+  static bool dominatesEarlier(const double* a, const double* b, std::size_t M) {
+    bool strictly = a[0] < b[0];
+    for (std::size_t m = 1; m < M; ++m) {
+      if (a[m] > b[m]) return false;
+      strictly |= a[m] < b[m];
+    }
+    return strictly;
+  }
+
+  struct Entry {
+    double key = 0.0;
+    std::uint32_t item = 0;
+    std::uint32_t position = 0;
+  };
+
+  std::size_t objectives_ = 0;
+  std::size_t front_count_ = 0;
+  std::vector<std::uint32_t> order_;
+  std::vector<double> sorted_keys_;
+  std::vector<int> sorted_rank_;
+  std::vector<std::size_t> front_start_;
+  std::vector<std::uint32_t> front_members_;
+  std::vector<Entry> entries_;
+};
+
+/// Sorting keys of one individual: the objectives with NaN read as +infinity (so that sorting stays a strict
+/// weak order); under the death penalty an infeasible individual's keys are all the largest double.
+inline void makeKeys(const double* objectives, double violation, std::size_t M, ConstraintHandling handling,
+                     double* keys) {
+  const bool penalised = handling == ConstraintHandling::death_penalty && !(violation <= 0.0);
+  for (std::size_t m = 0; m < M; ++m)
+    keys[m] = penalised ? kLargest : (std::isnan(objectives[m]) ? kInfinity : objectives[m]);
+}
+
+/// NaN anywhere in an evaluation counts as infinitely infeasible; a negative violation is a broken problem.
+inline double checkedViolation(double violation, const double* objectives, std::size_t M) {
+  if (std::isnan(violation)) return kInfinity;
+  for (std::size_t m = 0; m < M; ++m)
+    if (std::isnan(objectives[m])) return kInfinity;
+  require(violation >= 0.0, "MultiObjectiveProblem::evaluate violation", violation, "must be >= 0");
+  return violation;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Persistent evaluation pool: threads - 1 workers plus the calling thread evaluate a batch of slots, each
+// evaluation writing only its own slot, so results do not depend on the scheduling.
+
+class EvaluationPool {
+ public:
+  EvaluationPool(const MultiObjectiveProblem& problem, int threads, double* x, double* objectives,
+                 double* violation)
+      : problem_(problem),
+        dimension_(problem.dimension()),
+        objectives_count_(problem.objectiveCount()),
+        x_(x),
+        objectives_(objectives),
+        violation_(violation) {
+    workers_.reserve(static_cast<std::size_t>(threads > 1 ? threads - 1 : 0));
+    for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { workerLoop(); });
+  }
+
+  ~EvaluationPool() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    start_.notify_all();
+    for (auto& worker : workers_) worker.join();
+  }
+
+  EvaluationPool(const EvaluationPool&) = delete;
+  EvaluationPool& operator=(const EvaluationPool&) = delete;
+
+  /// Evaluates slots[0..count) and rethrows the first exception a problem evaluation threw.
+  void evaluate(const std::uint32_t* slots, std::size_t count) {
+    slots_ = slots;
+    count_ = count;
+    next_.store(0, std::memory_order_relaxed);
+    error_ = nullptr;
+    if (!workers_.empty()) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        busy_ = workers_.size();
+        ++epoch_;
+      }
+      start_.notify_all();
+    }
+    work();
+    if (!workers_.empty()) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      done_.wait(lock, [this] { return busy_ == 0; });
+    }
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  void work() {
+    while (true) {
+      const std::size_t k = next_.fetch_add(1, std::memory_order_relaxed);
+      if (k >= count_) return;
+      const std::size_t slot = slots_[k];
+      try {
+        violation_[slot] =
+            problem_.evaluate(x_ + slot * dimension_, objectives_ + slot * objectives_count_);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex_);
+        if (!error_) error_ = std::current_exception();
+        next_.store(count_, std::memory_order_relaxed);
+      }
+    }
+  }
+
+  void workerLoop() {
+    std::uint64_t seen = 0;
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (true) {
+      start_.wait(lock, [&] { return stop_ || epoch_ != seen; });
+      if (stop_) return;
+      seen = epoch_;
+      lock.unlock();
+      work();
+      lock.lock();
+      if (--busy_ == 0) done_.notify_one();
+    }
+  }
+
+  const MultiObjectiveProblem& problem_;
+  std::size_t dimension_, objectives_count_;
+  double* x_;
+  double* objectives_;
+  double* violation_;
+
+  const std::uint32_t* slots_ = nullptr;
+  std::size_t count_ = 0;
+  std::atomic<std::size_t> next_{0};
+  std::exception_ptr error_;
+  std::mutex error_mutex_;
+
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable start_, done_;
+  std::uint64_t epoch_ = 0;
+  std::size_t busy_ = 0;
+  bool stop_ = false;
+};
+
+// ---------------------------------------------------------------------------------------------------------
+
+void validate(const MultiObjectiveProblem& problem, const std::vector<std::vector<double>>& initial,
+              const Nsga2Settings& s) {
+  require(s.generations >= 0, "generations", s.generations, "must be >= 0");
+  require(s.population >= 5 && s.population % 4 == 0, "population", s.population,
+          "must be a multiple of 4 and at least 8 (pagmo's nsga2 rule: >= 5 and a multiple of 4)");
+  require(s.crossover_probability >= 0.0 && s.crossover_probability < 1.0, "crossover_probability",
+          s.crossover_probability, "must be in [0, 1)");
+  require(s.crossover_distribution >= 1.0 && s.crossover_distribution <= 100.0, "crossover_distribution",
+          s.crossover_distribution, "must be in [1, 100]");
+  require(s.mutation_probability >= 0.0 && s.mutation_probability <= 1.0, "mutation_probability",
+          s.mutation_probability, "must be in [0, 1]");
+  require(s.mutation_distribution >= 1.0 && s.mutation_distribution <= 100.0, "mutation_distribution",
+          s.mutation_distribution, "must be in [1, 100]");
+  require(s.threads >= 1 && s.threads <= 256, "threads", s.threads, "must be in [1, 256]");
+  require(s.time_limit_s >= 0.0, "time_limit_s", s.time_limit_s, "must be >= 0 (0: no limit)");
+  require(s.constraint_handling == ConstraintHandling::constrained_domination ||
+              s.constraint_handling == ConstraintHandling::death_penalty,
+          "constraint_handling", static_cast<int>(s.constraint_handling), "unknown value");
+
+  const std::size_t n = problem.dimension();
+  require(n >= 1, "problem dimension", n, "must be >= 1");
+  require(problem.objectiveCount() >= 1, "problem objectiveCount", problem.objectiveCount(), "must be >= 1");
+  const auto& lower = problem.lowerBounds();
+  const auto& upper = problem.upperBounds();
+  require(lower.size() == n, "problem lowerBounds size", lower.size(), "must equal the dimension");
+  require(upper.size() == n, "problem upperBounds size", upper.size(), "must equal the dimension");
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string field = "problem bounds[" + std::to_string(i) + "]";
+    require(std::isfinite(lower[i]), field + " lower", lower[i], "must be finite");
+    require(std::isfinite(upper[i]), field + " upper", upper[i], "must be finite");
+    require(lower[i] <= upper[i], field + " lower", lower[i], "must be <= upper " + describe(upper[i]));
+  }
+  require(initial.size() <= static_cast<std::size_t>(s.population), "initial size", initial.size(),
+          "must be <= population " + std::to_string(s.population));
+  for (std::size_t k = 0; k < initial.size(); ++k) {
+    const std::string field = "initial[" + std::to_string(k) + "]";
+    require(initial[k].size() == n, field + " size", initial[k].size(),
+            "must equal the problem dimension " + std::to_string(n));
+    for (std::size_t i = 0; i < n; ++i)
+      require(std::isfinite(initial[k][i]), field + "[" + std::to_string(i) + "]", initial[k][i],
+              "must be finite");
+  }
+}
+
+/// One NSGA-II run; owns every buffer.
+class Nsga2Run {
+ public:
+  Nsga2Run(const MultiObjectiveProblem& problem, const Nsga2Settings& settings)
+      : problem_(problem),
+        settings_(settings),
+        N_(static_cast<std::size_t>(settings.population)),
+        n_(problem.dimension()),
+        M_(problem.objectiveCount()),
+        lower_(problem.lowerBounds()),
+        upper_(problem.upperBounds()),
+        operators_(settings, lower_.data(), upper_.data(), n_),
+        random_(settings.seed) {
+    const std::size_t slots = 2 * N_;
+    x_.assign(slots * n_, 0.0);
+    objectives_.assign(slots * M_, 0.0);
+    violation_.assign(slots, 0.0);
+    keys_.assign(slots * M_, 0.0);
+    rank_.assign(slots, 0);
+    crowding_.assign(slots, 0.0);
+    population_.assign(N_, 0);
+    offspring_.assign(N_, 0);
+    for (auto& shuffle : shuffle_) {
+      shuffle.resize(N_);
+      for (std::size_t k = 0; k < N_; ++k) shuffle[k] = static_cast<std::uint32_t>(k);
+    }
+    in_population_.assign(slots, 0);
+    selected_.assign(slots, 0);
+    sorter_.reserve(slots, M_);
+  }
+
+  Nsga2Result run(const std::vector<std::vector<double>>& initial, const Nsga2Observer& observer) {
+    using Clock = std::chrono::steady_clock;
+    const auto started = Clock::now();
+    EvaluationPool pool(problem_, settings_.threads, x_.data(), objectives_.data(), violation_.data());
+    Nsga2Result result;
+
+    // Generation 0: `initial` clipped to the bounds, the rest uniform in the bounds, in slots 0..N-1.
+    for (std::size_t k = 0; k < N_; ++k) {
+      double* x = &x_[k * n_];
+      for (std::size_t i = 0; i < n_; ++i) {
+        x[i] = k < initial.size() ? std::min(std::max(initial[k][i], lower_[i]), upper_[i])
+                                  : lower_[i] + random_.uniform() * (upper_[i] - lower_[i]);
+        x[i] = std::min(x[i], upper_[i]);
+      }
+      population_[k] = static_cast<std::uint32_t>(k);
+      offspring_[k] = static_cast<std::uint32_t>(N_ + k);
+    }
+    evaluateBatch(pool, population_.data());
+    result.evaluations = N_;
+    sorter_.rank(N_, keys_.data(), rankingViolation(), rank_.data());
+    for (std::size_t k = 0; k < sorter_.frontCount(); ++k)
+      sorter_.crowding(sorter_.front(k), sorter_.frontSize(k), keys_.data(), crowding_.data());
+
+    if (observer) observed_.assign(N_, Individual{std::vector<double>(n_), std::vector<double>(M_), 0.0});
+
+    for (int generation = 1; generation <= settings_.generations; ++generation) {
+      if (settings_.time_limit_s > 0.0 &&
+          std::chrono::duration<double>(Clock::now() - started).count() >= settings_.time_limit_s) {
+        result.deadline_reached = true;
+        break;
+      }
+      makeOffspring();
+      evaluateBatch(pool, offspring_.data());
+      result.evaluations += N_;
+      select();
+      result.generations_run = generation;
+      if (observer) {
+        fill(observed_);
+        if (!observer(generation, observed_)) {
+          result.stopped_by_observer = true;
+          break;
+        }
+      }
+    }
+    result.population.assign(N_, Individual{std::vector<double>(n_), std::vector<double>(M_), 0.0});
+    fill(result.population);
+    return result;
+  }
+
+ private:
+  /// Violations as the sort sees them: none under the death penalty (the penalty is in the keys).
+  const double* rankingViolation() const {
+    return settings_.constraint_handling == ConstraintHandling::death_penalty ? nullptr : violation_.data();
+  }
+
+  void evaluateBatch(EvaluationPool& pool, const std::uint32_t* slots) {
+    pool.evaluate(slots, N_);
+    for (std::size_t k = 0; k < N_; ++k) {
+      const std::size_t slot = slots[k];
+      const double* f = &objectives_[slot * M_];
+      violation_[slot] = checkedViolation(violation_[slot], f, M_);
+      makeKeys(f, violation_[slot], M_, settings_.constraint_handling, &keys_[slot * M_]);
+    }
+  }
+
+  /// Binary tournament on (rank, crowding), ties by a coin (pagmo's mo_tournament_selection).
+  std::uint32_t tournament(std::uint32_t a, std::uint32_t b) {
+    if (rank_[a] != rank_[b]) return rank_[a] < rank_[b] ? a : b;
+    if (crowding_[a] != crowding_[b]) return crowding_[a] > crowding_[b] ? a : b;
+    return random_.coin() ? a : b;
+  }
+
+  /// N offspring into the free slots: two shuffles of the population; every four shuffled individuals give
+  /// two tournaments, one SBX pair and two mutations (the order of pagmo's nsga2).
+  void makeOffspring() {
+    random_.shuffle(shuffle_[0].data(), N_);
+    random_.shuffle(shuffle_[1].data(), N_);
+    std::size_t child = 0;
+    for (const auto& shuffle : shuffle_) {
+      for (std::size_t i = 0; i < N_; i += 4) {
+        const std::uint32_t p1 = tournament(population_[shuffle[i]], population_[shuffle[i + 1]]);
+        const std::uint32_t p2 = tournament(population_[shuffle[i + 2]], population_[shuffle[i + 3]]);
+        double* c1 = &x_[offspring_[child] * n_];
+        double* c2 = &x_[offspring_[child + 1] * n_];
+        operators_.crossover(&x_[p1 * n_], &x_[p2 * n_], c1, c2, random_);
+        operators_.mutate(c1, random_);
+        operators_.mutate(c2, random_);
+        child += 2;
+      }
+    }
+  }
+
+  /// Environmental selection (Deb 2002, Sec. III-C): whole fronts of the 2N slots while they fit, then the
+  /// most crowded-apart members of the next front. Ranks stay valid for the survivors (all better fronts
+  /// survive whole); crowding is recomputed on the survivors of the split front, as pagmo does.
+  void select() {
+    sorter_.rank(2 * N_, keys_.data(), rankingViolation(), rank_.data());
+    std::size_t taken = 0;
+    for (std::size_t k = 0; k < sorter_.frontCount() && taken < N_; ++k) {
+      const std::uint32_t* front = sorter_.front(k);
+      const std::size_t size = sorter_.frontSize(k);
+      sorter_.crowding(front, size, keys_.data(), crowding_.data());
+      if (taken + size <= N_) {
+        std::copy(front, front + size, selected_.begin() + static_cast<std::ptrdiff_t>(taken));
+        taken += size;
+      } else {
+        std::uint32_t* split = &selected_[taken];
+        std::copy(front, front + size, split);
+        sorter_.sortByCrowding(split, size, crowding_.data());
+        const std::size_t keep = N_ - taken;
+        sorter_.crowding(split, keep, keys_.data(), crowding_.data());
+        taken = N_;
+      }
+    }
+    // Survivors become the population; the other slots take the next offspring.
+    std::fill(in_population_.begin(), in_population_.end(), 0);
+    for (std::size_t k = 0; k < N_; ++k) {
+      population_[k] = selected_[k];
+      in_population_[selected_[k]] = 1;
+    }
+    std::size_t free = 0;
+    for (std::size_t slot = 0; slot < 2 * N_; ++slot)
+      if (!in_population_[slot]) offspring_[free++] = static_cast<std::uint32_t>(slot);
+  }
+
+  void fill(std::vector<Individual>& out) const {
+    for (std::size_t k = 0; k < N_; ++k) {
+      const std::size_t slot = population_[k];
+      std::copy(&x_[slot * n_], &x_[slot * n_] + n_, out[k].x.begin());
+      std::copy(&objectives_[slot * M_], &objectives_[slot * M_] + M_, out[k].objectives.begin());
+      out[k].violation = violation_[slot];
+    }
+  }
+
+  const MultiObjectiveProblem& problem_;
+  const Nsga2Settings settings_;
+  const std::size_t N_, n_, M_;
+  const std::vector<double> lower_, upper_;
+  Operators operators_;
+  Random random_;
+  Sorter sorter_;
+
+  std::vector<double> x_, objectives_, violation_, keys_, crowding_;
+  std::vector<int> rank_;
+  std::vector<std::uint32_t> population_, offspring_, selected_;
+  std::vector<std::uint32_t> shuffle_[2];  ///< two persistent permutations of population positions (pagmo)
+  std::vector<unsigned char> in_population_;
+  std::vector<Individual> observed_;
+};
+
+}  // namespace
+
+Nsga2Result runNsga2(const MultiObjectiveProblem& problem, const std::vector<std::vector<double>>& initial,
+                     const Nsga2Settings& settings, const Nsga2Observer& observer) {
+  validate(problem, initial, settings);
+  Nsga2Run run(problem, settings);
+  return run.run(initial, observer);
+}
+
+std::vector<std::size_t> paretoFront(const std::vector<Individual>& population) {
+  const std::size_t count = population.size();
+  std::vector<std::size_t> candidates;
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto& f = population[i].objectives;
+    if (!population[i].feasible()) continue;
+    require(f.size() == population.front().objectives.size(),
+            "population[" + std::to_string(i) + "] objectives size", f.size(),
+            "must equal population[0]'s " + std::to_string(population.front().objectives.size()));
+    if (std::any_of(f.begin(), f.end(), [](double v) { return std::isnan(v); })) continue;
+    candidates.push_back(i);
+  }
+  auto dominates = [&](const std::vector<double>& a, const std::vector<double>& b) {
+    bool strictly = false;
+    for (std::size_t m = 0; m < a.size(); ++m) {
+      if (a[m] > b[m]) return false;
+      strictly |= a[m] < b[m];
+    }
+    return strictly;
+  };
+  std::vector<std::size_t> front;
+  for (const std::size_t i : candidates) {
+    const auto& fi = population[i].objectives;
+    const bool dominated = std::any_of(candidates.begin(), candidates.end(), [&](std::size_t j) {
+      return dominates(population[j].objectives, fi);
+    });
+    if (dominated) continue;
+    const bool duplicate = std::any_of(front.begin(), front.end(), [&](std::size_t k) {
+      return population[k].objectives == fi || population[k].x == population[i].x;
+    });
+    if (!duplicate) front.push_back(i);
+  }
+  return front;
+}
+
+std::vector<int> nonDominatedRanks(const std::vector<Individual>& population) {
+  const std::size_t count = population.size();
+  if (count == 0) return {};
+  const std::size_t M = population.front().objectives.size();
+  std::vector<double> keys(count * M), violation(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto& f = population[i].objectives;
+    require(f.size() == M, "population[" + std::to_string(i) + "] objectives size", f.size(),
+            "must equal population[0]'s " + std::to_string(M));
+    violation[i] = population[i].violation;
+    if (std::isnan(violation[i]) || std::any_of(f.begin(), f.end(), [](double v) { return std::isnan(v); }))
+      violation[i] = kInfinity;
+    makeKeys(f.data(), violation[i], M, ConstraintHandling::constrained_domination, &keys[i * M]);
+  }
+  Sorter sorter;
+  sorter.reserve(count, M);
+  std::vector<int> ranks(count);
+  sorter.rank(count, keys.data(), violation.data(), ranks.data());
+  return ranks;
+}
+
+}  // namespace arena
