@@ -11,18 +11,22 @@
 namespace arena {
 
 BasisTable::BasisTable(int control_points, int degree, std::vector<double> parameters)
-    : control_points_(control_points),
+    : BasisTable(clampedUniformKnots(control_points, degree), degree, std::move(parameters)) {}
+
+BasisTable::BasisTable(std::vector<double> knots, int degree, std::vector<double> parameters)
+    : control_points_(static_cast<int>(knots.size()) - degree - 1),
       degree_(degree),
-      knots_(clampedUniformKnots(control_points, degree)),
+      knots_(std::move(knots)),
       parameters_(std::move(parameters)) {
   require(degree >= 1 && degree <= 7, "degree", degree, "must be between 1 and 7");
+  validateClampedKnots(knots_, control_points_, degree_, "knots");
   const int p = degree_;
   first_.resize(parameters_.size());
   values_.resize(parameters_.size() * 3 * (p + 1));
   double ders[3 * 8];
   for (std::size_t j = 0; j < parameters_.size(); ++j) {
-    const double u = std::clamp(parameters_[j], 0.0, 1.0);
-    require(parameters_[j] == u, "basis parameter", parameters_[j], "must lie in [0, 1]");
+    const double u = std::clamp(parameters_[j], knots_.front(), knots_.back());
+    require(parameters_[j] == u, "basis parameter", parameters_[j], "must lie in the knot range");
     const int span = findSpan(control_points_ - 1, p, u, knots_.data());
     const int order = std::min(2, p);
     basisFunctionDerivatives(span, u, p, order, knots_.data(), ders);

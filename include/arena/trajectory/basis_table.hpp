@@ -11,6 +11,8 @@ class BasisTable {
  public:
   /// N_{i,p}, N'_{i,p}, N''_{i,p} at each parameter, on the clamped uniform knot vector on [0, 1].
   BasisTable(int control_points, int degree, std::vector<double> parameters);
+  /// The same on any valid clamped knot vector (control points = knots.size() - degree - 1).
+  BasisTable(std::vector<double> knots, int degree, std::vector<double> parameters);
 
   /// `samples` parameters u_j = j / (samples - 1), plus (if `with_knots`) every distinct interior knot,
   /// appended after the samples. Shared and cached (thread-safe).
