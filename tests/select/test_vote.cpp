@@ -63,7 +63,7 @@ TEST(Vote, HandWorkedFront) {
   EXPECT_EQ(vote(front, {1, 0, 0}, &scores), 0u);  // fastest
   EXPECT_EQ(vote(front, {0, 1, 0}), 1u);           // safest
   EXPECT_EQ(vote(front, {0, 0, 1}), 2u);           // most efficient
-  EXPECT_EQ(vote(front, {0.2, 0.5, 0.3}, &scores), 1u);
+  EXPECT_EQ(vote(front, {0.2, 0.5, 0.3}, &scores), 2u);  // scores 2.3, 2.0, 1.7
   EXPECT_NEAR(scores[0], 0.2 * 1 + 0.5 * 3 + 0.3 * 2, 1e-15);
   EXPECT_NEAR(scores[1], 0.2 * 3 + 0.5 * 1 + 0.3 * 3, 1e-15);
   EXPECT_NEAR(scores[2], 0.2 * 2 + 0.5 * 2 + 0.3 * 1, 1e-15);
