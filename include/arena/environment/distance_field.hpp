@@ -39,6 +39,7 @@ class DistanceField {
 
  private:
   double h_;
+  double inv_h_ = 0.0;  ///< 1 / h_, so that lookups multiply instead of dividing
   double max_distance_;
   Box3 region_;  ///< region_.min is node (0, 0, 0)
   Index3 dims_;

@@ -1,0 +1,387 @@
+#include "arena/environment/distance_field.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+
+#include "arena/core/error.hpp"
+
+namespace arena {
+
+// Construction (the paper's SDF, Sec. IV-A, built exactly):
+//  1. Nodes n h (h = voxel / k) form a lattice containing every voxel corner. A node is occupied when it lies in a
+//     closed occupied cube, and interior when every voxel whose closed cube contains it is occupied (it is then an
+//     interior point of the union of cubes); occupied nodes that are not interior lie on the obstacle surface.
+//  2. The nearest point of a closed cube [a h, b h]^3 (a, b integers) to a node is obtained by clamping each
+//     coordinate to [a h, b h]: it is a node of the cube. So the distance from a node to the union of occupied
+//     cubes equals h times the distance (in node steps) to the nearest occupied node: the exact squared Euclidean
+//     distance transform of the node lattice (Felzenszwalb & Huttenlocher, "Distance Transforms of Sampled
+//     Functions", 2012: lower envelope of parabolas, one separable pass per axis) gives exact node values.
+//  3. Inside, the same transform from the non-interior nodes gives minus the depth of each interior node
+//     (surface nodes keep 0, their exact distance).
+// Values are clamped at +-max_distance and stored as float rounded towards -infinity, so a stored value never
+// exceeds the exact distance (rounding included): this is what makes lowerBound() rigorous.
+//
+// Exactness is relative to the occupied cubes of `occupancy` that meet the node lattice's box. Cubes of the grid
+// lying wholly outside that box are not seen; Environment builds the grid and the field over the same region, so
+// there every cube of the grid is seen.
+
+namespace {
+
+/// Node counts accepted (4 GiB of floats).
+constexpr double kMaxNodes = 1073741824.0;
+/// Largest max_distance / h: squared distances in node steps stay below 2^24, exact in float.
+constexpr double kMaxStepsToMaxDistance = 4000.0;
+
+std::string formatBox(const Box3& box) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "[(" << box.min.x() << ", " << box.min.y() << ", " << box.min.z() << "), (" << box.max.x() << ", "
+      << box.max.y() << ", " << box.max.z() << ")]";
+  return out.str();
+}
+
+inline int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+/// Largest float not above `v`.
+inline float floatBelow(double v) {
+  float f = static_cast<float>(v);
+  if (static_cast<double>(f) > v) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return f;
+}
+
+/// Scratch buffers of the 1-D transform.
+struct Scratch {
+  std::vector<double> f;
+  std::vector<double> z;
+  std::vector<int> v;
+  explicit Scratch(int n) : f(n), z(n + 1), v(n) {}
+};
+
+/// One line of the squared EDT: out[q] = min(cap, min_p f[p] + (q - p)^2) (Felzenszwalb & Huttenlocher,
+/// algorithm DT(f)). Only samples below `cap` become parabolas: min(D, cap) = min over those, capped.
+void transformLine(const double* f, int n, double cap, double* out, Scratch& s) {
+  int top = -1;
+  for (int q = 0; q < n; ++q) {
+    if (f[q] >= cap) continue;
+    const double fq = f[q] + static_cast<double>(q) * q;
+    double cross = -std::numeric_limits<double>::infinity();
+    while (top >= 0) {
+      const int p = s.v[top];
+      cross = (fq - (f[p] + static_cast<double>(p) * p)) / (2.0 * (q - p));
+      if (cross > s.z[top]) break;
+      --top;
+    }
+    ++top;
+    s.v[top] = q;
+    s.z[top] = top == 0 ? -std::numeric_limits<double>::infinity() : cross;
+    s.z[top + 1] = std::numeric_limits<double>::infinity();
+  }
+  if (top < 0) {
+    std::fill(out, out + n, cap);
+    return;
+  }
+  int j = 0;
+  for (int q = 0; q < n; ++q) {
+    while (s.z[j + 1] < q) ++j;
+    const int p = s.v[j];
+    const double d = static_cast<double>(q - p) * (q - p) + f[p];
+    out[q] = d < cap ? d : cap;
+  }
+}
+
+/// The squared EDT of `data` (values 0 at sites, `cap` elsewhere, in node steps squared), in place, one pass per
+/// axis. Lines without any site or without any non-zero value are left as they are (the transform is the identity
+/// on them).
+void squaredTransform(std::vector<float>& data, const Index3& dims, double cap) {
+  const int nx = dims.x();
+  const int ny = dims.y();
+  const int nz = dims.z();
+  const int longest = std::max({nx, ny, nz});
+  Scratch s(longest);
+  constexpr int kBlock = 16;  // consecutive x columns transformed together for cache-friendly strided passes
+  std::vector<double> in(static_cast<std::size_t>(kBlock) * longest);
+  std::vector<double> out(static_cast<std::size_t>(kBlock) * longest);
+
+  // Pass along x: contiguous rows.
+  for (int zz = 0; zz < nz; ++zz) {
+    for (int yy = 0; yy < ny; ++yy) {
+      float* row = data.data() + (static_cast<std::size_t>(zz) * ny + yy) * nx;
+      bool has_site = false;
+      bool has_other = false;
+      for (int x = 0; x < nx; ++x) {
+        has_site |= row[x] < cap;
+        has_other |= row[x] > 0.0f;
+      }
+      if (!has_site || !has_other) continue;
+      for (int x = 0; x < nx; ++x) in[x] = row[x];
+      transformLine(in.data(), nx, cap, out.data(), s);
+      for (int x = 0; x < nx; ++x) row[x] = static_cast<float>(out[x]);
+    }
+  }
+
+  // Passes along y and z: lines of `n` samples `stride` apart, gathered kBlock columns at a time.
+  const auto stridedPass = [&](int n, std::size_t stride, int outer, std::size_t outer_stride) {
+    for (int o = 0; o < outer; ++o) {
+      for (int x0 = 0; x0 < nx; x0 += kBlock) {
+        const int width = std::min(kBlock, nx - x0);
+        float* base = data.data() + o * outer_stride + x0;
+        bool any = false;
+        for (int t = 0; t < n; ++t) {
+          const float* src = base + t * stride;
+          for (int b = 0; b < width; ++b) in[static_cast<std::size_t>(b) * n + t] = src[b];
+        }
+        for (int b = 0; b < width; ++b) {
+          const double* line = in.data() + static_cast<std::size_t>(b) * n;
+          bool has_site = false;
+          bool has_other = false;
+          for (int t = 0; t < n; ++t) {
+            has_site |= line[t] < cap;
+            has_other |= line[t] > 0.0;
+          }
+          double* result = out.data() + static_cast<std::size_t>(b) * n;
+          if (has_site && has_other) {
+            transformLine(line, n, cap, result, s);
+            any = true;
+          } else {
+            std::copy(line, line + n, result);
+          }
+        }
+        if (!any) continue;
+        for (int t = 0; t < n; ++t) {
+          float* dst = base + t * stride;
+          for (int b = 0; b < width; ++b) dst[b] = static_cast<float>(out[static_cast<std::size_t>(b) * n + t]);
+        }
+      }
+    }
+  };
+  const std::size_t plane = static_cast<std::size_t>(nx) * ny;
+  stridedPass(ny, nx, nz, plane);  // along y, for each z plane
+  stridedPass(nz, plane, ny, nx);  // along z, for each y
+}
+
+}  // namespace
+
+DistanceField::DistanceField(const OccupancyGrid& occupancy, const Box3& region, double resolution,
+                             double max_distance)
+    : max_distance_(max_distance) {
+  const double voxel = occupancy.voxelSize();
+  require(std::isfinite(max_distance) && max_distance > 0.0, "max_distance", max_distance,
+          "must be a positive number of metres");
+  require(std::isfinite(resolution) && resolution > 0.0, "resolution", resolution,
+          "must be a positive number of metres");
+  const double k_real = std::round(voxel / resolution);
+  require(k_real >= 1.0 && k_real <= 1024.0 && std::abs(voxel / k_real - resolution) <= 1e-9, "resolution",
+          resolution, "must be the voxel size " + describe(voxel) + " divided by an integer from 1 to 1024");
+  const int k = static_cast<int>(k_real);
+  h_ = voxel / k;  // exactly a divisor of the voxel, so that voxel corners are nodes
+  inv_h_ = 1.0 / h_;
+  require(max_distance * inv_h_ <= kMaxStepsToMaxDistance, "max_distance", max_distance,
+          "must be at most 4000 field nodes (resolution " + describe(h_) + " m)");
+  if (!region.min.allFinite() || !region.max.allFinite() || !region.valid()) {
+    throw InvalidInput("field region = " + formatBox(region) + ": must be finite with min < max on every axis");
+  }
+
+  // The node lattice: whole cells covering the region, node (0, 0, 0) at absolute node index `origin`.
+  Index3 origin;
+  double count = 1.0;
+  for (int a = 0; a < 3; ++a) {
+    const double lo = std::floor(region.min[a] * inv_h_);
+    const double hi = std::ceil(region.max[a] * inv_h_);
+    if (std::abs(lo) > 1e9 || std::abs(hi) > 1e9) {
+      throw InvalidInput("field region = " + formatBox(region) + ": too far from the origin for nodes of " +
+                         describe(h_) + " m");
+    }
+    origin[a] = static_cast<int>(lo);
+    dims_[a] = static_cast<int>(hi - lo) + 1;
+    count *= dims_[a];
+    region_.min[a] = lo * h_;
+    region_.max[a] = hi * h_;
+  }
+  if (count > kMaxNodes) {
+    throw InvalidInput("field region = " + formatBox(region) + ": needs " + describe(count) + " nodes of " +
+                       describe(h_) + " m, more than the limit of 2^30");
+  }
+  const std::size_t nx = dims_.x();
+  const std::size_t nxy = nx * dims_.y();
+  const std::size_t total = static_cast<std::size_t>(count);
+  // Squared distances are capped just above (max_distance / h)^2; the cap commutes with the transform.
+  const double cap = std::floor(std::pow(max_distance * inv_h_, 2)) + 1.0;
+  const auto capf = static_cast<float>(cap);
+
+  // Occupied nodes: every node of every occupied cube that meets the lattice box.
+  const Index3 vmin = occupancy.minIndex();
+  const Index3 vmax = vmin + occupancy.dims() - Index3::Ones();
+  Index3 vlo;
+  Index3 vhi;
+  for (int a = 0; a < 3; ++a) {
+    vlo[a] = std::max(vmin[a], floorDiv(origin[a], k) - 1);
+    vhi[a] = std::min(vmax[a], floorDiv(origin[a] + dims_[a] - 1, k));
+  }
+  const auto markOccupied = [&]() {
+    values_.assign(total, capf);
+    for (int vz = vlo.z(); vz <= vhi.z(); ++vz)
+      for (int vy = vlo.y(); vy <= vhi.y(); ++vy)
+        for (int vx = vlo.x(); vx <= vhi.x(); ++vx) {
+          if (!occupancy.occupied(Index3(vx, vy, vz))) continue;
+          int lo[3];
+          int hi[3];
+          const int v[3] = {vx, vy, vz};
+          for (int a = 0; a < 3; ++a) {
+            lo[a] = std::max(v[a] * k - origin[a], 0);
+            hi[a] = std::min((v[a] + 1) * k - origin[a], dims_[a] - 1);
+          }
+          for (int z = lo[2]; z <= hi[2]; ++z)
+            for (int y = lo[1]; y <= hi[1]; ++y) {
+              float* row = values_.data() + z * nxy + y * nx;
+              std::fill(row + lo[0], row + hi[0] + 1, 0.0f);
+            }
+        }
+  };
+  markOccupied();
+
+  // Interior nodes: every voxel containing the node (1 per axis off the voxel boundaries, 2 on them) is occupied.
+  std::vector<std::uint32_t> interior;
+  for (int z = 0; z < dims_.z(); ++z)
+    for (int y = 0; y < dims_.y(); ++y) {
+      const float* row = values_.data() + z * nxy + y * nx;
+      for (int x = 0; x < dims_.x(); ++x) {
+        if (row[x] != 0.0f) continue;
+        const int n[3] = {x + origin[0], y + origin[1], z + origin[2]};
+        int first[3];
+        int last[3];
+        for (int a = 0; a < 3; ++a) {
+          last[a] = floorDiv(n[a], k);
+          first[a] = n[a] - last[a] * k == 0 ? last[a] - 1 : last[a];
+        }
+        bool all = true;
+        for (int c = first[2]; c <= last[2] && all; ++c)
+          for (int b = first[1]; b <= last[1] && all; ++b)
+            for (int a = first[0]; a <= last[0] && all; ++a) all = occupancy.occupied(Index3(a, b, c));
+        if (all) interior.push_back(static_cast<std::uint32_t>(z * nxy + y * nx + x));
+      }
+    }
+
+  // Depth of the interior nodes: the transform from every non-interior node.
+  std::vector<float> depth;
+  if (!interior.empty()) {
+    std::fill(values_.begin(), values_.end(), 0.0f);
+    for (std::uint32_t i : interior) values_[i] = capf;
+    squaredTransform(values_, dims_, cap);
+    depth.reserve(interior.size());
+    for (std::uint32_t i : interior) depth.push_back(values_[i]);
+    markOccupied();
+  }
+
+  // Outside: the transform from every occupied node, then metres, clamped at max_distance, rounded down.
+  squaredTransform(values_, dims_, cap);
+  const float top = floatBelow(max_distance);
+  for (float& v : values_) {
+    const double d = h_ * std::sqrt(static_cast<double>(v));
+    v = d >= max_distance ? top : floatBelow(d);
+  }
+  for (std::size_t i = 0; i < interior.size(); ++i) {
+    const double d = h_ * std::sqrt(static_cast<double>(depth[i]));
+    values_[interior[i]] = -(d >= max_distance ? top : static_cast<float>(d));
+  }
+}
+
+namespace {
+
+/// Cell coordinates of `p`: the cell's lower node (i, j, k) and the fractions t in [0, 1], for a lattice of
+/// dims >= 2 on every axis. Points outside are projected onto the lattice box (NaN goes to the lower corner).
+struct Cell {
+  int i[3];
+  double t[3];
+  bool inside[3];  ///< false when the coordinate was clamped onto the box
+};
+
+inline Cell locate(const Vec3& p, const Vec3& origin, double inv_h, const Index3& dims) {
+  Cell c;
+  for (int a = 0; a < 3; ++a) {
+    double u = (p[a] - origin[a]) * inv_h;
+    const double top = dims[a] - 1;
+    c.inside[a] = u >= 0.0 && u <= top;
+    u = u > 0.0 ? u : 0.0;  // also maps NaN to 0
+    u = u < top ? u : top;
+    int i = static_cast<int>(u);
+    if (i > dims[a] - 2) i = dims[a] - 2;
+    c.i[a] = i;
+    c.t[a] = u - i;
+  }
+  return c;
+}
+
+}  // namespace
+
+double DistanceField::distance(const Vec3& p) const {
+  const Cell c = locate(p, region_.min, inv_h_, dims_);
+  const std::size_t nx = dims_.x();
+  const std::size_t nxy = nx * dims_.y();
+  const float* v = values_.data() + c.i[2] * nxy + c.i[1] * nx + c.i[0];
+  const double tx = c.t[0];
+  const double ty = c.t[1];
+  const double tz = c.t[2];
+  const double c00 = v[0] + tx * (v[1] - v[0]);
+  const double c10 = v[nx] + tx * (v[nx + 1] - v[nx]);
+  const double c01 = v[nxy] + tx * (v[nxy + 1] - v[nxy]);
+  const double c11 = v[nxy + nx] + tx * (v[nxy + nx + 1] - v[nxy + nx]);
+  const double c0 = c00 + ty * (c10 - c00);
+  const double c1 = c01 + ty * (c11 - c01);
+  return c0 + tz * (c1 - c0);
+}
+
+double DistanceField::distance(const Vec3& p, Vec3& gradient) const {
+  const Cell c = locate(p, region_.min, inv_h_, dims_);
+  const std::size_t nx = dims_.x();
+  const std::size_t nxy = nx * dims_.y();
+  const float* v = values_.data() + c.i[2] * nxy + c.i[1] * nx + c.i[0];
+  const double tx = c.t[0];
+  const double ty = c.t[1];
+  const double tz = c.t[2];
+  const double v000 = v[0], v100 = v[1], v010 = v[nx], v110 = v[nx + 1];
+  const double v001 = v[nxy], v101 = v[nxy + 1], v011 = v[nxy + nx], v111 = v[nxy + nx + 1];
+  const double c00 = v000 + tx * (v100 - v000);
+  const double c10 = v010 + tx * (v110 - v010);
+  const double c01 = v001 + tx * (v101 - v001);
+  const double c11 = v011 + tx * (v111 - v011);
+  const double c0 = c00 + ty * (c10 - c00);
+  const double c1 = c01 + ty * (c11 - c01);
+  // Partial derivatives of the trilinear interpolant; zero along an axis where p was projected onto the box.
+  const double dx0 = (v100 - v000) + ty * ((v110 - v010) - (v100 - v000));
+  const double dx1 = (v101 - v001) + ty * ((v111 - v011) - (v101 - v001));
+  gradient.x() = c.inside[0] ? (dx0 + tz * (dx1 - dx0)) * inv_h_ : 0.0;
+  gradient.y() = c.inside[1] ? ((c10 - c00) + tz * ((c11 - c01) - (c10 - c00))) * inv_h_ : 0.0;
+  gradient.z() = c.inside[2] ? (c1 - c0) * inv_h_ : 0.0;
+  return c0 + tz * (c1 - c0);
+}
+
+double DistanceField::lowerBound(const Vec3& p) const {
+  const Cell c = locate(p, region_.min, inv_h_, dims_);
+  const std::size_t nx = dims_.x();
+  const std::size_t nxy = nx * dims_.y();
+  const float* v = values_.data() + c.i[2] * nxy + c.i[1] * nx + c.i[0];
+  // Offsets of p from the cell's lower node, per axis, for the two node layers (1-Lipschitz bound per node).
+  double d0[3];
+  double d1[3];
+  for (int a = 0; a < 3; ++a) {
+    const double node = region_.min[a] + c.i[a] * h_;
+    d0[a] = p[a] - node;
+    d1[a] = d0[a] - h_;
+    d0[a] *= d0[a];
+    d1[a] *= d1[a];
+  }
+  double best = -std::numeric_limits<double>::infinity();
+  for (int dz = 0; dz < 2; ++dz)
+    for (int dy = 0; dy < 2; ++dy) {
+      const float* row = v + dz * nxy + dy * nx;
+      const double yz = (dz ? d1[2] : d0[2]) + (dy ? d1[1] : d0[1]);
+      best = std::max(best, row[0] - std::sqrt(yz + d0[0]));
+      best = std::max(best, row[1] - std::sqrt(yz + d1[0]));
+    }
+  return best;
+}
+
+}  // namespace arena
