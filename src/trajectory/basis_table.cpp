@@ -1,6 +1,8 @@
 #include "arena/trajectory/basis_table.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 #include <map>
 #include <mutex>
 #include <tuple>
@@ -20,6 +22,8 @@ BasisTable::BasisTable(std::vector<double> knots, int degree, std::vector<double
       parameters_(std::move(parameters)) {
   require(degree >= 1 && degree <= 7, "degree", degree, "must be between 1 and 7");
   validateClampedKnots(knots_, control_points_, degree_, "knots");
+  sample_rows_.resize(parameters_.size());
+  for (std::size_t j = 0; j < parameters_.size(); ++j) sample_rows_[j] = static_cast<int>(j);
   const int p = degree_;
   first_.resize(parameters_.size());
   values_.resize(parameters_.size() * 3 * (p + 1));
@@ -48,12 +52,29 @@ std::shared_ptr<const BasisTable> BasisTable::uniform(int control_points, int de
   std::vector<double> parameters(samples);
   for (int j = 0; j < samples; ++j) parameters[j] = static_cast<double>(j) / (samples - 1);
   parameters.back() = 1.0;
+  std::vector<double> extra;
   if (with_knots) {
     const auto knots = clampedUniformKnots(control_points, degree);
-    for (std::size_t i = degree + 1; i + degree + 1 < knots.size(); ++i)
-      if (knots[i] != knots[i - 1]) parameters.push_back(knots[i]);
+    for (std::size_t i = degree + 1; i + degree + 1 < knots.size(); ++i) {
+      if (knots[i] == knots[i - 1]) continue;
+      extra.push_back(knots[i]);
+      if (degree == 2) extra.push_back(std::nextafter(knots[i], 0.0) - 1e-12);
+    }
   }
-  auto table = std::make_shared<const BasisTable>(control_points, degree, std::move(parameters));
+  // Merge, keeping the rows of the uniform samples.
+  std::vector<std::pair<double, int>> all;
+  for (int j = 0; j < samples; ++j) all.emplace_back(parameters[j], j);
+  for (double u : extra) all.emplace_back(u, -1);
+  std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<double> sorted;
+  std::vector<int> rows(samples);
+  for (const auto& [u, j] : all) {
+    if (j >= 0) rows[j] = static_cast<int>(sorted.size());
+    sorted.push_back(u);
+  }
+  parameters = std::move(sorted);
+  auto table = std::make_shared<BasisTable>(control_points, degree, std::move(parameters));
+  table->sample_rows_ = std::move(rows);
   cache.emplace(key, table);
   return table;
 }

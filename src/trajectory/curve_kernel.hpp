@@ -43,6 +43,31 @@ inline void evaluateTabulated(const BasisTable& table, int j, const double* H, V
   if (tangent) *tangent = dP;
 }
 
+/// Path acceleration at any u on the clamped knot vector `knots` (degree p <= 5, n control points).
+inline Vec3 evaluateAcceleration(const std::vector<double>& knots, int n, int p, const double* H, double u) {
+  const int span = findSpan(n - 1, p, u, knots.data());
+  double d[3 * 8];
+  basisFunctionDerivatives(span, u, p, 2, knots.data(), d);
+  const int stride = p + 1;
+  double A0[5] = {0, 0, 0, 0, 0}, A1[5] = {0, 0, 0, 0, 0}, A2[5] = {0, 0, 0, 0, 0};
+  const double* h = H + 5 * (span - p);
+  for (int k = 0; k < stride; ++k, h += 5) {
+    for (int c = 0; c < 5; ++c) {
+      A0[c] += d[k] * h[c];
+      A1[c] += d[stride + k] * h[c];
+      A2[c] += d[2 * stride + k] * h[c];
+    }
+  }
+  const double inv_w = 1.0 / A0[4];
+  double C[4], D1[4], D2[4];
+  for (int c = 0; c < 4; ++c) {
+    C[c] = A0[c] * inv_w;
+    D1[c] = (A1[c] - A1[4] * C[c]) * inv_w;
+    D2[c] = (A2[c] - 2.0 * A1[4] * D1[c] - A2[4] * C[c]) * inv_w;
+  }
+  return pathAcceleration(Vec3(D1[0], D1[1], D1[2]), Vec3(D2[0], D2[1], D2[2]), C[3], D1[3]);
+}
+
 /// Position at any u in [0, 1] on the clamped knot vector `knots` (degree p, n control points).
 inline Vec3 evaluatePosition(const std::vector<double>& knots, int n, int p, const double* H, double u) {
   const int span = findSpan(n - 1, p, u, knots.data());

@@ -14,14 +14,18 @@ class BasisTable {
   /// The same on any valid clamped knot vector (control points = knots.size() - degree - 1).
   BasisTable(std::vector<double> knots, int degree, std::vector<double> parameters);
 
-  /// `samples` parameters u_j = j / (samples - 1), plus (if `with_knots`) every distinct interior knot,
-  /// appended after the samples. Shared and cached (thread-safe).
+  /// `samples` parameters u_j = j / (samples - 1), plus (if `with_knots`) every distinct interior knot (and,
+  /// for degree 2, whose second derivative jumps there, a parameter just below it), all in increasing order;
+  /// sampleRow(j) is the row of u_j. Shared and cached (thread-safe).
   static std::shared_ptr<const BasisTable> uniform(int control_points, int degree, int samples, bool with_knots = false);
 
   int controlPointCount() const { return control_points_; }
   int degree() const { return degree_; }
   int size() const { return static_cast<int>(parameters_.size()); }
   double parameter(int j) const { return parameters_[j]; }
+  /// Number of uniform samples and the row of sample j (rows are sorted by parameter).
+  int sampleCount() const { return static_cast<int>(sample_rows_.size()); }
+  int sampleRow(int j) const { return sample_rows_[j]; }
   const std::vector<double>& knots() const { return knots_; }
   /// Index of the first of the degree + 1 control points that influence parameter j.
   int firstIndex(int j) const { return first_[j]; }
@@ -34,6 +38,7 @@ class BasisTable {
   std::vector<double> knots_;
   std::vector<double> parameters_;
   std::vector<int> first_;
+  std::vector<int> sample_rows_;
   std::vector<double> values_;
 };
 

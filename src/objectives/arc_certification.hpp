@@ -1,0 +1,39 @@
+#pragma once
+// Internal: certifying that an arc of a curve keeps the robot radius from every voxel.
+//
+// A point p with exact clearance e (distance to the nearest occupied cube) leaves a free ball of radius
+// c = e - r around it for the robot's centre. Every point q of an arc of length L from p_a to p_b is within
+// arc distance s of p_a and L - s of p_b, so the arc is free when c_a + c_b >= L. L is estimated by the chord
+// times kArcToChord (exact in the limit of short arcs); arcs that are not covered are bisected.
+
+#include <algorithm>
+
+#include "arena/core/geometry.hpp"
+
+namespace arena::detail {
+
+constexpr double kArcToChord = 1.05;
+constexpr int kMaxBisections = 14;
+/// Violation charged for an arc that could not be certified at the finest bisection (no collision found,
+/// but no proof either): small, so such a trajectory is infeasible but close to the feasible ones.
+constexpr double kUncertifiedViolation = 1e-3;
+
+/// Returns 0 when the arc (ua, pa, ca) .. (ub, pb, cb) is certified free, else the worst collision depth
+/// found (r - e > 0) or kUncertifiedViolation. `point(u)` evaluates the curve, `margin(p)` returns the
+/// clearance minus the robot radius (exact where it matters).
+template <class PointFn, class MarginFn>
+double certifyArc(const PointFn& point, const MarginFn& margin, double ua, const Vec3& pa, double ca, double ub,
+                  const Vec3& pb, double cb, int depth = 0) {
+  const double chord = (pb - pa).norm();
+  if (ca + cb >= kArcToChord * chord) return 0.0;
+  if (depth >= kMaxBisections) return kUncertifiedViolation;
+  const double um = 0.5 * (ua + ub);
+  const Vec3 pm = point(um);
+  const double cm = margin(pm);
+  if (cm < 0.0) return -cm;
+  const double left = certifyArc(point, margin, ua, pa, ca, um, pm, cm, depth + 1);
+  if (left > 0.0) return left;
+  return certifyArc(point, margin, um, pm, cm, ub, pb, cb, depth + 1);
+}
+
+}  // namespace arena::detail

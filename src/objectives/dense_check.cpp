@@ -1,0 +1,98 @@
+#include "arena/objectives/dense_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "../trajectory/curve_kernel.hpp"
+#include "arc_certification.hpp"
+#include "arena/core/error.hpp"
+#include "arena/trajectory/basis_table.hpp"
+
+namespace arena {
+
+TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& env, const EnergyModel& energy,
+                             const VehicleLimits& limits, int samples) {
+  require(samples >= 2, "dense samples", samples, "need at least 2");
+  const auto points = trajectory.controlPoints();
+  const int n = static_cast<int>(points.size());
+  const int p = trajectory.degree();
+  require(trajectory.curve().firstParameter() == 0.0 && trajectory.curve().lastParameter() == 1.0, "knots",
+          trajectory.curve().lastParameter(), "the dense check expects a knot vector on [0, 1]");
+  std::vector<double> H(5 * n);
+  for (int i = 0; i < n; ++i) detail::toHomogeneous(points[i], &H[5 * i]);
+  // The curve's own knots (not necessarily uniform) for exactness with any NURBS definition.
+  const BasisTable table = [&] {
+    std::vector<double> u(samples);
+    for (int j = 0; j < samples; ++j) u[j] = static_cast<double>(j) / (samples - 1);
+    u.back() = 1.0;
+    const auto& knots = trajectory.curve().knots();
+    for (std::size_t i = p + 1; i + p + 1 < knots.size(); ++i)
+      if (knots[i] != knots[i - 1]) u.push_back(knots[i]);
+    return BasisTable(trajectory.curve().knots(), p, std::move(u));
+  }();
+
+  const DistanceField& field = env.field();
+  const double r = env.robotRadius();
+  const double err = field.resolution() * (std::sqrt(3.0) / 2.0);
+  std::vector<Vec3> pos(samples);
+  std::vector<double> speed(samples), trilinear(samples), margin(samples);
+  TrajectoryMetrics m;
+  m.within_bounds = true;
+  double max_acc = 0.0;
+  for (int j = 0; j < table.size(); ++j) {
+    Vec3 x, a;
+    double v;
+    detail::evaluateTabulated(table, j, H.data(), x, v, a);
+    max_acc = std::max(max_acc, a.norm());
+    if (j >= samples) continue;
+    pos[j] = x;
+    speed[j] = v;
+    m.max_speed_mps = std::max(m.max_speed_mps, v);
+    m.within_bounds = m.within_bounds && env.bounds().contains(x);
+    trilinear[j] = field.distance(x);
+  }
+  m.max_accel_mps2 = max_acc;
+
+  double min_trilinear = std::numeric_limits<double>::infinity(), sum = 0.0;
+  for (int j = 0; j < samples; ++j) {
+    min_trilinear = std::min(min_trilinear, trilinear[j]);
+    sum += trilinear[j];
+    if (j > 0) {
+      const Vec3 chord = pos[j] - pos[j - 1];
+      const double dt = segmentDuration(chord.norm(), speed[j - 1], speed[j], limits.min_speed);
+      m.length_m += chord.norm();
+      m.duration_s += dt;
+      m.energy_J += energy.power(chord, 0.5 * (speed[j - 1] + speed[j])) * dt;
+    }
+  }
+  m.mean_clearance_m = sum / samples;
+  // Exact minimum clearance: only samples whose trilinear value could hold the minimum need an exact query.
+  m.min_clearance_m = std::numeric_limits<double>::infinity();
+  const double cap = std::max(field.maxDistance(), r);
+  for (int j = 0; j < samples; ++j) {
+    if (trilinear[j] - err <= min_trilinear + err)
+      m.min_clearance_m = std::min(m.min_clearance_m, env.exactClearance(pos[j], std::min(cap, trilinear[j] + err + 1e-6)));
+    double c = field.lowerBound(pos[j]) - r;
+    if (c < 0.0) c = env.exactClearance(pos[j], r + field.resolution()) - r;
+    margin[j] = c;
+  }
+
+  bool free = true;
+  for (int j = 0; j < samples && free; ++j) free = margin[j] >= 0.0;
+  const auto& knots = trajectory.curve().knots();
+  const auto point = [&](double u) { return detail::evaluatePosition(knots, n, p, H.data(), u); };
+  const auto margin_at = [&](const Vec3& x) {
+    double c = field.lowerBound(x) - r;
+    if (c < 0.0) c = env.exactClearance(x, r + field.resolution()) - r;
+    return c;
+  };
+  for (int j = 0; j + 1 < samples && free; ++j)
+    free = detail::certifyArc(point, margin_at, table.parameter(j), pos[j], margin[j], table.parameter(j + 1),
+                              pos[j + 1], margin[j + 1]) == 0.0;
+  m.collision_free = free;
+  return m;
+}
+
+}  // namespace arena
