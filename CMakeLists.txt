@@ -42,7 +42,8 @@ target_include_directories(arena SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${OMPL_I
 target_link_libraries(arena
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE ${OCTOMAP_LIBRARIES} ${OMPL_LIBRARIES} Pagmo::pagmo yaml-cpp nlohmann_json::nlohmann_json)
-target_compile_definitions(arena PRIVATE ARENA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(arena PRIVATE ARENA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  ARENA_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/arena")
 set_target_properties(arena PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   EXPORT_NAME arena)
 
