@@ -1,14 +1,13 @@
 #include "arena/environment/octomap_io.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <memory>
 #include <sstream>
 
-#include <octomap/AbstractOcTree.h>
 #include <octomap/OcTree.h>
 
 #include "arena/core/error.hpp"
@@ -203,21 +202,20 @@ VoxelMap loadOctomap(const std::string& path) {
   }
 
   try {
+    // The header is already parsed and checked (an OcTree), so the tree data goes straight to the OcTree readers
+    // that AbstractOccupancyOcTree::readBinary (.bt) and AbstractOcTree::read (.ot, via createTree("OcTree"))
+    // would call; this also keeps Octomap's debug chatter about the header off stderr.
     std::istringstream stream(bytes);
-    std::unique_ptr<octomap::OcTree> tree;
+    stream.seekg(static_cast<std::streamoff>(header.data_offset));
+    octomap::OcTree tree(header.resolution);
     if (binary) {
-      tree = std::make_unique<octomap::OcTree>(header.resolution);
-      if (!tree->readBinary(stream)) fail(path, "rejected by Octomap's binary reader");
+      tree.readBinaryData(stream);
     } else {
-      std::unique_ptr<octomap::AbstractOcTree> abstract(octomap::AbstractOcTree::read(stream));
-      if (!abstract) fail(path, "rejected by Octomap's reader");
-      auto* octree = dynamic_cast<octomap::OcTree*>(abstract.get());
-      if (!octree) fail(path, "holds an octree of type '" + abstract->getTreeType() + "', not an OcTree");
-      abstract.release();
-      tree.reset(octree);
+      tree.readData(stream);
     }
-    if (tree->size() != header.size) fail(path, "corrupt (Octomap read a different number of nodes)");
-    VoxelMap map = expandLeaves(path, *tree);
+    if (stream.fail()) fail(path, "truncated (Octomap's reader ran past the end)");
+    if (tree.size() != header.size) fail(path, "corrupt (Octomap read a different number of nodes)");
+    VoxelMap map = expandLeaves(path, tree);
     if (map.occupied.empty()) fail(path, "holds no occupied voxel");
     return map;
   } catch (const InvalidInput&) {
@@ -249,11 +247,21 @@ void saveOctomap(const VoxelMap& map, const std::string& path) {
   tree.updateInnerOccupancy();
   tree.prune();
 
+  // What AbstractOccupancyOcTree::writeBinary writes (maximum-likelihood values, pruned, its header), without its
+  // debug output on stderr.
+  tree.toMaxLikelihood();
+  tree.prune();
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw InvalidInput("octomap file '" + path + "': cannot be opened for writing");
-  const bool written = tree.writeBinary(out);
+  out << kBinaryHeader << "\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n";
+  out << "id " << tree.getTreeType() << "\n";
+  out << "size " << tree.size() << "\n";
+  out.precision(17);
+  out << "res " << tree.getResolution() << "\n";
+  out << "data\n";
+  tree.writeBinaryData(out);
   out.close();
-  if (!written || out.fail()) throw InvalidInput("octomap file '" + path + "': writing failed");
+  if (out.fail()) throw InvalidInput("octomap file '" + path + "': writing failed");
 }
 
 }  // namespace arena
