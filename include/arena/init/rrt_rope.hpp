@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "arena/core/geometry.hpp"
+#include "arena/init/rope_shortcut.hpp"
 
 namespace arena {
 
@@ -15,9 +16,12 @@ class Environment;
 
 struct RopeSettings {
   double node_spacing = 5.0;     ///< δ_rope (m): the final path has nodes every δ_rope metres
-  double time_limit_s = 1.0;     ///< RRT-Connect time limit
-  double rrt_range = 0.0;        ///< RRT-Connect step (m); 0 lets OMPL choose
+  double time_limit_s = 1.0;     ///< budget of all RRT-Connect runs together (the rope comes on top)
+  double rrt_range = 0.0;        ///< RRT-Connect step (m); 0 lets OMPL choose (a fifth of the bounds' diagonal)
   std::uint64_t seed = 1;
+  /// Independent RRT-Connect runs (seeds derived from `seed`), each shortened by the rope; the shortest
+  /// rope is kept. 1 is RRT-Rope as published; more avoids a seed's unlucky homotopy class (docs/seeding.md).
+  int rrt_attempts = 4;
 };
 
 enum class SeedStatus { ok, no_path };
@@ -27,20 +31,22 @@ struct RopePath {
   std::vector<Vec3> rrt_path;    ///< RRT-Connect's path (for diagnostics)
   std::vector<Vec3> nodes;       ///< rope-shortened path, equidistant nodes (start and goal included)
   double length = 0.0;           ///< of `nodes`
-  double planning_time_s = 0.0;
+  double planning_time_s = 0.0;  ///< total: validation + RRT-Connect + rope
+  double rrt_time_s = 0.0;       ///< RRT-Connect alone (about 0 when the straight segment start-goal is free)
+  double rope_time_s = 0.0;      ///< rope shortcut and resampling alone
   std::string reason;            ///< set when status == no_path
+  int attempts = 0;              ///< RRT-Connect runs made (0 when the straight segment start-goal is free)
+  int best_attempt = -1;         ///< index of the run whose rope was kept
 };
 
 /// Finds a collision-free polyline from start to goal inside env.bounds() (validity: Environment::pointFree;
 /// edges: Environment::segmentFree, exact), shortens it with the rope and resamples it every node_spacing
 /// metres (at least 2 intermediate nodes, so that a degree-3 curve has enough control points). Deterministic
 /// for a seed. An unreachable goal is status no_path with a reason, not an exception; a start or goal not
-/// free throws InvalidInput naming it.
+/// free throws InvalidInput naming it, so do non-positive or non-finite settings and a goal equal to the start.
+/// When the straight segment start-goal is free, RRT-Connect is skipped (rrt_path = {start, goal}).
+/// Results are identical for equal seeds as long as every RRT-Connect run ends well within the budget.
+/// See docs/seeding.md.
 RopePath planRopePath(const Environment& env, const Vec3& start, const Vec3& goal, const RopeSettings& settings);
-
-/// The rope shortcut alone on any valid polyline (exposed for tests): repeatedly pulls each node toward
-/// the straight line between its neighbours while edges stay free, then resamples every node_spacing.
-std::vector<Vec3> ropeShortcut(const std::vector<Vec3>& path, double node_spacing,
-                               const std::function<bool(const Vec3&, const Vec3&)>& segment_free);
 
 }  // namespace arena

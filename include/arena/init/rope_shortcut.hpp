@@ -1,0 +1,24 @@
+#pragma once
+/// @file The deterministic rope shortcut of RRT-Rope (Petit & Lussier Desbiens, "RRT-Rope: A deterministic
+/// shortening approach for fast near-optimal path planning in large-scale uncluttered 3D environments",
+/// IEEE SMC 2021), written for arena because OMPL 1.5.2 has no PathSimplifier::ropeShortcutPath.
+/// Pure geometry: the obstacles are seen only through `segment_free`.
+
+#include <functional>
+#include <vector>
+
+#include "arena/core/geometry.hpp"
+
+namespace arena {
+
+/// The rope shortcut on any polyline whose edges are free: subdivides the path
+/// with intermediate nodes at most min(node_spacing, length / 3) apart, connects each node to the farthest
+/// node ahead that it sees (a forward then a backward pass), and repeats until the length stops improving;
+/// then resamples at equal arc length, node_spacing at most (at least 3 edges, so at least 4 nodes), keeping a
+/// rope corner wherever a resampled edge would not be free. Every edge of the result satisfies segment_free.
+/// Throws InvalidInput for fewer than 2 points, a non-finite point, a bad node_spacing or an input edge that
+/// is not free. A path whose rope has zero length (start == goal) gives 4 copies of the start.
+std::vector<Vec3> ropeShortcut(const std::vector<Vec3>& path, double node_spacing,
+                               const std::function<bool(const Vec3&, const Vec3&)>& segment_free);
+
+}  // namespace arena
