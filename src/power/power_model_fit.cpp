@@ -1,0 +1,307 @@
+#include "arena/power/power_model_fit.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Dense>
+
+#include "arena/core/error.hpp"
+
+namespace arena {
+namespace {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+const char* const kAxisNames[6] = {"+x", "-x", "+y", "-y", "+z (ascent)", "-z (descent)"};
+
+std::string flightName(const std::vector<SteadyFlight>& flights, std::size_t i) {
+  std::string name = "flight " + std::to_string(i + 1);
+  if (!flights[i].label.empty()) name += " (\"" + flights[i].label + "\")";
+  return name;
+}
+
+// Terms of the quadric equation at the point t v̂: [v_x² t², v_y² t², v_z² t², v_x t, v_y t, v_z t].
+Vec6 terms(const Vec3& v, double t) {
+  Vec6 phi;
+  phi << v.x() * v.x() * t * t, v.y() * v.y() * t * t, v.z() * v.z() * t * t, v.x() * t, v.y() * t, v.z() * t;
+  return phi;
+}
+
+// Positive root of A t² + B t + 1 = 0 (eq. simplified_quadric_equation) for A < 0, without cancellation;
+// also returns sqrt(B² - 4A) = -(2 A t + B), the derivative of the quadric along the ray.
+double modelPower(const Vec6& theta, const Vec3& v, double* sqrt_disc = nullptr) {
+  const double A = theta[0] * v.x() * v.x() + theta[1] * v.y() * v.y() + theta[2] * v.z() * v.z();
+  const double B = theta[3] * v.x() + theta[4] * v.y() + theta[5] * v.z();
+  const double s = std::sqrt(B * B - 4.0 * A);
+  if (sqrt_disc) *sqrt_disc = s;
+  return 2.0 / (-B + s);
+}
+
+bool closedSurface(const Vec6& theta) { return theta[0] < 0.0 && theta[1] < 0.0 && theta[2] < 0.0; }
+
+void checkFlights(const std::vector<SteadyFlight>& flights) {
+  for (std::size_t i = 0; i < flights.size(); ++i) {
+    const auto& f = flights[i];
+    if (!f.velocity.allFinite())
+      throw InvalidInput(flightName(flights, i) + ": velocity is not finite");
+    if (!(std::isfinite(f.power) && f.power > 0.0))
+      throw InvalidInput(flightName(flights, i) + ": power = " + describe(f.power) +
+                         " W: a steady electrical power must be positive");
+    if (f.isHover())
+      throw InvalidInput(flightName(flights, i) + ": speed " + describe(f.speed()) + " m/s is a hover (below " +
+                         describe(kHoverSpeed) + " m/s): it has no direction to fit the quadric with");
+  }
+}
+
+}  // namespace
+
+std::string axisName(int half_axis) { return half_axis >= 0 && half_axis < 6 ? kAxisNames[half_axis] : "none"; }
+
+int halfAxisIndex(const Vec3& direction, double tolerance) {
+  const double norm = direction.norm();
+  if (!(norm > 0.0) || !std::isfinite(norm)) return -1;
+  const Vec3 v = direction / norm;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double others = std::sqrt(std::max(0.0, 1.0 - v[axis] * v[axis]));
+    if (others <= tolerance) return 2 * axis + (v[axis] > 0.0 ? 0 : 1);
+  }
+  return -1;
+}
+
+bool isAxisDirection(const Vec3& direction, double tolerance) { return halfAxisIndex(direction, tolerance) >= 0; }
+
+std::vector<SteadyFlight> selectAxisFlights(const std::vector<SteadyFlight>& flights) {
+  std::array<int, 6> found;
+  found.fill(-1);
+  for (std::size_t i = 0; i < flights.size(); ++i) {
+    if (flights[i].isHover()) continue;
+    const int h = halfAxisIndex(flights[i].velocity);
+    if (h < 0) continue;
+    if (found[h] >= 0)
+      throw InvalidInput(flightName(flights, i) + " and " + flightName(flights, std::size_t(found[h])) +
+                         " are both along " + kAxisNames[h] + ": the closed form takes one flight per half-axis");
+    found[h] = static_cast<int>(i);
+  }
+  std::vector<SteadyFlight> axes;
+  for (int h = 0; h < 6; ++h) {
+    if (found[h] < 0)
+      throw InvalidInput(std::string("no flight along ") + kAxisNames[h] +
+                         ": the closed form needs the six axis flights +x, -x, +y, -y, +z, -z");
+    axes.push_back(flights[std::size_t(found[h])]);
+  }
+  return axes;
+}
+
+QuadricFit fitQuadric(const std::vector<SteadyFlight>& flights, const QuadricFitOptions& options) {
+  checkFlights(flights);
+  require(flights.size() >= 6, "flights", flights.size(),
+          "the quadric has six coefficients and needs at least six moving flights");
+  QuadricFit fit;
+  fit.flight_count = flights.size();
+
+  // Exactly the six axis flights: the closed form.
+  std::array<int, 6> axis_of{};
+  bool six_axes = flights.size() == 6;
+  if (six_axes) {
+    std::array<bool, 6> seen{};
+    for (std::size_t i = 0; i < 6 && six_axes; ++i) {
+      const int h = halfAxisIndex(flights[i].velocity);
+      if (h < 0 || seen[h]) six_axes = false;
+      else seen[h] = true, axis_of[h] = static_cast<int>(i);
+    }
+  }
+  if (six_axes) {
+    AxisPowers p;
+    p.positive_x = flights[axis_of[0]].power;
+    p.negative_x = flights[axis_of[1]].power;
+    p.positive_y = flights[axis_of[2]].power;
+    p.negative_y = flights[axis_of[3]].power;
+    p.ascent = flights[axis_of[4]].power;
+    p.descent = flights[axis_of[5]].power;
+    fit.model = QuadricPowerModel::fromAxisPowers(p);
+    fit.method = "closed form (six axis flights)";
+  } else {
+    // Every half-axis must have a flight near it, or its coefficients are not determined.
+    for (int h = 0; h < 6; ++h) {
+      const int axis = h / 2;
+      const double sign = h % 2 == 0 ? 1.0 : -1.0;
+      bool covered = false;
+      for (const auto& f : flights) covered = covered || sign * f.direction()[axis] >= options.axis_coverage;
+      if (!covered) {
+        std::ostringstream reason;
+        reason << "no flight along " << kAxisNames[h] << " (no direction with a component >= "
+               << options.axis_coverage << " along it): the quadric needs flights on both sides of each axis";
+        throw InvalidInput(reason.str());
+      }
+    }
+    // Weights: durations when all flights have one.
+    const std::size_t n = flights.size();
+    const Eigen::Index rows = static_cast<Eigen::Index>(n);
+    Eigen::VectorXd w = Eigen::VectorXd::Ones(rows);
+    bool by_duration = options.weight_by_duration;
+    for (const auto& f : flights) by_duration = by_duration && f.duration > 0.0 && std::isfinite(f.duration);
+    if (by_duration)
+      for (std::size_t i = 0; i < n; ++i) w[Eigen::Index(i)] = flights[i].duration;
+    w /= w.mean();
+    // Work in units of a reference power so that the design matrix is O(1).
+    double p_ref = 0.0;
+    for (std::size_t i = 0; i < n; ++i) p_ref += w[Eigen::Index(i)] * flights[i].power;
+    p_ref /= static_cast<double>(n);
+    Eigen::MatrixXd M(rows, 6);
+    Eigen::VectorXd rhs(rows);
+    std::vector<Vec3> dirs(n);
+    Eigen::VectorXd p(rows);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Index r = Eigen::Index(i);
+      dirs[i] = flights[i].direction();
+      p[r] = flights[i].power / p_ref;
+      M.row(r) = std::sqrt(w[r]) * terms(dirs[i], p[r]).transpose();
+      rhs[r] = -std::sqrt(w[r]);
+    }
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const auto& sv = svd.singularValues();
+    if (!(sv[5] > 1e-9 * sv[0]))
+      throw InvalidInput("the " + std::to_string(n) +
+                         " flight directions do not determine the six quadric coefficients (rank-deficient "
+                         "design, singular value ratio " + describe(sv[5] / sv[0]) + "); fly more directions");
+    Vec6 theta = svd.solve(rhs);
+    if (!closedSurface(theta)) {
+      static const char* names[3] = {"a", "b", "c"};
+      static const char* axes[3] = {"x", "y", "z"};
+      int bad = theta[0] >= 0.0 ? 0 : theta[1] >= 0.0 ? 1 : 2;
+      throw InvalidInput("the least-squares quadric has " + std::string(names[bad]) + " = " +
+                         describe(theta[bad] / (p_ref * p_ref)) + " >= 0, so A >= 0 along " + axes[bad] +
+                         " and that direction has no unique positive power: the " + std::to_string(n) +
+                         " flights are not consistent with a closed quadric (check the powers along ±" +
+                         axes[bad] + ")");
+    }
+    fit.method = "least squares, algebraic residual (" + std::to_string(n) + " flights" +
+                 (by_duration ? ", duration-weighted" : "") + ")";
+    if (options.residual == FitResidual::power) {
+      // Levenberg–Marquardt on r_i = sqrt(w_i) (P(v̂_i; θ) - P_i); dP/dθ = terms(v̂, P) / sqrt(B² - 4A).
+      const auto evaluate = [&](const Vec6& th, Eigen::VectorXd& r, Eigen::MatrixXd* J) {
+        for (std::size_t i = 0; i < n; ++i) {
+          const Eigen::Index k = Eigen::Index(i);
+          double s = 0.0;
+          const double t = modelPower(th, dirs[i], &s);
+          r[k] = std::sqrt(w[k]) * (t - p[k]);
+          if (J) J->row(k) = std::sqrt(w[k]) / s * terms(dirs[i], t).transpose();
+        }
+        return r.squaredNorm();
+      };
+      Eigen::VectorXd r(rows), r_new(rows);
+      Eigen::MatrixXd J(rows, 6);
+      double cost = evaluate(theta, r, &J);
+      double lambda = 1e-3;
+      int iter = 0;
+      for (; iter < 200 && cost > 1e-30; ++iter) {
+        const Mat6 JtJ = J.transpose() * J;
+        const Vec6 g = J.transpose() * r;
+        bool accepted = false;
+        while (lambda < 1e12) {
+          Mat6 H = JtJ;
+          H.diagonal() += lambda * JtJ.diagonal().cwiseMax(1e-12);
+          const Vec6 step = -H.ldlt().solve(g);
+          const Vec6 candidate = theta + step;
+          if (step.allFinite() && closedSurface(candidate)) {
+            const double cost_new = evaluate(candidate, r_new, nullptr);
+            if (cost_new < cost) {
+              const double decrease = cost - cost_new;
+              theta = candidate;
+              cost = evaluate(theta, r, &J);
+              lambda = std::max(lambda / 10.0, 1e-12);
+              accepted = true;
+              if (decrease <= 1e-15 * cost_new) lambda = 1e13;  // converged
+              break;
+            }
+          }
+          lambda *= 10.0;
+        }
+        if (!accepted || lambda >= 1e12) {
+          ++iter;
+          break;
+        }
+      }
+      fit.iterations = iter;
+      fit.method = "least squares, power residual (" + std::to_string(n) + " flights" +
+                   (by_duration ? ", duration-weighted" : "") + ", Levenberg-Marquardt from the algebraic fit)";
+    }
+    fit.model = QuadricPowerModel({theta[0] / (p_ref * p_ref), theta[1] / (p_ref * p_ref),
+                                   theta[2] / (p_ref * p_ref), theta[3] / p_ref, theta[4] / p_ref,
+                                   theta[5] / p_ref});
+  }
+  double sum2 = 0.0;
+  for (const auto& f : flights) {
+    const double e = fit.model.power(f.velocity) - f.power;
+    sum2 += e * e;
+    fit.max_residual = std::max(fit.max_residual, std::fabs(e));
+  }
+  fit.rms_residual = std::sqrt(sum2 / static_cast<double>(flights.size()));
+  return fit;
+}
+
+std::vector<SpeedGroup> groupBySpeed(const std::vector<SteadyFlight>& flights, double relative_tolerance) {
+  std::vector<SteadyFlight> moving;
+  for (const auto& f : flights)
+    if (!f.isHover() && f.velocity.allFinite()) moving.push_back(f);
+  std::stable_sort(moving.begin(), moving.end(),
+                   [](const SteadyFlight& l, const SteadyFlight& r) { return l.speed() < r.speed(); });
+  std::vector<SpeedGroup> groups;
+  double first_speed = 0.0;
+  for (const auto& f : moving) {
+    if (groups.empty() || f.speed() > first_speed * (1.0 + relative_tolerance)) {
+      groups.push_back({});
+      first_speed = f.speed();
+    }
+    groups.back().flights.push_back(f);
+  }
+  for (auto& g : groups) {
+    double sum = 0.0;
+    for (const auto& f : g.flights) sum += f.speed();
+    g.speed = sum / static_cast<double>(g.flights.size());
+  }
+  return groups;
+}
+
+std::optional<double> meanHoverPower(const std::vector<SteadyFlight>& flights) {
+  double sum = 0.0, weight = 0.0, plain = 0.0;
+  std::size_t count = 0;
+  bool all_durations = true;
+  for (const auto& f : flights) {
+    if (!f.isHover()) continue;
+    ++count;
+    plain += f.power;
+    sum += f.duration * f.power;
+    weight += f.duration;
+    all_durations = all_durations && f.duration > 0.0;
+  }
+  if (count == 0) return std::nullopt;
+  return all_durations && weight > 0.0 ? sum / weight : plain / static_cast<double>(count);
+}
+
+SpeedDependentPowerModel fitSpeedDependentPowerModel(const std::vector<SteadyFlight>& flights,
+                                                     std::optional<double> hover_power,
+                                                     const QuadricFitOptions& options,
+                                                     double relative_speed_tolerance) {
+  const std::vector<SpeedGroup> groups = groupBySpeed(flights, relative_speed_tolerance);
+  if (groups.empty()) throw InvalidInput("no moving flight (all below the hover speed): nothing to fit");
+  if (!hover_power) hover_power = meanHoverPower(flights);
+  if (!hover_power)
+    throw InvalidInput("no hover flight (speed below " + describe(kHoverSpeed) +
+                       " m/s) and no hover power given: the speed-dependent model needs the hover power");
+  std::vector<CruiseQuadric> cruise;
+  for (const auto& g : groups) {
+    try {
+      cruise.push_back({g.speed, fitQuadric(g.flights, options).model});
+    } catch (const InvalidInput& e) {
+      throw InvalidInput("speed group " + describe(g.speed) + " m/s (" + std::to_string(g.flights.size()) +
+                         " flights): " + e.what());
+    }
+  }
+  return SpeedDependentPowerModel(*hover_power, std::move(cruise));
+}
+
+}  // namespace arena
