@@ -9,3 +9,9 @@ foreach(source ${ARENA_BENCH_SOURCES})
   target_compile_definitions(${name} PRIVATE ARENA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ARENA_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 endforeach()
+
+# bench_environment compares the distance field with DynamicEDT3D, which only this benchmark links.
+if(TARGET bench_environment)
+  find_package(dynamicEDT3D REQUIRED)
+  target_link_libraries(bench_environment PRIVATE ${DYNAMICEDT3D_LIBRARIES} ${OCTOMAP_LIBRARIES})
+endif()
