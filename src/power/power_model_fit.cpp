@@ -95,8 +95,9 @@ std::vector<SteadyFlight> selectAxisFlights(const std::vector<SteadyFlight>& fli
   return axes;
 }
 
-QuadricFit fitQuadric(const std::vector<SteadyFlight>& flights, const QuadricFitOptions& options) {
-  checkFlights(flights);
+QuadricFit fitQuadric(const std::vector<SteadyFlight>& all_flights, const QuadricFitOptions& options) {
+  checkFlights(all_flights);
+  const std::vector<SteadyFlight> flights = options.axes_only ? selectAxisFlights(all_flights) : all_flights;
   require(flights.size() >= 6, "flights", flights.size(),
           "the quadric has six coefficients and needs at least six moving flights");
   QuadricFit fit;
@@ -250,13 +251,11 @@ std::vector<SpeedGroup> groupBySpeed(const std::vector<SteadyFlight>& flights, d
   std::stable_sort(moving.begin(), moving.end(),
                    [](const SteadyFlight& l, const SteadyFlight& r) { return l.speed() < r.speed(); });
   std::vector<SpeedGroup> groups;
-  double first_speed = 0.0;
+  double previous = 0.0;
   for (const auto& f : moving) {
-    if (groups.empty() || f.speed() > first_speed * (1.0 + relative_tolerance)) {
-      groups.push_back({});
-      first_speed = f.speed();
-    }
+    if (groups.empty() || f.speed() - previous > relative_tolerance * previous) groups.push_back({});
     groups.back().flights.push_back(f);
+    previous = f.speed();
   }
   for (auto& g : groups) {
     double sum = 0.0;

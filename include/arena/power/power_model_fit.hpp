@@ -35,6 +35,8 @@ enum class FitResidual {
 };
 
 struct QuadricFitOptions {
+  /// Use only the six axis flights among the given ones (closed form), as the paper's protocol does.
+  bool axes_only = false;
   FitResidual residual = FitResidual::power;
   /// Weight each flight by its duration when every flight has one (a longer steady segment gives a
   /// better mean); otherwise all weights are equal.
@@ -75,9 +77,10 @@ struct SpeedGroup {
   std::vector<SteadyFlight> flights;
 };
 
-/// Groups the moving flights by speed: sorted by speed, a new group starts where a speed exceeds the
-/// previous one by more than `relative_tolerance` of it. Hover flights are left out.
-std::vector<SpeedGroup> groupBySpeed(const std::vector<SteadyFlight>& flights, double relative_tolerance = 0.1);
+/// Groups the moving flights by speed: sorted by speed, a new group starts where the gap to the previous
+/// speed exceeds `relative_tolerance` of it (so 1.9 … 2.1 m/s in small steps stay one group, 22 and 24 m/s
+/// do not). Hover flights are left out.
+std::vector<SpeedGroup> groupBySpeed(const std::vector<SteadyFlight>& flights, double relative_tolerance = 0.05);
 
 /// Mean power of the hover flights (duration-weighted when all have durations), or nullopt if none.
 std::optional<double> meanHoverPower(const std::vector<SteadyFlight>& flights);
@@ -88,6 +91,6 @@ std::optional<double> meanHoverPower(const std::vector<SteadyFlight>& flights);
 SpeedDependentPowerModel fitSpeedDependentPowerModel(const std::vector<SteadyFlight>& flights,
                                                      std::optional<double> hover_power = std::nullopt,
                                                      const QuadricFitOptions& options = {},
-                                                     double relative_speed_tolerance = 0.1);
+                                                     double relative_speed_tolerance = 0.05);
 
 }  // namespace arena
