@@ -21,173 +21,21 @@
 #include <thread>
 
 #include "arena/core/error.hpp"
+#include "variation.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace arena {
 namespace {
 
+using optimize_detail::Random;
+using optimize_detail::Variation;
+using optimize_detail::VariationSettings;
+
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kLargest = std::numeric_limits<double>::max();
-
-// ---------------------------------------------------------------------------------------------------------
-// Random numbers: one std::mt19937_64 in the main thread; draws are done by hand (not by the standard
-// distributions) so that a seed gives the same run with every standard library.
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : engine_(seed) {}
-
-  /// Uniform in [0, 1), 53 random bits.
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-
-  /// A fair coin, one bit of a buffered 64-bit word per call.
-  bool coin() {
-    if (bits_left_ == 0) {
-      bits_ = engine_();
-      bits_left_ = 64;
-    }
-    const bool heads = (bits_ & 1u) != 0;
-    bits_ >>= 1;
-    --bits_left_;
-    return heads;
-  }
-
-  /// Uniform integer in [0, n), n <= 2^32 (Lemire's multiply-and-reject method, unbiased).
-  std::uint32_t below(std::uint32_t n) {
-    std::uint64_t product = static_cast<std::uint64_t>(static_cast<std::uint32_t>(engine_() >> 32)) * n;
-    auto low = static_cast<std::uint32_t>(product);
-    if (low < n) {
-      const std::uint32_t threshold = static_cast<std::uint32_t>(-n) % n;
-      while (low < threshold) {
-        product = static_cast<std::uint64_t>(static_cast<std::uint32_t>(engine_() >> 32)) * n;
-        low = static_cast<std::uint32_t>(product);
-      }
-    }
-    return static_cast<std::uint32_t>(product >> 32);
-  }
-
-  /// Fisher-Yates shuffle.
-  void shuffle(std::uint32_t* values, std::size_t count) {
-    for (std::size_t i = count; i > 1; --i) {
-      const std::uint32_t j = below(static_cast<std::uint32_t>(i));
-      std::swap(values[i - 1], values[j]);
-    }
-  }
-
- private:
-  std::mt19937_64 engine_;
-  std::uint64_t bits_ = 0;
-  int bits_left_ = 0;
-};
-
-/// x^k for a small positive integer k, by squaring.
-inline double integerPower(double x, unsigned k) {
-  double result = 1.0;
-  while (k != 0) {
-    if (k & 1u) result *= x;
-    x *= x;
-    k >>= 1;
-  }
-  return result;
-}
-
-/// The exponent eta + 1 of SBX and polynomial mutation; integer exponents take the exact fast path.
-struct DistributionExponent {
-  explicit DistributionExponent(double eta) : value(eta + 1.0), inverse(1.0 / (eta + 1.0)) {
-    integral = value == std::floor(value) && value <= 64.0;
-    if (integral) integer = static_cast<unsigned>(value);
-  }
-  double power(double x) const { return integral ? integerPower(x, integer) : std::pow(x, value); }
-  double root(double x) const { return std::pow(x, inverse); }
-  double value, inverse;
-  bool integral = false;
-  unsigned integer = 0;
-};
-
-// ---------------------------------------------------------------------------------------------------------
-// Variation operators, with the semantics of pagmo2's sbx_crossover_impl / polynomial_mutation_impl.
-
-struct Operators {
-  Operators(const Nsga2Settings& settings, const double* lower, const double* upper, std::size_t dimension)
-      : lower(lower),
-        upper(upper),
-        dimension(dimension),
-        crossover_probability(settings.crossover_probability),
-        mutation_probability(settings.mutation_probability),
-        crossover_exponent(settings.crossover_distribution),
-        mutation_exponent(settings.mutation_distribution),
-        mutation_log_complement(std::log1p(-settings.mutation_probability)) {}
-
-  /// Simulated binary crossover (Deb & Agrawal 1995) as pagmo applies it: with probability cr the pair is
-  /// crossed; then each variable is crossed with probability 1/2 (when the parents differ by > 1e-14), both
-  /// children drawn from the spread factor of the lower bound, clipped, and given to the children in random order.
-  void crossover(const double* parent1, const double* parent2, double* child1, double* child2,
-                 Random& random) const {
-    std::memcpy(child1, parent1, dimension * sizeof(double));
-    std::memcpy(child2, parent2, dimension * sizeof(double));
-    if (!(random.uniform() < crossover_probability)) return;
-    for (std::size_t i = 0; i < dimension; ++i) {
-      if (!random.coin()) continue;
-      if (!(std::abs(parent1[i] - parent2[i]) > 1e-14) || lower[i] == upper[i]) continue;
-      const double y1 = std::min(parent1[i], parent2[i]);
-      const double y2 = std::max(parent1[i], parent2[i]);
-      const double u = random.uniform();
-      const double beta = 1.0 + 2.0 * (y1 - lower[i]) / (y2 - y1);
-      const double alpha = 2.0 - 1.0 / crossover_exponent.power(beta);
-      const double beta_q = u < 1.0 / alpha ? crossover_exponent.root(u * alpha)
-                                            : crossover_exponent.root(1.0 / (2.0 - u * alpha));
-      double c1 = 0.5 * ((y1 + y2) - beta_q * (y2 - y1));
-      double c2 = 0.5 * ((y1 + y2) + beta_q * (y2 - y1));
-      c1 = std::min(std::max(c1, lower[i]), upper[i]);
-      c2 = std::min(std::max(c2, lower[i]), upper[i]);
-      if (random.coin()) {
-        child1[i] = c1;
-        child2[i] = c2;
-      } else {
-        child1[i] = c2;
-        child2[i] = c1;
-      }
-    }
-  }
-
-  /// Polynomial mutation (Deb & Goyal 1996) as pagmo applies it, each variable with probability m. The
-  /// mutated variables are found by geometric skipping (one draw per mutation instead of one per variable),
-  /// which gives each variable the same independent probability m.
-  void mutate(double* child, Random& random) const {
-    if (!(mutation_probability > 0.0)) return;
-    std::size_t j = 0;
-    while (true) {
-      if (mutation_probability < 1.0) {
-        const double skip = std::floor(std::log(1.0 - random.uniform()) / mutation_log_complement);
-        if (!(skip < static_cast<double>(dimension - j))) return;
-        j += static_cast<std::size_t>(skip);
-      }
-      if (j >= dimension) return;
-      if (lower[j] != upper[j]) mutateOne(child[j], lower[j], upper[j], random.uniform());
-      ++j;
-    }
-  }
-
-  void mutateOne(double& y, double yl, double yu, double u) const {
-    const double span = yu - yl;
-    double delta_q;
-    if (u < 0.5) {
-      const double xy = 1.0 - (y - yl) / span;
-      const double val = 2.0 * u + (1.0 - 2.0 * u) * mutation_exponent.power(xy);
-      delta_q = mutation_exponent.root(val) - 1.0;
-    } else {
-      const double xy = 1.0 - (yu - y) / span;
-      const double val = 2.0 * (1.0 - u) + 2.0 * (u - 0.5) * mutation_exponent.power(xy);
-      delta_q = 1.0 - mutation_exponent.root(val);
-    }
-    y = std::min(std::max(y + delta_q * span, yl), yu);
-  }
-
-  const double* lower;
-  const double* upper;
-  std::size_t dimension;
-  double crossover_probability, mutation_probability;
-  DistributionExponent crossover_exponent, mutation_exponent;
-  double mutation_log_complement;
-};
 
 // ---------------------------------------------------------------------------------------------------------
 // Non-dominated sorting and crowding distance over "items" 0..count-1 with flat keys (count x M) and
@@ -199,27 +47,29 @@ class Sorter {
  public:
   void reserve(std::size_t capacity, std::size_t objectives) {
     objectives_ = objectives;
+    capacity_ = (capacity + 3) / 4 * 4;  // columns padded to whole blocks of 4
     order_.assign(capacity, 0);
-    sorted_keys_.assign(capacity * objectives, 0.0);
+    sorted_keys_.assign(capacity_ * objectives, kInfinity);
     sorted_rank_.assign(capacity, 0);
+    rank_plus_one_.assign(capacity_, 0.0);
     front_start_.assign(capacity + 2, 0);
     front_members_.assign(capacity, 0);
     entries_.assign(capacity, Entry{});
   }
 
-  /// Ranks the items (0 = non-dominated). `violation` may be null (all feasible). Fronts are then
-  /// available through frontCount()/front(k), members in ascending lexicographic key order (feasible
-  /// fronts) or index order (infeasible fronts).
+  /// Ranks the items (0 = non-dominated). `violation` may be null (all feasible). The fronts are then
+  /// available through frontCount() / front(k): members of feasible fronts in ascending lexicographic key
+  /// order, members of infeasible fronts in index order.
   void rank(std::size_t count, const double* keys, const double* violation, int* rank_out) {
     const std::size_t M = objectives_;
-    // Feasible items first, sorted lexicographically; infeasible ones after, by violation.
     std::size_t feasible = 0;
     for (std::size_t i = 0; i < count; ++i)
       if (violation == nullptr || violation[i] <= 0.0) order_[feasible++] = static_cast<std::uint32_t>(i);
-    std::size_t infeasible_end = feasible;
+    std::size_t end = feasible;
     for (std::size_t i = 0; i < count; ++i)
-      if (violation != nullptr && !(violation[i] <= 0.0)) order_[infeasible_end++] = static_cast<std::uint32_t>(i);
+      if (violation != nullptr && !(violation[i] <= 0.0)) order_[end++] = static_cast<std::uint32_t>(i);
 
+    // Feasible items, sorted lexicographically (ties by index); keys copied per objective (columns).
     std::sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(feasible),
               [keys, M](std::uint32_t a, std::uint32_t b) {
                 const double* ka = keys + a * M;
@@ -231,30 +81,42 @@ class Sorter {
                 return a < b;
               });
     for (std::size_t p = 0; p < feasible; ++p)
-      std::memcpy(&sorted_keys_[p * M], keys + order_[p] * M, M * sizeof(double));
+      for (std::size_t m = 0; m < M; ++m) sorted_keys_[m * capacity_ + p] = keys[order_[p] * M + m];
 
-    // In lexicographic order an item can only be dominated by items before it, so one forward pass gives
-    // each item its rank: one more than the largest rank among the items dominating it.
+    // In lexicographic order an item can only be dominated by earlier items, and an earlier item i that is
+    // not identical to item j dominates it iff key_m(i) <= key_m(j) for every m >= 1 (m = 0 holds by the
+    // order). Identical items are adjacent and share a rank. One forward pass gives each item one more than
+    // the largest rank among its dominators: rank(j) = max over dominators i of (rank(i) + 1), a branch-free
+    // masked maximum over whole blocks of 4 (items not ranked yet hold rank + 1 = 0 and so never count).
+    std::fill(rank_plus_one_.begin(), rank_plus_one_.end(), 0.0);
     int fronts = 0;
     for (std::size_t j = 0; j < feasible; ++j) {
-      const double* kj = &sorted_keys_[j * M];
       int r = 0;
-      for (std::size_t i = j; i-- > 0;) {
-        if (sorted_rank_[i] < r) continue;
-        if (dominatesEarlier(&sorted_keys_[i * M], kj, M)) r = sorted_rank_[i] + 1;
+      if (j > 0 && identicalToPrevious(j)) {
+        r = sorted_rank_[j - 1];
+      } else if (M == 2 || M == 3) {
+        r = static_cast<int>(maskedMaximum(j, M));
+      } else {
+        for (std::size_t i = 0; i < j; ++i) {
+          bool dominates = true;
+          for (std::size_t m = 1; m < M; ++m)
+            dominates &= sorted_keys_[m * capacity_ + i] <= sorted_keys_[m * capacity_ + j];
+          r = std::max(r, dominates ? sorted_rank_[i] + 1 : 0);
+        }
       }
       sorted_rank_[j] = r;
+      rank_plus_one_[j] = r + 1.0;
       fronts = std::max(fronts, r + 1);
     }
     for (std::size_t p = 0; p < feasible; ++p) rank_out[order_[p]] = sorted_rank_[p];
+    feasible_fronts_ = static_cast<std::size_t>(fronts);
 
     // Infeasible items: one front per distinct violation, after all feasible fronts.
-    std::sort(order_.begin() + static_cast<std::ptrdiff_t>(feasible),
-              order_.begin() + static_cast<std::ptrdiff_t>(infeasible_end),
+    std::sort(order_.begin() + static_cast<std::ptrdiff_t>(feasible), order_.begin() + static_cast<std::ptrdiff_t>(end),
               [violation](std::uint32_t a, std::uint32_t b) {
                 return violation[a] < violation[b] || (violation[a] == violation[b] && a < b);
               });
-    for (std::size_t p = feasible; p < infeasible_end; ++p) {
+    for (std::size_t p = feasible; p < end; ++p) {
       if (p == feasible || violation[order_[p]] != violation[order_[p - 1]]) ++fronts;
       rank_out[order_[p]] = fronts - 1;
     }
@@ -275,27 +137,33 @@ class Sorter {
   std::size_t frontCount() const { return front_count_; }
   const std::uint32_t* front(std::size_t k) const { return &front_members_[front_start_[k]]; }
   std::size_t frontSize(std::size_t k) const { return front_start_[k + 1] - front_start_[k]; }
+  /// Whether front k's members are in lexicographic key order (true for feasible fronts).
+  bool lexicographic(std::size_t k) const { return k < feasible_fronts_; }
 
   /// Crowding distance (Deb 2002, Sec. III-B) of `members` (item indices) over their keys, written to
-  /// crowding[item]. The extreme items of every objective get infinity; an objective whose range on the
-  /// front is zero or not finite adds nothing to the interior items.
-  void crowding(const std::uint32_t* members, std::size_t size, const double* keys, double* crowding_out) {
+  /// crowding[item]: per objective, the extreme members get infinity and each interior member adds the
+  /// normalised distance between its two neighbours. An objective whose range on the front is zero or not
+  /// finite adds nothing to the interior members. `lexicographic`: members already sorted on objective 0.
+  void crowding(const std::uint32_t* members, std::size_t size, const double* keys, bool lexicographic,
+                double* crowding_out) {
     const std::size_t M = objectives_;
     for (std::size_t t = 0; t < size; ++t) crowding_out[members[t]] = 0.0;
     if (size == 0) return;
     for (std::size_t m = 0; m < M; ++m) {
       for (std::size_t t = 0; t < size; ++t)
         entries_[t] = Entry{keys[members[t] * M + m], members[t], static_cast<std::uint32_t>(t)};
-      std::sort(entries_.begin(), entries_.begin() + static_cast<std::ptrdiff_t>(size),
-                [](const Entry& a, const Entry& b) {
-                  return a.key < b.key || (a.key == b.key && a.position < b.position);
-                });
+      if (m > 0 || !lexicographic)
+        std::sort(entries_.begin(), entries_.begin() + static_cast<std::ptrdiff_t>(size),
+                  [](const Entry& a, const Entry& b) {
+                    return a.key < b.key || (a.key == b.key && a.position < b.position);
+                  });
       crowding_out[entries_[0].item] = kInfinity;
       crowding_out[entries_[size - 1].item] = kInfinity;
       const double range = entries_[size - 1].key - entries_[0].key;
       if (!(range > 0.0) || !std::isfinite(range)) continue;
+      const double scale = 1.0 / range;
       for (std::size_t t = 1; t + 1 < size; ++t)
-        crowding_out[entries_[t].item] += (entries_[t + 1].key - entries_[t - 1].key) / range;
+        crowding_out[entries_[t].item] += (entries_[t + 1].key - entries_[t - 1].key) * scale;
     }
   }
 
@@ -311,14 +179,37 @@ class Sorter {
   }
 
  private:
-  /// Whether `a`, lexicographically not after `b`, Pareto-dominates `b` (the first key is already <=).
-  static bool dominatesEarlier(const double* a, const double* b, std::size_t M) {
-    bool strictly = a[0] < b[0];
-    for (std::size_t m = 1; m < M; ++m) {
-      if (a[m] > b[m]) return false;
-      strictly |= a[m] < b[m];
+  /// max(rank(i) + 1) over the items i before j (in blocks of 4 up to j, rounded up) whose keys 1 and 2
+  /// (key 1 only when M == 2) are <= those of j.
+  double maskedMaximum(std::size_t j, std::size_t M) const {
+    const double* k1 = &sorted_keys_[capacity_];
+    const double* k2 = M == 3 ? &sorted_keys_[2 * capacity_] : k1;
+    const double* r1 = rank_plus_one_.data();
+    const std::size_t end = (j + 3) / 4 * 4;
+#if defined(__SSE2__)
+    const __m128d b1 = _mm_set1_pd(k1[j]), b2 = _mm_set1_pd(k2[j]);
+    __m128d best0 = _mm_setzero_pd(), best1 = _mm_setzero_pd();
+    for (std::size_t i = 0; i < end; i += 4) {
+      const __m128d m0 = _mm_and_pd(_mm_cmple_pd(_mm_loadu_pd(k1 + i), b1), _mm_cmple_pd(_mm_loadu_pd(k2 + i), b2));
+      const __m128d m1 =
+          _mm_and_pd(_mm_cmple_pd(_mm_loadu_pd(k1 + i + 2), b1), _mm_cmple_pd(_mm_loadu_pd(k2 + i + 2), b2));
+      best0 = _mm_max_pd(best0, _mm_and_pd(m0, _mm_loadu_pd(r1 + i)));
+      best1 = _mm_max_pd(best1, _mm_and_pd(m1, _mm_loadu_pd(r1 + i + 2)));
     }
-    return strictly;
+    const __m128d best = _mm_max_pd(best0, best1);
+    return std::max(_mm_cvtsd_f64(best), _mm_cvtsd_f64(_mm_unpackhi_pd(best, best)));
+#else
+    double best = 0.0;
+    for (std::size_t i = 0; i < end; ++i)
+      best = std::max(best, (k1[i] <= k1[j]) & (k2[i] <= k2[j]) ? r1[i] : 0.0);
+    return best;
+#endif
+  }
+
+  bool identicalToPrevious(std::size_t j) const {
+    for (std::size_t m = 0; m < objectives_; ++m)
+      if (sorted_keys_[m * capacity_ + j] != sorted_keys_[m * capacity_ + j - 1]) return false;
+    return true;
   }
 
   struct Entry {
@@ -327,11 +218,12 @@ class Sorter {
     std::uint32_t position = 0;
   };
 
-  std::size_t objectives_ = 0;
-  std::size_t front_count_ = 0;
+  std::size_t objectives_ = 0, capacity_ = 0;
+  std::size_t front_count_ = 0, feasible_fronts_ = 0;
   std::vector<std::uint32_t> order_;
-  std::vector<double> sorted_keys_;
+  std::vector<double> sorted_keys_;  ///< column m at [m * capacity_, (m + 1) * capacity_)
   std::vector<int> sorted_rank_;
+  std::vector<double> rank_plus_one_;  ///< rank + 1 of the sorted items ranked so far, 0 for the others
   std::vector<std::size_t> front_start_;
   std::vector<std::uint32_t> front_members_;
   std::vector<Entry> entries_;
@@ -515,7 +407,9 @@ class Nsga2Run {
         M_(problem.objectiveCount()),
         lower_(problem.lowerBounds()),
         upper_(problem.upperBounds()),
-        operators_(settings, lower_.data(), upper_.data(), n_),
+        operators_(VariationSettings{settings.crossover_probability, settings.crossover_distribution,
+                                     settings.mutation_probability, settings.mutation_distribution},
+                   lower_.data(), upper_.data(), n_),
         random_(settings.seed) {
     const std::size_t slots = 2 * N_;
     x_.assign(slots * n_, 0.0);
@@ -556,7 +450,8 @@ class Nsga2Run {
     result.evaluations = N_;
     sorter_.rank(N_, keys_.data(), rankingViolation(), rank_.data());
     for (std::size_t k = 0; k < sorter_.frontCount(); ++k)
-      sorter_.crowding(sorter_.front(k), sorter_.frontSize(k), keys_.data(), crowding_.data());
+      sorter_.crowding(sorter_.front(k), sorter_.frontSize(k), keys_.data(), sorter_.lexicographic(k),
+                       crowding_.data());
 
     if (observer) observed_.assign(N_, Individual{std::vector<double>(n_), std::vector<double>(M_), 0.0});
 
@@ -636,7 +531,7 @@ class Nsga2Run {
     for (std::size_t k = 0; k < sorter_.frontCount() && taken < N_; ++k) {
       const std::uint32_t* front = sorter_.front(k);
       const std::size_t size = sorter_.frontSize(k);
-      sorter_.crowding(front, size, keys_.data(), crowding_.data());
+      sorter_.crowding(front, size, keys_.data(), sorter_.lexicographic(k), crowding_.data());
       if (taken + size <= N_) {
         std::copy(front, front + size, selected_.begin() + static_cast<std::ptrdiff_t>(taken));
         taken += size;
@@ -645,7 +540,7 @@ class Nsga2Run {
         std::copy(front, front + size, split);
         sorter_.sortByCrowding(split, size, crowding_.data());
         const std::size_t keep = N_ - taken;
-        sorter_.crowding(split, keep, keys_.data(), crowding_.data());
+        sorter_.crowding(split, keep, keys_.data(), false, crowding_.data());
         taken = N_;
       }
     }
@@ -673,7 +568,7 @@ class Nsga2Run {
   const Nsga2Settings settings_;
   const std::size_t N_, n_, M_;
   const std::vector<double> lower_, upper_;
-  Operators operators_;
+  Variation operators_;
   Random random_;
   Sorter sorter_;
 

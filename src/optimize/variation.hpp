@@ -1,0 +1,245 @@
+#pragma once
+// Internal to the optimiser (not installed): the random source and the variation operators of NSGA-II, with the
+// semantics of pagmo2 2.18's sbx_crossover_impl and polynomial_mutation_impl. Header-only so that the tests can
+// compare them with pagmo's operators directly.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+
+namespace arena::optimize_detail {
+
+/// Random numbers from one std::mt19937_64. Draws are done by hand rather than through the standard
+/// distributions, so that a seed gives the same run with every standard library.
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : engine_(seed) {}
+
+  /// Uniform in [0, 1) with 53 random bits.
+  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+
+  /// 64 random bits.
+  std::uint64_t bits() { return engine_(); }
+
+  /// A fair coin: one bit of a buffered 64-bit word per call.
+  bool coin() {
+    if (bits_left_ == 0) {
+      bits_ = engine_();
+      bits_left_ = 64;
+    }
+    const bool heads = (bits_ & 1u) != 0;
+    bits_ >>= 1;
+    --bits_left_;
+    return heads;
+  }
+
+  /// Uniform integer in [0, n), 0 < n <= 2^32 (Lemire's multiply-and-reject: unbiased).
+  std::uint32_t below(std::uint32_t n) {
+    std::uint64_t product = (engine_() >> 32) * static_cast<std::uint64_t>(n);
+    auto low = static_cast<std::uint32_t>(product);
+    if (low < n) {
+      const std::uint32_t threshold = static_cast<std::uint32_t>(-n) % n;
+      while (low < threshold) {
+        product = (engine_() >> 32) * static_cast<std::uint64_t>(n);
+        low = static_cast<std::uint32_t>(product);
+      }
+    }
+    return static_cast<std::uint32_t>(product >> 32);
+  }
+
+  /// Fisher-Yates shuffle.
+  void shuffle(std::uint32_t* values, std::size_t count) {
+    for (std::size_t i = count; i > 1; --i) std::swap(values[i - 1], values[below(static_cast<std::uint32_t>(i))]);
+  }
+
+ private:
+  std::mt19937_64 engine_;
+  std::uint64_t bits_ = 0;
+  int bits_left_ = 0;
+};
+
+/// Powers with the exponent k = eta + 1 of SBX and polynomial mutation: x^k (by squaring when k is an
+/// integer, as with the defaults eta = 10 and 50) and x^(+-1/k) for x in (0, 1], the only arguments the
+/// operators take. For the roots, x = 2^e m with m in [1, 2): x^(s/k) = 2^(s e/k) c^(s/k) (1 + d)^(s/k), with
+/// 2^(s e/k) tabulated per exponent, c the centre of one of 256 intervals of [1, 2) (c^(s/k) tabulated) and
+/// d = m/c - 1, |d| < 2^-9, expanded to fourth order: relative error below 1e-15 (a few ulps of std::pow),
+/// no division, about four times faster than std::pow. Subnormal or out-of-range x fall back to std::pow.
+class DistributionExponent {
+ public:
+  explicit DistributionExponent(double eta) : k_(eta + 1.0) {
+    if (k_ == std::floor(k_) && k_ <= 128.0) integer_ = static_cast<unsigned>(k_);
+    roots_[1].build(1.0 / k_);
+    roots_[0].build(-1.0 / k_);
+  }
+
+  double power(double x) const {
+    if (integer_ == 0) return std::pow(x, k_);
+    double result = 1.0;
+    for (unsigned k = integer_; k != 0; k >>= 1) {
+      if (k & 1u) result *= x;
+      x *= x;
+    }
+    return result;
+  }
+  /// x^(1/k).
+  double root(double x) const { return roots_[1](x); }
+  /// x^(-1/k).
+  double inverseRoot(double x) const { return roots_[0](x); }
+  /// x^(1/k) if `positive`, else x^(-1/k), without a branch on `positive`.
+  double signedRoot(double x, bool positive) const { return roots_[positive ? 1 : 0](x); }
+
+ private:
+  struct Root {
+    static constexpr int kBits = 8;
+    static constexpr int kIntervals = 1 << kBits;
+    double s = 0.0;                      // the exponent s = +-1/k
+    double c1 = 0, c2 = 0, c3 = 0, c4 = 0;  // binomial coefficients of (1 + d)^s
+    double by_exponent[1024] = {};       // 2^(s e) for the biased exponent 1..1023 (e = -1022..0)
+    double centre_power[kIntervals] = {};
+    double inverse_centre[kIntervals] = {};
+
+    void build(double exponent) {
+      s = exponent;
+      c1 = s;
+      c2 = c1 * (s - 1.0) / 2.0;
+      c3 = c2 * (s - 2.0) / 3.0;
+      c4 = c3 * (s - 3.0) / 4.0;
+      for (int biased = 1; biased < 1024; ++biased) by_exponent[biased] = std::exp2(s * (biased - 1023));
+      for (int j = 0; j < kIntervals; ++j) {
+        const double centre = 1.0 + (j + 0.5) / kIntervals;
+        centre_power[j] = std::pow(centre, s);
+        inverse_centre[j] = 1.0 / centre;
+      }
+    }
+
+    double operator()(double x) const {
+      if (!(x >= 0x1.0p-1022 && x <= 1.0)) return std::pow(x, s);
+      std::uint64_t bits;
+      std::memcpy(&bits, &x, sizeof bits);
+      const auto biased = static_cast<std::size_t>(bits >> 52);  // 1..1023 (sign bit clear)
+      const auto j = static_cast<std::size_t>((bits >> (52 - kBits)) & (kIntervals - 1));
+      const std::uint64_t mantissa_bits = (bits & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL;
+      double m;
+      std::memcpy(&m, &mantissa_bits, sizeof m);
+      const double d = m * inverse_centre[j] - 1.0;
+      const double expansion = 1.0 + d * (c1 + d * (c2 + d * (c3 + d * c4)));
+      return by_exponent[biased] * centre_power[j] * expansion;
+    }
+  };
+
+  double k_;
+  unsigned integer_ = 0;
+  Root roots_[2];  ///< x^(-1/k), x^(1/k)
+};
+
+struct VariationSettings {
+  double crossover_probability = 0.95;  ///< cr
+  double crossover_distribution = 10.0; ///< eta_c
+  double mutation_probability = 0.01;   ///< m, per variable
+  double mutation_distribution = 50.0;  ///< eta_m
+};
+
+/// SBX crossover and polynomial mutation on box-bounded real vectors.
+class Variation {
+ public:
+  Variation(const VariationSettings& settings, const double* lower, const double* upper, std::size_t dimension)
+      : lower_(lower),
+        upper_(upper),
+        dimension_(dimension),
+        crossover_probability_(settings.crossover_probability),
+        mutation_probability_(settings.mutation_probability),
+        crossover_exponent_(settings.crossover_distribution),
+        mutation_exponent_(settings.mutation_distribution),
+        mutation_log_complement_(std::log1p(-settings.mutation_probability)) {}
+
+  /// Simulated binary crossover (Deb & Agrawal 1995) as pagmo 2.18 applies it. With probability cr the pair
+  /// is crossed: each variable then with probability 1/2, if the parents differ by more than 1e-14 and the
+  /// bounds differ. One uniform u per variable; the lower child from the spread factor bounded by the lower
+  /// bound, the upper child from the one bounded by the upper bound; both clipped to the bounds and handed to
+  /// the two children in random order. Otherwise the children are copies of the parents.
+  void crossover(const double* parent1, const double* parent2, double* child1, double* child2,
+                 Random& random) const {
+    std::memcpy(child1, parent1, dimension_ * sizeof(double));
+    std::memcpy(child2, parent2, dimension_ * sizeof(double));
+    if (!(random.uniform() < crossover_probability_)) return;
+    // The variables crossed (probability 1/2 each) are the set bits of random 64-bit words, visited in
+    // increasing order: no unpredictable branch per variable.
+    for (std::size_t base = 0; base < dimension_; base += 64) {
+      std::uint64_t chosen = random.bits();
+      if (dimension_ - base < 64) chosen &= (std::uint64_t{1} << (dimension_ - base)) - 1;
+      while (chosen != 0) {
+        const std::size_t i = base + static_cast<std::size_t>(__builtin_ctzll(chosen));
+        chosen &= chosen - 1;
+        crossOne(parent1[i], parent2[i], lower_[i], upper_[i], child1[i], child2[i], random);
+      }
+    }
+  }
+
+  void crossOne(double a, double b, double yl, double yu, double& child1, double& child2, Random& random) const {
+    if (!(std::abs(a - b) > 1e-14) || yl == yu) return;
+    const double y1 = std::min(a, b), y2 = std::max(a, b);
+    const double u = random.uniform();
+    const double spread = y2 - y1;
+    // 1 / beta for the two bound-limited spreads beta = 1 + 2 (y1 - yl) / spread and 1 + 2 (yu - y2) / spread.
+    const double inverse_beta1 = spread / (spread + 2.0 * (y1 - yl));
+    const double inverse_beta2 = spread / (spread + 2.0 * (yu - y2));
+    double c1 = 0.5 * ((y1 + y2) - spreadFactor(inverse_beta1, u) * spread);
+    double c2 = 0.5 * ((y1 + y2) + spreadFactor(inverse_beta2, u) * spread);
+    c1 = std::min(std::max(c1, yl), yu);
+    c2 = std::min(std::max(c2, yl), yu);
+    const bool keep_order = random.coin();
+    child1 = keep_order ? c1 : c2;
+    child2 = keep_order ? c2 : c1;
+  }
+
+  /// The SBX spread factor beta_q from 1 / beta and the uniform u: alpha = 2 - beta^-(eta+1);
+  /// beta_q = (u alpha)^(1/(eta+1)) if u <= 1/alpha, else (2 - u alpha)^(-1/(eta+1)). Both roots are computed by
+  /// the same code on selected tables, so the coin-flip condition costs no mispredicted branch.
+  double spreadFactor(double inverse_beta, double u) const {
+    const double u_alpha = u * (2.0 - crossover_exponent_.power(inverse_beta));
+    const bool inside = u_alpha <= 1.0;
+    return crossover_exponent_.signedRoot(inside ? u_alpha : 2.0 - u_alpha, inside);
+  }
+
+  /// Polynomial mutation (Deb & Goyal 1996) as pagmo applies it: each variable with probability m. The mutated
+  /// variables are found by geometric skipping (one draw per mutation instead of one per variable), which gives
+  /// every variable the same independent probability m.
+  void mutate(double* child, Random& random) const {
+    if (!(mutation_probability_ > 0.0)) return;
+    for (std::size_t j = 0;; ++j) {
+      if (mutation_probability_ < 1.0) {
+        const double skip = std::floor(std::log(1.0 - random.uniform()) / mutation_log_complement_);
+        if (!(skip < static_cast<double>(dimension_ - j))) return;
+        j += static_cast<std::size_t>(skip);
+      }
+      if (j >= dimension_) return;
+      if (lower_[j] != upper_[j]) mutateOne(child[j], lower_[j], upper_[j], random.uniform());
+    }
+  }
+
+  /// Polynomial mutation of one variable y in [yl, yu] with the uniform u (pagmo's formula).
+  void mutateOne(double& y, double yl, double yu, double u) const {
+    const double span = yu - yl;
+    double delta_q;
+    if (u < 0.5) {
+      const double xy = 1.0 - (y - yl) / span;
+      delta_q = mutation_exponent_.root(2.0 * u + (1.0 - 2.0 * u) * mutation_exponent_.power(xy)) - 1.0;
+    } else {
+      const double xy = 1.0 - (yu - y) / span;
+      delta_q = 1.0 - mutation_exponent_.root(2.0 * (1.0 - u) + 2.0 * (u - 0.5) * mutation_exponent_.power(xy));
+    }
+    y = std::min(std::max(y + delta_q * span, yl), yu);
+  }
+
+ private:
+  const double* lower_;
+  const double* upper_;
+  std::size_t dimension_;
+  double crossover_probability_, mutation_probability_;
+  DistributionExponent crossover_exponent_, mutation_exponent_;
+  double mutation_log_complement_;
+};
+
+}  // namespace arena::optimize_detail
