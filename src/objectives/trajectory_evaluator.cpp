@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -18,35 +19,87 @@ namespace {
 constexpr double kRefineFraction = 0.7;
 // Peaks whose estimate is within this fraction of the largest are refined too (they may hold the maximum).
 constexpr double kTopPeakFraction = 0.85;
-constexpr int kGoldenSteps = 8;
+constexpr int kParabolicSteps = 4;
 
-// Per-thread scratch, grown on first use and reused: evaluate() allocates nothing afterwards.
+// Scratch on the stack, so that evaluate() neither allocates nor touches thread-local storage. The
+// constructor checks the problem fits.
+constexpr int kMaxControlPoints = 128;
+constexpr int kMaxSamples = 512;
+constexpr int kMaxRows = kMaxSamples + 2 * kMaxControlPoints;
 struct Scratch {
-  std::vector<double> homogeneous;  // 5 per control point: w x, w y, w z, w v, w
-  std::vector<Vec3> positions;
-  std::vector<double> speeds;
-  std::vector<double> margins;
-  std::vector<double> acceleration2;  // |a|² per tabulated parameter
-  std::vector<int> peak_rows;         // local maxima of |a| among the tabulated parameters
-  std::vector<double> peak_estimates;
-  void reserve(std::size_t control_points, std::size_t samples, std::size_t rows) {
-    if (homogeneous.size() < 5 * control_points) homogeneous.resize(5 * control_points);
-    if (acceleration2.size() < rows) {
-      acceleration2.resize(rows);
-      peak_rows.resize(rows);
-      peak_estimates.resize(rows);
-    }
-    if (positions.size() < samples) {
-      positions.resize(samples);
-      speeds.resize(samples);
-      margins.resize(samples);
-    }
-  }
+  double homogeneous[5 * kMaxControlPoints];  // w x, w y, w z, w v, w per control point
+  Vec3 positions[kMaxSamples];
+  double speeds[kMaxSamples];
+  double margins[kMaxSamples];
+  double acceleration2[kMaxRows];  // |a|² per tabulated parameter
+  int peak_rows[kMaxRows];         // local maxima of |a| among the tabulated parameters
+  double peak_estimates[kMaxRows];
 };
 
-Scratch& scratch() {
-  thread_local Scratch s;
-  return s;
+// The curve at every tabulated row, with the degree known at compile time so that the small products unroll.
+template <int P>
+inline __attribute__((always_inline)) double tabulate(const BasisTable& table, const double* H, int N, Scratch& s) {
+  const int M = table.size();
+  double max_acc2 = 0.0;
+  for (int j = 0, next_sample = 0; j < M; ++j) {
+    const double* N0 = table.values(j);
+    const double* h = H + 5 * table.firstIndex(j);
+    // A[d] = Σ_k N^(d)_k (w P, w)_k: a 4-wide part (x, y, z, v), in vector registers, and the weight.
+    typedef double v4 __attribute__((vector_size(32)));
+    v4 X0 = {0, 0, 0, 0}, X1 = X0, X2 = X0;
+    double W0 = 0, W1 = 0, W2 = 0;
+    for (int k = 0; k <= P; ++k) {
+      const double* hk = h + 5 * k;
+      v4 hv;
+      std::memcpy(&hv, hk, sizeof hv);
+      const double b0 = N0[k], b1 = N0[(P + 1) + k], b2 = N0[2 * (P + 1) + k];
+      X0 += b0 * hv;
+      X1 += b1 * hv;
+      X2 += b2 * hv;
+      W0 += b0 * hk[4];
+      W1 += b1 * hk[4];
+      W2 += b2 * hk[4];
+    }
+    double A[3][5];
+    for (int c = 0; c < 4; ++c) {
+      A[0][c] = X0[c];
+      A[1][c] = X1[c];
+      A[2][c] = X2[c];
+    }
+    A[0][4] = W0;
+    A[1][4] = W1;
+    A[2][4] = W2;
+    const double inv_w = 1.0 / A[0][4];
+    double C[4], D1[4], D2[4];
+    for (int c = 0; c < 4; ++c) {
+      C[c] = A[0][c] * inv_w;
+      D1[c] = (A[1][c] - A[1][4] * C[c]) * inv_w;
+      D2[c] = (A[2][c] - 2.0 * A[1][4] * D1[c] - A[2][4] * C[c]) * inv_w;
+    }
+    const double acc2 =
+        pathAcceleration(Vec3(D1[0], D1[1], D1[2]), Vec3(D2[0], D2[1], D2[2]), C[3], D1[3]).squaredNorm();
+    s.acceleration2[j] = acc2;
+    max_acc2 = std::max(max_acc2, acc2);
+    if (next_sample < N && table.sampleRow(next_sample) == j) {
+      s.positions[next_sample] = Vec3(C[0], C[1], C[2]);
+      s.speeds[next_sample] = C[3];
+      ++next_sample;
+    }
+  }
+  return max_acc2;
+}
+
+// Compiled twice, for x86-64-v3 (AVX2, FMA) and for the baseline, and chosen at load time by the CPU.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+#endif
+double tabulateAnyDegree(int p, const BasisTable& table, const double* H, int N, Scratch& s) {
+  switch (p) {
+    case 2: return tabulate<2>(table, H, N, s);
+    case 3: return tabulate<3>(table, H, N, s);
+    case 4: return tabulate<4>(table, H, N, s);
+    default: return tabulate<5>(table, H, N, s);
+  }
 }
 
 void validatePoint(const Waypoint& w, const char* name, const Environment& env, const VehicleLimits& limits) {
@@ -68,7 +121,10 @@ TrajectoryEvaluator::TrajectoryEvaluator(TrajectoryProblemDefinition definition)
   require(def_.interior_points >= 1, "interior_points", def_.interior_points, "need at least one");
   require(def_.degree < def_.interior_points + 2, "degree", def_.degree,
           "must be below the number of control points (" + std::to_string(def_.interior_points + 2) + ")");
-  require(def_.samples >= 2, "samples", def_.samples, "need at least 2 samples");
+  require(def_.samples >= 2 && def_.samples <= kMaxSamples, "samples", def_.samples,
+          "must be between 2 and " + std::to_string(kMaxSamples));
+  require(def_.interior_points + 2 <= kMaxControlPoints, "interior_points", def_.interior_points,
+          "at most " + std::to_string(kMaxControlPoints - 2) + " (raise node_spacing)");
   const auto& L = def_.limits;
   require(std::isfinite(L.max_speed) && L.max_speed > 0, "max_speed", L.max_speed, "must be positive");
   require(std::isfinite(L.max_acceleration) && L.max_acceleration > 0, "max_acceleration", L.max_acceleration,
@@ -111,9 +167,8 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
   const int n = layout_.controlPointCount();
   const int N = def_.samples;
   const int M = table_->size();  // samples and interior knots, sorted
-  Scratch& s = scratch();
-  s.reserve(n, N, M);
-  double* H = s.homogeneous.data();
+  Scratch s;
+  double* H = s.homogeneous;
 
   // Decode into homogeneous coordinates (w P, w).
   detail::toHomogeneous({def_.start.position, def_.start.speed, z[layout_.startWeightIndex()]}, H);
@@ -126,24 +181,11 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
   // Curve, speed and acceleration at every tabulated parameter: the N samples and the interior knots, in
   // increasing order.
   TrajectoryEvaluation out;
-  double max_acc2 = 0.0;
-  for (int j = 0, next_sample = 0; j < M; ++j) {
-    Vec3 position, acceleration;
-    double speed;
-    detail::evaluateTabulated(*table_, j, H, position, speed, acceleration);
-    const double acc2 = acceleration.squaredNorm();
-    s.acceleration2[j] = acc2;
-    max_acc2 = std::max(max_acc2, acc2);
-    if (next_sample < N && table_->sampleRow(next_sample) == j) {
-      s.positions[next_sample] = position;
-      s.speeds[next_sample] = speed;
-      ++next_sample;
-    }
-  }
+  double max_acc2 = tabulateAnyDegree(p, *table_, H, N, s);
   // Peaks of |a| between the tabulated parameters. Each local maximum is first estimated by the parabola
   // through it and its neighbours; the peaks that can decide the maximum (estimate within kTopPeakFraction of
-  // the largest estimate, or near a_max) are then found by a golden-section search between the neighbours,
-  // so that the constraint agrees with a dense check.
+  // the largest estimate, or near a_max) are then located by successive parabolic interpolation between the
+  // neighbours, so that the constraint agrees with a dense check.
   const double a_max = def_.limits.max_acceleration;
   double top_estimate = std::sqrt(max_acc2);
   int peaks = 0;
@@ -170,26 +212,27 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
   for (int k = 0; k < peaks; ++k) {
     if (s.peak_estimates[k] < refine_above) continue;
     const int j = s.peak_rows[k];
-    double lo = table_->parameter(j - 1), hi = table_->parameter(j + 1);
-    constexpr double golden = 0.6180339887498949;
-    double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
-    double g1 = acc2_at(x1), g2 = acc2_at(x2);
-    for (int it = 0; it < kGoldenSteps; ++it) {
-      if (g1 > g2) {
-        hi = x2;
-        x2 = x1;
-        g2 = g1;
-        x1 = hi - golden * (hi - lo);
-        g1 = acc2_at(x1);
+    // Successive parabolic interpolation on |a|, bracketed by the neighbouring rows.
+    double u[3] = {table_->parameter(j - 1), table_->parameter(j), table_->parameter(j + 1)};
+    double f[3] = {std::sqrt(s.acceleration2[j - 1]), std::sqrt(s.acceleration2[j]), std::sqrt(s.acceleration2[j + 1])};
+    for (int it = 0; it < kParabolicSteps; ++it) {
+      const double d01 = (f[1] - f[0]) / (u[1] - u[0]), d12 = (f[2] - f[1]) / (u[2] - u[1]);
+      const double curvature = (d12 - d01) / (u[2] - u[0]);
+      double v = curvature < 0.0 ? 0.5 * (u[0] + u[1]) - d01 / (2.0 * curvature) : 0.5 * (u[0] + u[2]);
+      // Keep the trial strictly inside the bracket and away from the middle point.
+      const double guard = 1e-3 * (u[2] - u[0]);
+      v = std::clamp(v, u[0] + guard, u[2] - guard);
+      if (std::abs(v - u[1]) < guard) v = (u[1] - u[0] > u[2] - u[1]) ? u[1] - guard : u[1] + guard;
+      const double fv = std::sqrt(acc2_at(v));
+      if (v < u[1]) {
+        if (fv >= f[1]) { u[2] = u[1]; f[2] = f[1]; u[1] = v; f[1] = fv; }
+        else { u[0] = v; f[0] = fv; }
       } else {
-        lo = x1;
-        x1 = x2;
-        g1 = g2;
-        x2 = lo + golden * (hi - lo);
-        g2 = acc2_at(x2);
+        if (fv >= f[1]) { u[0] = u[1]; f[0] = f[1]; u[1] = v; f[1] = fv; }
+        else { u[2] = v; f[2] = fv; }
       }
     }
-    max_acc2 = std::max(max_acc2, std::max(g1, g2));
+    max_acc2 = std::max(max_acc2, f[1] * f[1]);
   }
   out.max_acceleration = std::sqrt(max_acc2);
   out.acceleration_violation =
