@@ -20,7 +20,7 @@ constexpr double kRopeTolerance = 1e-3;
 /// Safety cap on rope passes per level; in practice the rope converges in a handful.
 constexpr int kMaxRopePasses = 200;
 /// Refinement levels halve the subdivision step down to node_spacing / kRefinement.
-constexpr double kRefinement = 16.0;
+constexpr double kRefinement = 8.0;
 /// On refinement levels a node looks for shortcuts at most this many (current) steps ahead.
 constexpr double kWindowSteps = 8.0;
 /// A resampled node closer than this fraction of the spacing to a kept rope corner is dropped if the edge
