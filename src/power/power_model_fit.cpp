@@ -260,7 +260,8 @@ std::vector<SpeedGroup> groupBySpeed(const std::vector<SteadyFlight>& flights, d
   for (auto& g : groups) {
     double sum = 0.0;
     for (const auto& f : g.flights) sum += f.speed();
-    g.speed = sum / static_cast<double>(g.flights.size());
+    // Rounded to the µm/s, so that flights commanded at 6 m/s give a group at 6, not 5.999999999999999.
+    g.speed = std::round(sum / static_cast<double>(g.flights.size()) * 1e6) / 1e6;
   }
   return groups;
 }

@@ -73,7 +73,7 @@ QuadricFit fitQuadric(const std::vector<SteadyFlight>& flights, const QuadricFit
 
 /// Steady flights at one cruise speed.
 struct SpeedGroup {
-  double speed = 0.0;  ///< Mean speed of the group, m/s.
+  double speed = 0.0;  ///< Mean speed of the group, m/s, rounded to 1e-6.
   std::vector<SteadyFlight> flights;
 };
 
