@@ -1,0 +1,406 @@
+// runNsga2, nonDominatedRanks and paretoFront: settings validation, determinism (seeds, threads), observer
+// and deadline, brute-force oracles for the sorting, and constrained problems with known fronts.
+
+#include "arena/optimize/nsga2.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "arena/core/error.hpp"
+#include "arena/optimize/pagmo_bridge.hpp"
+#include "test_problems.hpp"
+
+namespace {
+
+using arena::ConstraintHandling;
+using arena::Individual;
+using arena::InvalidInput;
+using arena::Nsga2Settings;
+using arena::runNsga2;
+namespace t = arena::testing;
+
+/// Expects runNsga2 to throw InvalidInput whose message contains `field`.
+void expectInvalid(const arena::MultiObjectiveProblem& problem, const Nsga2Settings& settings,
+                   const std::string& field, const std::vector<std::vector<double>>& initial = {}) {
+  try {
+    runNsga2(problem, initial, settings);
+    ADD_FAILURE() << "no InvalidInput for " << field;
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+  }
+}
+
+Nsga2Settings small(int population = 20, int generations = 30, std::uint64_t seed = 1) {
+  Nsga2Settings settings;
+  settings.population = population;
+  settings.generations = generations;
+  settings.seed = seed;
+  return settings;
+}
+
+double frontHypervolume(const std::vector<Individual>& population, const std::vector<double>& reference) {
+  std::vector<std::vector<double>> points;
+  for (const std::size_t i : arena::paretoFront(population)) points.push_back(population[i].objectives);
+  return arena::hypervolume(points, reference);
+}
+
+std::size_t feasibleCount(const std::vector<Individual>& population) {
+  return static_cast<std::size_t>(
+      std::count_if(population.begin(), population.end(), [](const Individual& i) { return i.feasible(); }));
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Settings
+
+TEST(Nsga2Settings, PopulationFollowsPagmosRule) {
+  const t::Zdt zdt(1, 5);
+  for (const int population : {-4, 0, 1, 4, 6, 10, 41}) expectInvalid(zdt, small(population, 1), "population");
+  for (const int population : {8, 12, 40}) EXPECT_NO_THROW(runNsga2(zdt, {}, small(population, 1)));
+}
+
+TEST(Nsga2Settings, OperatorParametersInPagmosRanges) {
+  const t::Zdt zdt(1, 5);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto with = [](std::function<void(Nsga2Settings&)> change) {
+    Nsga2Settings s = small(8, 1);
+    change(s);
+    return s;
+  };
+  for (const double v : {-0.1, 1.0, nan}) expectInvalid(zdt, with([&](auto& s) { s.crossover_probability = v; }), "crossover_probability");
+  for (const double v : {0.5, 100.5, nan}) expectInvalid(zdt, with([&](auto& s) { s.crossover_distribution = v; }), "crossover_distribution");
+  for (const double v : {-0.01, 1.01, nan}) expectInvalid(zdt, with([&](auto& s) { s.mutation_probability = v; }), "mutation_probability");
+  for (const double v : {0.99, 101.0, nan}) expectInvalid(zdt, with([&](auto& s) { s.mutation_distribution = v; }), "mutation_distribution");
+  expectInvalid(zdt, with([](auto& s) { s.generations = -1; }), "generations");
+  expectInvalid(zdt, with([](auto& s) { s.threads = 0; }), "threads");
+  for (const double v : {-1.0, nan}) expectInvalid(zdt, with([&](auto& s) { s.time_limit_s = v; }), "time_limit_s");
+  // The accepted extremes.
+  EXPECT_NO_THROW(runNsga2(zdt, {}, with([](auto& s) {
+    s.crossover_probability = 0.0;
+    s.crossover_distribution = 1.0;
+    s.mutation_probability = 1.0;
+    s.mutation_distribution = 100.0;
+  })));
+}
+
+TEST(Nsga2Settings, InitialIndividualsAndProblemAreChecked) {
+  const t::Zdt zdt(1, 3);
+  expectInvalid(zdt, small(8, 1), "initial size", std::vector<std::vector<double>>(9, {0.5, 0.5, 0.5}));
+  expectInvalid(zdt, small(8, 1), "initial[1] size", {{0.5, 0.5, 0.5}, {0.5, 0.5}});
+  expectInvalid(zdt, small(8, 1), "initial[0][2]", {{0.5, 0.5, std::nan("")}});
+
+  struct BadBounds : t::Zdt {
+    BadBounds(std::vector<double> lower, std::vector<double> upper) : t::Zdt(1, 3) {
+      lower_ = std::move(lower);
+      upper_ = std::move(upper);
+    }
+  };
+  expectInvalid(BadBounds({0, 1, 0}, {1, 0.5, 1}), small(8, 1), "problem bounds[1]");
+  expectInvalid(BadBounds({0, 0, -INFINITY}, {1, 1, 1}), small(8, 1), "problem bounds[2]");
+  expectInvalid(BadBounds({0, 0}, {1, 1, 1}), small(8, 1), "upperBounds size");  // dimension() is 2
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Behaviour
+
+TEST(Nsga2, SameSeedSameRunAndThreadsDoNotChangeIt) {
+  const t::Tnk tnk;
+  const auto a = runNsga2(tnk, {}, small(20, 40, 7));
+  const auto b = runNsga2(tnk, {}, small(20, 40, 7));
+  Nsga2Settings threaded = small(20, 40, 7);
+  threaded.threads = 3;
+  const auto c = runNsga2(tnk, {}, threaded);
+  const auto d = runNsga2(tnk, {}, small(20, 40, 8));
+  ASSERT_EQ(a.population.size(), 20u);
+  for (std::size_t k = 0; k < a.population.size(); ++k) {
+    EXPECT_EQ(a.population[k].x, b.population[k].x);
+    EXPECT_EQ(a.population[k].objectives, b.population[k].objectives);
+    EXPECT_EQ(a.population[k].violation, b.population[k].violation);
+    EXPECT_EQ(a.population[k].x, c.population[k].x);
+    EXPECT_EQ(a.population[k].objectives, c.population[k].objectives);
+  }
+  EXPECT_EQ(a.evaluations, 20u * 41u);
+  EXPECT_EQ(a.generations_run, 40);
+  bool differs = false;
+  for (std::size_t k = 0; k < a.population.size(); ++k) differs |= a.population[k].x != d.population[k].x;
+  EXPECT_TRUE(differs);
+}
+
+TEST(Nsga2, ObserverSeesEveryGenerationAndCanStop) {
+  const t::Zdt zdt(1, 5);
+  std::vector<int> seen;
+  const auto result = runNsga2(zdt, {}, small(12, 10), [&](int generation, const std::vector<Individual>& pop) {
+    seen.push_back(generation);
+    EXPECT_EQ(pop.size(), 12u);
+    return generation < 3;
+  });
+  EXPECT_EQ(seen, (std::vector<int>{1, 2, 3}));
+  EXPECT_TRUE(result.stopped_by_observer);
+  EXPECT_FALSE(result.deadline_reached);
+  EXPECT_EQ(result.generations_run, 3);
+  EXPECT_EQ(result.evaluations, 12u * 4u);
+}
+
+TEST(Nsga2, DeadlineIsCheckedBetweenGenerations) {
+  const t::Zdt zdt(1, 5);
+  Nsga2Settings settings = small(12, 1000);
+  settings.time_limit_s = 1e-12;  // already over once the initial population is evaluated
+  const auto result = runNsga2(zdt, {}, settings);
+  EXPECT_TRUE(result.deadline_reached);
+  EXPECT_EQ(result.generations_run, 0);
+  EXPECT_EQ(result.evaluations, 12u);
+  EXPECT_EQ(result.population.size(), 12u);
+}
+
+TEST(Nsga2, ZeroGenerationsReturnsTheClippedInitialPopulation) {
+  const t::Zdt zdt(1, 3);
+  const auto result = runNsga2(zdt, {{0.5, -3.0, 2.0}, {0.25, 0.5, 0.75}}, small(8, 0));
+  ASSERT_EQ(result.population.size(), 8u);
+  // The first front comes first in the population, but the seeds are among the individuals.
+  auto has = [&](const std::vector<double>& x) {
+    return std::any_of(result.population.begin(), result.population.end(),
+                       [&](const Individual& i) { return i.x == x; });
+  };
+  EXPECT_TRUE(has({0.5, 0.0, 1.0}));
+  EXPECT_TRUE(has({0.25, 0.5, 0.75}));
+  for (const auto& individual : result.population) {
+    for (double v : individual.x) EXPECT_TRUE(v >= 0.0 && v <= 1.0);
+    std::vector<double> f(2);
+    zdt.evaluate(individual.x.data(), f.data());
+    EXPECT_EQ(f, individual.objectives);
+  }
+}
+
+TEST(Nsga2, WithoutCrossoverAndMutationOnlyInitialIndividualsSurvive) {
+  const t::Zdt zdt(1, 4);
+  Nsga2Settings settings = small(16, 20);
+  settings.crossover_probability = 0.0;
+  settings.mutation_probability = 0.0;
+  const auto initial = runNsga2(zdt, {}, small(16, 0)).population;
+  std::vector<std::vector<double>> seeds;
+  for (const auto& i : initial) seeds.push_back(i.x);
+  const auto result = runNsga2(zdt, seeds, settings);
+  for (const auto& individual : result.population)
+    EXPECT_NE(std::find(seeds.begin(), seeds.end(), individual.x), seeds.end());
+  // Elitism: the best f1 (= x1) cannot get worse.
+  auto best = [](const std::vector<Individual>& pop) {
+    double b = INFINITY;
+    for (const auto& i : pop) b = std::min(b, i.objectives[0]);
+    return b;
+  };
+  EXPECT_EQ(best(result.population), best(initial));
+}
+
+TEST(Nsga2, ProblemExceptionsPropagateAndNegativeViolationIsRejected) {
+  struct Throwing : t::Zdt {
+    Throwing() : t::Zdt(1, 4) {}
+    mutable std::atomic<int> calls{0};
+    double evaluate(const double* x, double* f) const override {
+      if (++calls == 30) throw std::runtime_error("evaluation failed");
+      return t::Zdt::evaluate(x, f);
+    }
+  };
+  for (const int threads : {1, 2}) {
+    Throwing problem;
+    Nsga2Settings settings = small(8, 10);
+    settings.threads = threads;
+    EXPECT_THROW(runNsga2(problem, {}, settings), std::runtime_error) << threads << " threads";
+  }
+  struct Negative : t::Zdt {
+    Negative() : t::Zdt(1, 4) {}
+    double evaluate(const double* x, double* f) const override {
+      t::Zdt::evaluate(x, f);
+      return x[0] > 0.5 ? -1.0 : 0.0;
+    }
+  };
+  expectInvalid(Negative(), small(8, 2), "violation");
+}
+
+TEST(Nsga2, NotANumberCountsAsInfinitelyInfeasible) {
+  struct HalfNan : t::Zdt {
+    HalfNan() : t::Zdt(1, 4) {}
+    double evaluate(const double* x, double* f) const override {
+      t::Zdt::evaluate(x, f);
+      if (x[1] > 0.5) f[1] = std::nan("");
+      return 0.0;
+    }
+  };
+  const auto result = runNsga2(HalfNan(), {}, small(16, 30));
+  for (const auto& individual : result.population) {
+    if (std::isnan(individual.objectives[1])) {
+      EXPECT_EQ(individual.violation, INFINITY);
+    } else {
+      EXPECT_EQ(individual.violation, 0.0);
+    }
+  }
+  // Selection moves the population away from the NaN half.
+  EXPECT_EQ(feasibleCount(result.population), 16u);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Sorting against brute force
+
+bool dominatesConstrained(const Individual& a, const Individual& b) {
+  auto violation = [](const Individual& i) {
+    const bool nan = std::isnan(i.violation) ||
+                     std::any_of(i.objectives.begin(), i.objectives.end(), [](double v) { return std::isnan(v); });
+    return nan ? INFINITY : i.violation;
+  };
+  const double va = violation(a), vb = violation(b);
+  if (va <= 0.0 && vb > 0.0) return true;
+  if (va > 0.0 || vb > 0.0) return va > 0.0 && vb > 0.0 && va < vb;
+  bool strictly = false;
+  for (std::size_t m = 0; m < a.objectives.size(); ++m) {
+    if (a.objectives[m] > b.objectives[m]) return false;
+    strictly |= a.objectives[m] < b.objectives[m];
+  }
+  return strictly;
+}
+
+std::vector<int> bruteForceRanks(const std::vector<Individual>& pop) {
+  std::vector<int> rank(pop.size(), -1);
+  for (int front = 0;; ++front) {
+    std::vector<std::size_t> current;
+    for (std::size_t i = 0; i < pop.size(); ++i) {
+      if (rank[i] >= 0) continue;
+      bool dominated = false;
+      for (std::size_t j = 0; j < pop.size() && !dominated; ++j)
+        dominated = rank[j] < 0 && j != i && dominatesConstrained(pop[j], pop[i]);
+      if (!dominated) current.push_back(i);
+    }
+    if (current.empty()) break;
+    for (const std::size_t i : current) rank[i] = front;
+  }
+  return rank;
+}
+
+std::vector<Individual> randomPopulation(std::mt19937_64& random, std::size_t count, std::size_t objectives) {
+  std::uniform_int_distribution<int> value(0, 3), coin(0, 9), x_value(0, 2);
+  std::vector<Individual> pop(count);
+  for (auto& individual : pop) {
+    individual.x = {static_cast<double>(x_value(random)), static_cast<double>(x_value(random))};
+    for (std::size_t m = 0; m < objectives; ++m) individual.objectives.push_back(value(random));
+    const int c = coin(random);
+    individual.violation = c < 7 ? 0.0 : (c == 7 ? 0.5 : (c == 8 ? 1.0 : 2.0));
+    if (coin(random) == 0 && coin(random) < 3) individual.objectives[0] = std::nan("");
+  }
+  return pop;
+}
+
+TEST(NonDominatedRanks, MatchBruteForceWithTiesDuplicatesAndInfeasibles) {
+  std::mt19937_64 random(2024);
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::size_t objectives = 1 + static_cast<std::size_t>(trial % 4);
+    const std::size_t count = 1 + static_cast<std::size_t>(trial % 83);
+    const auto pop = randomPopulation(random, count, objectives);
+    ASSERT_EQ(arena::nonDominatedRanks(pop), bruteForceRanks(pop)) << "trial " << trial;
+  }
+}
+
+TEST(NonDominatedRanks, HandWorkedExample) {
+  // Minimise (f1, f2): A(1, 4) B(2, 2) C(4, 1) non-dominated; D(3, 3) dominated by B; E(3, 3) duplicate of
+  // D; F(5, 5) dominated by D; infeasible G (violation 1) and H (violation 0.5): H before G.
+  std::vector<Individual> pop = {{{}, {1, 4}, 0}, {{}, {2, 2}, 0}, {{}, {4, 1}, 0}, {{}, {3, 3}, 0},
+                                 {{}, {3, 3}, 0}, {{}, {5, 5}, 0}, {{}, {0, 0}, 1}, {{}, {9, 9}, 0.5}};
+  EXPECT_EQ(arena::nonDominatedRanks(pop), (std::vector<int>{0, 0, 0, 1, 1, 2, 4, 3}));
+}
+
+std::vector<std::size_t> bruteForceFront(const std::vector<Individual>& pop) {
+  auto usable = [](const Individual& i) {
+    return i.violation <= 0.0 &&
+           std::none_of(i.objectives.begin(), i.objectives.end(), [](double v) { return std::isnan(v); });
+  };
+  std::vector<std::size_t> front;
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    if (!usable(pop[i])) continue;
+    bool dominated = false;
+    for (std::size_t j = 0; j < pop.size(); ++j)
+      dominated |= usable(pop[j]) && dominatesConstrained(pop[j], pop[i]);
+    bool duplicate = false;
+    for (const std::size_t k : front) duplicate |= pop[k].objectives == pop[i].objectives || pop[k].x == pop[i].x;
+    if (!dominated && !duplicate) front.push_back(i);
+  }
+  return front;
+}
+
+TEST(ParetoFront, MatchesBruteForce) {
+  std::mt19937_64 random(77);
+  for (int trial = 0; trial < 300; ++trial) {
+    const auto pop = randomPopulation(random, 1 + static_cast<std::size_t>(trial % 61), 2 + trial % 2);
+    ASSERT_EQ(arena::paretoFront(pop), bruteForceFront(pop)) << "trial " << trial;
+  }
+}
+
+TEST(ParetoFront, HandWorkedExample) {
+  // Duplicates keep the first; infeasible points never belong to the front even when they dominate.
+  std::vector<Individual> pop = {{{0}, {2, 2}, 0}, {{1}, {1, 4}, 0}, {{2}, {2, 2}, 0}, {{3}, {3, 3}, 0},
+                                 {{4}, {0, 0}, 0.1}, {{1}, {4, 1}, 0}};
+  EXPECT_EQ(arena::paretoFront(pop), (std::vector<std::size_t>{0, 1}));  // x of #5 duplicates #1
+  pop[5].x = {5};
+  EXPECT_EQ(arena::paretoFront(pop), (std::vector<std::size_t>{0, 1, 5}));
+  EXPECT_TRUE(arena::paretoFront({}).empty());
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Constrained problems
+
+TEST(ConstrainedNsga2, TnkFrontReachedWithConstrainedDomination) {
+  // TNK's front is disconnected; now and then a run (ours and pagmo's alike, e.g. seed 2 here) loses its first
+  // segment (hypervolume 0.42 instead of 0.65), hence the median over five seeds.
+  const t::Tnk tnk;
+  const double truth = t::hypervolume2d(t::tnkFront(200001), {1.2, 1.2});
+  EXPECT_NEAR(truth, 0.65506, 1e-4);
+  std::vector<double> volumes;
+  for (const std::uint64_t seed : {1u, 2u, 3u, 4u, 5u}) {
+    const auto result = runNsga2(tnk, {}, small(100, 250, seed));
+    EXPECT_EQ(feasibleCount(result.population), 100u);
+    volumes.push_back(frontHypervolume(result.population, {1.2, 1.2}));
+  }
+  std::sort(volumes.begin(), volumes.end());
+  EXPECT_GT(volumes[2], 0.98 * truth);
+}
+
+TEST(ConstrainedNsga2, FromAnInfeasibleCornerOnlyConstrainedDominationFindsFeasiblePoints) {
+  // Given a population entirely inside TNK's infeasible unit disc (x in [0, 0.5]^2): constrained domination
+  // follows the violation out of it; under the death penalty every individual looks the same and SBX and
+  // polynomial mutation (eta_m = 50) do not leave the corner.
+  const t::Tnk tnk;
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> corner(0.0, 0.5);
+  std::vector<std::vector<double>> initial;
+  for (int k = 0; k < 100; ++k) initial.push_back({corner(random), corner(random)});
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    Nsga2Settings settings = small(100, 250, seed);
+    EXPECT_EQ(feasibleCount(runNsga2(tnk, initial, settings).population), 100u) << "seed " << seed;
+    settings.constraint_handling = ConstraintHandling::death_penalty;
+    EXPECT_EQ(feasibleCount(runNsga2(tnk, initial, settings).population), 0u) << "seed " << seed;
+  }
+}
+
+TEST(ConstrainedNsga2, BandedZdt1FromARandomAllInfeasiblePopulation) {
+  // g(x) <= 1.05 is violated by every random individual (g ~ 5.5); the front is ZDT1's.
+  const t::BandedZdt1 banded;
+  const double truth = 1.21 - 1.0 / 3.0;
+  for (const std::uint64_t seed : {1u, 2u}) {
+    Nsga2Settings settings = small(100, 250, seed);
+    const auto initial = runNsga2(banded, {}, small(100, 0, seed)).population;
+    EXPECT_EQ(feasibleCount(initial), 0u);
+    const auto constrained = runNsga2(banded, {}, settings).population;
+    EXPECT_EQ(feasibleCount(constrained), 100u);
+    EXPECT_GT(frontHypervolume(constrained, {1.1, 1.1}), 0.97 * truth) << "seed " << seed;
+    settings.constraint_handling = ConstraintHandling::death_penalty;
+    const auto penalised = runNsga2(banded, {}, settings).population;
+    EXPECT_EQ(feasibleCount(penalised), 0u);
+    // The result reports true objectives, not the penalty.
+    for (const auto& individual : penalised) EXPECT_LT(individual.objectives[1], 10.0);
+  }
+}
+
+}  // namespace
