@@ -30,16 +30,17 @@ namespace {
 /// runPagmo, so a non-owning pointer to the caller's (immutable, thread-safe) problem is enough.
 struct PagmoProblem {
   const MultiObjectiveProblem* problem = nullptr;  // default-constructible, as pagmo requires
+  double penalty = std::numeric_limits<double>::max();
 
-  /// The objectives; an infeasible (or NaN) evaluation gets every objective = the largest double (death
-  /// penalty), since pagmo's multi-objective algorithms reject declared constraints.
+  /// The objectives; an infeasible (or NaN) evaluation gets every objective = `penalty` (death penalty),
+  /// since pagmo's multi-objective algorithms reject declared constraints.
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
     pagmo::vector_double f(problem->objectiveCount());
     const double violation = problem->evaluate(x.data(), f.data());
     const bool infeasible = !(violation <= 0.0) || std::any_of(f.begin(), f.end(), [](double v) {
       return std::isnan(v);
     });
-    if (infeasible) std::fill(f.begin(), f.end(), std::numeric_limits<double>::max());
+    if (infeasible) std::fill(f.begin(), f.end(), penalty);
     return f;
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
@@ -49,6 +50,18 @@ struct PagmoProblem {
   pagmo::thread_safety get_thread_safety() const { return pagmo::thread_safety::basic; }
   std::string get_name() const { return "arena::MultiObjectiveProblem (death penalty)"; }
 };
+
+/// maco ranks its archive by hypervolume with a reference point 0.1 (or 0.01) above the worst point, which
+/// the largest double swallows (pagmo then throws); 1e14 leaves room for the offset.
+constexpr double kMacoPenalty = 1e14;
+
+/// pagmo's exception messages read "\nfunction: ...\nwhere: ...\nwhat: <reason>\n": keep the reason.
+std::string pagmoReason(const std::string& message) {
+  const auto at = message.find("what: ");
+  std::string reason = at == std::string::npos ? message : message.substr(at + 6);
+  while (!reason.empty() && (reason.back() == '\n' || reason.back() == ' ')) reason.pop_back();
+  return reason;
+}
 
 /// pagmo seeds are 32-bit: fold the 64-bit seed.
 unsigned pagmoSeed(std::uint64_t seed) { return static_cast<unsigned>(seed ^ (seed >> 32)); }
@@ -107,7 +120,8 @@ Nsga2Result runPagmo(const MultiObjectiveProblem& problem, const std::vector<std
   Nsga2Result result;
   try {
     pagmo::algorithm algorithm = makeAlgorithm(settings);
-    pagmo::population population(pagmo::problem(PagmoProblem{&problem}), 0u, pagmoSeed(settings.seed));
+    const double penalty = settings.algorithm == "maco" ? kMacoPenalty : std::numeric_limits<double>::max();
+    pagmo::population population(pagmo::problem(PagmoProblem{&problem, penalty}), 0u, pagmoSeed(settings.seed));
     std::mt19937_64 random(settings.seed);
     pagmo::vector_double x(n);
     for (std::size_t k = 0; k < static_cast<std::size_t>(settings.population); ++k) {
@@ -130,7 +144,7 @@ Nsga2Result runPagmo(const MultiObjectiveProblem& problem, const std::vector<std
     throw;
   } catch (const std::logic_error& e) {
     throw InvalidInput("pagmo " + settings.algorithm + " (population = " + std::to_string(settings.population) +
-                       ", generations = " + std::to_string(settings.generations) + "): " + e.what());
+                       ", generations = " + std::to_string(settings.generations) + "): " + pagmoReason(e.what()));
   }
   return result;
 }
@@ -158,7 +172,7 @@ double hypervolume(const std::vector<std::vector<double>>& points, const std::ve
     pagmo::hypervolume hv(dominating, true);
     return hv.compute(reference);
   } catch (const std::logic_error& e) {
-    throw InvalidInput(std::string("pagmo hypervolume: ") + e.what());
+    throw InvalidInput("pagmo hypervolume: " + pagmoReason(e.what()));
   }
 }
 

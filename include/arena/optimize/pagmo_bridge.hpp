@@ -9,14 +9,17 @@
 
 namespace arena {
 
-/// One of pagmo's multi-objective algorithms: "nsga2", "moead", "nspso", "maco".
+/// One of pagmo's multi-objective algorithms: "nsga2" (with the operator parameters below), "moead" ("low
+/// discrepancy" weights, Tchebycheff decomposition, neighbourhood min(20, population - 1)), "nspso" and "maco"
+/// (archive size min(63, population)); the other parameters are pagmo's defaults (docs/optimizer.md).
 struct PagmoSettings {
   std::string algorithm = "nsga2";
   int generations = 1000;
   int population = 40;
   std::uint64_t seed = 1;
   /// pagmo's nsga2 rejects declared constraints, so the problem is given to pagmo as unconstrained with a
-  /// death penalty: an infeasible individual gets every objective = the largest double (the authors' choice).
+  /// death penalty: an infeasible individual gets every objective = the largest double (the authors' choice;
+  /// 1e14 for maco, whose hypervolume reference point must lie above every point).
   double crossover_probability = 0.95, crossover_distribution = 10.0;
   double mutation_probability = 0.01, mutation_distribution = 50.0;
 };
