@@ -125,6 +125,45 @@ TEST(DistanceField, NodeValuesAreExact) {
   }
 }
 
+TEST(DistanceField, UnknownSpaceAsObstacleIsExactToo) {
+  // Everything unknown is occupied: a few known-free pockets inside a solid block.
+  VoxelMap map;
+  map.resolution = 1.0;
+  for (int i = -2; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j) map.known_free.emplace_back(i, j, 0);
+  map.known_free.emplace_back(3, 3, 3);
+  map.occupied.emplace_back(0, 0, 0);  // occupied wins over free
+  const Box3 region{Vec3(-3.5, -3.5, -3.5), Vec3(3.5, 3.5, 3.5)};
+  const OccupancyGrid grid(map, region, UnknownSpace::occupied);
+  std::vector<Index3> occupied;
+  const Index3 lo = grid.minIndex();
+  const Index3 hi = lo + grid.dims() - Index3::Ones();
+  for (int c = lo.z(); c <= hi.z(); ++c)
+    for (int b = lo.y(); b <= hi.y(); ++b)
+      for (int a = lo.x(); a <= hi.x(); ++a)
+        if (grid.occupied(Index3(a, b, c))) occupied.emplace_back(a, b, c);
+  ASSERT_EQ(occupied.size(), 8u * 8u * 8u - 12u);  // voxels -4..3 per axis; 13 known free, one of them occupied
+  const DistanceField field(grid, region, 0.5, 3.0);
+  int free_nodes = 0;
+  for (int l = 0; l < field.dims().z(); ++l)
+    for (int j = 0; j < field.dims().y(); ++j)
+      for (int i = 0; i < field.dims().x(); ++i) {
+        const Vec3 p = field.region().min + field.resolution() * Vec3(i, j, l);
+        const double exact = testing::bruteDistance(p, occupied, 1.0, lo, hi);
+        if (exact > 0.0) {
+          ASSERT_NEAR(field.node(i, j, l), std::min(exact, 3.0), 1e-5) << p.transpose();
+          ++free_nodes;
+        } else {
+          ASSERT_LE(field.node(i, j, l), 0.0f);
+        }
+      }
+  // Free nodes: the voxel centres (1 + 1 per pocket voxel) and the interior face/edge nodes between free voxels.
+  EXPECT_GT(free_nodes, 10);
+  // The node (-2.5, -2.5, 2.5) is deep in the solid: its nearest non-interior node is the corner (-2, -1, 1) of the
+  // free voxel (-2, -1, 0), at sqrt(0.5^2 + 1.5^2 + 1.5^2).
+  EXPECT_NEAR(field.node(2, 2, 12), -std::sqrt(4.75), 1e-6);
+}
+
 TEST(DistanceField, TrilinearErrorAndLowerBoundAreRigorous) {
   // Claim: the exact distance d is 1-Lipschitz, so is min(d, max_distance); trilinear weights w_c are convex and
   // sum_c w_c |p - c|^2 = sum over axes of t (1 - t) h^2 <= 3 h^2 / 4, hence in a cell whose 8 node values are

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <random>
 #include <set>
 #include <string>
 #include <tuple>
@@ -200,6 +201,43 @@ TEST_F(OctomapIo, HeaderLiesAboutTheNodeCount) {
   const std::string path = scratch("wrong_size.bt");
   writeAll(path, bytes);
   expectRejected(path, "the header announces 12 nodes");
+}
+
+TEST_F(OctomapIo, CorruptedCopiesNeverCrash) {
+  // Seeded random damage to the tree data of map_test_3 (flipped bytes, garbage tails, cuts): every copy either
+  // loads or is rejected with InvalidInput naming the file. Under the sanitizer build this also checks that no
+  // damaged input reaches undefined behaviour in Octomap's readers.
+  const std::string bytes = readAll(kMap);
+  const std::size_t data = bytes.find("data\n") + 5;
+  ASSERT_GT(bytes.size(), data + 100);
+  std::mt19937_64 rng(8128);
+  std::uniform_int_distribution<std::size_t> where(data, bytes.size() - 1);
+  std::uniform_int_distribution<int> byte(0, 255);
+  int rejected = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::string damaged = bytes;
+    switch (trial % 3) {
+      case 0:  // a few flipped bytes
+        for (int n = 0; n < 1 + trial % 5; ++n) damaged[where(rng)] = static_cast<char>(byte(rng));
+        break;
+      case 1:  // garbage from some point on
+        for (std::size_t i = where(rng); i < damaged.size(); ++i) damaged[i] = static_cast<char>(byte(rng));
+        break;
+      default:  // cut and padded with garbage
+        damaged.resize(where(rng));
+        for (int n = 0; n < 64; ++n) damaged.push_back(static_cast<char>(byte(rng)));
+    }
+    const std::string path = scratch("damaged_" + std::to_string(trial) + ".bt");
+    writeAll(path, damaged);
+    try {
+      const VoxelMap map = loadOctomap(path);
+      EXPECT_FALSE(map.occupied.empty());
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      ++rejected;
+    }
+  }
+  EXPECT_GT(rejected, 30);
 }
 
 TEST_F(OctomapIo, OtherTreeTypeIsRejected) {
