@@ -77,9 +77,11 @@ Axis makeAxis(const Range& data, const std::optional<std::pair<double, double>>&
     lo -= pad;
     hi += pad;
   } else {
+    // Pad a little so that markers do not sit on the frame, but never across zero (a time or a speed
+    // axis starting at 0 stays at 0).
     const double pad = (hi - lo) * 0.03;
-    lo -= pad;
-    hi += pad;
+    lo = lo >= 0.0 ? std::max(0.0, lo - pad) : lo - pad;
+    hi = hi <= 0.0 ? std::min(0.0, hi + pad) : hi + pad;
   }
   axis.ticks = niceTicks(lo, hi);
   axis.lo = axis.ticks.front();
@@ -300,7 +302,8 @@ std::string Plot::svg() const {
 
   std::size_t longest_label = 0;
   for (const auto& e : legend) longest_label = std::max(longest_label, e.label.size());
-  const double legend_width = legend.empty() ? 0.0 : std::min(260.0, 40.0 + 6.6 * double(longest_label));
+  const double legend_width =
+      legend.empty() ? 0.0 : std::min(0.45 * width, 40.0 + 6.8 * double(longest_label));
   const double colorbar_width = has_colorbar ? 90.0 : 0.0;
   const double left = 74, top = title.empty() ? 18 : 40, bottom = 54;
   const double right = 18 + legend_width + colorbar_width;
