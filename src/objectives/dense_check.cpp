@@ -22,38 +22,44 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
           trajectory.curve().lastParameter(), "the dense check expects a knot vector on [0, 1]");
   std::vector<double> H(5 * n);
   for (int i = 0; i < n; ++i) detail::toHomogeneous(points[i], &H[5 * i]);
-  // The curve's own knots (not necessarily uniform) for exactness with any NURBS definition.
-  const BasisTable table = [&] {
-    std::vector<double> u(samples);
-    for (int j = 0; j < samples; ++j) u[j] = static_cast<double>(j) / (samples - 1);
-    u.back() = 1.0;
-    const auto& knots = trajectory.curve().knots();
-    for (std::size_t i = p + 1; i + p + 1 < knots.size(); ++i)
-      if (knots[i] != knots[i - 1]) u.push_back(knots[i]);
-    return BasisTable(trajectory.curve().knots(), p, std::move(u));
-  }();
+  // Rows: `samples` uniform parameters and the curve's own distinct interior knots, in increasing order.
+  const auto& knots = trajectory.curve().knots();
+  std::vector<double> u(samples);
+  for (int j = 0; j < samples; ++j) u[j] = static_cast<double>(j) / (samples - 1);
+  u.back() = 1.0;
+  for (std::size_t i = p + 1; i + p + 1 < knots.size(); ++i)
+    if (knots[i] != knots[i - 1]) u.push_back(knots[i]);
+  std::sort(u.begin(), u.end());
+  u.erase(std::unique(u.begin(), u.end()), u.end());
+  const int rows = static_cast<int>(u.size());
+  const BasisTable table(knots, p, u);
 
   const DistanceField& field = env.field();
   const double r = env.robotRadius();
   const double err = field.resolution() * (std::sqrt(3.0) / 2.0);
-  std::vector<Vec3> pos(samples);
-  std::vector<double> speed(samples), trilinear(samples), margin(samples);
+  std::vector<Vec3> pos(rows);
+  std::vector<double> speed(rows), trilinear(rows), margin(rows), acc2(rows), g(rows), sigma2(rows);
   TrajectoryMetrics m;
   m.within_bounds = true;
-  double max_acc = 0.0;
-  for (int j = 0; j < table.size(); ++j) {
+  for (int j = 0; j < rows; ++j) {
     Vec3 x, a;
     double v;
-    detail::evaluateTabulated(table, j, H.data(), x, v, a);
-    max_acc = std::max(max_acc, a.norm());
-    if (j >= samples) continue;
+    detail::evaluateTabulated(table, j, H.data(), x, v, a, &g[j], &sigma2[j]);
+    acc2[j] = a.squaredNorm();
     pos[j] = x;
     speed[j] = v;
     m.max_speed_mps = std::max(m.max_speed_mps, v);
     m.within_bounds = m.within_bounds && env.bounds().contains(x);
     trilinear[j] = field.distance(x);
   }
-  m.max_accel_mps2 = max_acc;
+  detail::AccelerationRows accel_rows;
+  accel_rows.count = rows;
+  accel_rows.u = u.data();
+  accel_rows.acc2 = acc2.data();
+  accel_rows.g = g.data();
+  accel_rows.sigma2 = sigma2.data();
+  m.max_accel_mps2 = std::sqrt(detail::refineAccelerationMaximum(knots, n, p, H.data(), accel_rows, limits.max_acceleration));
+  samples = rows;
 
   double min_trilinear = std::numeric_limits<double>::infinity(), sum = 0.0;
   for (int j = 0; j < samples; ++j) {
@@ -81,7 +87,6 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
 
   bool free = true;
   for (int j = 0; j < samples && free; ++j) free = margin[j] >= 0.0;
-  const auto& knots = trajectory.curve().knots();
   const auto point = [&](double u) { return detail::evaluatePosition(knots, n, p, H.data(), u); };
   const auto margin_at = [&](const Vec3& x) {
     double c = field.lowerBound(x) - r;

@@ -15,25 +15,20 @@
 namespace arena {
 namespace {
 
-// A local maximum of |a| above this fraction of a_max is refined between its neighbours.
-constexpr double kRefineFraction = 0.7;
-// Peaks whose estimate is within this fraction of the largest are refined too (they may hold the maximum).
-constexpr double kTopPeakFraction = 0.85;
-constexpr int kParabolicSteps = 4;
 
 // Scratch on the stack, so that evaluate() neither allocates nor touches thread-local storage. The
 // constructor checks the problem fits.
 constexpr int kMaxControlPoints = 128;
 constexpr int kMaxSamples = 512;
-constexpr int kMaxRows = kMaxSamples + 2 * kMaxControlPoints;
+constexpr int kMaxRows = 2 * kMaxSamples + 2 * kMaxControlPoints;
 struct Scratch {
   double homogeneous[5 * kMaxControlPoints];  // w x, w y, w z, w v, w per control point
   Vec3 positions[kMaxSamples];
   double speeds[kMaxSamples];
   double margins[kMaxSamples];
-  double acceleration2[kMaxRows];  // |a|² per tabulated parameter
-  int peak_rows[kMaxRows];         // local maxima of |a| among the tabulated parameters
-  double peak_estimates[kMaxRows];
+  double acceleration2[kMaxRows];  // per tabulated parameter: |a|², P'·P'', |P'|²
+  double tangent_dot[kMaxRows];
+  double tangent2[kMaxRows];
 };
 
 // The curve at every tabulated row, with the degree known at compile time so that the small products unroll.
@@ -76,9 +71,11 @@ inline __attribute__((always_inline)) double tabulate(const BasisTable& table, c
       D1[c] = (A[1][c] - A[1][4] * C[c]) * inv_w;
       D2[c] = (A[2][c] - 2.0 * A[1][4] * D1[c] - A[2][4] * C[c]) * inv_w;
     }
-    const double acc2 =
-        pathAcceleration(Vec3(D1[0], D1[1], D1[2]), Vec3(D2[0], D2[1], D2[2]), C[3], D1[3]).squaredNorm();
+    const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]);
+    const double acc2 = pathAcceleration(dP, ddP, C[3], D1[3]).squaredNorm();
     s.acceleration2[j] = acc2;
+    s.tangent_dot[j] = dP.dot(ddP);
+    s.tangent2[j] = dP.squaredNorm();
     max_acc2 = std::max(max_acc2, acc2);
     if (next_sample < N && table.sampleRow(next_sample) == j) {
       s.positions[next_sample] = Vec3(C[0], C[1], C[2]);
@@ -182,58 +179,15 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
   // increasing order.
   TrajectoryEvaluation out;
   double max_acc2 = tabulateAnyDegree(p, *table_, H, N, s);
-  // Peaks of |a| between the tabulated parameters. Each local maximum is first estimated by the parabola
-  // through it and its neighbours; the peaks that can decide the maximum (estimate within kTopPeakFraction of
-  // the largest estimate, or near a_max) are then located by successive parabolic interpolation between the
-  // neighbours, so that the constraint agrees with a dense check.
-  const double a_max = def_.limits.max_acceleration;
-  double top_estimate = std::sqrt(max_acc2);
-  int peaks = 0;
-  for (int j = 1; j + 1 < M; ++j) {
-    const double a2 = s.acceleration2[j];
-    if (s.acceleration2[j - 1] > a2 || s.acceleration2[j + 1] > a2) continue;
-    const double u0 = table_->parameter(j - 1), u1 = table_->parameter(j), u2 = table_->parameter(j + 1);
-    const double f0 = std::sqrt(s.acceleration2[j - 1]), f1 = std::sqrt(a2), f2 = std::sqrt(s.acceleration2[j + 1]);
-    // Vertex of the interpolating parabola (divided differences).
-    const double d01 = (f1 - f0) / (u1 - u0), d12 = (f2 - f1) / (u2 - u1), curvature = (d12 - d01) / (u2 - u0);
-    double estimate = f1;
-    if (curvature < 0.0) {
-      const double vertex = 0.5 * (u0 + u1) - d01 / (2.0 * curvature);
-      if (vertex > u0 && vertex < u2)
-        estimate = std::max(f1, f1 + d01 * (vertex - u1) + curvature * (vertex - u0) * (vertex - u1));
-    }
-    s.peak_rows[peaks] = j;
-    s.peak_estimates[peaks++] = estimate;
-    top_estimate = std::max(top_estimate, estimate);
-  }
-  const double refine_above = std::min(kTopPeakFraction * top_estimate, kRefineFraction * a_max);
-  const std::vector<double>& knots = table_->knots();
-  const auto acc2_at = [&](double u) { return detail::evaluateAcceleration(knots, n, p, H, u).squaredNorm(); };
-  for (int k = 0; k < peaks; ++k) {
-    if (s.peak_estimates[k] < refine_above) continue;
-    const int j = s.peak_rows[k];
-    // Successive parabolic interpolation on |a|, bracketed by the neighbouring rows.
-    double u[3] = {table_->parameter(j - 1), table_->parameter(j), table_->parameter(j + 1)};
-    double f[3] = {std::sqrt(s.acceleration2[j - 1]), std::sqrt(s.acceleration2[j]), std::sqrt(s.acceleration2[j + 1])};
-    for (int it = 0; it < kParabolicSteps; ++it) {
-      const double d01 = (f[1] - f[0]) / (u[1] - u[0]), d12 = (f[2] - f[1]) / (u[2] - u[1]);
-      const double curvature = (d12 - d01) / (u[2] - u[0]);
-      double v = curvature < 0.0 ? 0.5 * (u[0] + u[1]) - d01 / (2.0 * curvature) : 0.5 * (u[0] + u[2]);
-      // Keep the trial strictly inside the bracket and away from the middle point.
-      const double guard = 1e-3 * (u[2] - u[0]);
-      v = std::clamp(v, u[0] + guard, u[2] - guard);
-      if (std::abs(v - u[1]) < guard) v = (u[1] - u[0] > u[2] - u[1]) ? u[1] - guard : u[1] + guard;
-      const double fv = std::sqrt(acc2_at(v));
-      if (v < u[1]) {
-        if (fv >= f[1]) { u[2] = u[1]; f[2] = f[1]; u[1] = v; f[1] = fv; }
-        else { u[0] = v; f[0] = fv; }
-      } else {
-        if (fv >= f[1]) { u[0] = u[1]; f[0] = f[1]; u[1] = v; f[1] = fv; }
-        else { u[2] = v; f[2] = fv; }
-      }
-    }
-    max_acc2 = std::max(max_acc2, f[1] * f[1]);
-  }
+  // Where the rows can miss the maximum (peaks between rows, near-cusps): see refineAccelerationMaximum.
+  detail::AccelerationRows rows;
+  rows.count = M;
+  rows.u = table_->parameters().data();
+  rows.acc2 = s.acceleration2;
+  rows.g = s.tangent_dot;
+  rows.sigma2 = s.tangent2;
+  max_acc2 = std::max(max_acc2, detail::refineAccelerationMaximum(table_->knots(), n, p, H, rows,
+                                                                   def_.limits.max_acceleration));
   out.max_acceleration = std::sqrt(max_acc2);
   out.acceleration_violation =
       std::max(0.0, out.max_acceleration - def_.limits.max_acceleration) / def_.limits.max_acceleration;

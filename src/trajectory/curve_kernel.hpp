@@ -3,6 +3,8 @@
 // w v, w), at tabulated parameters (BasisTable) or at any parameter. Shared by the evaluator and the dense
 // check so that both compute exactly the same curve.
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "arena/core/geometry.hpp"
@@ -15,7 +17,7 @@ namespace arena::detail {
 
 /// Position, speed and path acceleration at tabulated parameter j (A4.2 for the rational derivatives).
 inline void evaluateTabulated(const BasisTable& table, int j, const double* H, Vec3& position, double& speed,
-                              Vec3& acceleration, Vec3* tangent = nullptr) {
+                              Vec3& acceleration, double* g = nullptr, double* sigma2 = nullptr) {
   const int stride = table.degree() + 1;
   const double* N0 = table.values(j);
   const double* N1 = N0 + stride;
@@ -40,11 +42,14 @@ inline void evaluateTabulated(const BasisTable& table, int j, const double* H, V
   speed = C[3];
   const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]);
   acceleration = pathAcceleration(dP, ddP, C[3], D1[3]);
-  if (tangent) *tangent = dP;
+  if (g) *g = dP.dot(ddP);
+  if (sigma2) *sigma2 = dP.squaredNorm();
 }
 
-/// Path acceleration at any u on the clamped knot vector `knots` (degree p <= 5, n control points).
-inline Vec3 evaluateAcceleration(const std::vector<double>& knots, int n, int p, const double* H, double u) {
+/// Path acceleration at any u on the clamped knot vector `knots` (degree p <= 5, n control points); also
+/// g = P'·P'' (half the derivative of |P'|²) and σ² = |P'|² when asked.
+inline Vec3 evaluateAcceleration(const std::vector<double>& knots, int n, int p, const double* H, double u,
+                                 double* g = nullptr, double* sigma2 = nullptr) {
   const int span = findSpan(n - 1, p, u, knots.data());
   double d[3 * 8];
   basisFunctionDerivatives(span, u, p, 2, knots.data(), d);
@@ -65,7 +70,153 @@ inline Vec3 evaluateAcceleration(const std::vector<double>& knots, int n, int p,
     D1[c] = (A1[c] - A1[4] * C[c]) * inv_w;
     D2[c] = (A2[c] - 2.0 * A1[4] * D1[c] - A2[4] * C[c]) * inv_w;
   }
-  return pathAcceleration(Vec3(D1[0], D1[1], D1[2]), Vec3(D2[0], D2[1], D2[2]), C[3], D1[3]);
+  const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]);
+  if (g) *g = dP.dot(ddP);
+  if (sigma2) *sigma2 = dP.squaredNorm();
+  return pathAcceleration(dP, ddP, C[3], D1[3]);
+}
+
+/// Per tabulated row (increasing u): |a|², g = P'·P'' and σ² = |P'|².
+struct AccelerationRows {
+  int count = 0;
+  const double* u = nullptr;
+  const double* acc2 = nullptr;
+  const double* g = nullptr;
+  const double* sigma2 = nullptr;
+};
+
+// A local maximum of |a| above this fraction of a_max is located precisely.
+constexpr double kRefineFraction = 0.7;
+// Peaks whose estimate is within this fraction of the largest are located too (they may hold the maximum).
+constexpr double kTopPeakFraction = 0.85;
+constexpr int kParabolicSteps = 4;
+constexpr int kDipSteps = 24;
+
+/// The maximum of |a|² over the whole curve from its tabulated rows, where the rows can miss it:
+/// (1) between rows around a local maximum of |a|: successive parabolic interpolation (for the peaks that
+///     may decide the maximum or come near a_max);
+/// (2) at a dip of |P'| between two rows: both terms of the acceleration scale as 1/|P'| or 1/|P'|², so a
+///     narrow near-cusp of the curve (where it doubles back at a non-zero speed) spikes there however fine the
+///     rows are. The dip is searched whenever a cubic model of |P'|² predicts it could matter.
+inline double refineAccelerationMaximum(const std::vector<double>& knots, int n, int p, const double* H,
+                                        const AccelerationRows& rows, double a_max) {
+  const int M = rows.count;
+  double max_acc2 = 0.0;
+  for (int j = 0; j < M; ++j) max_acc2 = std::max(max_acc2, rows.acc2[j]);
+  const auto acc_at = [&](double u) { return evaluateAcceleration(knots, n, p, H, u).norm(); };
+
+  // (1) Peaks. First the parabolic estimates, then the precise search for those that matter.
+  double top_estimate = std::sqrt(max_acc2);
+  const auto estimate_peak = [&](int j) {
+    const double u0 = rows.u[j - 1], u1 = rows.u[j], u2 = rows.u[j + 1];
+    const double f0 = std::sqrt(rows.acc2[j - 1]), f1 = std::sqrt(rows.acc2[j]), f2 = std::sqrt(rows.acc2[j + 1]);
+    const double d01 = (f1 - f0) / (u1 - u0), d12 = (f2 - f1) / (u2 - u1), curvature = (d12 - d01) / (u2 - u0);
+    double estimate = f1;
+    if (curvature < 0.0) {
+      const double vertex = 0.5 * (u0 + u1) - d01 / (2.0 * curvature);
+      if (vertex > u0 && vertex < u2)
+        estimate = std::max(f1, f1 + d01 * (vertex - u1) + curvature * (vertex - u0) * (vertex - u1));
+    }
+    return estimate;
+  };
+  const auto is_peak = [&](int j) { return rows.acc2[j - 1] <= rows.acc2[j] && rows.acc2[j + 1] <= rows.acc2[j]; };
+  for (int j = 1; j + 1 < M; ++j)
+    if (is_peak(j)) top_estimate = std::max(top_estimate, estimate_peak(j));
+  const double refine_above = std::min(kTopPeakFraction * top_estimate, kRefineFraction * a_max);
+  for (int j = 1; j + 1 < M; ++j) {
+    if (!is_peak(j)) continue;
+    const double estimate = estimate_peak(j);
+    if (estimate < refine_above) {
+      max_acc2 = std::max(max_acc2, estimate * estimate);
+      continue;
+    }
+    double u[3] = {rows.u[j - 1], rows.u[j], rows.u[j + 1]};
+    double f[3] = {std::sqrt(rows.acc2[j - 1]), std::sqrt(rows.acc2[j]), std::sqrt(rows.acc2[j + 1])};
+    for (int it = 0; it < kParabolicSteps; ++it) {
+      const double d01 = (f[1] - f[0]) / (u[1] - u[0]), d12 = (f[2] - f[1]) / (u[2] - u[1]);
+      const double curvature = (d12 - d01) / (u[2] - u[0]);
+      double v = curvature < 0.0 ? 0.5 * (u[0] + u[1]) - d01 / (2.0 * curvature) : 0.5 * (u[0] + u[2]);
+      const double guard = 1e-3 * (u[2] - u[0]);
+      v = std::clamp(v, u[0] + guard, u[2] - guard);
+      if (std::abs(v - u[1]) < guard) v = (u[1] - u[0] > u[2] - u[1]) ? u[1] - guard : u[1] + guard;
+      const double fv = acc_at(v);
+      if (v < u[1]) {
+        if (fv >= f[1]) { u[2] = u[1]; f[2] = f[1]; u[1] = v; f[1] = fv; }
+        else { u[0] = v; f[0] = fv; }
+      } else {
+        if (fv >= f[1]) { u[0] = u[1]; f[0] = f[1]; u[1] = v; f[1] = fv; }
+        else { u[2] = v; f[2] = fv; }
+      }
+    }
+    max_acc2 = std::max(max_acc2, f[1] * f[1]);
+  }
+
+  // (2) Dips of |P'|: on each interval, the cubic Hermite model of |P'|² from its values and slopes (2 g)
+  // at both rows predicts its minimum; where that minimum could make |a| (which scales as 1/|P'|²) exceed the
+  // threshold, a golden-section search for the minimum of |P'|² around the prediction follows, tracking |a|.
+  const double threshold2 = (kRefineFraction * a_max) * (kRefineFraction * a_max);
+  for (int j = 0; j + 1 < M; ++j) {
+    const double h = rows.u[j + 1] - rows.u[j];
+    const double f0 = rows.sigma2[j], f1 = rows.sigma2[j + 1], d0 = 2.0 * rows.g[j], d1 = 2.0 * rows.g[j + 1];
+    if (d0 >= 0.0 && d1 <= 0.0) continue;  // |P'|² rises then falls (or is monotone): no interior minimum
+    const double secant = (f1 - f0) / h;
+    const double c2 = (3.0 * secant - 2.0 * d0 - d1) / h, c3 = (d0 + d1 - 2.0 * secant) / (h * h);
+    // Interior stationary points of the cubic: d0 + 2 c2 t + 3 c3 t² = 0.
+    double t_min = -1.0, f_min = std::min(f0, f1);
+    const auto consider = [&](double t) {
+      if (!(t > 0.0 && t < h)) return;
+      const double f = f0 + t * (d0 + t * (c2 + t * c3));
+      if (f < f_min) {
+        f_min = f;
+        t_min = t;
+      }
+    };
+    if (std::abs(c3) < 1e-300) {
+      if (c2 != 0.0) consider(-d0 / (2.0 * c2));
+    } else {
+      const double disc = c2 * c2 - 3.0 * c3 * d0;
+      if (disc >= 0.0) {
+        const double root = std::sqrt(disc);
+        consider((-c2 + root) / (3.0 * c3));
+        consider((-c2 - root) / (3.0 * c3));
+      }
+    }
+    if (t_min < 0.0) continue;
+    const double base_acc2 = std::max(rows.acc2[j], rows.acc2[j + 1]);
+    const double base_sigma2 = std::min(f0, f1);
+    if (f_min > 0.0) {
+      const double ratio = base_sigma2 / f_min;
+      const double predicted2 = base_acc2 * ratio * ratio;
+      if (predicted2 < threshold2 || predicted2 <= max_acc2) continue;
+    }
+    // Golden-section search for the minimum of |P'|² on a bracket around the prediction.
+    double lo = rows.u[j] + std::max(0.0, t_min - 0.5 * h), hi = rows.u[j] + std::min(h, t_min + 0.5 * h);
+    constexpr double golden = 0.6180339887498949;
+    double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
+    double s1 = 0.0, s2 = 0.0;
+    const auto probe = [&](double u, double& sigma2) {
+      const double a = evaluateAcceleration(knots, n, p, H, u, nullptr, &sigma2).squaredNorm();
+      max_acc2 = std::max(max_acc2, a);
+    };
+    probe(x1, s1);
+    probe(x2, s2);
+    for (int it = 0; it < kDipSteps; ++it) {
+      if (s1 < s2) {
+        hi = x2;
+        x2 = x1;
+        s2 = s1;
+        x1 = hi - golden * (hi - lo);
+        probe(x1, s1);
+      } else {
+        lo = x1;
+        x1 = x2;
+        s1 = s2;
+        x2 = lo + golden * (hi - lo);
+        probe(x2, s2);
+      }
+    }
+  }
+  return max_acc2;
 }
 
 /// Position at any u in [0, 1] on the clamped knot vector `knots` (degree p, n control points).

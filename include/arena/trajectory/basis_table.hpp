@@ -14,8 +14,9 @@ class BasisTable {
   /// The same on any valid clamped knot vector (control points = knots.size() - degree - 1).
   BasisTable(std::vector<double> knots, int degree, std::vector<double> parameters);
 
-  /// `samples` parameters u_j = j / (samples - 1), plus (if `with_knots`) every distinct interior knot (and,
-  /// for degree 2, whose second derivative jumps there, a parameter just below it), all in increasing order;
+  /// `samples` parameters u_j = j / (samples - 1), plus (if `with_knots`) the midpoints between them and every
+  /// distinct interior knot (and, for degree 2, whose second derivative jumps there, a parameter just below
+  /// it), all in increasing order;
   /// sampleRow(j) is the row of u_j. Shared and cached (thread-safe).
   static std::shared_ptr<const BasisTable> uniform(int control_points, int degree, int samples, bool with_knots = false);
 
@@ -23,6 +24,7 @@ class BasisTable {
   int degree() const { return degree_; }
   int size() const { return static_cast<int>(parameters_.size()); }
   double parameter(int j) const { return parameters_[j]; }
+  const std::vector<double>& parameters() const { return parameters_; }
   /// Number of uniform samples and the row of sample j (rows are sorted by parameter).
   int sampleCount() const { return static_cast<int>(sample_rows_.size()); }
   int sampleRow(int j) const { return sample_rows_[j]; }

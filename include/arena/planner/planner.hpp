@@ -1,0 +1,107 @@
+#pragma once
+/// @file ARENA end to end (paper Sec. IV-B): RRT-Rope seeding, the Gaussian-filtered initial population,
+/// constrained NSGA-II on the 4D NURBS problem, a dense check of every returned trajectory, and the vote.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "arena/init/rrt_rope.hpp"
+#include "arena/objectives/dense_check.hpp"
+#include "arena/objectives/trajectory_evaluator.hpp"
+#include "arena/optimize/nsga2.hpp"
+#include "arena/select/vote.hpp"
+
+namespace arena {
+
+/// The planning problem: where, from where to where, with which vehicle and objectives.
+struct PlanningProblem {
+  std::shared_ptr<const Environment> environment;
+  Waypoint start, goal;
+  VehicleLimits limits;
+  EnergyModel energy;
+  ObjectiveSettings objectives;
+};
+
+/// Hyperparameters (paper Table I and Sec. V defaults).
+struct PlannerSettings {
+  int degree = 3;                ///< p
+  double node_spacing = 5.0;     ///< δ_rope (m)
+  int generations = 1000;        ///< N_gen
+  int population = 40;           ///< N_pop
+  int samples = 50;              ///< N_nurbs
+  double position_sigma = 15.0;  ///< σ of the Gaussian filter for positions (m); the paper prints σ² = 15 m
+  double speed_sigma = -1.0;     ///< σ for speeds (m/s); < 0: v_max / 2 as the paper
+  double min_weight = 0.5, max_weight = 2.0;
+  double crossover_probability = 0.95, crossover_distribution = 10.0;
+  double mutation_probability = 0.01, mutation_distribution = 50.0;
+  /// "nsga2" (arena's engine), or pagmo's: "pagmo-nsga2", "pagmo-moead", "pagmo-nspso", "pagmo-maco".
+  std::string optimizer = "nsga2";
+  ConstraintHandling constraint_handling = ConstraintHandling::constrained_domination;
+  double seeding_time_limit = 2.0;  ///< s, RRT-Connect
+  int rrt_attempts = 4;             ///< independent RRT-Connect runs, the shortest rope kept
+  double time_limit = 0.0;          ///< s for the whole plan, 0 = none (anytime: the best front so far)
+  int threads = 1;
+  int dense_samples = 2000;
+  std::uint64_t seed = 1;
+};
+
+enum class PlanStatus {
+  ok,
+  time_limit,              ///< deadline reached: the best feasible front so far
+  no_path,                 ///< seeding found no collision-free path
+  no_feasible_trajectory,  ///< the optimiser ended without a trajectory passing the dense check
+};
+const char* toString(PlanStatus status);
+
+struct PlannedTrajectory {
+  std::vector<double> design;      ///< decision vector z
+  Trajectory trajectory;
+  TrajectoryEvaluation evaluation;  ///< the optimiser's objectives
+  TrajectoryMetrics metrics;        ///< the dense check
+};
+
+struct PlanTiming {
+  double seeding_ms = 0, optimisation_ms = 0, verification_ms = 0, total_ms = 0;
+};
+
+/// Progress, reported every few generations.
+struct PlanProgress {
+  int generation = 0, generations = 0, feasible = 0;
+  double best_time = 0, best_safety = 0, best_energy = 0;  ///< over the feasible individuals (0 if none)
+  double elapsed_s = 0;
+};
+using PlanObserver = std::function<void(const PlanProgress&)>;
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::no_path;
+  std::string reason;
+  RopePath seed_path;
+  std::vector<PlannedTrajectory> pareto;  ///< feasible, mutually non-dominated, distinct, densely checked
+  int generations_run = 0;
+  std::size_t evaluations = 0;
+  int rejected_by_dense_check = 0;
+  PlanTiming timing;
+};
+
+/// Throws InvalidInput on a bad problem or settings (naming the field); expected failures are statuses.
+PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings, const PlanObserver& observer = {});
+
+/// The design vectors of the initial population: the rope nodes as control points (interior speeds
+/// `initial_speed`, weights 1), then N_pop - 1 copies with a component-wise Gaussian filter on positions
+/// (σ = position_sigma) and speeds (σ = speed_sigma), weights 1, clipped to the bounds.
+std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& evaluator, const std::vector<Vec3>& nodes,
+                                                   const PlannerSettings& settings, double initial_speed);
+
+/// The vote over a front (eq. voting_equation with eq. coefficient_adjustment_functions).
+struct Selection {
+  std::size_t index = 0;
+  VotingCoefficients coefficients;
+  std::vector<double> scores;
+};
+Selection selectTrajectory(const std::vector<PlannedTrajectory>& pareto, const MissionRisks& risks,
+                           const VotingCoefficients& base);
+
+}  // namespace arena

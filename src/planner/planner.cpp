@@ -1,0 +1,270 @@
+#include "arena/planner/planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <cstdio>
+#include <cstdlib>
+
+#include "arena/core/error.hpp"
+#include "arena/optimize/pagmo_bridge.hpp"
+
+namespace arena {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+/// The trajectory problem in the optimiser's terms: objectives (time, safety, energy) and one violation.
+class TrajectoryProblem final : public MultiObjectiveProblem {
+ public:
+  explicit TrajectoryProblem(const TrajectoryEvaluator& evaluator) : evaluator_(evaluator) {}
+  std::size_t dimension() const override { return evaluator_.layout().dimension(); }
+  std::size_t objectiveCount() const override { return 3; }
+  const std::vector<double>& lowerBounds() const override { return evaluator_.lowerBounds(); }
+  const std::vector<double>& upperBounds() const override { return evaluator_.upperBounds(); }
+  double evaluate(const double* x, double* objectives) const override {
+    const TrajectoryEvaluation e = evaluator_.evaluate(x);
+    objectives[0] = e.time;
+    objectives[1] = e.safety;
+    objectives[2] = e.energy;
+    return e.violation();
+  }
+
+ private:
+  const TrajectoryEvaluator& evaluator_;
+};
+
+void validateSettings(const PlannerSettings& s) {
+  require(s.node_spacing > 0 && std::isfinite(s.node_spacing), "planner.node_spacing", s.node_spacing, "must be positive");
+  require(s.generations >= 1, "planner.generations", s.generations, "must be at least 1");
+  require(s.samples >= 2, "planner.samples", s.samples, "must be at least 2");
+  require(s.position_sigma >= 0 && std::isfinite(s.position_sigma), "planner.position_sigma", s.position_sigma,
+          "must be >= 0");
+  require(std::isfinite(s.speed_sigma), "planner.speed_sigma", s.speed_sigma, "must be finite");
+  require(s.seeding_time_limit > 0 && std::isfinite(s.seeding_time_limit), "planner.seeding_time_limit",
+          s.seeding_time_limit, "must be positive");
+  require(s.time_limit >= 0 && std::isfinite(s.time_limit), "planner.time_limit", s.time_limit, "must be >= 0");
+  require(s.threads >= 1, "planner.threads", s.threads, "must be at least 1");
+  require(s.dense_samples >= 1000, "planner.dense_samples", s.dense_samples, "must be at least 1000");
+  require(s.rrt_attempts >= 1, "planner.rrt_attempts", s.rrt_attempts, "must be at least 1");
+  static const char* optimizers[] = {"nsga2", "pagmo-nsga2", "pagmo-moead", "pagmo-nspso", "pagmo-maco"};
+  require(std::find(std::begin(optimizers), std::end(optimizers), s.optimizer) != std::end(optimizers),
+          "planner.optimizer", "'" + s.optimizer + "'",
+          "expected nsga2, pagmo-nsga2, pagmo-moead, pagmo-nspso or pagmo-maco");
+}
+
+/// A dense check that the trajectory may be returned: certified collision-free, inside the bounds, speed and
+/// acceleration within the limits.
+bool passesDenseCheck(const TrajectoryMetrics& m, const VehicleLimits& limits) {
+  return m.collision_free && m.within_bounds && m.max_speed_mps <= limits.max_speed * (1 + 1e-9) &&
+         m.max_accel_mps2 <= limits.max_acceleration * (1 + 1e-6);
+}
+
+}  // namespace
+
+const char* toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::ok: return "ok";
+    case PlanStatus::time_limit: return "time_limit";
+    case PlanStatus::no_path: return "no_path";
+    case PlanStatus::no_feasible_trajectory: return "no_feasible_trajectory";
+  }
+  return "unknown";
+}
+
+std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& evaluator, const std::vector<Vec3>& nodes,
+                                                   const PlannerSettings& settings, double initial_speed) {
+  const auto& layout = evaluator.layout();
+  require(static_cast<int>(nodes.size()) == layout.controlPointCount(), "seed nodes", nodes.size(),
+          "must match the control point count " + std::to_string(layout.controlPointCount()));
+  std::vector<ControlPoint> points(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) points[i] = {nodes[i], initial_speed, 1.0};
+  std::vector<std::vector<double>> population;
+  population.push_back(layout.encode(points));
+  const auto& lo = evaluator.lowerBounds();
+  const auto& hi = evaluator.upperBounds();
+  for (std::size_t k = 0; k < population.front().size(); ++k)
+    population.front()[k] = std::clamp(population.front()[k], lo[k], hi[k]);
+  const double speed_sigma =
+      settings.speed_sigma >= 0 ? settings.speed_sigma : 0.5 * evaluator.definition().limits.max_speed;
+  std::mt19937_64 rng(settings.seed ^ 0x9E3779B97F4A7C15ull);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  while (static_cast<int>(population.size()) < settings.population) {
+    std::vector<double> z = population.front();
+    for (int i = 1; i <= layout.interiorPoints(); ++i) {
+      const std::size_t b = layout.interiorIndex(i);
+      for (int a = 0; a < 3; ++a) z[b + a] += settings.position_sigma * unit(rng);
+      z[b + 3] += speed_sigma * unit(rng);
+      // weights stay 1 (paper Sec. IV-B-1)
+    }
+    for (std::size_t k = 0; k < z.size(); ++k) z[k] = std::clamp(z[k], lo[k], hi[k]);
+    population.push_back(std::move(z));
+  }
+  return population;
+}
+
+Selection selectTrajectory(const std::vector<PlannedTrajectory>& pareto, const MissionRisks& risks,
+                           const VotingCoefficients& base) {
+  Selection s;
+  s.coefficients = coefficientsFromRisks(risks, base);
+  std::vector<std::array<double, 3>> objectives;
+  for (const auto& t : pareto) objectives.push_back({t.evaluation.time, t.evaluation.safety, t.evaluation.energy});
+  s.index = vote(objectives, s.coefficients, &s.scores);
+  return s;
+}
+
+PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings, const PlanObserver& observer) {
+  const auto t_start = Clock::now();
+  validateSettings(settings);
+  require(problem.environment != nullptr, "environment", "null", "a plan needs an environment");
+  const Environment& env = *problem.environment;
+  PlanResult result;
+
+  // 1. Seeding: RRT-Connect + rope, nodes every δ_rope (paper Sec. IV-B-1).
+  RopeSettings rope;
+  rope.node_spacing = settings.node_spacing;
+  rope.time_limit_s = settings.time_limit > 0 ? std::min(settings.seeding_time_limit, settings.time_limit)
+                                              : settings.seeding_time_limit;
+  rope.seed = settings.seed;
+  rope.rrt_attempts = settings.rrt_attempts;
+  result.seed_path = planRopePath(env, problem.start.position, problem.goal.position, rope);
+  result.timing.seeding_ms = msSince(t_start);
+  if (result.seed_path.status != SeedStatus::ok) {
+    result.status = PlanStatus::no_path;
+    result.reason = result.seed_path.reason;
+    result.timing.total_ms = msSince(t_start);
+    return result;
+  }
+  const auto& nodes = result.seed_path.nodes;
+
+  // 2. The problem and its initial population.
+  TrajectoryProblemDefinition def;
+  def.environment = problem.environment;
+  def.start = problem.start;
+  def.goal = problem.goal;
+  def.degree = settings.degree;
+  def.interior_points = static_cast<int>(nodes.size()) - 2;
+  def.samples = settings.samples;
+  def.limits = problem.limits;
+  def.objectives = problem.objectives;
+  def.energy = problem.energy;
+  def.min_weight = settings.min_weight;
+  def.max_weight = settings.max_weight;
+  require(def.interior_points > settings.degree - 2, "planner.node_spacing", settings.node_spacing,
+          "gives too few control points for degree " + std::to_string(settings.degree));
+  const TrajectoryEvaluator evaluator(def);
+  const TrajectoryProblem mop(evaluator);
+  // The first individual must be feasible when possible: try the rope at decreasing speeds.
+  std::vector<std::vector<double>> initial;
+  for (double fraction : {0.5, 0.25, 0.1}) {
+    const double speed = std::max(problem.limits.min_speed, fraction * problem.limits.max_speed);
+    initial = initialPopulation(evaluator, nodes, settings, speed);
+    if (evaluator.evaluate(initial.front()).feasible()) break;
+  }
+
+  // 3. Optimisation.
+  const auto t_opt = Clock::now();
+  Nsga2Result run;
+  const double remaining =
+      settings.time_limit > 0 ? std::max(1e-3, settings.time_limit - msSince(t_start) / 1000.0) : 0.0;
+  if (settings.optimizer == "nsga2") {
+    Nsga2Settings ns;
+    ns.generations = settings.generations;
+    ns.population = settings.population;
+    ns.crossover_probability = settings.crossover_probability;
+    ns.crossover_distribution = settings.crossover_distribution;
+    ns.mutation_probability = settings.mutation_probability;
+    ns.mutation_distribution = settings.mutation_distribution;
+    ns.seed = settings.seed;
+    ns.threads = settings.threads;
+    ns.constraint_handling = settings.constraint_handling;
+    ns.time_limit_s = remaining;
+    Nsga2Observer watch;
+    if (observer) {
+      const int every = std::max(1, settings.generations / 20);
+      watch = [&](int generation, const std::vector<Individual>& population) {
+        if (generation % every != 0 && generation != settings.generations) return true;
+        PlanProgress p;
+        p.generation = generation;
+        p.generations = settings.generations;
+        p.best_time = p.best_safety = p.best_energy = std::numeric_limits<double>::infinity();
+        for (const auto& ind : population) {
+          if (!ind.feasible()) continue;
+          ++p.feasible;
+          p.best_time = std::min(p.best_time, ind.objectives[0]);
+          p.best_safety = std::min(p.best_safety, ind.objectives[1]);
+          p.best_energy = std::min(p.best_energy, ind.objectives[2]);
+        }
+        if (p.feasible == 0) p.best_time = p.best_safety = p.best_energy = 0;
+        p.elapsed_s = msSince(t_start) / 1000.0;
+        observer(p);
+        return true;
+      };
+    }
+    run = runNsga2(mop, initial, ns, watch);
+  } else {
+    PagmoSettings ps;
+    ps.algorithm = settings.optimizer.substr(6);
+    ps.generations = settings.generations;
+    ps.population = settings.population;
+    ps.seed = settings.seed;
+    ps.crossover_probability = settings.crossover_probability;
+    ps.crossover_distribution = settings.crossover_distribution;
+    ps.mutation_probability = settings.mutation_probability;
+    ps.mutation_distribution = settings.mutation_distribution;
+    run = runPagmo(mop, initial, ps);
+  }
+  result.generations_run = run.generations_run;
+  result.evaluations = run.evaluations;
+  result.timing.optimisation_ms = msSince(t_opt);
+
+  // 4. The front, each member re-checked densely from its NURBS definition.
+  const auto t_verify = Clock::now();
+  for (std::size_t i : paretoFront(run.population)) {
+    const Individual& ind = run.population[i];
+    Trajectory trajectory = evaluator.trajectory(ind.x.data());
+    TrajectoryMetrics metrics = denseCheck(trajectory, env, problem.energy, problem.limits, settings.dense_samples);
+    if (!passesDenseCheck(metrics, problem.limits)) {
+      if (std::getenv("ARENA_DEBUG"))
+        std::fprintf(stderr, "rejected: free %d bounds %d speed %.4f accel %.4f (opt %.4f) minclear %.3f viol %.3g\n",
+                     metrics.collision_free, metrics.within_bounds, metrics.max_speed_mps, metrics.max_accel_mps2,
+                     ind.objectives.size() ? evaluator.evaluate(ind.x).max_acceleration : 0.0, metrics.min_clearance_m, ind.violation);
+      if (std::getenv("ARENA_DEBUG") && result.rejected_by_dense_check == 0) {
+        FILE* f = std::fopen("/tmp/rejected.txt", "w");
+        for (double v : ind.x) std::fprintf(f, "%.17g\n", v);
+        std::fclose(f);
+      }
+      ++result.rejected_by_dense_check;
+      continue;
+    }
+    result.pareto.push_back({ind.x, std::move(trajectory), evaluator.evaluate(ind.x), metrics});
+  }
+  // Order by time, for stable output.
+  std::stable_sort(result.pareto.begin(), result.pareto.end(), [](const auto& a, const auto& b) {
+    return a.evaluation.time < b.evaluation.time;
+  });
+  result.timing.verification_ms = msSince(t_verify);
+
+  if (result.pareto.empty()) {
+    result.status = PlanStatus::no_feasible_trajectory;
+    result.reason = "no feasible trajectory after " + std::to_string(result.generations_run) + " generations" +
+                    (result.rejected_by_dense_check ? " (" + std::to_string(result.rejected_by_dense_check) +
+                                                          " rejected by the dense check)"
+                                                    : "");
+  } else if (run.deadline_reached) {
+    result.status = PlanStatus::time_limit;
+    result.reason = "time limit of " + describe(settings.time_limit) + " s reached after " +
+                    std::to_string(result.generations_run) + " of " + std::to_string(settings.generations) +
+                    " generations";
+  } else {
+    result.status = PlanStatus::ok;
+  }
+  result.timing.total_ms = msSince(t_start);
+  return result;
+}
+
+}  // namespace arena
