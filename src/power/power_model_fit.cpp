@@ -73,12 +73,12 @@ int halfAxisIndex(const Vec3& direction, double tolerance) {
 
 bool isAxisDirection(const Vec3& direction, double tolerance) { return halfAxisIndex(direction, tolerance) >= 0; }
 
-std::vector<SteadyFlight> selectAxisFlights(const std::vector<SteadyFlight>& flights) {
+std::vector<SteadyFlight> selectAxisFlights(const std::vector<SteadyFlight>& flights, double tolerance) {
   std::array<int, 6> found;
   found.fill(-1);
   for (std::size_t i = 0; i < flights.size(); ++i) {
     if (flights[i].isHover()) continue;
-    const int h = halfAxisIndex(flights[i].velocity);
+    const int h = halfAxisIndex(flights[i].velocity, tolerance);
     if (h < 0) continue;
     if (found[h] >= 0)
       throw InvalidInput(flightName(flights, i) + " and " + flightName(flights, std::size_t(found[h])) +
@@ -109,7 +109,7 @@ QuadricFit fitQuadric(const std::vector<SteadyFlight>& all_flights, const Quadri
   if (six_axes) {
     std::array<bool, 6> seen{};
     for (std::size_t i = 0; i < 6 && six_axes; ++i) {
-      const int h = halfAxisIndex(flights[i].velocity);
+      const int h = halfAxisIndex(flights[i].velocity, 1e-12);  // exactly along the axis
       if (h < 0 || seen[h]) six_axes = false;
       else seen[h] = true, axis_of[h] = static_cast<int>(i);
     }

@@ -187,10 +187,31 @@ TEST(QuadricFit, SelectAxisFlightsFindsThemInOrderAndRejectsDuplicates) {
   }
 }
 
+TEST(QuadricFit, AxesOnlyUsesTheSixAxisFlightsEvenWhenMeasuredSlightlyOffAxis) {
+  const AxisPowers p{3102, 3102, 3102, 3102, 3475, 3080};
+  std::vector<SteadyFlight> flights = axisFlights(p);
+  for (const Vec3& d : paperDirections())
+    if (!isAxisDirection(d)) flights.push_back(flight(d, 5000));  // far off the quadric: must be ignored
+  QuadricFitOptions axes;
+  axes.axes_only = true;
+  const QuadricFit exact = fitQuadric(flights, axes);
+  EXPECT_EQ(exact.method, "closed form (six axis flights)");
+  EXPECT_NEAR(exact.model.power({0, 0, -1}), 3080.0, 3080e-9);
+  // The same six flights flown 2° off their axes: solved exactly along the flown directions.
+  const double e = std::tan(2.0 * 3.14159265358979 / 180.0);
+  flights[0].velocity = Vec3(e, 0, -1).normalized() * 2.0;  // the descent
+  const QuadricFit off = fitQuadric(flights, axes);
+  EXPECT_EQ(off.flight_count, 6u);
+  EXPECT_NEAR(off.model.power(flights[0].velocity), 3080.0, 3080e-9);
+  EXPECT_LT(off.rms_residual, 1e-6);
+}
+
 TEST(QuadricFit, AxisDirectionsAreRecognised) {
   EXPECT_EQ(halfAxisIndex({0, 0, -3}), 5);
   EXPECT_EQ(halfAxisIndex({-2, 0, 0}), 1);
-  EXPECT_EQ(halfAxisIndex({1, 1e-3, 0}), -1);
+  EXPECT_EQ(halfAxisIndex({1, 1e-3, 0}), 0);          // within 5.7° (a measured direction)
+  EXPECT_EQ(halfAxisIndex({1, 1e-3, 0}, 1e-6), -1);
+  EXPECT_EQ(halfAxisIndex({1, 0.2, 0}), -1);
   EXPECT_EQ(halfAxisIndex({0, 0, 0}), -1);
   EXPECT_TRUE(isAxisDirection({0, 5, 1e-8}));
   EXPECT_EQ(axisName(4), "+z (ascent)");

@@ -6,8 +6,10 @@
 ///   a x² + b y² + c z² + g x + h y + k z + 1 = 0          (cross terms dropped, L = 1),
 /// i.e. one equation linear in θ = (a, b, c, g, h, k):
 ///   [P² v_x², P² v_y², P² v_z², P v_x, P v_y, P v_z] · θ = -1.
-/// - Exactly the six axis flights (±x, ±y, ±z): the closed form per axis a = -1/(P+ P-), g = (P+ - P-)/(P+ P-)
-///   (QuadricPowerModel::fromAxisPowers); the model returns the six powers exactly.
+/// - Exactly the six axis flights (±x, ±y, ±z, each exactly along its axis): the closed form per axis
+///   a = -1/(P+ P-), g = (P+ - P-)/(P+ P-) (QuadricPowerModel::fromAxisPowers); the model returns the six
+///   powers exactly. Six flights only near the axes (e.g. from a log) are solved exactly along their own
+///   directions by the least-squares path instead.
 /// - More flights: least squares. The linear (algebraic) solution above is the start; by default it is then
 ///   refined by Levenberg–Marquardt on the power residuals P(v̂_i; θ) - P_i in watts, which is what the
 ///   validation statistics and the energy objective see (the algebraic residual weights flights by P², not
@@ -55,17 +57,23 @@ struct QuadricFit {
   int iterations = 0;         ///< Levenberg–Marquardt iterations (0 for the closed form / algebraic fit).
 };
 
+/// Default tolerance of the axis tests below: the sine of the angle between a flight's direction and the
+/// axis (0.1: within 5.7°), loose enough for directions measured in flight logs, tight enough not to take
+/// the paper's 22.5° directions for axes.
+inline constexpr double kAxisTolerance = 0.1;
+
 /// True if `direction` (need not be normalised) lies along one of the six half-axes within `tolerance`
-/// (on the unit vector's other components).
-bool isAxisDirection(const Vec3& direction, double tolerance = 1e-6);
+/// (on the unit vector's other components, i.e. the sine of the angle to the axis).
+bool isAxisDirection(const Vec3& direction, double tolerance = kAxisTolerance);
 /// Name of the half-axis ("+x", "-x", "+y", "-y", "+z (ascent)", "-z (descent)") of an axis direction.
 std::string axisName(int half_axis);
 /// Index 0..5 (+x, -x, +y, -y, +z, -z) of an axis direction, or -1.
-int halfAxisIndex(const Vec3& direction, double tolerance = 1e-6);
+int halfAxisIndex(const Vec3& direction, double tolerance = kAxisTolerance);
 
-/// The six axis flights among `flights`, in the order +x, -x, +y, -y, +z, -z. Throws InvalidInput naming a
-/// missing half-axis, or one flown more than once.
-std::vector<SteadyFlight> selectAxisFlights(const std::vector<SteadyFlight>& flights);
+/// The six axis flights among `flights` (within `tolerance` of an axis), in the order +x, -x, +y, -y, +z,
+/// -z. Throws InvalidInput naming a missing half-axis, or one flown more than once.
+std::vector<SteadyFlight> selectAxisFlights(const std::vector<SteadyFlight>& flights,
+                                            double tolerance = kAxisTolerance);
 
 /// Fits the quadric to moving flights (see the file comment). Throws InvalidInput saying why the flights
 /// cannot define a valid surface; a hover flight (speed < kHoverSpeed) is rejected too (it has no direction).
