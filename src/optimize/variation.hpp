@@ -9,16 +9,95 @@
 #include <cstring>
 #include <random>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace arena::optimize_detail {
 
-/// Random numbers from one std::mt19937_64. Draws are done by hand rather than through the standard
+/// MT19937-64 (Matsumoto & Nishimura; Nishimura 2000), the generator of std::mt19937_64 with the same seeding
+/// and the same output sequence (checked by the tests), producing its 312 outputs per refill in one pass:
+/// state update and tempering of whole blocks (two lanes at a time with SSE2), so that one draw is one load.
+class Mt19937_64 {
+ public:
+  static constexpr int kState = 312, kShift = 156;
+
+  explicit Mt19937_64(std::uint64_t seed) {
+    state_[0] = seed;
+    for (int i = 1; i < kState; ++i)
+      state_[i] = 6364136223846793005ULL * (state_[i - 1] ^ (state_[i - 1] >> 62)) + static_cast<std::uint64_t>(i);
+    next_ = kState;
+  }
+
+  std::uint64_t operator()() {
+    if (next_ == kState) refill();
+    return output_[next_++];
+  }
+
+ private:
+  static constexpr std::uint64_t kMatrix = 0xB5026F5AA96619E9ULL;
+  static constexpr std::uint64_t kUpper = 0xFFFFFFFF80000000ULL, kLower = 0x7FFFFFFFULL;
+
+  static std::uint64_t twist(std::uint64_t a, std::uint64_t b, std::uint64_t far) {
+    const std::uint64_t x = (a & kUpper) | (b & kLower);
+    return far ^ (x >> 1) ^ ((0 - (x & 1u)) & kMatrix);
+  }
+  static std::uint64_t temper(std::uint64_t z) {
+    z ^= (z >> 29) & 0x5555555555555555ULL;
+    z ^= (z << 17) & 0x71D67FFFEDA60000ULL;
+    z ^= (z << 37) & 0xFFF7EEE000000000ULL;
+    return z ^ (z >> 43);
+  }
+
+  void refill() {
+    int i = 0;
+#if defined(__SSE2__)
+    const __m128i upper = _mm_set1_epi64x(static_cast<long long>(kUpper));
+    const __m128i lower = _mm_set1_epi64x(static_cast<long long>(kLower));
+    const __m128i matrix = _mm_set1_epi64x(static_cast<long long>(kMatrix));
+    const __m128i one = _mm_set1_epi64x(1);
+    auto block = [&](int at, int far_at) {
+      const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&state_[at]));
+      const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&state_[at + 1]));
+      const __m128i far = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&state_[far_at]));
+      const __m128i x = _mm_or_si128(_mm_and_si128(a, upper), _mm_and_si128(b, lower));
+      const __m128i odd = _mm_sub_epi64(_mm_setzero_si128(), _mm_and_si128(x, one));
+      const __m128i y = _mm_xor_si128(_mm_xor_si128(far, _mm_srli_epi64(x, 1)), _mm_and_si128(odd, matrix));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(&state_[at]), y);
+    };
+    // The first half reads state_[i + 156] (not yet updated); pairs never straddle the dependency.
+    for (; i + 1 < kState - kShift; i += 2) block(i, i + kShift);
+    for (; i < kState - kShift; ++i) state_[i] = twist(state_[i], state_[i + 1], state_[i + kShift]);
+    // The second half reads state_[i - 156], updated above; lanes i, i + 1 read i - 156, i - 155, both done.
+    for (; i + 2 < kState; i += 2) block(i, i - (kState - kShift));
+#endif
+    for (; i < kState - kShift; ++i) state_[i] = twist(state_[i], state_[i + 1], state_[i + kShift]);
+    for (; i < kState - 1; ++i) state_[i] = twist(state_[i], state_[i + 1], state_[i - (kState - kShift)]);
+    state_[kState - 1] = twist(state_[kState - 1], state_[0], state_[kShift - 1]);
+    for (int k = 0; k < kState; ++k) output_[k] = temper(state_[k]);
+    next_ = 0;
+  }
+
+  std::uint64_t state_[kState];
+  std::uint64_t output_[kState];
+  int next_ = kState;
+};
+
+/// Random numbers from one MT19937-64 stream. Draws are done by hand rather than through the standard
 /// distributions, so that a seed gives the same run with every standard library.
 class Random {
  public:
   explicit Random(std::uint64_t seed) : engine_(seed) {}
 
-  /// Uniform in [0, 1) with 53 random bits.
+  /// Uniform in [0, 1) from the 53 high bits of one draw.
   double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+
+  /// A uniform in [0, 1) (the 53 high bits) and a fair coin (the lowest bit) from one draw.
+  double uniformAndCoin(bool& coin) {
+    const std::uint64_t bits = engine_();
+    coin = (bits & 1u) != 0;
+    return static_cast<double>(bits >> 11) * 0x1.0p-53;
+  }
 
   /// 64 random bits.
   std::uint64_t bits() { return engine_(); }
@@ -55,7 +134,7 @@ class Random {
   }
 
  private:
-  std::mt19937_64 engine_;
+  Mt19937_64 engine_;
   std::uint64_t bits_ = 0;
   int bits_left_ = 0;
 };
@@ -180,7 +259,8 @@ class Variation {
   void crossOne(double a, double b, double yl, double yu, double& child1, double& child2, Random& random) const {
     if (!(std::abs(a - b) > 1e-14) || yl == yu) return;
     const double y1 = std::min(a, b), y2 = std::max(a, b);
-    const double u = random.uniform();
+    bool keep_order;
+    const double u = random.uniformAndCoin(keep_order);
     const double spread = y2 - y1;
     // 1 / beta for the two bound-limited spreads beta = 1 + 2 (y1 - yl) / spread and 1 + 2 (yu - y2) / spread.
     const double inverse_beta1 = spread / (spread + 2.0 * (y1 - yl));
@@ -189,7 +269,6 @@ class Variation {
     double c2 = 0.5 * ((y1 + y2) + spreadFactor(inverse_beta2, u) * spread);
     c1 = std::min(std::max(c1, yl), yu);
     c2 = std::min(std::max(c2, yl), yu);
-    const bool keep_order = random.coin();
     child1 = keep_order ? c1 : c2;
     child2 = keep_order ? c2 : c1;
   }
