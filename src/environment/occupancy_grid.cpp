@@ -128,57 +128,74 @@ double OccupancyGrid::distanceToOccupied(const Vec3& p, double cap) const {
   // A non-finite point has no meaningful clearance; report contact so every caller treats it as a collision.
   if (!p.allFinite()) return 0.0;
   const double r = voxel_size_;
+  const double inv_r = 1.0 / r;
 
-  // Voxels whose cube may come closer than `cap`: i r <= x + cap and (i+1) r >= x - cap, clipped to the grid.
+  // Voxels whose cube may come closer than `cap`: i r <= x + cap and (i+1) r >= x - cap, clipped to the grid;
+  // c is the voxel containing the point, clipped to [lo, hi + 1].
   int lo[3];
   int hi[3];
+  int c[3];
   for (int a = 0; a < 3; ++a) {
     const double gmin = min_index_[a];
     const double gmax = min_index_[a] + dims_[a] - 1;
-    const double l = std::max(std::ceil((p[a] - cap) / r) - 1.0, gmin);
-    const double h = std::min(std::floor((p[a] + cap) / r), gmax);
+    const double l = std::max(std::ceil((p[a] - cap) * inv_r) - 1.0, gmin);
+    const double h = std::min(std::floor((p[a] + cap) * inv_r), gmax);
     if (!(l <= h)) return cap;
     lo[a] = static_cast<int>(l);
     hi[a] = static_cast<int>(h);
+    c[a] = static_cast<int>(std::min(std::max(std::floor(p[a] * inv_r), l), h + 1.0));
   }
 
+  // Along each axis the distance to the voxel slabs grows monotonically away from c (upwards from c, downwards
+  // from c - 1), so planes and rows are visited from the point outwards and each direction stops at the first
+  // slab that is already farther than the best distance found. In a row, the nearest occupied voxel on each side
+  // is found by a bit scan, bounded by the remaining reach.
   double best2 = cap * cap;
   const double x = p.x();
-  // The voxel column containing x, clipped to [lo, hi + 1]: rows are searched rightwards from it and leftwards
-  // from the one before it, each stopping at the first occupied voxel (the nearest in that row).
-  const double cx = std::floor(x / r);
-  const int ic = static_cast<int>(std::min(std::max(cx, static_cast<double>(lo[0])), hi[0] + 1.0));
-  for (int k = lo[2]; k <= hi[2]; ++k) {
-    const double dz = axisDistance(k, p.z(), r);
-    const double dz2 = dz * dz;
-    if (dz2 >= best2) continue;
-    const std::int64_t plane = static_cast<std::int64_t>(k - min_index_.z()) * dims_.y();
-    for (int j = lo[1]; j <= hi[1]; ++j) {
-      const double dy = axisDistance(j, p.y(), r);
-      const double rem = best2 - dz2 - dy * dy;
-      if (rem <= 0.0) continue;
-      const std::int64_t row = (plane + (j - min_index_.y())) * dims_.x() - min_index_.x();
-      // Only voxels within sqrt(rem) along x can improve the best distance.
-      const double reach = std::sqrt(rem);
-      const int right_end = static_cast<int>(std::min(std::floor((x + reach) / r), static_cast<double>(hi[0])));
-      const int left_end = static_cast<int>(std::max(std::ceil((x - reach) / r) - 1.0, static_cast<double>(lo[0])));
-      double dx = -1.0;
-      if (ic <= right_end) {
-        const std::int64_t b = findFirstSet(bits_, row + std::max(ic, left_end), row + right_end);
-        if (b >= 0) dx = axisDistance(static_cast<int>(b - row), x, r);
-      }
-      if (ic - 1 >= left_end) {
-        const std::int64_t b = findLastSet(bits_, row + left_end, row + std::min(ic - 1, right_end));
-        if (b >= 0) {
-          const double d = axisDistance(static_cast<int>(b - row), x, r);
-          if (dx < 0.0 || d < dx) dx = d;
-        }
-      }
-      if (dx >= 0.0) {
-        const double d2 = dz2 + dy * dy + dx * dx;
-        if (d2 < best2) best2 = d2;
+  const auto scanRow = [&](int j, int k, double dyz2) {
+    const std::int64_t row =
+        ((static_cast<std::int64_t>(k - min_index_.z()) * dims_.y()) + (j - min_index_.y())) * dims_.x() -
+        min_index_.x();
+    const double reach = std::sqrt(best2 - dyz2);
+    const int right_end = static_cast<int>(std::min(std::floor((x + reach) * inv_r), static_cast<double>(hi[0])));
+    const int left_end = static_cast<int>(std::max(std::ceil((x - reach) * inv_r) - 1.0, static_cast<double>(lo[0])));
+    double dx = -1.0;
+    if (c[0] <= right_end) {
+      const std::int64_t b = findFirstSet(bits_, row + std::max(c[0], left_end), row + right_end);
+      if (b >= 0) dx = axisDistance(static_cast<int>(b - row), x, r);
+    }
+    if (c[0] - 1 >= left_end) {
+      const std::int64_t b = findLastSet(bits_, row + left_end, row + std::min(c[0] - 1, right_end));
+      if (b >= 0) {
+        const double d = axisDistance(static_cast<int>(b - row), x, r);
+        if (dx < 0.0 || d < dx) dx = d;
       }
     }
+    if (dx >= 0.0) best2 = std::min(best2, dyz2 + dx * dx);
+  };
+  const auto scanPlane = [&](int k, double dz2) {
+    for (int j = c[1]; j <= hi[1]; ++j) {
+      const double dy = axisDistance(j, p.y(), r);
+      const double dyz2 = dz2 + dy * dy;
+      if (dyz2 >= best2) break;
+      scanRow(j, k, dyz2);
+    }
+    for (int j = c[1] - 1; j >= lo[1]; --j) {
+      const double dy = axisDistance(j, p.y(), r);
+      const double dyz2 = dz2 + dy * dy;
+      if (dyz2 >= best2) break;
+      scanRow(j, k, dyz2);
+    }
+  };
+  for (int k = c[2]; k <= hi[2]; ++k) {
+    const double dz = axisDistance(k, p.z(), r);
+    if (dz * dz >= best2) break;
+    scanPlane(k, dz * dz);
+  }
+  for (int k = c[2] - 1; k >= lo[2]; --k) {
+    const double dz = axisDistance(k, p.z(), r);
+    if (dz * dz >= best2) break;
+    scanPlane(k, dz * dz);
   }
   return std::min(std::sqrt(best2), cap);
 }
