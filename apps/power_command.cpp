@@ -36,6 +36,12 @@ std::string fixed(double v, int decimals = 2) {
   return buffer;
 }
 
+// `label` padded to the width of the statistics' labels.
+std::string padded(std::string label) {
+  if (label.size() < 31) label.resize(31, ' ');
+  return label;
+}
+
 // Options of the steady-segment extraction, shared by `fit --log` and `extract`.
 void addExtractionOptions(CLI::App* cmd, SteadySegmentOptions& o) {
   cmd->add_option("--min-duration", o.min_duration, "steady segment: minimum duration after trimming, s")
@@ -205,7 +211,10 @@ void runValidate(const ValidateArgs& a) {
             << "mean difference (meas-model):  " << fixed(c.mean_difference) << " W\n"
             << "mean absolute error:           " << fixed(c.mean_absolute_error) << " W ("
             << fixed(v.power_range > 0 ? 100.0 * c.mean_absolute_error / v.power_range : 0.0)
-            << " % of the flights' full power range)\n"
+            << " % of the flights' full power range; sample by sample, sensor noise included)\n"
+            << padded("MAE of the " + fixed(c.window, 1) + " s moving mean:") << fixed(c.smoothed_mean_absolute_error)
+            << " W (" << fixed(v.power_range > 0 ? 100.0 * c.smoothed_mean_absolute_error / v.power_range : 0.0)
+            << " %)\n"
             << "energy measured / model:       " << fixed(c.measured_energy / 1000.0, 3) << " / "
             << fixed(c.model_energy / 1000.0, 3) << " kJ ("
             << fixed(100.0 * (c.model_energy - c.measured_energy) / c.measured_energy) << " %)\n"
@@ -223,7 +232,9 @@ void runValidate(const ValidateArgs& a) {
 
 // -------------------------------------------------------------------------------------------- synth
 struct SynthArgs {
-  std::string preset = "paper42", output, log, trajectory, log_power = "voltage-current";
+  std::string preset = "paper42", output, log, trajectory, log_power = "voltage-current", directions;
+  std::vector<double> speeds;
+  int hover_flights = -1;
   std::uint64_t seed = 1;
   double noise = 2.0, sample_noise = 10.0, velocity_noise = 0.02, rate = 10.0, descent_recovery = 0.5;
 };
@@ -241,13 +252,21 @@ void runSynth(const SynthArgs& a) {
   require(a.descent_recovery >= 0.0 && a.descent_recovery <= 1.0, "--descent-recovery", a.descent_recovery,
           "must be in [0, 1]");
   SyntheticProtocol protocol = syntheticPreset(a.preset);
+  if (!a.speeds.empty()) protocol.speeds = a.speeds;
+  if (!a.directions.empty()) {
+    require(a.directions == "paper42" || a.directions == "sphere", "--directions", a.directions,
+            "must be \"paper42\" (the paper's 42) or \"sphere\" (114 on the whole sphere)");
+    protocol.directions = a.directions == "paper42" ? paperDirections() : sphereDirections();
+  }
+  if (a.hover_flights >= 0) protocol.hover_flights = a.hover_flights;
   protocol.seed = a.seed;
   protocol.noise = a.noise;
   RotaryWingModel model;
   model.descent_recovery = a.descent_recovery;
   std::ostringstream comment;
   comment << "arena power synth --preset " << a.preset << " --seed " << a.seed << " --noise " << a.noise
-          << " --descent-recovery " << a.descent_recovery << "\n"
+          << " --descent-recovery " << a.descent_recovery << " (" << protocol.directions.size() << " directions x "
+          << protocol.speeds.size() << " speeds, " << protocol.hover_flights << " hover)\n"
           << "Zeng, Xu & Zhang 2019 rotary-wing model + momentum-theory climb/descent term (docs/power-model.md)";
   const std::vector<SteadyFlight> flights = synthesizeSteadyFlights(model, protocol);
   const std::string table = flightTableCsv(flights, comment.str());
@@ -329,6 +348,10 @@ const arena::cli::RegisterCommand registered("power", [](CLI::App& app) {
   CLI::App* synth = power->add_subcommand("synth", "Synthetic flight tests (Zeng et al. 2019 model + noise)");
   synth->add_option("--preset", sa->preset, "paper42 (42 directions at 2 m/s) or speeds (42 x 11 speeds + hover)")
       ->capture_default_str();
+  synth->add_option("--speeds", sa->speeds, "speeds to fly every direction at, m/s (overrides the preset)")
+      ->delimiter(',');
+  synth->add_option("--directions", sa->directions, "paper42 or sphere (overrides the preset)");
+  synth->add_option("--hover-flights", sa->hover_flights, "number of hover flights (overrides the preset)");
   synth->add_option("--seed", sa->seed, "random seed")->capture_default_str();
   synth->add_option("--noise", sa->noise, "sigma of the noise on each flight's mean power, W")->capture_default_str();
   synth->add_option("-o,--output", sa->output, "flight table CSV (default: printed, unless a log is asked for)");

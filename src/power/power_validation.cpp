@@ -131,9 +131,11 @@ plot::Plot blandAltmanPlot(const PowerValidation& v, const std::string& title) {
   return p;
 }
 
-TrajectoryComparison compareAlongLog(const VehicleProfile& profile, const FlightLog& log) {
+TrajectoryComparison compareAlongLog(const VehicleProfile& profile, const FlightLog& log, double window) {
   if (log.samples.empty()) throw InvalidInput(log.source + ": no samples");
+  require(std::isfinite(window) && window >= 0.0, "window", window, "must be >= 0 s");
   TrajectoryComparison c;
+  c.window = window;
   double abs_sum = 0.0, sum = 0.0;
   for (const auto& s : log.samples) {
     const double speed = s.velocity.norm();
@@ -148,6 +150,16 @@ TrajectoryComparison compareAlongLog(const VehicleProfile& profile, const Flight
   const double n = static_cast<double>(c.t.size());
   c.mean_difference = sum / n;
   c.mean_absolute_error = abs_sum / n;
+  // Centred moving mean over [t - w/2, t + w/2] with a sliding window (times increase).
+  std::size_t lo = 0, hi = 0;
+  double window_sum = 0.0, smooth_abs = 0.0;
+  for (std::size_t i = 0; i < c.t.size(); ++i) {
+    while (hi < c.t.size() && c.t[hi] <= c.t[i] + 0.5 * window) window_sum += c.measured[hi++];
+    while (c.t[lo] < c.t[i] - 0.5 * window) window_sum -= c.measured[lo++];
+    c.measured_smoothed.push_back(window_sum / static_cast<double>(hi - lo));
+    smooth_abs += std::fabs(c.measured_smoothed.back() - c.model[i]);
+  }
+  c.smoothed_mean_absolute_error = smooth_abs / n;
   for (std::size_t i = 1; i < c.t.size(); ++i) {
     const double dt = c.t[i] - c.t[i - 1];
     c.measured_energy += 0.5 * dt * (c.measured[i] + c.measured[i - 1]);
@@ -161,11 +173,14 @@ std::vector<plot::Plot> trajectoryPowerPlots(const TrajectoryComparison& c, cons
   power.title = title;
   power.x_label = "time (s)";
   power.y_label = "power (W)";
-  plot::Series measured = plot::Series::polyline("measured", c.t, c.measured, "#7f7f7f");
-  measured.line_width = 1.0;
+  plot::Series measured = plot::Series::polyline("measured", c.t, c.measured, "#b0b0b0");
+  measured.line_width = 0.8;
+  plot::Series smoothed = plot::Series::polyline("measured, " + fixed(c.window, 1) + " s moving mean", c.t,
+                                                 c.measured_smoothed, "#222222");
+  smoothed.line_width = 1.5;
   plot::Series model = plot::Series::polyline("model", c.t, c.model, "#1f77b4");
   model.line_width = 2.0;
-  power.series = {measured, model};
+  power.series = {measured, smoothed, model};
   plot::Plot speed;
   speed.title = "speed along the flight";
   speed.x_label = "time (s)";

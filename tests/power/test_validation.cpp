@@ -155,9 +155,23 @@ TEST(PowerValidation, TrajectoryComparisonIntegratesEnergy) {
   EXPECT_NEAR(c.mean_absolute_error, 10.0, 1e-9);
   EXPECT_NEAR(c.measured_energy, 1500.0, 1e-9);  // 150 W for 10 s
   EXPECT_NEAR(c.model_energy, 1400.0, 1e-9);
+  EXPECT_NEAR(c.smoothed_mean_absolute_error, 10.0, 1e-9);
   const auto plots = trajectoryPowerPlots(c, "t");
   ASSERT_EQ(plots.size(), 2u);
-  EXPECT_EQ(plots[0].series.size(), 2u);
+  EXPECT_EQ(plots[0].series.size(), 3u);
+}
+
+TEST(PowerValidation, MovingMeanIsCentredOnTheWindow) {
+  FlightLog log;
+  log.source = "steps";
+  for (int i = 0; i < 10; ++i) log.samples.push_back({1.0 * i, Vec3(2, 0, 0), i < 5 ? 100.0 : 200.0});
+  VehicleProfile profile;
+  profile.power_model = QuadricPowerModel::fromAxisPowers({150, 150, 150, 150, 150, 150});
+  const TrajectoryComparison c = compareAlongLog(profile, log, 2.0);  // samples t-1, t, t+1
+  EXPECT_DOUBLE_EQ(c.measured_smoothed[0], 100.0);  // t = 0, 1
+  EXPECT_DOUBLE_EQ(c.measured_smoothed[4], (100.0 + 100.0 + 200.0) / 3.0);
+  EXPECT_DOUBLE_EQ(c.measured_smoothed[5], (100.0 + 200.0 + 200.0) / 3.0);
+  EXPECT_DOUBLE_EQ(c.measured_smoothed[9], 200.0);
 }
 
 }  // namespace

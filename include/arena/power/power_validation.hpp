@@ -69,13 +69,17 @@ plot::Plot blandAltmanPlot(const PowerValidation& validation, const std::string&
 /// Model versus measurement along a flown trajectory (a time-series log).
 struct TrajectoryComparison {
   std::vector<double> t, speed, measured, model;  ///< per log sample
+  std::vector<double> measured_smoothed;          ///< centred moving mean of `measured` over `window` s
+  double window = 1.0;                            ///< s
   double mean_difference = 0.0;                   ///< mean of measured - model, W
-  double mean_absolute_error = 0.0;               ///< W
+  double mean_absolute_error = 0.0;               ///< W, sample by sample (includes the sensor noise)
+  double smoothed_mean_absolute_error = 0.0;      ///< W, |moving mean - model| (less noise, same lags)
   double measured_energy = 0.0, model_energy = 0.0;  ///< ∫ P dt (trapezoid), J
 };
 
-/// Evaluates profile.power(v̂(t), |v(t)|) at every sample of the log.
-TrajectoryComparison compareAlongLog(const VehicleProfile& profile, const FlightLog& log);
+/// Evaluates profile.power(v̂(t), |v(t)|) at every sample of the log; `window` (s) is the width of the
+/// moving mean of the measured power.
+TrajectoryComparison compareAlongLog(const VehicleProfile& profile, const FlightLog& log, double window = 1.0);
 /// Plots measured and model power against time (and the speed on a second plot).
 std::vector<plot::Plot> trajectoryPowerPlots(const TrajectoryComparison& comparison, const std::string& title);
 
