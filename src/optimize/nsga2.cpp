@@ -54,7 +54,8 @@ class Sorter {
     rank_plus_one_.assign(capacity_, 0.0);
     front_start_.assign(capacity + 2, 0);
     front_members_.assign(capacity, 0);
-    entries_.assign(capacity, Entry{});
+    entries_.assign(capacity + 1, Entry{});
+    merge_buffer_.assign(capacity + 1, Entry{});
   }
 
   /// Ranks the items (0 = non-dominated). `violation` may be null (all feasible). The fronts are then
@@ -151,12 +152,8 @@ class Sorter {
     if (size == 0) return;
     for (std::size_t m = 0; m < M; ++m) {
       for (std::size_t t = 0; t < size; ++t)
-        entries_[t] = Entry{keys[members[t] * M + m], members[t], static_cast<std::uint32_t>(t)};
-      if (m > 0 || !lexicographic)
-        std::sort(entries_.begin(), entries_.begin() + static_cast<std::ptrdiff_t>(size),
-                  [](const Entry& a, const Entry& b) {
-                    return a.key < b.key || (a.key == b.key && a.position < b.position);
-                  });
+        entries_[t] = Entry{keys[members[t] * M + m], members[t]};
+      if (m > 0 || !lexicographic) stableSort(size, false);
       crowding_out[entries_[0].item] = kInfinity;
       crowding_out[entries_[size - 1].item] = kInfinity;
       const double range = entries_[size - 1].key - entries_[0].key;
@@ -170,11 +167,8 @@ class Sorter {
   /// Reorders `members` by decreasing crowding (ties keep their order).
   void sortByCrowding(std::uint32_t* members, std::size_t size, const double* crowding) {
     for (std::size_t t = 0; t < size; ++t)
-      entries_[t] = Entry{crowding[members[t]], members[t], static_cast<std::uint32_t>(t)};
-    std::sort(entries_.begin(), entries_.begin() + static_cast<std::ptrdiff_t>(size),
-              [](const Entry& a, const Entry& b) {
-                return a.key > b.key || (a.key == b.key && a.position < b.position);
-              });
+      entries_[t] = Entry{crowding[members[t]], members[t]};
+    stableSort(size, true);
     for (std::size_t t = 0; t < size; ++t) members[t] = entries_[t].item;
   }
 
@@ -206,6 +200,38 @@ class Sorter {
 #endif
   }
 
+  /// Sorts entries_[0, size) by key (ascending, or descending), equal keys in their current order: a
+  /// bottom-up merge sort into merge_buffer_ whose merge steps are branch-free (each output is selected by
+  /// index arithmetic; the buffers hold one spare entry so that reading one past a run stays in bounds).
+  void stableSort(std::size_t size, bool descending) {
+    Entry* from = entries_.data();
+    Entry* to = merge_buffer_.data();
+    // Width 1: stable compare-exchange of neighbours.
+    for (std::size_t lo = 0; lo + 1 < size; lo += 2) {
+      const Entry a = from[lo], b = from[lo + 1];
+      const bool swap = descending ? b.key > a.key : b.key < a.key;
+      const Entry pair[2] = {a, b};
+      from[lo] = pair[swap];
+      from[lo + 1] = pair[!swap];
+    }
+    for (std::size_t width = 2; width < size; width *= 2) {
+      for (std::size_t lo = 0; lo < size; lo += 2 * width) {
+        const std::size_t mid = std::min(lo + width, size), hi = std::min(lo + 2 * width, size);
+        std::size_t i = lo, j = mid;
+        for (std::size_t k = lo; k < hi; ++k) {
+          const double left = from[i].key, right = from[j].key;  // from[hi] may be read (spare entry), not used
+          const bool right_first = descending ? right > left : right < left;  // ties: left first
+          const bool take_right = (j < hi) & ((i >= mid) | right_first);
+          to[k] = from[take_right ? j : i];
+          i += !take_right;
+          j += take_right;
+        }
+      }
+      std::swap(from, to);
+    }
+    if (from != entries_.data()) std::copy(from, from + size, entries_.data());
+  }
+
   bool identicalToPrevious(std::size_t j) const {
     for (std::size_t m = 0; m < objectives_; ++m)
       if (sorted_keys_[m * capacity_ + j] != sorted_keys_[m * capacity_ + j - 1]) return false;
@@ -215,7 +241,6 @@ class Sorter {
   struct Entry {
     double key = 0.0;
     std::uint32_t item = 0;
-    std::uint32_t position = 0;
   };
 
   std::size_t objectives_ = 0, capacity_ = 0;
@@ -226,7 +251,7 @@ class Sorter {
   std::vector<double> rank_plus_one_;  ///< rank + 1 of the sorted items ranked so far, 0 for the others
   std::vector<std::size_t> front_start_;
   std::vector<std::uint32_t> front_members_;
-  std::vector<Entry> entries_;
+  std::vector<Entry> entries_, merge_buffer_;
 };
 
 /// Sorting keys of one individual: the objectives with NaN read as +infinity (so that sorting stays a strict

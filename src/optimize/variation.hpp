@@ -166,8 +166,8 @@ class DistributionExponent {
   double root(double x) const { return roots_[1](x); }
   /// x^(-1/k).
   double inverseRoot(double x) const { return roots_[0](x); }
-  /// x^(1/k) if `positive`, else x^(-1/k), without a branch on `positive`.
-  double signedRoot(double x, bool positive) const { return roots_[positive ? 1 : 0](x); }
+  /// x^(1/k) if `positive` is 1, x^(-1/k) if it is 0, without a branch on `positive`.
+  double signedRoot(double x, int positive) const { return roots_[positive](x); }
 
  private:
   struct Root {
@@ -265,12 +265,11 @@ class Variation {
     // 1 / beta for the two bound-limited spreads beta = 1 + 2 (y1 - yl) / spread and 1 + 2 (yu - y2) / spread.
     const double inverse_beta1 = spread / (spread + 2.0 * (y1 - yl));
     const double inverse_beta2 = spread / (spread + 2.0 * (yu - y2));
-    double c1 = 0.5 * ((y1 + y2) - spreadFactor(inverse_beta1, u) * spread);
-    double c2 = 0.5 * ((y1 + y2) + spreadFactor(inverse_beta2, u) * spread);
-    c1 = std::min(std::max(c1, yl), yu);
-    c2 = std::min(std::max(c2, yl), yu);
-    child1 = keep_order ? c1 : c2;
-    child2 = keep_order ? c2 : c1;
+    const double c1 = 0.5 * ((y1 + y2) - spreadFactor(inverse_beta1, u) * spread);
+    const double c2 = 0.5 * ((y1 + y2) + spreadFactor(inverse_beta2, u) * spread);
+    const double children[2] = {std::min(std::max(c2, yl), yu), std::min(std::max(c1, yl), yu)};
+    child1 = children[keep_order];  // selected by index: a coin-flip branch would mispredict half the time
+    child2 = children[!keep_order];
   }
 
   /// The SBX spread factor beta_q from 1 / beta and the uniform u: alpha = 2 - beta^-(eta+1);
@@ -278,8 +277,9 @@ class Variation {
   /// the same code on selected tables, so the coin-flip condition costs no mispredicted branch.
   double spreadFactor(double inverse_beta, double u) const {
     const double u_alpha = u * (2.0 - crossover_exponent_.power(inverse_beta));
-    const bool inside = u_alpha <= 1.0;
-    return crossover_exponent_.signedRoot(inside ? u_alpha : 2.0 - u_alpha, inside);
+    const int inside = u_alpha <= 1.0;  // selected by index: the outcome is a coin flip, a branch mispredicts
+    const double argument[2] = {2.0 - u_alpha, u_alpha};
+    return crossover_exponent_.signedRoot(argument[inside], inside);
   }
 
   /// Polynomial mutation (Deb & Goyal 1996) as pagmo applies it: each variable with probability m. The mutated
