@@ -1,0 +1,416 @@
+#include "arena/scenario/scene_render.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include "arena/core/error.hpp"
+
+namespace arena::scenario {
+
+namespace {
+
+constexpr int kMaxSide = 16384;
+
+// ------------------------------------------------------------------------------------------ deflate
+
+/// Bits written least significant first, as deflate wants.
+class BitWriter {
+ public:
+  explicit BitWriter(std::vector<std::uint8_t>& out) : out_(out) {}
+  void bits(std::uint32_t value, int count) {
+    for (int i = 0; i < count; ++i) {
+      if ((value >> i) & 1U) current_ |= static_cast<std::uint8_t>(1U << filled_);
+      if (++filled_ == 8) flushByte();
+    }
+  }
+  /// A Huffman code, whose bits go most significant first.
+  void code(std::uint32_t value, int length) {
+    for (int i = length - 1; i >= 0; --i) bits((value >> i) & 1U, 1);
+  }
+  void finish() {
+    if (filled_ > 0) flushByte();
+  }
+
+ private:
+  void flushByte() {
+    out_.push_back(current_);
+    current_ = 0;
+    filled_ = 0;
+  }
+  std::vector<std::uint8_t>& out_;
+  std::uint8_t current_ = 0;
+  int filled_ = 0;
+};
+
+/// The fixed literal/length code of RFC 1951 Sec. 3.2.6.
+void writeLiteralLength(BitWriter& w, int symbol) {
+  if (symbol < 144) {
+    w.code(0x30 + static_cast<std::uint32_t>(symbol), 8);
+  } else if (symbol < 256) {
+    w.code(0x190 + static_cast<std::uint32_t>(symbol - 144), 9);
+  } else if (symbol < 280) {
+    w.code(static_cast<std::uint32_t>(symbol - 256), 7);
+  } else {
+    w.code(0xC0 + static_cast<std::uint32_t>(symbol - 280), 8);
+  }
+}
+
+constexpr std::array<int, 29> kLengthBase = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
+                                             31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+constexpr std::array<int, 29> kLengthExtra = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                                              2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+constexpr std::array<int, 30> kDistanceBase = {1,   2,   3,   4,   5,   7,    9,    13,   17,   25,
+                                               33,  49,  65,  97,  129, 193,  257,  385,  513,  769,
+                                               1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
+constexpr std::array<int, 30> kDistanceExtra = {0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,  4,  5,  5,  6,
+                                                6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
+
+void writeMatch(BitWriter& w, int length, int distance) {
+  int l = 28;
+  while (kLengthBase[static_cast<std::size_t>(l)] > length) --l;
+  writeLiteralLength(w, 257 + l);
+  w.bits(static_cast<std::uint32_t>(length - kLengthBase[static_cast<std::size_t>(l)]), kLengthExtra[static_cast<std::size_t>(l)]);
+  int d = 29;
+  while (kDistanceBase[static_cast<std::size_t>(d)] > distance) --d;
+  w.code(static_cast<std::uint32_t>(d), 5);
+  w.bits(static_cast<std::uint32_t>(distance - kDistanceBase[static_cast<std::size_t>(d)]), kDistanceExtra[static_cast<std::size_t>(d)]);
+}
+
+// -------------------------------------------------------------------------------------- rendering
+
+std::uint32_t mix(std::uint32_t a, std::uint32_t b, double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  std::uint32_t out = 0;
+  for (int shift = 16; shift >= 0; shift -= 8) {
+    const double ca = (a >> shift) & 0xff;
+    const double cb = (b >> shift) & 0xff;
+    out |= static_cast<std::uint32_t>(std::lround(ca + (cb - ca) * t)) << shift;
+  }
+  return out;
+}
+
+/// Magma, reversed: pale yellow (low) to near black (high).
+std::uint32_t heightColor(double t) {
+  static const std::array<std::uint32_t, 6> stops = {0xfcfdbf, 0xfeb078, 0xf1605d, 0xb73779, 0x721f81, 0x2c115f};
+  t = std::clamp(t, 0.0, 1.0) * (stops.size() - 1);
+  const std::size_t i = std::min(static_cast<std::size_t>(t), stops.size() - 2);
+  return mix(stops[i], stops[i + 1], t - static_cast<double>(i));
+}
+
+/// Near (dark slate) to far (light grey).
+std::uint32_t depthColor(double t) { return mix(0x27374d, 0xd5dce6, t); }
+
+struct Canvas {
+  Image& image;
+  double x0, v1, ppm;  ///< image column of world x: (x - x0) ppm; row of world v (y or z): (v1 - v) ppm
+
+  double column(double x) const { return (x - x0) * ppm; }
+  double row(double v) const { return (v1 - v) * ppm; }
+
+  void line(double ax, double ay, double bx, double by, std::uint32_t color, int width, int dash = 0) {
+    const double length = std::hypot(bx - ax, by - ay);
+    const int steps = std::max(1, static_cast<int>(std::ceil(length * 2.0)));
+    for (int s = 0; s <= steps; ++s) {
+      const double t = static_cast<double>(s) / steps;
+      if (dash > 0 && (static_cast<int>(t * length) / dash) % 2 == 1) continue;
+      const int x = static_cast<int>(std::floor(ax + (bx - ax) * t));
+      const int y = static_cast<int>(std::floor(ay + (by - ay) * t));
+      for (int dy = 0; dy < width; ++dy)
+        for (int dx = 0; dx < width; ++dx) image.set(x + dx - width / 2, y + dy - width / 2, color);
+    }
+  }
+
+  void disc(double cx, double cy, double radius, std::uint32_t fill) {
+    const int r = static_cast<int>(std::ceil(radius + 1.5));
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx) {
+        const double d = std::hypot(dx + 0.5 - (cx - std::floor(cx)), dy + 0.5 - (cy - std::floor(cy)));
+        const int x = static_cast<int>(std::floor(cx)) + dx;
+        const int y = static_cast<int>(std::floor(cy)) + dy;
+        if (d <= radius) {
+          image.set(x, y, fill);
+        } else if (d <= radius + 1.5) {
+          image.set(x, y, 0x000000);
+        }
+      }
+  }
+};
+
+}  // namespace
+
+Image::Image(int w, int h, std::uint32_t color) : width(w), height(h) {
+  require(w >= 1 && w <= kMaxSide, "image width", w, "must lie in [1, 16384] pixels");
+  require(h >= 1 && h <= kMaxSide, "image height", h, "must lie in [1, 16384] pixels");
+  rgb.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3);
+  for (std::size_t i = 0; i < rgb.size(); i += 3) {
+    rgb[i] = static_cast<std::uint8_t>(color >> 16);
+    rgb[i + 1] = static_cast<std::uint8_t>(color >> 8);
+    rgb[i + 2] = static_cast<std::uint8_t>(color);
+  }
+}
+
+void Image::set(int x, int y, std::uint32_t color) {
+  if (x < 0 || y < 0 || x >= width || y >= height) return;
+  const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3;
+  rgb[i] = static_cast<std::uint8_t>(color >> 16);
+  rgb[i + 1] = static_cast<std::uint8_t>(color >> 8);
+  rgb[i + 2] = static_cast<std::uint8_t>(color);
+}
+
+std::uint32_t Image::get(int x, int y) const {
+  if (x < 0 || y < 0 || x >= width || y >= height) return 0;
+  const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3;
+  return (static_cast<std::uint32_t>(rgb[i]) << 16) | (static_cast<std::uint32_t>(rgb[i + 1]) << 8) | rgb[i + 2];
+}
+
+std::uint32_t crc32(const std::uint8_t* data, std::size_t size, std::uint32_t crc) {
+  static const std::array<std::uint32_t, 256> table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t n = 0; n < 256; ++n) {
+      std::uint32_t c = n;
+      for (int k = 0; k < 8; ++k) c = (c & 1U) ? 0xEDB88320U ^ (c >> 1) : c >> 1;
+      t[n] = c;
+    }
+    return t;
+  }();
+  crc = ~crc;
+  for (std::size_t i = 0; i < size; ++i) crc = table[(crc ^ data[i]) & 0xffU] ^ (crc >> 8);
+  return ~crc;
+}
+
+std::uint32_t adler32(const std::uint8_t* data, std::size_t size) {
+  std::uint32_t a = 1;
+  std::uint32_t b = 0;
+  for (std::size_t i = 0; i < size; ++i) {
+    a = (a + data[i]) % 65521U;
+    b = (b + a) % 65521U;
+  }
+  return (b << 16) | a;
+}
+
+std::vector<std::uint8_t> zlibCompress(const std::vector<std::uint8_t>& data) {
+  std::vector<std::uint8_t> out = {0x78, 0x01};  // deflate, 32 KiB window, no dictionary; (0x7801 % 31 == 0)
+  BitWriter w(out);
+  w.bits(1, 1);  // BFINAL: one block
+  w.bits(1, 2);  // BTYPE 01: fixed Huffman codes
+  constexpr int kWindow = 32768;
+  constexpr int kHashSize = 1 << 15;
+  constexpr int kMaxChain = 48;
+  constexpr int kMaxMatch = 258;
+  std::vector<int> head(kHashSize, -1);
+  std::vector<int> previous(kWindow, -1);
+  const int n = static_cast<int>(data.size());
+  const auto hashAt = [&](int i) {
+    return ((data[static_cast<std::size_t>(i)] << 10) ^ (data[static_cast<std::size_t>(i) + 1] << 5) ^
+            data[static_cast<std::size_t>(i) + 2]) & (kHashSize - 1);
+  };
+  const auto insert = [&](int i) {
+    if (i + 2 >= n) return;
+    const int h = hashAt(i);
+    previous[static_cast<std::size_t>(i & (kWindow - 1))] = head[static_cast<std::size_t>(h)];
+    head[static_cast<std::size_t>(h)] = i;
+  };
+  int i = 0;
+  while (i < n) {
+    int best_length = 0;
+    int best_distance = 0;
+    if (i + 2 < n) {
+      int candidate = head[static_cast<std::size_t>(hashAt(i))];
+      const int limit = std::min(kMaxMatch, n - i);
+      for (int chain = 0; chain < kMaxChain && candidate >= 0 && i - candidate <= kWindow - 1; ++chain) {
+        int length = 0;
+        while (length < limit && data[static_cast<std::size_t>(candidate + length)] == data[static_cast<std::size_t>(i + length)]) ++length;
+        if (length > best_length) {
+          best_length = length;
+          best_distance = i - candidate;
+          if (length == limit) break;
+        }
+        const int next = previous[static_cast<std::size_t>(candidate & (kWindow - 1))];
+        if (next >= candidate) break;  // the slot was overwritten by a newer position
+        candidate = next;
+      }
+    }
+    if (best_length >= 3) {
+      writeMatch(w, best_length, best_distance);
+      for (int k = 0; k < best_length; ++k) insert(i + k);
+      i += best_length;
+    } else {
+      writeLiteralLength(w, data[static_cast<std::size_t>(i)]);
+      insert(i);
+      ++i;
+    }
+  }
+  writeLiteralLength(w, 256);  // end of block
+  w.finish();
+  const std::uint32_t adler = adler32(data.data(), data.size());
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(adler >> shift));
+  return out;
+}
+
+std::vector<std::uint8_t> encodePng(const Image& image) {
+  require(image.width >= 1 && image.height >= 1 &&
+              image.rgb.size() == static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3,
+          "image", std::to_string(image.width) + " x " + std::to_string(image.height), "has no or inconsistent pixels");
+  std::vector<std::uint8_t> raw;
+  const std::size_t stride = static_cast<std::size_t>(image.width) * 3;
+  raw.reserve((stride + 1) * static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) {
+    raw.push_back(0);  // filter type None
+    const auto row = image.rgb.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * stride);
+    raw.insert(raw.end(), row, row + static_cast<std::ptrdiff_t>(stride));
+  }
+  std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  const auto chunk = [&](const char* type, const std::vector<std::uint8_t>& body) {
+    const auto be32 = [&](std::uint32_t v) {
+      for (int shift = 24; shift >= 0; shift -= 8) png.push_back(static_cast<std::uint8_t>(v >> shift));
+    };
+    be32(static_cast<std::uint32_t>(body.size()));
+    const std::size_t start = png.size();
+    png.insert(png.end(), type, type + 4);
+    png.insert(png.end(), body.begin(), body.end());
+    be32(crc32(png.data() + start, png.size() - start));
+  };
+  std::vector<std::uint8_t> header;
+  for (const std::uint32_t v : {static_cast<std::uint32_t>(image.width), static_cast<std::uint32_t>(image.height)}) {
+    for (int shift = 24; shift >= 0; shift -= 8) header.push_back(static_cast<std::uint8_t>(v >> shift));
+  }
+  header.insert(header.end(), {8, 2, 0, 0, 0});  // bit depth 8, RGB, deflate, filter method 0, no interlace
+  chunk("IHDR", header);
+  chunk("IDAT", zlibCompress(raw));
+  chunk("IEND", {});
+  return png;
+}
+
+void writePng(const Image& image, const std::string& path) {
+  const std::vector<std::uint8_t> png = encodePng(image);
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw InvalidInput("image file '" + path + "': cannot be opened for writing");
+  out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+  out.close();
+  if (out.fail()) throw InvalidInput("image file '" + path + "': writing failed");
+}
+
+Image renderView(const VoxelMap& map, View view, const Overlay& overlay, const RenderOptions& options) {
+  const Box3 extent = map.occupiedExtent();
+  const double r = map.resolution;
+  Box3 region = extent;
+  const auto include = [&](const Vec3& p) {
+    region.min = region.min.cwiseMin(p);
+    region.max = region.max.cwiseMax(p);
+  };
+  if (overlay.bounds && overlay.bounds->valid()) {
+    include(overlay.bounds->min);
+    include(overlay.bounds->max);
+  }
+  if (overlay.start) include(*overlay.start);
+  if (overlay.goal) include(*overlay.goal);
+  region = region.expanded(options.margin);
+
+  // Horizontal axis: x in both views; vertical: y (top) or z (side). Depth: z (top, highest first) or y (side,
+  // nearest first).
+  const int va = view == View::top ? 1 : 2;
+  const int da = view == View::top ? 2 : 1;
+  const double width_m = region.max.x() - region.min.x();
+  const double height_m = region.max[va] - region.min[va];
+  double ppm = options.pixels_per_metre;
+  if (!(ppm > 0.0)) ppm = std::clamp(options.target_width / width_m, 1.0, 16.0);
+  require(width_m * ppm <= kMaxSide && height_m * ppm <= kMaxSide, "picture size",
+          describe(width_m * ppm) + " x " + describe(height_m * ppm), "exceeds 16384 pixels on a side");
+  Image image(std::max(1, static_cast<int>(std::ceil(width_m * ppm))),
+              std::max(1, static_cast<int>(std::ceil(height_m * ppm))), 0xffffff);
+  Canvas canvas{image, region.min.x(), region.max[va], ppm};
+
+  // For every (x, v) column of voxels, the highest (top) or nearest (side) voxel's depth index.
+  Index3 lo = Index3::Constant(std::numeric_limits<int>::max());
+  Index3 hi = Index3::Constant(std::numeric_limits<int>::min());
+  for (const Index3& v : map.occupied) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  const int nx = hi.x() - lo.x() + 1;
+  const int nv = hi[va] - lo[va] + 1;
+  constexpr int kNone = std::numeric_limits<int>::min();
+  std::vector<int> depth(static_cast<std::size_t>(nx) * static_cast<std::size_t>(nv), kNone);
+  for (const Index3& v : map.occupied) {
+    int& d = depth[static_cast<std::size_t>(v[va] - lo[va]) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(v.x() - lo.x())];
+    const int key = view == View::top ? v[da] : -v[da];  // larger key wins: highest z, or smallest y
+    d = std::max(d, key);
+  }
+  const double depth_lo = lo[da];
+  const double depth_span = std::max(1, hi[da] - lo[da]);
+  for (int py = 0; py < image.height; ++py) {
+    const double wv = region.max[va] - (py + 0.5) / ppm;
+    const int iv = static_cast<int>(std::floor(wv / r)) - lo[va];
+    if (iv < 0 || iv >= nv) continue;
+    for (int px = 0; px < image.width; ++px) {
+      const double wx = region.min.x() + (px + 0.5) / ppm;
+      const int ix = static_cast<int>(std::floor(wx / r)) - lo.x();
+      if (ix < 0 || ix >= nx) continue;
+      const int d = depth[static_cast<std::size_t>(iv) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(ix)];
+      if (d == kNone) continue;
+      const double t = view == View::top ? (d - depth_lo) / depth_span : (-d - depth_lo) / depth_span;
+      image.set(px, py, view == View::top ? heightColor(t) : depthColor(t));
+    }
+  }
+
+  // Grid lines every grid_spacing metres, blended over everything.
+  if (options.grid_spacing > 0.0) {
+    const auto blendLine = [&](bool vertical, int at) {
+      const int count = vertical ? image.height : image.width;
+      for (int s = 0; s < count; ++s) {
+        const int x = vertical ? at : s;
+        const int y = vertical ? s : at;
+        if (x < 0 || y < 0 || x >= image.width || y >= image.height) continue;
+        image.set(x, y, mix(image.get(x, y), 0x808080, 0.3));
+      }
+    };
+    for (double x = std::ceil(region.min.x() / options.grid_spacing) * options.grid_spacing; x <= region.max.x();
+         x += options.grid_spacing) {
+      blendLine(true, static_cast<int>(std::floor(canvas.column(x))));
+    }
+    for (double v = std::ceil(region.min[va] / options.grid_spacing) * options.grid_spacing; v <= region.max[va];
+         v += options.grid_spacing) {
+      blendLine(false, static_cast<int>(std::floor(canvas.row(v))));
+    }
+  }
+
+  const auto project = [&](const Vec3& p) { return std::make_pair(canvas.column(p.x()), canvas.row(p[va])); };
+  if (overlay.bounds && overlay.bounds->valid()) {
+    const Box3& b = *overlay.bounds;
+    const double x0 = canvas.column(b.min.x()), x1 = canvas.column(b.max.x());
+    const double y0 = canvas.row(b.max[va]), y1 = canvas.row(b.min[va]);
+    canvas.line(x0, y0, x1, y0, 0x555555, 1, 6);
+    canvas.line(x1, y0, x1, y1, 0x555555, 1, 6);
+    canvas.line(x1, y1, x0, y1, 0x555555, 1, 6);
+    canvas.line(x0, y1, x0, y0, 0x555555, 1, 6);
+  }
+  for (const OrientedBox& zone : overlay.zones) {
+    std::array<Vec3, 8> corners;
+    for (int c = 0; c < 8; ++c) {
+      const Vec3 s((c & 1) ? 1.0 : -1.0, (c & 2) ? 1.0 : -1.0, (c & 4) ? 1.0 : -1.0);
+      corners[static_cast<std::size_t>(c)] = zone.center + zone.rotation * s.cwiseProduct(zone.half_extents);
+    }
+    for (int c = 0; c < 8; ++c)
+      for (const int bit : {1, 2, 4}) {
+        if (c & bit) continue;
+        const auto [ax, ay] = project(corners[static_cast<std::size_t>(c)]);
+        const auto [bx, by] = project(corners[static_cast<std::size_t>(c | bit)]);
+        canvas.line(ax, ay, bx, by, 0x1f77b4, 2);
+      }
+  }
+  const double marker = std::max(4.0, 1.2 * ppm);
+  if (overlay.start) {
+    const auto [x, y] = project(*overlay.start);
+    canvas.disc(x, y, marker, 0x00b050);
+  }
+  if (overlay.goal) {
+    const auto [x, y] = project(*overlay.goal);
+    canvas.disc(x, y, marker, 0xe41a1c);
+  }
+  return image;
+}
+
+}  // namespace arena::scenario
