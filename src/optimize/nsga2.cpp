@@ -56,6 +56,7 @@ class Sorter {
     front_members_.assign(capacity, 0);
     entries_.assign(capacity + 1, Entry{});
     merge_buffer_.assign(capacity + 1, Entry{});
+    sorted_lists_.assign(capacity_ * objectives, 0);
   }
 
   /// Ranks the items (0 = non-dominated). `violation` may be null (all feasible). The fronts are then
@@ -70,17 +71,25 @@ class Sorter {
     for (std::size_t i = 0; i < count; ++i)
       if (violation != nullptr && !(violation[i] <= 0.0)) order_[end++] = static_cast<std::uint32_t>(i);
 
-    // Feasible items, sorted lexicographically (ties by index); keys copied per objective (columns).
-    std::sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(feasible),
-              [keys, M](std::uint32_t a, std::uint32_t b) {
-                const double* ka = keys + a * M;
-                const double* kb = keys + b * M;
-                for (std::size_t m = 0; m < M; ++m) {
-                  if (ka[m] < kb[m]) return true;
-                  if (kb[m] < ka[m]) return false;
-                }
-                return a < b;
-              });
+    // Feasible items, sorted lexicographically (ties by index): a stable sort on the first key (order_ is in
+    // index order), then the rare runs of equal first keys by the remaining keys. Keys copied per objective.
+    for (std::size_t p = 0; p < feasible; ++p) entries_[p] = Entry{keys[order_[p] * M], order_[p]};
+    stableSort(feasible, false);
+    for (std::size_t p = 0; p < feasible; ++p) order_[p] = entries_[p].item;
+    for (std::size_t p = 0; p < feasible;) {
+      std::size_t q = p + 1;
+      while (q < feasible && entries_[q].key == entries_[p].key) ++q;
+      if (q - p > 1)
+        std::sort(order_.begin() + static_cast<std::ptrdiff_t>(p), order_.begin() + static_cast<std::ptrdiff_t>(q),
+                  [keys, M](std::uint32_t a, std::uint32_t b) {
+                    for (std::size_t m = 1; m < M; ++m) {
+                      if (keys[a * M + m] < keys[b * M + m]) return true;
+                      if (keys[b * M + m] < keys[a * M + m]) return false;
+                    }
+                    return a < b;
+                  });
+      p = q;
+    }
     for (std::size_t p = 0; p < feasible; ++p)
       for (std::size_t m = 0; m < M; ++m) sorted_keys_[m * capacity_ + p] = keys[order_[p] * M + m];
 
@@ -154,16 +163,27 @@ class Sorter {
       for (std::size_t t = 0; t < size; ++t)
         entries_[t] = Entry{keys[members[t] * M + m], members[t]};
       if (m > 0 || !lexicographic) stableSort(size, false);
-      crowding_out[entries_[0].item] = kInfinity;
-      crowding_out[entries_[size - 1].item] = kInfinity;
-      const double range = entries_[size - 1].key - entries_[0].key;
-      if (!(range > 0.0) || !std::isfinite(range)) continue;
-      const double scale = 1.0 / range;
-      for (std::size_t t = 1; t + 1 < size; ++t)
-        crowding_out[entries_[t].item] += (entries_[t + 1].key - entries_[t - 1].key) * scale;
+      for (std::size_t t = 0; t < size; ++t) sorted_lists_[m * capacity_ + t] = entries_[t].item;
+      accumulateCrowding(size, crowding_out);
     }
+    sorted_list_size_ = size;
   }
 
+  /// Crowding distance of the subset of the last front given to crowding() whose members are marked in
+  /// `member` (indexed by item): the per-objective orders are that front's, filtered, so nothing is sorted.
+  void crowdingOfSubset(const unsigned char* member, std::size_t size, const double* keys, double* crowding_out) {
+    const std::size_t M = objectives_;
+    for (std::size_t m = 0; m < M; ++m) {
+      std::size_t t = 0;
+      for (std::size_t p = 0; p < sorted_list_size_; ++p) {
+        const std::uint32_t item = sorted_lists_[m * capacity_ + p];
+        if (member[item]) entries_[t++] = Entry{keys[item * M + m], item};
+      }
+      if (m == 0)
+        for (std::size_t q = 0; q < t; ++q) crowding_out[entries_[q].item] = 0.0;
+      accumulateCrowding(std::min(t, size), crowding_out);
+    }
+  }
   /// Reorders `members` by decreasing crowding (ties keep their order).
   void sortByCrowding(std::uint32_t* members, std::size_t size, const double* crowding) {
     for (std::size_t t = 0; t < size; ++t)
@@ -198,6 +218,18 @@ class Sorter {
       best = std::max(best, (k1[i] <= k1[j]) & (k2[i] <= k2[j]) ? r1[i] : 0.0);
     return best;
 #endif
+  }
+
+  /// Adds one objective's share to the crowding of entries_[0, size), sorted by that objective's key.
+  void accumulateCrowding(std::size_t size, double* crowding_out) const {
+    if (size == 0) return;
+    crowding_out[entries_[0].item] = kInfinity;
+    crowding_out[entries_[size - 1].item] = kInfinity;
+    const double range = entries_[size - 1].key - entries_[0].key;
+    if (!(range > 0.0) || !std::isfinite(range)) return;
+    const double scale = 1.0 / range;
+    for (std::size_t t = 1; t + 1 < size; ++t)
+      crowding_out[entries_[t].item] += (entries_[t + 1].key - entries_[t - 1].key) * scale;
   }
 
   /// Sorts entries_[0, size) by key (ascending, or descending), equal keys in their current order: a
@@ -252,6 +284,8 @@ class Sorter {
   std::vector<std::size_t> front_start_;
   std::vector<std::uint32_t> front_members_;
   std::vector<Entry> entries_, merge_buffer_;
+  std::vector<std::uint32_t> sorted_lists_;  ///< per objective, the last crowding() front in key order
+  std::size_t sorted_list_size_ = 0;
 };
 
 /// Sorting keys of one individual: the objectives with NaN read as +infinity (so that sorting stays a strict
@@ -268,7 +302,8 @@ inline double checkedViolation(double violation, const double* objectives, std::
   if (std::isnan(violation)) return kInfinity;
   for (std::size_t m = 0; m < M; ++m)
     if (std::isnan(objectives[m])) return kInfinity;
-  require(violation >= 0.0, "MultiObjectiveProblem::evaluate violation", violation, "must be >= 0");
+  if (!(violation >= 0.0))  // (the message is only built on failure)
+    require(false, "MultiObjectiveProblem::evaluate violation", violation, "must be >= 0");
   return violation;
 }
 
@@ -565,7 +600,9 @@ class Nsga2Run {
         std::copy(front, front + size, split);
         sorter_.sortByCrowding(split, size, crowding_.data());
         const std::size_t keep = N_ - taken;
-        sorter_.crowding(split, keep, keys_.data(), false, crowding_.data());
+        std::fill(in_population_.begin(), in_population_.end(), 0);
+        for (std::size_t t = 0; t < keep; ++t) in_population_[split[t]] = 1;
+        sorter_.crowdingOfSubset(in_population_.data(), keep, keys_.data(), crowding_.data());
         taken = N_;
       }
     }

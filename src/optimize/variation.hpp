@@ -154,6 +154,10 @@ class DistributionExponent {
   }
 
   double power(double x) const {
+    if (integer_ == 11) {  // the default eta = 10, unrolled (same products as the loop below)
+      const double x2 = x * x, x4 = x2 * x2;
+      return (x * x2) * (x4 * x4);
+    }
     if (integer_ == 0) return std::pow(x, k_);
     double result = 1.0;
     for (unsigned k = integer_; k != 0; k >>= 1) {
