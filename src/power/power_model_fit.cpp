@@ -198,33 +198,28 @@ QuadricFit fitQuadric(const std::vector<SteadyFlight>& all_flights, const Quadri
       double cost = evaluate(theta, r, &J);
       double lambda = 1e-3;
       int iter = 0;
-      for (; iter < 200 && cost > 1e-30; ++iter) {
+      bool converged = false;
+      while (!converged && iter < 200 && cost > 1e-30) {
+        ++iter;
         const Mat6 JtJ = J.transpose() * J;
         const Vec6 g = J.transpose() * r;
         bool accepted = false;
-        while (lambda < 1e12) {
+        for (; lambda < 1e12; lambda *= 10.0) {
           Mat6 H = JtJ;
           H.diagonal() += lambda * JtJ.diagonal().cwiseMax(1e-12);
-          const Vec6 step = -H.ldlt().solve(g);
-          const Vec6 candidate = theta + step;
-          if (step.allFinite() && closedSurface(candidate)) {
-            const double cost_new = evaluate(candidate, r_new, nullptr);
-            if (cost_new < cost) {
-              const double decrease = cost - cost_new;
-              theta = candidate;
-              cost = evaluate(theta, r, &J);
-              lambda = std::max(lambda / 10.0, 1e-12);
-              accepted = true;
-              if (decrease <= 1e-15 * cost_new) lambda = 1e13;  // converged
-              break;
-            }
-          }
-          lambda *= 10.0;
-        }
-        if (!accepted || lambda >= 1e12) {
-          ++iter;
+          const Vec6 candidate = theta - H.ldlt().solve(g);
+          // A step must keep the surface closed (a, b, c < 0) and lower the cost.
+          if (!candidate.allFinite() || !closedSurface(candidate)) continue;
+          const double cost_new = evaluate(candidate, r_new, nullptr);
+          if (!(cost_new < cost)) continue;
+          converged = cost - cost_new <= 1e-15 * cost;
+          theta = candidate;
+          cost = evaluate(theta, r, &J);
+          lambda = std::max(lambda / 10.0, 1e-12);
+          accepted = true;
           break;
         }
+        if (!accepted) break;  // no step lowers the cost: at the minimum, to rounding
       }
       fit.iterations = iter;
       fit.method = "least squares, power residual (" + std::to_string(n) + " flights" +

@@ -176,7 +176,7 @@ std::vector<VelocityKeyframe> protocolKeyframes(const SyntheticProtocol& protoco
 }
 
 std::vector<VelocityKeyframe> inspectionKeyframes() {
-  // (duration of the leg in s, velocity at its end) — ramps of 1 s between legs.
+  // Each leg: a ramp of `ramp` s to velocity v, then `hold` s at v.
   struct Leg {
     double ramp, hold;
     Vec3 v;
