@@ -36,5 +36,5 @@ set_tests_properties(package_consumer PROPERTIES LABELS package)
 
 # The interactive report (issue 6): the generator of its shared test data (built on demand, not a test),
 # the JavaScript tests (node --test) and the headless-browser test of a generated report.
-add_executable(make_report_data EXCLUDE_FROM_ALL report/make_report_data.cpp)
+add_executable(make_report_data report/make_report_data.cpp)
 target_link_libraries(make_report_data PRIVATE arena nlohmann_json::nlohmann_json)

@@ -1,0 +1,52 @@
+#pragma once
+/// @file The interactive report of a result file (issue 6, docs/report.md): one self-contained HTML page
+/// with the map's occupied voxels, the zones, every Pareto trajectory, the front, the live vote and the
+/// profiles of the selected trajectory. Nothing is fetched when the page is viewed: the page template
+/// (web/, three.js vendored from npm at build time) and the data are inlined.
+
+#include <cstddef>
+#include <string>
+
+namespace arena {
+
+struct ReportOptions {
+  /// Folder holding the assembled page template `report.html` (web/dist after the build, or the
+  /// installed share/arena/web). Empty: findReportWebDir().
+  std::string web_dir;
+  /// Dense samples per trajectory at u_j = j / (N - 1) for the profiles; the clearance embedded for each
+  /// is the exact distance to the nearest occupied voxel at these samples.
+  int profile_samples = 600;
+  /// Occupied voxels embedded at most (a map with more is thinned deterministically, and the page says so).
+  std::size_t max_voxels = 400000;
+};
+
+/// What the written report holds, for the command's summary line.
+struct ReportSummary {
+  std::size_t trajectories = 0;     ///< Pareto trajectories
+  long selected = -1;               ///< the result's selected index (-1 without trajectories)
+  std::size_t voxels = 0;           ///< occupied voxels embedded
+  std::size_t map_voxels = 0;       ///< occupied voxels in the map
+  std::size_t bytes = 0;            ///< size of the page
+};
+
+/// The page template's folder: $ARENA_WEB_DIR when set (and then only it), else the build's web/dist,
+/// else the installed share/arena/web. Throws InvalidInput saying how to build it when none holds
+/// report.html (e.g. `npm ci` could not run because the npm registry was unreachable at build time).
+std::string findReportWebDir();
+
+/// Reads a result file (docs/result-schema.md) and checks what the report relies on: schema_version 1 and
+/// every required field with its type (nurbs blocks are validated as NurbsCurve does). Throws InvalidInput
+/// "<file>: <field>: <reason>" on one line, e.g. "r.json: pareto[2].nurbs.knots: missing".
+void validateResultFile(const std::string& result_path);
+
+/// The report page of `result_path` as HTML text. Loads the map named by the result's map.file (an
+/// absolute path, or relative to the result file's folder) and computes the clearance profiles. Throws
+/// InvalidInput as validateResultFile, or naming the map file or the missing page template.
+std::string buildReportHtml(const std::string& result_path, const ReportOptions& options = {},
+                            ReportSummary* summary = nullptr);
+
+/// buildReportHtml written atomically to `html_path`: on any error nothing is written there.
+ReportSummary writeReport(const std::string& result_path, const std::string& html_path,
+                          const ReportOptions& options = {});
+
+}  // namespace arena

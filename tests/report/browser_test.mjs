@@ -1,0 +1,224 @@
+// The report in a real headless browser (Debian's chromium, driven by playwright-core from web/node_modules):
+//   node tests/report/browser_test.mjs --arena ARENA --result RESULT.json --work DIR
+//        [--vote-tool CMD] [--screenshot PNG] [--size 1600x1250]
+// 1. `arena report RESULT.json -o DIR/report.html`;
+// 2. the page loads with no console error, no page error and no request but the file:// of the report;
+// 3. the 3D canvas is not blank (pixel statistics of a screenshot of it);
+// 4. the page's vote on the shared test vectors (tests/data/vote_vectors.json) is the C++ one, exactly;
+// 5. setting the battery slider to 1 selects the trajectory that `CMD vote RESULT.json --risks battery=1`
+//    selects (CMD: --vote-tool, default the arena binary);
+// 6. a click on a point of a 2D projection highlights that trajectory.
+// Exit 0 on success, 1 on failure, 77 (ctest SKIP_RETURN_CODE) when chromium is not installed.
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { tmpdir } from 'node:os';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { inflateSync } from 'node:zlib';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const source = resolve(here, '../..');
+const args = {};
+for (let i = 2; i < process.argv.length; i += 2) args[process.argv[i].replace(/^--/, '')] = process.argv[i + 1];
+const chromiumPath = process.env.ARENA_CHROMIUM || '/usr/bin/chromium';
+if (!existsSync(chromiumPath)) {
+  console.log(`SKIP: ${chromiumPath} is not installed (scripts/setup.sh installs Debian's chromium)`);
+  process.exit(77);
+}
+for (const k of ['arena', 'result', 'work']) if (!args[k]) throw new Error(`missing --${k}`);
+
+let failures = 0;
+const check = (ok, what) => {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures += 1;
+};
+
+let chromium;
+try {
+  ({ chromium } = createRequire(join(source, 'web/package.json'))('playwright-core'));
+} catch (e) {
+  console.log(`FAIL playwright-core is not installed in web/node_modules (the build runs npm ci there): ${e.message}`);
+  process.exit(1);
+}
+
+// A minimal PNG decoder (8-bit greyscale/RGB/RGBA, non-interlaced: what Chromium writes).
+function decodePng(buffer) {
+  let pos = 8;
+  let width = 0;
+  let height = 0;
+  let channels = 0;
+  const idat = [];
+  while (pos < buffer.length) {
+    const length = buffer.readUInt32BE(pos);
+    const type = buffer.toString('latin1', pos + 4, pos + 8);
+    const body = buffer.subarray(pos + 8, pos + 8 + length);
+    if (type === 'IHDR') {
+      width = body.readUInt32BE(0);
+      height = body.readUInt32BE(4);
+      if (body[8] !== 8 || body[12] !== 0) throw new Error('PNG: only 8-bit non-interlaced');
+      channels = { 0: 1, 2: 3, 4: 2, 6: 4 }[body[9]];
+    } else if (type === 'IDAT') idat.push(body);
+    pos += 12 + length;
+  }
+  const raw = inflateSync(Buffer.concat(idat));
+  const stride = width * channels;
+  const out = Buffer.alloc(height * stride);
+  for (let y = 0; y < height; ++y) {
+    const filter = raw[y * (stride + 1)];
+    const line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    for (let x = 0; x < stride; ++x) {
+      const a = x >= channels ? out[y * stride + x - channels] : 0;
+      const b = y > 0 ? out[(y - 1) * stride + x] : 0;
+      const c = x >= channels && y > 0 ? out[(y - 1) * stride + x - channels] : 0;
+      let v = line[x];
+      if (filter === 1) v += a;
+      else if (filter === 2) v += b;
+      else if (filter === 3) v += (a + b) >> 1;
+      else if (filter === 4) {
+        const p = a + b - c;
+        const pa = Math.abs(p - a);
+        const pb = Math.abs(p - b);
+        const pc = Math.abs(p - c);
+        v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+      }
+      out[y * stride + x] = v & 255;
+    }
+  }
+  return { width, height, channels, data: out };
+}
+
+// Distinct colours (5 bits per channel) and the share of pixels away from the most common colour.
+function pixelStats(png) {
+  const { width, height, channels, data } = png;
+  const counts = new Map();
+  const rgb = (i) => [data[i * channels], data[i * channels + 1], data[i * channels + 2]];
+  for (let i = 0; i < width * height; ++i) {
+    const [r, g, b] = rgb(i);
+    const key = (r >> 3) * 1024 + (g >> 3) * 32 + (b >> 3);
+    counts.set(key, (counts.get(key) || 0) + 1);
+  }
+  const mode = [...counts.entries()].reduce((a, b) => (b[1] > a[1] ? b : a))[0];
+  const bg = [(mode >> 10) * 8 + 4, ((mode >> 5) & 31) * 8 + 4, (mode & 31) * 8 + 4];
+  let differing = 0;
+  for (let i = 0; i < width * height; ++i) {
+    const [r, g, b] = rgb(i);
+    if (Math.abs(r - bg[0]) + Math.abs(g - bg[1]) + Math.abs(b - bg[2]) > 30) differing += 1;
+  }
+  return { colours: counts.size, differing: differing / (width * height) };
+}
+
+function selectedBy(tool, result) {
+  const out = execFileSync(tool[0], [...tool.slice(1), 'vote', result, '--risks', 'battery=1'], { encoding: 'utf8' });
+  try {
+    const j = JSON.parse(out);
+    if (Number.isInteger(j.selected)) return j.selected;
+  } catch {
+    // not JSON: look for "selected ... N"
+  }
+  const m = /selected\D*?(-?\d+)/i.exec(out);
+  if (!m) throw new Error(`cannot read the selected index from: ${out}`);
+  return Number(m[1]);
+}
+
+mkdirSync(args.work, { recursive: true });
+const html = join(resolve(args.work), 'report.html');
+rmSync(html, { force: true });
+execFileSync(args.arena, ['report', args.result, '-o', html], { stdio: 'inherit' });
+check(existsSync(html), `arena report wrote ${html}`);
+const expected = selectedBy((args['vote-tool'] || args.arena).split(' '), args.result);
+const vectors = JSON.parse(readFileSync(join(source, 'tests/data/vote_vectors.json'), 'utf8'));
+
+const tStart = Date.now();
+const stamp = (what) => console.log(`  [${((Date.now() - tStart) / 1000).toFixed(1)} s] ${what}`);
+const profile = mkdtempSync(join(tmpdir(), 'arena-report-chromium-'));
+const [width, height] = (args.size || '1600x1250').split('x').map(Number);
+const context = await chromium.launchPersistentContext(profile, {
+  executablePath: chromiumPath,
+  headless: true,
+  viewport: { width, height },
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+    '--disable-component-update', '--disable-sync'],
+});
+stamp('chromium started');
+try {
+  const page = context.pages()[0] || (await context.newPage());
+  const problems = [];
+  const requests = [];
+  const url = pathToFileURL(html).href;
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  await context.route('**/*', (route) => {
+    const u = route.request().url();
+    requests.push(u);
+    return u === url ? route.continue() : route.abort();
+  });
+  page.on('request', (r) => { if (!requests.includes(r.url())) requests.push(r.url()); });
+  const t0 = Date.now();
+  await page.goto(url, { waitUntil: 'load' });
+  console.log(`loaded in ${Date.now() - t0} ms`);
+  await page.waitForFunction(() => document.body.dataset.ready === 'true' && window.arenaReport && window.arenaReport.rendered() > 0, null, { timeout: 60000 });
+  console.log(`ready and rendered in ${Date.now() - t0} ms`);
+  await page.waitForTimeout(300);
+  check(problems.length === 0, `no console or page error${problems.length ? `: ${problems.join(' | ')}` : ''}`);
+  const foreign = requests.filter((u) => u !== url);
+  check(foreign.length === 0 && requests.includes(url), `no request but the report itself (${requests.join(', ')}${foreign.length ? `: ${foreign.join(', ')}` : ''})`);
+
+  stamp('loaded');
+  const canvas = page.locator('#scene canvas');
+  const stats = pixelStats(decodePng(await canvas.screenshot()));
+  check(stats.colours >= 50 && stats.differing >= 0.03,
+    `the 3D canvas is not blank (${stats.colours} colours, ${(100 * stats.differing).toFixed(1)} % of pixels off the background)`);
+
+  stamp('canvas checked');
+  const mismatches = await page.evaluate((cases) => {
+    const bad = [];
+    cases.forEach((c, n) => {
+      const k = window.arenaReport.coefficientsFromRisks(c.risks, c.base_coefficients);
+      const v = window.arenaReport.vote(c.front, k);
+      const same = ['time', 'safety', 'energy'].every((o) => k[o] === c.coefficients[o]) && v.index === c.selected &&
+        v.scores.every((s, i) => s === c.scores[i]);
+      if (!same) bad.push(n);
+    });
+    return bad;
+  }, vectors.cases);
+  check(mismatches.length === 0, `the page's vote equals the C++ vote on ${vectors.cases.length} shared vectors${mismatches.length ? ` (cases ${mismatches.join(', ')} differ)` : ''}`);
+
+  stamp('vectors checked');
+  const before = Number(await page.getAttribute('#vote-selected', 'data-index'));
+  const battery = page.locator('input[name="battery"]');
+  await battery.evaluate((input) => {
+    input.value = '1';
+    input.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  const after = Number(await page.getAttribute('#vote-selected', 'data-index'));
+  check(after === expected, `battery risk 1 selects trajectory ${after}; the C++ vote selects ${expected} (before: ${before})`);
+
+  stamp('battery slider moved');
+  const dots = page.locator('#projections svg circle.pt');
+  if ((await dots.count()) > 1) {
+    const target = after === 0 ? 1 : 0;
+    await page.locator(`#projections svg:first-child circle.pt[data-index="${target}"]`).dispatchEvent('click');
+    const h = await page.evaluate(() => window.arenaReport.highlighted());
+    check(h === target, `clicking point ${target} of a projection highlights it (highlighted ${h})`);
+    await page.locator(`#projections svg:first-child circle.pt[data-index="${target}"]`).dispatchEvent('click');
+  }
+  check(problems.length === 0, `still no console or page error after the interactions${problems.length ? `: ${problems.join(' | ')}` : ''}`);
+
+  if (args.screenshot) {
+    await battery.evaluate((input, v) => {
+      input.value = String(v);
+      input.dispatchEvent(new Event('input', { bubbles: true }));
+    }, before >= 0 ? Number(await page.evaluate(() => window.arenaReport.report.result.risks.battery)) : 0);
+    await page.waitForTimeout(500);
+    await page.screenshot({ path: args.screenshot, fullPage: false });
+    console.log(`screenshot: ${args.screenshot}`);
+  }
+  stamp('interactions done');
+} finally {
+  await context.close();
+  rmSync(profile, { recursive: true, force: true });
+}
+stamp('chromium closed');
+console.log(`${failures === 0 ? 'PASS' : 'FAIL'}: report browser test, ${failures} failed check(s)`);
+process.exit(failures === 0 ? 0 : 1);

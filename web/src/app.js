@@ -1,0 +1,384 @@
+// The arena report page: reads the embedded data (<script id="arena-data">: {result, report}), builds the
+// 3D scene, the front panel, the risk panel with the live vote, the profiles and the trajectory table.
+import { coefficientsFromRisks, vote, RISK_NAMES, OBJECTIVE_NAMES } from './vote.js';
+import { paretoColors, css, speedColor } from './colors.js';
+import { trajectoryProfile, nearestSample } from './profiles.js';
+import { el, frame, range, polyline } from './plots.js';
+import { ReportScene } from './scene.js';
+import { FrontPanel } from './front.js';
+
+const $ = (id) => document.getElementById(id);
+const fmt = (v, d = 2) => (Number.isFinite(v) ? v.toFixed(d) : '–');
+const fmtEnergy = (j) => `${fmt(j / 1000, 1)} kJ`;
+
+function html(tag, attrs = {}, text = '') {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  if (text) e.textContent = text;
+  return e;
+}
+
+class Report {
+  constructor(data) {
+    this.result = data.result;
+    this.report = data.report;
+    const r = this.result;
+    this.pareto = r.pareto;
+    this.objectives = this.pareto.map((p) => [p.objectives.time, p.objectives.safety, p.objectives.energy]);
+    this.colors = paretoColors(this.objectives);
+    const floor = r.parameters.limits.min_speed;
+    this.profiles = this.pareto.map((p, i) => trajectoryProfile(p.nurbs, this.report.profile_samples, floor, this.report.clearance[i]));
+    this.risks = { ...r.risks };
+    this.base = { ...r.base_coefficients };
+    this.highlighted = -1;
+    this.selected = -1;
+    this.scores = [];
+  }
+
+  start() {
+    this.header();
+    this.riskPanel();
+    this.recompute();
+    this.checkAgainstResult();
+    try {
+      this.scene = new ReportScene($('scene'), { result: this.result, report: this.report, profiles: this.profiles, colors: this.colors }, (i) => this.highlight(i));
+      $('voxel-note').textContent = this.voxelNote();
+    } catch (e) {
+      $('scene').classList.add('unavailable');
+      $('scene').textContent = `The 3D view needs WebGL, which this browser does not offer (${e.message}). The panels below still work.`;
+    }
+    this.layerToggles();
+    this.legend();
+    if (this.pareto.length > 0) {
+      this.front = new FrontPanel($('front3d'), $('projections'), { objectives: this.objectives, colors: this.colors }, {
+        tooltip: (i, e) => this.tooltip(i, e),
+        hideTooltip: () => { $('tooltip').hidden = true; },
+        pick: (i) => this.highlight(i),
+      });
+    } else {
+      $('front-panel').append(html('p', { class: 'empty' }, `No trajectory: ${r0(this.result)}`));
+    }
+    this.table();
+    this.refresh();
+    document.body.dataset.ready = 'true';
+  }
+
+  // -------------------------------------------------------------------------------------------- header
+  header() {
+    const r = this.result;
+    $('title').textContent = r.scenario.name || 'arena report';
+    const status = $('status');
+    status.textContent = r.status;
+    status.className = `status ${r.status}`;
+    const facts = [
+      ['scenario', r.scenario.file],
+      ['map', `${this.report.map_file} (${r.map.occupied_voxels} voxels at ${r.map.resolution} m)`],
+      ['start → goal', `(${r.start.position.map((v) => fmt(v, 1)).join(', ')}) → (${r.goal.position.map((v) => fmt(v, 1)).join(', ')})`],
+      ['vehicle', `${r.vehicle.name}, ${r.vehicle.mass_kg} kg, v_max ${r.parameters.limits.max_speed} m/s, a_max ${r.parameters.limits.max_acceleration} m/s²`],
+      ['run', `seed ${r.seed}, ${r.generations_run} generations, ${r.evaluations} evaluations, ${fmt((r.timing_ms.total ?? NaN) / 1000, 2)} s, ${r.pareto.length} Pareto trajectories${r.rejected_by_dense_check ? `, ${r.rejected_by_dense_check} rejected by the dense check` : ''}`],
+      ['arena', r.arena_version],
+    ];
+    const dl = $('facts');
+    for (const [k, v] of facts) {
+      dl.append(html('dt', {}, k), html('dd', {}, v));
+    }
+    if (r.reason) $('reason').textContent = r.reason;
+  }
+
+  voxelNote() {
+    const v = this.report.voxels;
+    let note = `${this.scene.voxelCount.drawn} of ${v.count} voxels drawn (interior ones hidden)`;
+    if (v.count < v.near_bounds) note += `; the map has ${v.near_bounds} near the bounds, thinned for the page`;
+    return note;
+  }
+
+  // ---------------------------------------------------------------------------------------------- risks
+  riskPanel() {
+    const box = $('sliders');
+    const add = (group, name, value, label) => {
+      const row = html('label', { class: 'slider' });
+      const input = html('input', { type: 'range', min: '0', max: '1', step: 'any', name, 'data-group': group });
+      input.value = String(value);
+      const out = html('output', { for: name }, fmt(value));
+      input.addEventListener('input', () => {
+        const v = Number(input.value);
+        (group === 'risk' ? this.risks : this.base)[name] = v;
+        out.textContent = fmt(v);
+        this.recompute();
+        this.refresh();
+      });
+      row.append(html('span', {}, label), input, out);
+      box.append(row);
+      return { input, out };
+    };
+    box.append(html('h3', {}, 'Mission risks'));
+    this.inputs = {};
+    for (const name of RISK_NAMES) this.inputs[name] = add('risk', name, this.risks[name], name);
+    box.append(html('h3', {}, 'Base coefficients k_T0, k_S0, k_E0'));
+    for (const name of OBJECTIVE_NAMES) this.inputs[`base_${name}`] = add('base', name, this.base[name], name);
+    $('reset').addEventListener('click', () => {
+      this.risks = { ...this.result.risks };
+      this.base = { ...this.result.base_coefficients };
+      for (const name of RISK_NAMES) this.setInput(name, this.risks[name]);
+      for (const name of OBJECTIVE_NAMES) this.setInput(`base_${name}`, this.base[name]);
+      this.recompute();
+      this.refresh();
+    });
+  }
+
+  setInput(key, value) {
+    this.inputs[key].input.value = String(value);
+    this.inputs[key].out.textContent = fmt(value);
+  }
+
+  /** eq. coefficient_adjustment_functions and eq. voting_equation, as src/select/vote.cpp. */
+  recompute() {
+    try {
+      this.coefficients = coefficientsFromRisks(this.risks, this.base);
+      this.voteError = '';
+    } catch (e) {
+      this.coefficients = null;
+      this.voteError = e.message;
+    }
+    if (this.coefficients && this.objectives.length > 0) {
+      const v = vote(this.objectives, this.coefficients);
+      this.selected = v.index;
+      this.scores = v.scores;
+    } else {
+      this.selected = -1;
+      this.scores = [];
+    }
+  }
+
+  checkAgainstResult() {
+    const r = this.result;
+    const k = this.coefficients;
+    const same = k && OBJECTIVE_NAMES.every((o) => k[o] === r.coefficients[o]);
+    if (this.selected !== r.selected || (this.objectives.length > 0 && !same)) {
+      const msg = `The page's vote (trajectory ${this.selected}) differs from the result's (trajectory ${r.selected}) for the result's own risks: the result was written by another version of the vote.`;
+      $('warning').textContent = msg;
+      $('warning').hidden = false;
+      console.warn(msg);
+    }
+  }
+
+  // ----------------------------------------------------------------------------------------- refresh
+  highlight(i) {
+    this.highlighted = i === this.highlighted ? -1 : i;
+    this.refresh();
+  }
+
+  refresh() {
+    const k = this.coefficients;
+    const kbox = $('coefficients');
+    kbox.replaceChildren();
+    if (k) {
+      const bar = html('div', { class: 'kbar' });
+      for (const [o, color] of [['time', '#d62728'], ['safety', '#2ca02c'], ['energy', '#1f5fd6']]) {
+        const seg = html('span', { style: `width:${(100 * k[o]).toFixed(3)}%;background:${color}`, title: `k_${o[0].toUpperCase()} = ${k[o]}` });
+        bar.append(seg);
+      }
+      kbox.append(bar, html('div', { class: 'kvalues' }, `k_T = ${fmt(k.time, 3)}   k_S = ${fmt(k.safety, 3)}   k_E = ${fmt(k.energy, 3)}`));
+    } else {
+      kbox.append(html('div', { class: 'error' }, this.voteError));
+    }
+    const sel = $('vote-selected');
+    sel.dataset.index = String(this.selected);
+    document.body.dataset.selected = String(this.selected);
+    if (this.selected >= 0) {
+      const p = this.pareto[this.selected];
+      sel.textContent = `Selected: trajectory ${this.selected}, R_final = ${fmt(this.scores[this.selected], 3)} — ${fmt(p.metrics.duration_s, 1)} s, ${fmtEnergy(p.metrics.energy_J)}, min clearance ${fmt(p.metrics.min_clearance_m)} m`;
+      sel.style.borderColor = css(this.colors[this.selected]);
+    } else {
+      sel.textContent = this.pareto.length ? 'No selection' : `No trajectory (${this.result.status})`;
+    }
+    if (this.scene) {
+      this.scene.selected = this.selected;
+      this.scene.setHighlighted(this.highlighted);
+    }
+    if (this.front) this.front.update(this.selected, this.highlighted);
+    this.updateTable();
+    this.drawProfiles();
+  }
+
+  // -------------------------------------------------------------------------------------- scene chrome
+  layerToggles() {
+    const layers = [
+      ['voxels', 'occupied voxels'], ['zones', 'zones'], ['endpoints', 'start / goal'], ['front', 'Pareto trajectories'],
+      ['selected', 'selected (thick)'], ['seed', 'seed path'], ['bounds', 'bounds'],
+    ];
+    const box = $('layers');
+    for (const [name, label] of layers) {
+      const input = html('input', { type: 'checkbox', name: `layer-${name}` });
+      input.checked = name !== 'seed';
+      input.addEventListener('change', () => this.scene && this.scene.setLayer(name, input.checked));
+      if (this.scene) this.scene.setLayer(name, input.checked);
+      const row = html('label');
+      row.append(input, document.createTextNode(` ${label}`));
+      box.append(row);
+    }
+    const reset = html('button', { type: 'button', id: 'reset-view' }, 'reset view');
+    reset.addEventListener('click', () => this.scene && this.scene.resetView());
+    box.append(reset);
+  }
+
+  legend() {
+    const vmax = this.result.parameters.limits.max_speed;
+    const stops = [0, 0.25, 0.5, 0.75, 1].map((x) => `${css(speedColor(x * vmax, vmax))} ${x * 100}%`).join(',');
+    $('legend').innerHTML = '';
+    const a = html('div', { class: 'legend-row' });
+    a.append(html('span', {}, 'Pareto:'), html('span', { class: 'swatch', style: 'background:#ff0000' }), html('span', {}, 'fast'),
+      html('span', { class: 'swatch', style: 'background:#00ff00' }), html('span', {}, 'safe'),
+      html('span', { class: 'swatch', style: 'background:#0000ff' }), html('span', {}, 'frugal (mixes: trade-offs)'));
+    const b = html('div', { class: 'legend-row' });
+    const bar = html('span', { class: 'speedbar', style: `background:linear-gradient(90deg,${stops})` });
+    b.append(html('span', {}, 'selected, speed 0'), bar, html('span', {}, `${vmax} m/s`));
+    const c = html('div', { class: 'legend-row' });
+    c.append(html('span', { class: 'dot start' }), html('span', {}, 'start'), html('span', { class: 'dot goal' }), html('span', {}, 'goal'),
+      html('span', { class: 'swatch zone' }), html('span', {}, 'non-insertion zone'));
+    $('legend').append(a, b, c);
+  }
+
+  // -------------------------------------------------------------------------------------------- tooltip
+  tooltip(i, e) {
+    const p = this.pareto[i];
+    const m = p.metrics;
+    const tip = $('tooltip');
+    tip.replaceChildren();
+    tip.append(html('b', {}, `trajectory ${i}${i === this.selected ? ' (selected)' : ''}`));
+    const lines = [
+      `time ${fmt(p.objectives.time, 2)} s · safety ${fmt(p.objectives.safety, 4)} · energy ${fmtEnergy(p.objectives.energy)}`,
+      `ranks T ${p.ranks.time} · S ${p.ranks.safety} · E ${p.ranks.energy} · R_final ${fmt(this.scores[i], 3)}`,
+      `duration ${fmt(m.duration_s, 1)} s · length ${fmt(m.length_m, 1)} m · energy ${fmtEnergy(m.energy_J)}`,
+      `clearance min ${fmt(m.min_clearance_m)} m, mean ${fmt(m.mean_clearance_m)} m`,
+      `max speed ${fmt(m.max_speed_mps)} m/s · max accel ${fmt(m.max_accel_mps2)} m/s²`,
+    ];
+    for (const l of lines) tip.append(html('div', {}, l));
+    tip.hidden = false;
+    const x = Math.min(e.clientX + 14, window.innerWidth - tip.offsetWidth - 8);
+    const y = Math.min(e.clientY + 14, window.innerHeight - tip.offsetHeight - 8);
+    tip.style.left = `${x}px`;
+    tip.style.top = `${y}px`;
+  }
+
+  // ------------------------------------------------------------------------------------------- profiles
+  drawProfiles() {
+    const r = this.result;
+    const lim = r.parameters.limits;
+    const obj = r.parameters.objectives;
+    const i = this.selected;
+    const h = this.highlighted >= 0 && this.highlighted !== i ? this.highlighted : -1;
+    const plots = [
+      ['profile-speed', 'speed', 'speed (m/s)', [[lim.max_speed, 'v_max', 'limit']]],
+      ['profile-accel', 'accel', '|acceleration| (m/s²)', [[lim.max_acceleration, 'a_max', 'limit']]],
+      ['profile-clearance', 'clearance', 'clearance (m)', [[obj.sdf_radius_min, 'r_sdf_min', 'limit'], [r.robot_radius, 'robot radius', 'radius']]],
+    ];
+    for (const [id, key, label, refs] of plots) {
+      const svg = $(id);
+      const shown = [i, h].filter((j) => j >= 0);
+      if (shown.length === 0) {
+        frame(svg, { x: [0, 1], y: [0, 1], xLabel: 't (s)', yLabel: label, width: 400, height: 200 });
+        continue;
+      }
+      const xs = shown.flatMap((j) => this.profiles[j].t);
+      const ys = shown.flatMap((j) => this.profiles[j][key]);
+      const { sx, sy, g, m, width } = frame(svg, { x: range(xs), y: range(ys, refs.map((rf) => rf[0]).concat([0])), xLabel: 't (s)', yLabel: label, width: 400, height: 200 });
+      for (const [v, name, cls] of refs) {
+        el('line', { x1: m.l, x2: width - m.r, y1: sy(v), y2: sy(v), class: `ref ${cls}` }, g);
+        const right = cls === 'limit';
+        el('text', { x: right ? width - m.r - 3 : m.l + 4, y: sy(v) - 3, class: `ref-label ${cls}`, 'text-anchor': right ? 'end' : 'start' }, g).textContent = `${name} = ${v}`;
+      }
+      if (key === 'clearance') {
+        const cap = this.report.clearance_cap;
+        if (ys.some((y) => y >= cap)) el('text', { x: m.l + 4, y: sy(cap) - 3, class: 'ref-label' }, g).textContent = `capped at ${cap} m`;
+      }
+      if (h >= 0) polyline(g, this.profiles[h].t, this.profiles[h][key], sx, sy, { class: 'series highlighted', 'data-index': h });
+      if (i >= 0) polyline(g, this.profiles[i].t, this.profiles[i][key], sx, sy, { class: 'series selected', 'data-index': i });
+      const cursor = el('line', { class: 'cursor', y1: m.t, y2: 200 - m.b, visibility: 'hidden' }, g);
+      const readout = el('text', { class: 'readout', x: m.l + 4, y: m.t + 12 }, g);
+      svg.onpointermove = (e) => {
+        if (i < 0) return;
+        const rect = svg.getBoundingClientRect();
+        const px = ((e.clientX - rect.left) / rect.width) * width;
+        const p = this.profiles[i];
+        const lo = p.t[0];
+        const hi = p.t[p.t.length - 1];
+        const t = lo + ((px - sx(lo)) / (sx(hi) - sx(lo))) * (hi - lo);
+        const j = nearestSample(p.t, t);
+        cursor.setAttribute('x1', sx(p.t[j]));
+        cursor.setAttribute('x2', sx(p.t[j]));
+        cursor.setAttribute('visibility', 'visible');
+        readout.textContent = `t = ${fmt(p.t[j], 1)} s: ${fmt(p[key][j], 2)}`;
+        if (this.scene) this.scene.setMarker(p.samples[j].position);
+      };
+      svg.onpointerleave = () => {
+        cursor.setAttribute('visibility', 'hidden');
+        readout.textContent = '';
+        if (this.scene) this.scene.setMarker(null);
+      };
+    }
+  }
+
+  // ---------------------------------------------------------------------------------------------- table
+  table() {
+    const t = $('trajectories');
+    const head = html('tr');
+    for (const c of ['#', 'time (s)', 'safety', 'energy (kJ)', 'ranks T/S/E', 'R_final', 'duration (s)', 'length (m)', 'min clear. (m)', 'max accel (m/s²)'])
+      head.append(html('th', {}, c));
+    t.append(html('thead'));
+    t.tHead.append(head);
+    const body = html('tbody');
+    t.append(body);
+    this.rows = this.pareto.map((p, i) => {
+      const tr = html('tr', { 'data-index': i });
+      const swatch = html('span', { class: 'swatch', style: `background:${css(this.colors[i])}` });
+      const first = html('td');
+      first.append(swatch, document.createTextNode(` ${i}`));
+      tr.append(first);
+      const cells = [fmt(p.objectives.time, 2), fmt(p.objectives.safety, 4), fmt(p.objectives.energy / 1000, 1),
+        `${p.ranks.time}/${p.ranks.safety}/${p.ranks.energy}`, '', fmt(p.metrics.duration_s, 1), fmt(p.metrics.length_m, 1),
+        fmt(p.metrics.min_clearance_m), fmt(p.metrics.max_accel_mps2)];
+      const tds = cells.map((c) => html('td', {}, c));
+      tr.append(...tds);
+      tr.addEventListener('click', () => this.highlight(i));
+      body.append(tr);
+      return { tr, score: tds[4] };
+    });
+  }
+
+  updateTable() {
+    (this.rows || []).forEach(({ tr, score }, i) => {
+      score.textContent = fmt(this.scores[i], 3);
+      tr.classList.toggle('selected', i === this.selected);
+      tr.classList.toggle('highlighted', i === this.highlighted);
+    });
+  }
+}
+
+function r0(result) {
+  return result.reason ? `${result.status}: ${result.reason}` : result.status;
+}
+
+function main() {
+  let data;
+  try {
+    data = JSON.parse($('arena-data').textContent);
+  } catch (e) {
+    document.body.textContent = `This report holds no readable data (${e.message}).`;
+    console.error('arena report: no data', e);
+    return;
+  }
+  const report = new Report(data);
+  report.start();
+  // For tests and the curious: the page's state and its vote.
+  window.arenaReport = {
+    report,
+    vote,
+    coefficientsFromRisks,
+    selected: () => report.selected,
+    highlighted: () => report.highlighted,
+    rendered: () => (report.scene ? report.scene.rendered || 0 : 0),
+  };
+}
+
+main();
