@@ -177,7 +177,8 @@ class Sorter {
       std::size_t t = 0;
       for (std::size_t p = 0; p < sorted_list_size_; ++p) {
         const std::uint32_t item = sorted_lists_[m * capacity_ + p];
-        if (member[item]) entries_[t++] = Entry{keys[item * M + m], item};
+        entries_[t] = Entry{keys[item * M + m], item};  // written always, kept if a member (no branch)
+        t += member[item];
       }
       if (m == 0)
         for (std::size_t q = 0; q < t; ++q) crowding_out[entries_[q].item] = 0.0;
@@ -479,7 +480,7 @@ class Nsga2Run {
     rank_.assign(slots, 0);
     crowding_.assign(slots, 0.0);
     population_.assign(N_, 0);
-    offspring_.assign(N_, 0);
+    offspring_.assign(N_ + 1, 0);
     for (auto& shuffle : shuffle_) {
       shuffle.resize(N_);
       for (std::size_t k = 0; k < N_; ++k) shuffle[k] = static_cast<std::uint32_t>(k);
@@ -556,10 +557,15 @@ class Nsga2Run {
   }
 
   /// Binary tournament on (rank, crowding), ties by a coin (pagmo's mo_tournament_selection).
+  /// Branch-free: the comparison outcomes are data-dependent coin flips for the branch predictor. The coin is
+  /// drawn every time (it decides only ties).
   std::uint32_t tournament(std::uint32_t a, std::uint32_t b) {
-    if (rank_[a] != rank_[b]) return rank_[a] < rank_[b] ? a : b;
-    if (crowding_[a] != crowding_[b]) return crowding_[a] > crowding_[b] ? a : b;
-    return random_.coin() ? a : b;
+    const bool coin = random_.coin();
+    const bool same_rank = rank_[a] == rank_[b], same_crowding = crowding_[a] == crowding_[b];
+    const bool a_wins = (rank_[a] < rank_[b]) | (same_rank & (crowding_[a] > crowding_[b])) |
+                        (same_rank & same_crowding & coin);
+    const std::uint32_t pair[2] = {b, a};
+    return pair[a_wins];
   }
 
   /// N offspring into the free slots: two shuffles of the population; every four shuffled individuals give
@@ -613,8 +619,10 @@ class Nsga2Run {
       in_population_[selected_[k]] = 1;
     }
     std::size_t free = 0;
-    for (std::size_t slot = 0; slot < 2 * N_; ++slot)
-      if (!in_population_[slot]) offspring_[free++] = static_cast<std::uint32_t>(slot);
+    for (std::size_t slot = 0; slot < 2 * N_; ++slot) {
+      offspring_[free] = static_cast<std::uint32_t>(slot);  // kept if free (no branch; one spare entry)
+      free += !in_population_[slot];
+    }
   }
 
   void fill(std::vector<Individual>& out) const {
