@@ -82,7 +82,8 @@ std::vector<Vec3> Catenary::sample(double max_spacing) const {
   // The curve is never steeper than its steepest end, so chord length / spacing bounds the arc steps from
   // below; a 1.5 safety factor plus one keeps every step under the spacing for any practical sag.
   const double chord = (b_ - a_).norm();
-  const int n = std::max(1, static_cast<int>(std::ceil(1.5 * (chord + 4.0 * sag_) / max_spacing)));
+  int n = std::max(2, static_cast<int>(std::ceil(1.5 * (chord + 4.0 * sag_) / max_spacing)));
+  n += n % 2;  // even, so that mid-span is a sample
   std::vector<Vec3> points;
   points.reserve(static_cast<std::size_t>(n) + 1);
   for (int i = 0; i <= n; ++i) points.push_back(point(static_cast<double>(i) / n));

@@ -155,21 +155,29 @@ Vec3 placeWaypoint(const Scene& scene, const OccupancyGrid& grid, const Vec3& pr
                    double zone_margin, double search_radius, const std::string& what) {
   constexpr double kStep = 0.5;
   const Vec3 origin(roundTo(preferred.x(), 0.1), roundTo(preferred.y(), 0.1), roundTo(preferred.z(), 0.1));
-  const int n = static_cast<int>(std::ceil(search_radius / kStep));
   // Offsets by weighted distance (vertical counts double), ties broken by the offset itself: a fixed order.
-  std::vector<std::tuple<int, int, int, int>> offsets;  // (weighted squared norm, dz, dy, dx)
-  for (int dz = -n / 2; dz <= n / 2; ++dz)
-    for (int dy = -n; dy <= n; ++dy)
-      for (int dx = -n; dx <= n; ++dx) {
-        const int w = dx * dx + dy * dy + 4 * dz * dz;
-        if (w <= n * n) offsets.emplace_back(w, dz, dy, dx);
-      }
-  std::sort(offsets.begin(), offsets.end());
-  for (const auto& [w, dz, dy, dx] : offsets) {
-    (void)w;
-    Vec3 p = origin + kStep * Vec3(dx, dy, dz);
-    for (int a = 0; a < 3; ++a) p[a] = roundTo(p[a], 1e-3);
-    if (waypointProblem(scene, grid, p, min_clearance, zone_margin).empty()) return p;
+  // Shells of growing radius, so that the usual case (a valid point close by) sorts few offsets.
+  double inner = -1.0;
+  for (const double radius : {2.0, 5.0, 10.0, search_radius}) {
+    if (radius <= inner) continue;
+    const int n = static_cast<int>(std::ceil(std::min(radius, search_radius) / kStep));
+    const double inner_w = inner < 0.0 ? -1.0 : (inner / kStep) * (inner / kStep);
+    std::vector<std::tuple<int, int, int, int>> offsets;  // (weighted squared norm, dz, dy, dx)
+    for (int dz = -n / 2; dz <= n / 2; ++dz)
+      for (int dy = -n; dy <= n; ++dy)
+        for (int dx = -n; dx <= n; ++dx) {
+          const int w = dx * dx + dy * dy + 4 * dz * dz;
+          if (w <= n * n && w > inner_w) offsets.emplace_back(w, dz, dy, dx);
+        }
+    std::sort(offsets.begin(), offsets.end());
+    for (const auto& [w, dz, dy, dx] : offsets) {
+      (void)w;
+      Vec3 p = origin + kStep * Vec3(dx, dy, dz);
+      for (int a = 0; a < 3; ++a) p[a] = roundTo(p[a], 1e-3);
+      if (waypointProblem(scene, grid, p, min_clearance, zone_margin).empty()) return p;
+    }
+    inner = n * kStep;
+    if (radius >= search_radius) break;
   }
   throw InvalidInput(what + ": no point within " + describe(search_radius) + " m of " + formatPoint(origin) +
                      " has " + describe(min_clearance) + " m of clearance outside every zone and solid (" +

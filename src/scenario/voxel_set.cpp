@@ -139,7 +139,8 @@ void addCapsule(VoxelSet& set, const Vec3& a, const Vec3& b, double radius) {
   const double length = (b - a).norm();
   const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.5 * r))));
   const double reach = radius + 0.25 * r + 1e-9;
-  const double radius2 = radius * radius;
+  // 1 nm of tolerance: a segment running exactly along a cube face still takes the cube despite rounding.
+  const double radius2 = (radius + 1e-9) * (radius + 1e-9);
   for (int s = 0; s <= steps; ++s) {
     const Vec3 p = a + (b - a) * (static_cast<double>(s) / steps);
     const Index3 lo = set.voxelOf(p.array() - reach);

@@ -20,7 +20,8 @@ class Catenary {
   /// The point at horizontal fraction t in [0, 1] of the span (t = 0: a, t = 1: b).
   Vec3 point(double t) const;
   /// Points at t = i / n, both ends included, with n large enough that consecutive points lie at most about
-  /// `max_spacing` apart along the curve (n = ceil(1.5 (chord + 4 sag) / max_spacing)).
+  /// `max_spacing` apart along the curve (n = ceil(1.5 (chord + 4 sag) / max_spacing), rounded up to an even
+  /// number so that t = 1/2 is the sample n / 2).
   std::vector<Vec3> sample(double max_spacing) const;
 
   /// The catenary parameter a in metres (+infinity for a straight span).

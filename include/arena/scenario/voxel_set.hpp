@@ -53,7 +53,8 @@ class VoxelSet {
 /// Exact squared Euclidean distance between the segment [a, b] and the axis-aligned box [lo, hi].
 double segmentBoxDistanceSquared(const Vec3& a, const Vec3& b, const Vec3& lo, const Vec3& hi);
 
-/// A thin member: every voxel whose closed cube comes within `radius` (>= 0) of the segment [a, b].
+/// A thin member: every voxel whose closed cube comes within `radius` (>= 0, plus 1 nm for rounding) of the
+/// segment [a, b].
 void addCapsule(VoxelSet& set, const Vec3& a, const Vec3& b, double radius);
 
 /// Consecutive capsules along `points` (a cable or a conductor): 26-connected when radius = 0.
