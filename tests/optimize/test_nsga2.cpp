@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdlib>
+#include <new>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -17,6 +19,22 @@
 #include "arena/core/error.hpp"
 #include "arena/optimize/pagmo_bridge.hpp"
 #include "test_problems.hpp"
+
+// Counts every allocation of this test executable, to check that a generation allocates nothing.
+namespace {
+std::atomic<std::size_t> g_allocations{0};
+}
+// (GCC, inlining these into the standard allocator, takes the malloc/free pair for a new/free mismatch.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+__attribute__((noinline)) void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+__attribute__((noinline)) void operator delete(void* p) noexcept { std::free(p); }
+__attribute__((noinline)) void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 namespace {
 
@@ -146,6 +164,24 @@ TEST(Nsga2, ObserverSeesEveryGenerationAndCanStop) {
   EXPECT_FALSE(result.deadline_reached);
   EXPECT_EQ(result.generations_run, 3);
   EXPECT_EQ(result.evaluations, 12u * 4u);
+}
+
+TEST(Nsga2, GenerationsAllocateNothing) {
+  // Every buffer is allocated before the first generation: between the observer's calls for generations 2
+  // and 60 the allocation count does not move (one thread and a pool of three).
+  const t::Tnk tnk;
+  for (const int threads : {1, 3}) {
+    Nsga2Settings settings = small(40, 60);
+    settings.threads = threads;
+    std::size_t at_2 = 0, at_60 = 0;
+    runNsga2(tnk, {}, settings, [&](int generation, const std::vector<Individual>&) {
+      if (generation == 2) at_2 = g_allocations.load();
+      if (generation == 60) at_60 = g_allocations.load();
+      return true;
+    });
+    EXPECT_GT(at_2, 0u);
+    EXPECT_EQ(at_60, at_2) << threads << " threads";
+  }
 }
 
 TEST(Nsga2, DeadlineIsCheckedBetweenGenerations) {
