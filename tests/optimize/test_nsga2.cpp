@@ -388,8 +388,8 @@ TEST(ParetoFront, HandWorkedExample) {
 // Constrained problems
 
 TEST(ConstrainedNsga2, TnkFrontReachedWithConstrainedDomination) {
-  // TNK's front is disconnected; now and then a run (ours and pagmo's alike, e.g. seed 2 here) loses its first
-  // segment (hypervolume 0.42 instead of 0.65), hence the median over five seeds.
+  // TNK's front is disconnected; now and then a run (ours and pagmo's alike) loses its first segment
+  // (hypervolume 0.42 instead of 0.65: 1 to 2 seeds in 20 during development), hence the median of five seeds.
   const t::Tnk tnk;
   const double truth = t::hypervolume2d(t::tnkFront(200001), {1.2, 1.2});
   EXPECT_NEAR(truth, 0.65506, 1e-4);
