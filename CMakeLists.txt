@@ -57,6 +57,9 @@ if(ARENA_BUILD_APPS)
   install(TARGETS arena_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
+# The page template of `arena report` (web/: npm ci + node build.mjs; installed under share/arena/web).
+add_subdirectory(web)
+
 # Install and export the CMake package arena::arena.
 include(CMakePackageConfigHelpers)
 install(TARGETS arena EXPORT arenaTargets

@@ -9,7 +9,11 @@ packages=(
   libboost-filesystem-dev libboost-serialization-dev libboost-system-dev libboost-program-options-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  nodejs chromium
 )
+# The report page (web/): Debian's npm, unless an npm is already there (a NodeSource nodejs bundles its own
+# and conflicts with Debian's npm package).
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do

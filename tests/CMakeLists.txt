@@ -34,7 +34,19 @@ add_test(NAME package_consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
 set_tests_properties(package_consumer PROPERTIES LABELS package)
 
-# The interactive report (issue 6): the generator of its shared test data (built on demand, not a test),
+# The interactive report (issue 6): the generator of its shared test data (a tool, not a test),
 # the JavaScript tests (node --test) and the headless-browser test of a generated report.
 add_executable(make_report_data report/make_report_data.cpp)
 target_link_libraries(make_report_data PRIVATE arena nlohmann_json::nlohmann_json)
+find_program(ARENA_TEST_NODE NAMES node nodejs)
+if(ARENA_TEST_NODE AND TARGET arena_cli)
+  add_test(NAME report_js
+    COMMAND ${ARENA_TEST_NODE} --test test/vote.test.js test/nurbs.test.js test/scene.test.js
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
+  add_test(NAME report_browser
+    COMMAND ${ARENA_TEST_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.mjs
+      --arena $<TARGET_FILE:arena_cli> --result ${CMAKE_CURRENT_SOURCE_DIR}/data/report/fixture_result.json
+      --vote-tool $<TARGET_FILE:make_report_data> --work ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
+  set_tests_properties(report_js report_browser PROPERTIES LABELS report)
+  set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

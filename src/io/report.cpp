@@ -43,7 +43,8 @@ class Checker {
   explicit Checker(std::string file) : file_(std::move(file)) {}
 
   [[noreturn]] void fail(const std::string& field, const std::string& reason) const {
-    throw InvalidInput(file_ + ": " + field + ": " + reason);
+    // "field = value: reason" when the reason starts with the value, else "field: reason".
+    throw InvalidInput(file_ + ": " + field + (reason.rfind("= ", 0) == 0 ? " " : ": ") + reason);
   }
 
   const json& member(const json& object, const std::string& path, const char* key) const {

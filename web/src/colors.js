@@ -52,3 +52,10 @@ export function heightColor(x) {
   const t = Math.min(Math.max(x, 0), 1);
   return [0.36 + 0.5 * t, 0.33 + 0.45 * t, 0.30 + 0.35 * t];
 }
+
+/** Each objective mapped to [0, 1] over the front (0 = best). */
+export function normalisedObjectives(objectives) {
+  const lo = [0, 1, 2].map((o) => Math.min(...objectives.map((f) => f[o])));
+  const hi = [0, 1, 2].map((o) => Math.max(...objectives.map((f) => f[o])));
+  return objectives.map((f) => f.map((v, o) => (hi[o] > lo[o] ? (v - lo[o]) / (hi[o] - lo[o]) : 0.5)));
+}

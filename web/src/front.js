@@ -5,20 +5,13 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { el, frame, range } from './plots.js';
-import { css } from './colors.js';
+import { css, normalisedObjectives } from './colors.js';
 
 const AXES = [
   { key: 'time', label: 'time (s)', scale: 1 },
   { key: 'safety', label: 'safety', scale: 1 },
   { key: 'energy', label: 'energy (kJ)', scale: 1e-3 },
 ];
-
-/** Each objective mapped to [0, 1] over the front (0 = best). */
-export function normalisedObjectives(objectives) {
-  const lo = [0, 1, 2].map((o) => Math.min(...objectives.map((f) => f[o])));
-  const hi = [0, 1, 2].map((o) => Math.max(...objectives.map((f) => f[o])));
-  return objectives.map((f) => f.map((v, o) => (hi[o] > lo[o] ? (v - lo[o]) / (hi[o] - lo[o]) : 0.5)));
-}
 
 export class FrontPanel {
   /** `model`: {objectives, colors}; `hooks`: {tooltip(i, event), hideTooltip(), pick(i)}. */

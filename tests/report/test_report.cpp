@@ -1,0 +1,297 @@
+// arena report: the page built from the result fixture (tests/data/report/fixture_result.json, a small real
+// plan on map_test_3) embeds the result, the map's voxels and exact clearances; bad result files give a
+// one-line error naming the file and the field, and no page. A stand-in template (the two markers only)
+// keeps these tests independent of npm; the real page is tested in a browser (browser_test.mjs).
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <tuple>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "arena/core/error.hpp"
+#include "arena/environment/octomap_io.hpp"
+#include "arena/io/report.hpp"
+#include "arena/trajectory/nurbs_curve.hpp"
+#include "arena/trajectory/trajectory.hpp"
+
+namespace {
+
+using nlohmann::json;
+using namespace arena;
+namespace fs = std::filesystem;
+
+const std::string kFixture = std::string(ARENA_TEST_DATA_DIR) + "/report/fixture_result.json";
+const std::string kMap = std::string(ARENA_TEST_DATA_DIR) + "/map_test_3.bt";
+const std::string kOpen = "<script id=\"arena-data\" type=\"application/json\">";
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Report : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("arena_report_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "web");
+    std::ofstream(dir_ / "web" / "report.html")
+        << "<!DOCTYPE html><title>__ARENA_REPORT_TITLE__</title>" << kOpen << "__ARENA_REPORT_DATA__</script>\n";
+    options_.web_dir = (dir_ / "web").string();
+    options_.profile_samples = 200;
+    fixture_ = json::parse(readText(kFixture));
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // A copy of the fixture, changed by `edit`, with an absolute map path.
+  std::string variant(const std::string& name, const std::function<void(json&)>& edit) {
+    json doc = fixture_;
+    doc["map"]["file"] = kMap;
+    edit(doc);
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << doc.dump(1);
+    return path;
+  }
+
+  // The message of the InvalidInput thrown by buildReportHtml.
+  std::string errorOf(const std::string& path) {
+    try {
+      buildReportHtml(path, options_);
+    } catch (const InvalidInput& e) {
+      return e.what();
+    }
+    return "(no error)";
+  }
+
+  static json embedded(const std::string& page) {
+    const auto a = page.find(kOpen);
+    const auto b = page.find("</script>", a);
+    EXPECT_NE(a, std::string::npos);
+    return json::parse(page.substr(a + kOpen.size(), b - a - kOpen.size()));
+  }
+
+  fs::path dir_;
+  ReportOptions options_;
+  json fixture_;
+};
+
+TEST_F(Report, EmbedsTheResultVoxelsAndClearances) {
+  ReportSummary summary;
+  const std::string page = buildReportHtml(kFixture, options_, &summary);
+  EXPECT_NE(page.find("<title>arena report: map-test-3-fixture</title>"), std::string::npos);
+  const json data = embedded(page);
+  EXPECT_EQ(data["result"], fixture_);  // the whole result, unchanged
+  const json& report = data["report"];
+  EXPECT_EQ(report["map_file"], fs::path(kMap).lexically_normal().string());
+  EXPECT_EQ(summary.trajectories, fixture_["pareto"].size());
+  EXPECT_EQ(summary.selected, fixture_["selected"].get<long>());
+
+  // Voxels: origin + indices give back exactly the map's occupied voxels (all lie near the bounds here).
+  const VoxelMap map = loadOctomap(kMap);
+  const json& v = report["voxels"];
+  EXPECT_EQ(v["count"].get<std::size_t>(), map.occupied.size());
+  EXPECT_EQ(summary.voxels, map.occupied.size());
+  EXPECT_EQ(v["resolution"].get<double>(), map.resolution);
+  const auto indices = v["indices"].get<std::vector<int>>();
+  ASSERT_EQ(indices.size(), 3 * map.occupied.size());
+  std::set<std::tuple<int, int, int>> from_page, from_map;
+  for (std::size_t i = 0; i < indices.size(); i += 3)
+    from_page.emplace(v["origin"][0].get<int>() + indices[i], v["origin"][1].get<int>() + indices[i + 1],
+                      v["origin"][2].get<int>() + indices[i + 2]);
+  for (const Index3& o : map.occupied) from_map.emplace(o.x(), o.y(), o.z());
+  EXPECT_EQ(from_page, from_map);
+
+  // Clearance at the profile samples: brute force over every voxel cube, and consistent with the dense check.
+  const double cap = report["clearance_cap"].get<double>();
+  ASSERT_EQ(report["clearance"].size(), fixture_["pareto"].size());
+  for (std::size_t t = 0; t < fixture_["pareto"].size(); t += 7) {
+    const json& member = fixture_["pareto"][t];
+    const auto values = report["clearance"][t].get<std::vector<double>>();
+    ASSERT_EQ(values.size(), 200u);
+    const json& nurbs = member["nurbs"];
+    Eigen::MatrixXd P(nurbs["control_points"].size(), 4);
+    Eigen::VectorXd w(nurbs["control_points"].size());
+    for (std::size_t i = 0; i < nurbs["control_points"].size(); ++i) {
+      for (int c = 0; c < 4; ++c) P(i, c) = nurbs["control_points"][i][c].get<double>();
+      w[i] = nurbs["control_points"][i][4].get<double>();
+    }
+    const Trajectory trajectory(NurbsCurve(nurbs["degree"].get<int>(), nurbs["knots"].get<std::vector<double>>(), P, w));
+    const auto samples = trajectory.sample(200, fixture_["parameters"]["limits"]["min_speed"].get<double>()).samples;
+    double lowest = cap;
+    for (std::size_t j = 0; j < values.size(); ++j) {
+      lowest = std::min(lowest, values[j]);
+      if (j % 40 != 0) continue;
+      double exact = cap;
+      for (const Index3& o : map.occupied) {
+        const Vec3 lo = o.cast<double>() * map.resolution, hi = lo.array() + map.resolution;
+        const Vec3 d = (lo - samples[j].position).cwiseMax(samples[j].position - hi).cwiseMax(0.0);
+        exact = std::min(exact, d.norm());
+      }
+      EXPECT_NEAR(values[j], exact, 1e-4) << "trajectory " << t << " sample " << j;
+    }
+    const double dense_min = member["metrics"]["min_clearance_m"].get<double>();
+    EXPECT_GE(lowest, dense_min - 1e-4) << "trajectory " << t;  // a subset of the curve: never below the minimum
+    EXPECT_LE(lowest, dense_min + 0.35) << "trajectory " << t;  // 200 samples ~0.35 m apart
+  }
+}
+
+TEST_F(Report, EscapesTheTitleAndKeepsTheScriptElementClosedOnlyOnce) {
+  const std::string path = variant("tricky.json", [](json& d) {
+    d["scenario"]["name"] = "<b>pylon & \"cable\"</b> __ARENA_REPORT_DATA__";
+    d["reason"] = "</script><script>alert(1)</script><!--";
+  });
+  const std::string page = buildReportHtml(path, options_);
+  EXPECT_NE(page.find("<title>arena report: &lt;b&gt;pylon &amp; &quot;cable&quot;&lt;/b&gt; __ARENA_REPORT_DATA__</title>"),
+            std::string::npos);
+  const auto data_at = page.find(kOpen) + kOpen.size();
+  const std::string rest = page.substr(data_at);
+  EXPECT_EQ(rest.find('<'), rest.find("</script>\n"));  // the data holds no '<' at all
+  EXPECT_EQ(embedded(page)["result"]["reason"], "</script><script>alert(1)</script><!--");
+}
+
+TEST_F(Report, BadResultsNameTheFileAndTheFieldOnOneLine) {
+  struct Case {
+    std::string name, expected;
+    std::function<void(json&)> edit;
+  };
+  const std::vector<Case> cases = {
+      {"v2.json", "schema_version = 2: this arena reads schema version 1", [](json& d) { d["schema_version"] = 2; }},
+      {"noversion.json", "schema_version: missing", [](json& d) { d.erase("schema_version"); }},
+      {"nopareto.json", "pareto: missing", [](json& d) { d.erase("pareto"); }},
+      {"noknots.json", "pareto[3].nurbs.knots: missing", [](json& d) { d["pareto"][3]["nurbs"].erase("knots"); }},
+      {"badknots.json", "pareto[0].nurbs: knots", [](json& d) { d["pareto"][0]["nurbs"]["knots"][5] = -1.0; }},
+      {"shortcp.json", "pareto[1].nurbs.control_points[2] ([x, y, z, v, w]): must be an array of 5 numbers",
+       [](json& d) { d["pareto"][1]["nurbs"]["control_points"][2].erase(4); }},
+      {"nullmetric.json", "pareto[2].metrics.max_accel_mps2: must be a number, not null",
+       [](json& d) { d["pareto"][2]["metrics"]["max_accel_mps2"] = nullptr; }},
+      {"selected.json", "selected = 99: must be an index into pareto", [](json& d) { d["selected"] = 99; }},
+      {"emptysel.json", "selected = 0: must be an index into pareto (0 trajectories), -1 when it is empty",
+       [](json& d) {
+         d["pareto"] = json::array();
+         d["selected"] = 0;
+       }},
+      {"risk.json", "risks.wind = 1.5: a risk must be in [0, 1]", [](json& d) { d["risks"]["wind"] = 1.5; }},
+      {"status.json", "status = \"done\"", [](json& d) { d["status"] = "done"; }},
+      {"zone.json", "zones[1].rotation[2]: must be an array of 3 numbers", [](json& d) { d["zones"][1]["rotation"][2] = "x"; }},
+      {"minspeed.json", "parameters.limits.min_speed: missing", [](json& d) { d["parameters"]["limits"].erase("min_speed"); }},
+      {"bounds.json", "bounds.max: must be an array of 3 numbers", [](json& d) { d["bounds"]["max"] = {1, 2}; }},
+      {"map.json", "map.file: ", [](json& d) { d["map"]["file"] = "/nonexistent/map.bt"; }},
+      {"resolution.json", "map.resolution = 0.5 but", [](json& d) { d["map"]["resolution"] = 0.5; }},
+  };
+  for (const Case& c : cases) {
+    const std::string path = variant(c.name, c.edit);
+    const std::string message = errorOf(path);
+    EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find(c.expected), std::string::npos) << c.name << ": " << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    // The content checks alone (the map is read when the page is built).
+    if (c.name != "map.json" && c.name != "resolution.json") {
+      EXPECT_THROW(validateResultFile(path), InvalidInput) << c.name;
+    }
+  }
+  std::ofstream(dir_ / "garbage.json") << "{\"schema_version\": 1,";
+  EXPECT_NE(errorOf((dir_ / "garbage.json").string()).find("garbage.json: not a JSON document"), std::string::npos);
+  EXPECT_NE(errorOf((dir_ / "absent.json").string()).find("absent.json: cannot read the result file"), std::string::npos);
+  std::ofstream(dir_ / "array.json") << "[1, 2]";
+  EXPECT_NE(errorOf((dir_ / "array.json").string()).find("must be a JSON object, not array"), std::string::npos);
+}
+
+TEST_F(Report, AResultWithoutTrajectoriesStillMakesAPage) {
+  const std::string path = variant("nopath.json", [](json& d) {
+    d["status"] = "no_path";
+    d["reason"] = "the goal is enclosed";
+    d["pareto"] = json::array();
+    d["selected"] = -1;
+  });
+  ReportSummary s;
+  const json data = embedded(buildReportHtml(path, options_, &s));
+  EXPECT_EQ(s.trajectories, 0u);
+  EXPECT_EQ(s.selected, -1);
+  EXPECT_TRUE(data["report"]["clearance"].empty());
+  EXPECT_EQ(data["report"]["voxels"]["count"].get<std::size_t>(), s.map_voxels);
+}
+
+TEST_F(Report, ThinsMapsAboveTheVoxelLimit) {
+  options_.max_voxels = 1000;
+  ReportSummary s;
+  const json data = embedded(buildReportHtml(kFixture, options_, &s));
+  EXPECT_LE(s.voxels, 1000u);
+  EXPECT_GE(s.voxels, 900u);
+  EXPECT_EQ(data["report"]["voxels"]["near_bounds"].get<std::size_t>(), s.map_voxels);
+}
+
+TEST_F(Report, WritesNothingOnError) {
+  const std::string out = (dir_ / "out.html").string();
+  EXPECT_THROW(writeReport(variant("bad.json", [](json& d) { d["schema_version"] = 3; }), out, options_), InvalidInput);
+  EXPECT_FALSE(fs::exists(out));
+  ReportOptions no_template = options_;
+  no_template.web_dir = (dir_ / "nowhere").string();
+  EXPECT_THROW(writeReport(kFixture, out, no_template), InvalidInput);
+  EXPECT_FALSE(fs::exists(out));
+  const ReportSummary s = writeReport(kFixture, out, options_);
+  EXPECT_TRUE(fs::exists(out));
+  EXPECT_EQ(fs::file_size(out), s.bytes);
+}
+
+TEST_F(Report, TemplateFolderFromTheEnvironmentAndAClearMessageWithoutOne) {
+  ::setenv("ARENA_WEB_DIR", options_.web_dir.c_str(), 1);
+  EXPECT_EQ(findReportWebDir(), options_.web_dir);
+  const std::string empty = (dir_ / "empty").string();
+  fs::create_directories(empty);
+  ::setenv("ARENA_WEB_DIR", empty.c_str(), 1);
+  try {
+    findReportWebDir();
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("ARENA_WEB_DIR = " + empty + ": no report.html there"), std::string::npos);
+  }
+  ::unsetenv("ARENA_WEB_DIR");
+  std::ofstream(dir_ / "web" / "report.html") << "<html>no markers</html>";
+  try {
+    buildReportHtml(kFixture, options_);
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("not an arena report template"), std::string::npos) << e.what();
+  }
+}
+
+// The command: exit code, one-line message naming file and field, no HTML left behind.
+TEST_F(Report, CommandFailsCleanlyOnBadInput) {
+  const std::string cli = ARENA_CLI;
+  if (cli.empty()) GTEST_SKIP() << "the arena command is not built";
+  const std::string bad = variant("v9.json", [](json& d) { d["schema_version"] = 9; });
+  const std::string out = (dir_ / "bad.html").string(), err = (dir_ / "err.txt").string();
+  const std::string env = "ARENA_WEB_DIR='" + options_.web_dir + "' ";
+  const int code = std::system((env + "'" + cli + "' report '" + bad + "' -o '" + out + "' 2>'" + err + "'").c_str());
+  EXPECT_NE(code, 0);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(readText(err), "arena: error: " + bad + ": schema_version = 9: this arena reads schema version 1 "
+                           "(docs/result-schema.md); re-run `arena plan`\n");
+
+  // Without a page template (npm could not run at build time): a clear error, no page.
+  const std::string none = "ARENA_WEB_DIR='" + (dir_ / "nowhere").string() + "' ";
+  EXPECT_NE(std::system((none + "'" + cli + "' report '" + kFixture + "' -o '" + out + "' 2>'" + err + "'").c_str()), 0);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_NE(readText(err).find("no report.html there"), std::string::npos) << readText(err);
+
+  // And a good one: the page and its path on stdout.
+  const std::string stdout_path = (dir_ / "stdout.txt").string();
+  EXPECT_EQ(std::system((env + "'" + cli + "' report '" + kFixture + "' -o '" + out + "' >'" + stdout_path + "' 2>'" +
+                         err + "'").c_str()),
+            0);
+  EXPECT_TRUE(fs::exists(out));
+  EXPECT_EQ(readText(stdout_path), out + "\n");
+}
+
+}  // namespace
