@@ -48,6 +48,10 @@ std::string quoted(const std::string& text) {
 std::string comments(const std::vector<std::string>& lines) {
   std::string out;
   for (const std::string& line : lines) {
+    if (line.empty()) {
+      out += "#\n";
+      continue;
+    }
     std::istringstream split(line);
     std::string part;
     while (std::getline(split, part)) out += part.empty() ? "#\n" : "# " + part + "\n";

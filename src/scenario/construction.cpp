@@ -133,8 +133,8 @@ Scene generateConstruction(const ConstructionOptions& o) {
   double centre_y = 0.5 * W;
   double frame_top = 0.0;
   if (o.storeys > 0) {
-    const double fw = roundTo(std::min(random.uniform(18.0, 26.0), 0.45 * L), 0.1);
-    const double fd = roundTo(std::min(random.uniform(12.0, 16.0), 0.4 * W), 0.1);
+    const double fw = roundTo(std::min(random.uniform(18.0, 26.0), 0.4 * L), 0.1);
+    const double fd = roundTo(std::min(random.uniform(12.0, 16.0), 0.35 * W), 0.1);
     centre_x = roundTo(0.5 * L + random.uniform(-0.08, 0.08) * L, 0.1);
     centre_y = roundTo(0.5 * W + random.uniform(-0.08, 0.08) * W, 0.1);
     const double x0 = centre_x - 0.5 * fw, x1 = centre_x + 0.5 * fw;
@@ -274,13 +274,15 @@ Scene generateConstruction(const ConstructionOptions& o) {
   for (int b = 0; b < o.buildings; ++b) {
     bool placed = false;
     for (int attempt = 0; attempt < 1000 && !placed; ++attempt) {
-      const double w = roundTo(random.uniform(8.0, 20.0), 0.1);
-      const double d = roundTo(random.uniform(8.0, 16.0), 0.1);
+      // Footprints shrink as attempts fail, so that a crowded site still takes small buildings.
+      const double shrink = 1.0 - 0.6 * attempt / 1000.0;
+      const double w = roundTo(random.uniform(8.0, 8.0 + 12.0 * shrink), 0.1);
+      const double d = roundTo(random.uniform(6.0, 6.0 + 10.0 * shrink), 0.1);
       const double h = roundTo(random.uniform(6.0, std::min(22.0, max_building)), 0.1);
       const double x = roundTo(random.uniform(interior_x0 + 0.5 * w, interior_x1 - 0.5 * w), 0.1);
       const double y = roundTo(random.uniform(interior_y0 + 0.5 * d, interior_y1 - 0.5 * d), 0.1);
-      const Footprint f{x - 0.5 * w, x + 0.5 * w, y - 0.5 * d, y + 0.5 * d, h};
       const bool rooftop = random.uniform(0.0, 1.0) < 0.5;
+      const Footprint f{x - 0.5 * w, x + 0.5 * w, y - 0.5 * d, y + 0.5 * d, h + (rooftop ? 1.5 : 0.0)};
       if (!fits(f, kBuildingGap)) continue;
       SceneObject building = makeObject("building-" + std::to_string(b + 1), ObjectKind::building, r);
       const OrientedBox body = axisBox(building.label, Vec3(f.x0, f.y0, 0.0), Vec3(f.x1, f.y1, h));
