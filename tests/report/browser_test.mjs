@@ -210,6 +210,7 @@ try {
       input.value = String(v);
       input.dispatchEvent(new Event('input', { bubbles: true }));
     }, before >= 0 ? Number(await page.evaluate(() => window.arenaReport.report.result.risks.battery)) : 0);
+    await page.evaluate(() => window.scrollTo(0, 0));
     await page.waitForTimeout(500);
     await page.screenshot({ path: args.screenshot, fullPage: false });
     console.log(`screenshot: ${args.screenshot}`);
