@@ -360,6 +360,7 @@ function r0(result) {
 }
 
 function main() {
+  const started = performance.now();
   let data;
   try {
     data = JSON.parse($('arena-data').textContent);
@@ -378,6 +379,7 @@ function main() {
     selected: () => report.selected,
     highlighted: () => report.highlighted,
     rendered: () => (report.scene ? report.scene.rendered || 0 : 0),
+    timing: { script_start_ms: started, ready_ms: performance.now() },
   };
 }
 
