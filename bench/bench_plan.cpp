@@ -1,6 +1,6 @@
 // The full plan with the paper's defaults on the example (map_test_3, the authors' query), excluding map
 // load and distance-field build: seeding, optimisation and the dense check reported separately.
-//   build-release/bench/bench_plan [--threads N] [--runs R]
+//   build-release/bench/bench_plan [--threads N] [--runs R] [--generations G]
 // Prints one line per run and the medians.
 #include <algorithm>
 #include <cstdio>
@@ -19,10 +19,11 @@ static double median(std::vector<double> v) {
 }
 
 int main(int argc, char** argv) {
-  int threads = 1, runs = 7;
+  int threads = 1, runs = 7, generations = 1000;
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--runs")) runs = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--generations")) generations = std::atoi(argv[i + 1]);
   }
   const VoxelMap map = loadOctomap(std::string(ARENA_TEST_DATA_DIR) + "/map_test_3.bt");
   EnvironmentSettings es;
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
     PlannerSettings s;
     s.seed = 1 + r;
     s.threads = threads;
+    s.generations = generations;
     const PlanResult result = plan(problem, s);
     seeding.push_back(result.timing.seeding_ms);
     optimisation.push_back(result.timing.optimisation_ms);

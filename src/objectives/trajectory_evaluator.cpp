@@ -228,16 +228,24 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
       zone_max = std::max(zone_max, f_ch);
     }
     shallow += std::max(0.0, r - d);
-    // Clearance margin c = (lower bound of the exact clearance) - r; exact when the cheap bounds fail.
-    double c = d - trilinear_error - r;
-    if (c < 0.0) {
-      c = field.lowerBound(x) - r;
+    s.margins[j] = d;  // the field value for now; the margin below
+  }
+  // A sample whose field value is below the radius already makes the trajectory infeasible, and the
+  // shallow sum measures it: the exact checks are needed only when every sample looks free.
+  if (shallow == 0.0) {
+    for (int j = 0; j < N; ++j) {
+      // Clearance margin c = (lower bound of the exact clearance) - r; exact when the cheap bounds fail.
+      const Vec3& x = s.positions[j];
+      double c = s.margins[j] - trilinear_error - r;
       if (c < 0.0) {
-        c = env.exactClearance(x, r + field.resolution()) - r;
-        if (c < 0.0) deep += -c;
+        c = field.lowerBound(x) - r;
+        if (c < 0.0) {
+          c = env.exactClearance(x, r + field.resolution()) - r;
+          if (c < 0.0) deep += -c;
+        }
       }
+      s.margins[j] = c;
     }
-    s.margins[j] = c;
   }
   out.safety = sdf_weight_ * (sdf_sum / N + sdf_max) + zone_weight_ * (zone_sum / N + zone_max);
 

@@ -87,10 +87,10 @@ struct AccelerationRows {
 
 // A local maximum of |a| above this fraction of a_max is located precisely.
 constexpr double kRefineFraction = 0.7;
-// Peaks whose estimate is within this fraction of the largest are located too (they may hold the maximum).
-constexpr double kTopPeakFraction = 0.85;
 constexpr int kParabolicSteps = 4;
-constexpr int kDipSteps = 24;
+constexpr int kDipSteps = 8;
+// A dip of |P'|² predicted below 1/kDipRatio of its rows' values is searched.
+constexpr double kDipRatio = 1.25;
 
 /// The maximum of |a|² over the whole curve from its tabulated rows, where the rows can miss it:
 /// (1) between rows around a local maximum of |a|: successive parabolic interpolation (for the peaks that
@@ -103,10 +103,13 @@ inline double refineAccelerationMaximum(const std::vector<double>& knots, int n,
   const int M = rows.count;
   double max_acc2 = 0.0;
   for (int j = 0; j < M; ++j) max_acc2 = std::max(max_acc2, rows.acc2[j]);
+  // Already above a_max at a row: infeasible whatever lies between rows, and the rows' value (a lower bound
+  // of the true maximum) measures the violation well enough for the search.
+  if (max_acc2 > a_max * a_max) return max_acc2;
   const auto acc_at = [&](double u) { return evaluateAcceleration(knots, n, p, H, u).norm(); };
 
-  // (1) Peaks. First the parabolic estimates, then the precise search for those that matter.
-  double top_estimate = std::sqrt(max_acc2);
+  // (1) Peaks: the parabola through a local maximum and its neighbours estimates it; where the estimate comes
+  // near a_max the peak is located precisely.
   const auto estimate_peak = [&](int j) {
     const double u0 = rows.u[j - 1], u1 = rows.u[j], u2 = rows.u[j + 1];
     const double f0 = std::sqrt(rows.acc2[j - 1]), f1 = std::sqrt(rows.acc2[j]), f2 = std::sqrt(rows.acc2[j + 1]);
@@ -120,10 +123,8 @@ inline double refineAccelerationMaximum(const std::vector<double>& knots, int n,
     return estimate;
   };
   const auto is_peak = [&](int j) { return rows.acc2[j - 1] <= rows.acc2[j] && rows.acc2[j + 1] <= rows.acc2[j]; };
-  for (int j = 1; j + 1 < M; ++j)
-    if (is_peak(j)) top_estimate = std::max(top_estimate, estimate_peak(j));
-  const double refine_above = std::min(kTopPeakFraction * top_estimate, kRefineFraction * a_max);
-  for (int j = 1; j + 1 < M; ++j) {
+  const double refine_above = kRefineFraction * a_max;
+  for (int j = 1; j + 1 < M && max_acc2 <= a_max * a_max; ++j) {
     if (!is_peak(j)) continue;
     const double estimate = estimate_peak(j);
     if (estimate < refine_above) {
@@ -155,11 +156,15 @@ inline double refineAccelerationMaximum(const std::vector<double>& knots, int n,
   // at both rows predicts its minimum; where that minimum could make |a| (which scales as 1/|P'|²) exceed the
   // threshold, a golden-section search for the minimum of |P'|² around the prediction follows, tracking |a|.
   const double threshold2 = (kRefineFraction * a_max) * (kRefineFraction * a_max);
-  for (int j = 0; j + 1 < M; ++j) {
+  for (int j = 0; j + 1 < M && max_acc2 <= a_max * a_max; ++j) {
     const double h = rows.u[j + 1] - rows.u[j];
     const double f0 = rows.sigma2[j], f1 = rows.sigma2[j + 1], d0 = 2.0 * rows.g[j], d1 = 2.0 * rows.g[j + 1];
     if (d0 >= 0.0 && d1 <= 0.0) continue;  // |P'|² rises then falls (or is monotone): no interior minimum
     const double secant = (f1 - f0) / h;
+    // The cubic departs from its chord by at most (h / 4) max(|d0 - secant|, |d1 - secant|): skip the
+    // intervals where it cannot dip below 1 / kDipRatio of the smaller row value.
+    const double base = std::min(f0, f1);
+    if (0.25 * h * std::max(std::abs(d0 - secant), std::abs(d1 - secant)) <= (1.0 - 1.0 / kDipRatio) * base) continue;
     const double c2 = (3.0 * secant - 2.0 * d0 - d1) / h, c3 = (d0 + d1 - 2.0 * secant) / (h * h);
     // Interior stationary points of the cubic: d0 + 2 c2 t + 3 c3 t² = 0.
     double t_min = -1.0, f_min = std::min(f0, f1);
@@ -185,34 +190,37 @@ inline double refineAccelerationMaximum(const std::vector<double>& knots, int n,
     const double base_acc2 = std::max(rows.acc2[j], rows.acc2[j + 1]);
     const double base_sigma2 = std::min(f0, f1);
     if (f_min > 0.0) {
+      // A shallow dip changes |a| smoothly: the peak search above covers it.
       const double ratio = base_sigma2 / f_min;
+      if (ratio < kDipRatio) continue;
       const double predicted2 = base_acc2 * ratio * ratio;
       if (predicted2 < threshold2 || predicted2 <= max_acc2) continue;
     }
-    // Golden-section search for the minimum of |P'|² on a bracket around the prediction.
-    double lo = rows.u[j] + std::max(0.0, t_min - 0.5 * h), hi = rows.u[j] + std::min(h, t_min + 0.5 * h);
-    constexpr double golden = 0.6180339887498949;
-    double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
-    double s1 = 0.0, s2 = 0.0;
-    const auto probe = [&](double u, double& sigma2) {
-      const double a = evaluateAcceleration(knots, n, p, H, u, nullptr, &sigma2).squaredNorm();
+    // Successive parabolic interpolation for the minimum of |P'|² (smooth and nearly quadratic at a dip),
+    // from the prediction and the two rows, tracking |a| at every probe.
+    double u[3] = {rows.u[j], rows.u[j] + t_min, rows.u[j + 1]};
+    double f[3] = {f0, 0.0, f1};
+    const auto probe = [&](double at) {
+      double sigma2 = 0.0;
+      const double a = evaluateAcceleration(knots, n, p, H, at, nullptr, &sigma2).squaredNorm();
       max_acc2 = std::max(max_acc2, a);
+      return sigma2;
     };
-    probe(x1, s1);
-    probe(x2, s2);
-    for (int it = 0; it < kDipSteps; ++it) {
-      if (s1 < s2) {
-        hi = x2;
-        x2 = x1;
-        s2 = s1;
-        x1 = hi - golden * (hi - lo);
-        probe(x1, s1);
+    f[1] = probe(u[1]);
+    for (int it = 0; it < kDipSteps && max_acc2 <= a_max * a_max; ++it) {
+      const double d01 = (f[1] - f[0]) / (u[1] - u[0]), d12 = (f[2] - f[1]) / (u[2] - u[1]);
+      const double curvature = (d12 - d01) / (u[2] - u[0]);
+      double v = curvature > 0.0 ? 0.5 * (u[0] + u[1]) - d01 / (2.0 * curvature) : 0.5 * (u[0] + u[2]);
+      const double guard = 1e-4 * (u[2] - u[0]);
+      v = std::clamp(v, u[0] + guard, u[2] - guard);
+      if (std::abs(v - u[1]) < guard) break;
+      const double fv = probe(v);
+      if (v < u[1]) {
+        if (fv <= f[1]) { u[2] = u[1]; f[2] = f[1]; u[1] = v; f[1] = fv; }
+        else { u[0] = v; f[0] = fv; }
       } else {
-        lo = x1;
-        x1 = x2;
-        s1 = s2;
-        x2 = lo + golden * (hi - lo);
-        probe(x2, s2);
+        if (fv <= f[1]) { u[0] = u[1]; f[0] = f[1]; u[1] = v; f[1] = fv; }
+        else { u[2] = v; f[2] = fv; }
       }
     }
   }

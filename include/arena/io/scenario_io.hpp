@@ -1,0 +1,55 @@
+#pragma once
+/// @file The scenario file (YAML; schema in docs/scenario-schema.md): reading it strictly, and building the
+/// environment it describes.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "arena/environment/environment.hpp"
+#include "arena/planner/planner.hpp"
+#include "arena/power/vehicle_profile.hpp"
+
+namespace arena {
+
+struct Scenario {
+  std::string file;         ///< the scenario file (as given)
+  std::string name, description;
+  std::string map_file;     ///< resolved against the scenario's folder
+  UnknownSpace unknown_space = UnknownSpace::free;
+  std::optional<Box3> bounds;  ///< empty: the map's occupied extent
+  double robot_radius = 0.5;
+  double field_resolution = 0.5;
+  double field_max_distance = -1.0;  ///< < 0: sdf_radius_max + 1
+  VehicleProfile vehicle;
+  VehicleLimits limits;
+  Waypoint start, goal;
+  std::vector<OrientedBox> zones;
+  ObjectiveSettings objectives;
+  PlannerSettings planner;
+  MissionRisks risks;
+  VotingCoefficients base_coefficients;
+};
+
+/// Reads a scenario. Every error is an InvalidInput "<file>: <field> = <value>: <reason>" (unknown keys,
+/// wrong types, out-of-range values, malformed YAML with its line).
+Scenario loadScenario(const std::string& path);
+
+/// The same from YAML text; `path` names the source and resolves relative paths.
+Scenario parseScenario(const std::string& yaml_text, const std::string& path);
+
+/// The map, the environment (occupancy, distance field, zones) and how long each took.
+struct LoadedEnvironment {
+  VoxelMap map;
+  std::shared_ptr<const Environment> environment;
+  double map_load_ms = 0, distance_field_ms = 0;
+};
+
+/// Loads the scenario's map and builds its environment. Errors name the scenario file.
+LoadedEnvironment buildEnvironment(const Scenario& scenario);
+
+/// The planning problem of a scenario in a built environment.
+PlanningProblem planningProblem(const Scenario& scenario, std::shared_ptr<const Environment> environment);
+
+}  // namespace arena

@@ -1,0 +1,420 @@
+#include "arena/io/scenario_io.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "arena/core/error.hpp"
+#include "arena/environment/octomap_io.hpp"
+#include "arena/io/vehicle_profile_io.hpp"
+
+namespace arena {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Reads one YAML map strictly: every key must be consumed by get(), the rest are reported as unknown.
+class Fields {
+ public:
+  Fields(const YAML::Node& node, std::string path, const std::string& file) : node_(node), path_(std::move(path)), file_(file) {
+    if (!node_.IsMap()) fail(path_.empty() ? "scenario" : path_, "'" + describeNode(node_) + "'", "expected a mapping");
+  }
+
+  [[noreturn]] void fail(const std::string& field, const std::string& value, const std::string& reason) const {
+    throw InvalidInput(file_ + ": " + field + " = " + value + ": " + reason);
+  }
+  std::string field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  bool has(const std::string& key) {
+    used_.insert(key);
+    return node_[key].IsDefined() && !node_[key].IsNull();
+  }
+  YAML::Node node(const std::string& key) {
+    used_.insert(key);
+    return node_[key];
+  }
+
+  double number(const std::string& key, double fallback) {
+    if (!has(key)) return fallback;
+    return toNumber(node_[key], field(key));
+  }
+  double requiredNumber(const std::string& key) {
+    if (!has(key)) fail(field(key), "(missing)", "required");
+    return toNumber(node_[key], field(key));
+  }
+  int integer(const std::string& key, int fallback) {
+    if (!has(key)) return fallback;
+    const double v = toNumber(node_[key], field(key));
+    if (v != std::floor(v) || std::abs(v) > 2e9) fail(field(key), describeNode(node_[key]), "expected an integer");
+    return static_cast<int>(v);
+  }
+  std::string text(const std::string& key, const std::string& fallback) {
+    if (!has(key)) return fallback;
+    if (!node_[key].IsScalar()) fail(field(key), "'" + describeNode(node_[key]) + "'", "expected a string");
+    return node_[key].Scalar();
+  }
+  Vec3 vector3(const std::string& key) {
+    if (!has(key)) fail(field(key), "(missing)", "required [x, y, z]");
+    return toVector3(node_[key], field(key));
+  }
+  Vec3 toVector3(const YAML::Node& n, const std::string& name) const {
+    if (!n.IsSequence() || n.size() != 3) fail(name, "'" + describeNode(n) + "'", "expected [x, y, z]");
+    Vec3 v;
+    for (int a = 0; a < 3; ++a) v[a] = toNumber(n[a], name + "[" + std::to_string(a) + "]");
+    return v;
+  }
+  double toNumber(const YAML::Node& n, const std::string& name) const {
+    if (!n.IsScalar()) fail(name, "'" + describeNode(n) + "'", "expected a number");
+    const std::string& s = n.Scalar();
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(s, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != s.size() || s.empty()) fail(name, "'" + s + "'", "expected a number");
+    if (!std::isfinite(v)) fail(name, s, "must be finite");
+    return v;
+  }
+
+  /// Throws on the first key that was never asked for.
+  void rejectUnknown() const {
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.as<std::string>();
+      if (!used_.count(key)) {
+        std::string known;
+        for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
+        fail(field(key), "'" + describeNode(kv.second) + "'", "unknown key (expected one of: " + known + ")");
+      }
+    }
+  }
+
+  static std::string describeNode(const YAML::Node& n) {
+    if (!n.IsDefined() || n.IsNull()) return "null";
+    if (n.IsScalar()) return n.Scalar();
+    YAML::Emitter out;
+    out << YAML::Flow << n;
+    std::string s = out.c_str();
+    return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+  }
+
+ private:
+  YAML::Node node_;
+  std::string path_;
+  const std::string& file_;
+  std::set<std::string> used_;
+};
+
+void positive(Fields& f, const std::string& key, double value) {
+  if (!(value > 0)) f.fail(f.field(key), describe(value), "must be positive");
+}
+
+Waypoint readWaypoint(Fields& parent, const std::string& key, const std::string& file) {
+  if (!parent.has(key)) parent.fail(key, "(missing)", "required {position: [x, y, z], speed: v}");
+  Fields f(parent.node(key), key, file);
+  Waypoint w;
+  w.position = f.vector3("position");
+  w.speed = f.number("speed", 0.0);
+  if (w.speed < 0) f.fail(f.field("speed"), describe(w.speed), "a speed norm cannot be negative");
+  f.rejectUnknown();
+  return w;
+}
+
+OrientedBox readZone(const YAML::Node& node, int index, const std::string& file) {
+  const std::string path = "zones[" + std::to_string(index) + "]";
+  Fields f(node, path, file);
+  OrientedBox box;
+  box.label = f.text("label", "zone " + std::to_string(index));
+  box.center = f.vector3("center");
+  box.half_extents = f.vector3("half_extents");
+  const bool has_ypr = f.has("yaw_pitch_roll_deg"), has_rotation = f.has("rotation");
+  if (has_ypr && has_rotation) f.fail(path, "yaw_pitch_roll_deg and rotation", "give one orientation, not both");
+  if (has_ypr) {
+    const Vec3 ypr = f.vector3("yaw_pitch_roll_deg") * (M_PI / 180.0);
+    box = OrientedBox::fromYawPitchRoll(box.label, box.center, box.half_extents, ypr[0], ypr[1], ypr[2]);
+  } else if (has_rotation) {
+    const YAML::Node rows = f.node("rotation");
+    if (!rows.IsSequence() || rows.size() != 3) f.fail(f.field("rotation"), "'" + Fields::describeNode(rows) + "'", "expected 3 rows");
+    for (int r = 0; r < 3; ++r) box.rotation.row(r) = f.toVector3(rows[r], f.field("rotation") + "[" + std::to_string(r) + "]").transpose();
+  }
+  f.rejectUnknown();
+  try {
+    box.validate(path);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(file + ": " + e.what());
+  }
+  return box;
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InvalidInput(path + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
+                       std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  if (!root.IsDefined() || root.IsNull()) throw InvalidInput(path + ": the file is empty");
+  const std::string& file = path;
+  Fields top(root, "", file);
+  Scenario s;
+  s.file = path;
+  const fs::path folder = fs::path(path).parent_path();
+  const auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (folder / p).lexically_normal().string(); };
+
+  const int version = top.integer("schema_version", 1);
+  if (version != 1) top.fail("schema_version", std::to_string(version), "this arena reads schema version 1");
+  s.name = top.text("name", fs::path(path).stem().string());
+  s.description = top.text("description", "");
+
+  if (!top.has("map")) top.fail("map", "(missing)", "required {file: map.bt}");
+  {
+    Fields f(top.node("map"), "map", file);
+    if (!f.has("file")) f.fail("map.file", "(missing)", "required: an Octomap .bt or .ot file");
+    s.map_file = resolve(f.text("file", ""));
+    const std::string unknown = f.text("unknown_space", "free");
+    if (unknown == "free") s.unknown_space = UnknownSpace::free;
+    else if (unknown == "occupied") s.unknown_space = UnknownSpace::occupied;
+    else f.fail("map.unknown_space", "'" + unknown + "'", "expected free or occupied");
+    f.rejectUnknown();
+  }
+  if (top.has("bounds")) {
+    Fields f(top.node("bounds"), "bounds", file);
+    Box3 b{f.vector3("min"), f.vector3("max")};
+    for (int a = 0; a < 3; ++a)
+      if (!(b.min[a] < b.max[a])) f.fail("bounds.max[" + std::to_string(a) + "]", describe(b.max[a]), "must exceed bounds.min[" + std::to_string(a) + "] = " + describe(b.min[a]));
+    f.rejectUnknown();
+    s.bounds = b;
+  }
+  s.robot_radius = top.number("robot_radius", 0.5);
+  positive(top, "robot_radius", s.robot_radius);
+  if (top.has("distance_field")) {
+    Fields f(top.node("distance_field"), "distance_field", file);
+    s.field_resolution = f.number("resolution", s.field_resolution);
+    positive(f, "resolution", s.field_resolution);
+    s.field_max_distance = f.number("max_distance", -1.0);
+    if (f.has("max_distance")) positive(f, "max_distance", s.field_max_distance);
+    f.rejectUnknown();
+  }
+
+  // Vehicle: a name, a path, or an inline profile.
+  try {
+    if (!top.has("vehicle")) {
+      s.vehicle = loadVehicleProfile("linedrone");
+    } else if (top.node("vehicle").IsScalar()) {
+      const std::string v = top.node("vehicle").Scalar();
+      const bool is_path = v.find('/') != std::string::npos || v.size() > 5;
+      const std::string candidate = resolve(v);
+      s.vehicle = loadVehicleProfile(is_path && fs::exists(candidate) ? candidate : v);
+    } else {
+      YAML::Emitter out;
+      out << top.node("vehicle");
+      s.vehicle = parseVehicleProfile(out.c_str(), file + ": vehicle");
+    }
+  } catch (const InvalidInput& e) {
+    const std::string what = e.what();
+    throw InvalidInput(what.rfind(file, 0) == 0 ? what : file + ": vehicle: " + what);
+  }
+  s.limits.max_speed = s.vehicle.max_speed;
+  s.limits.max_acceleration = s.vehicle.max_acceleration;
+  if (top.has("limits")) {
+    Fields f(top.node("limits"), "limits", file);
+    s.limits.max_speed = f.number("max_speed", s.limits.max_speed);
+    s.limits.max_acceleration = f.number("max_acceleration", s.limits.max_acceleration);
+    s.limits.min_speed = f.number("min_speed", s.limits.min_speed);
+    positive(f, "max_speed", s.limits.max_speed);
+    positive(f, "max_acceleration", s.limits.max_acceleration);
+    positive(f, "min_speed", s.limits.min_speed);
+    if (s.limits.min_speed > s.limits.max_speed) f.fail("limits.min_speed", describe(s.limits.min_speed), "must not exceed max_speed");
+    f.rejectUnknown();
+  }
+
+  s.start = readWaypoint(top, "start", file);
+  s.goal = readWaypoint(top, "goal", file);
+  if (s.start.speed > s.limits.max_speed) top.fail("start.speed", describe(s.start.speed), "exceeds max_speed " + describe(s.limits.max_speed));
+  if (s.goal.speed > s.limits.max_speed) top.fail("goal.speed", describe(s.goal.speed), "exceeds max_speed " + describe(s.limits.max_speed));
+  if ((s.start.position - s.goal.position).norm() < 1e-9) top.fail("goal.position", "start.position", "start and goal coincide");
+
+  if (top.has("zones")) {
+    const YAML::Node zones = top.node("zones");
+    if (!zones.IsSequence()) top.fail("zones", "'" + Fields::describeNode(zones) + "'", "expected a list of boxes");
+    for (std::size_t i = 0; i < zones.size(); ++i) s.zones.push_back(readZone(zones[i], static_cast<int>(i), file));
+  }
+
+  if (top.has("objectives")) {
+    Fields f(top.node("objectives"), "objectives", file);
+    auto& o = s.objectives;
+    o.sdf_radius_min = f.number("sdf_radius_min", o.sdf_radius_min);
+    o.sdf_radius_max = f.number("sdf_radius_max", o.sdf_radius_max);
+    o.zone_radius = f.number("zone_radius", o.zone_radius);
+    o.sdf_weight = f.number("sdf_weight", o.sdf_weight);
+    o.zone_weight = f.number("zone_weight", o.zone_weight);
+    const std::string agg = f.text("zone_aggregation", "nearest");
+    if (agg == "nearest") o.zone_aggregation = ZoneAggregation::nearest;
+    else if (agg == "sum") o.zone_aggregation = ZoneAggregation::sum;
+    else f.fail("objectives.zone_aggregation", "'" + agg + "'", "expected nearest or sum");
+    positive(f, "sdf_radius_min", o.sdf_radius_min);
+    if (!(o.sdf_radius_max > o.sdf_radius_min)) f.fail("objectives.sdf_radius_max", describe(o.sdf_radius_max), "must exceed sdf_radius_min");
+    positive(f, "zone_radius", o.zone_radius);
+    if (o.sdf_weight < 0) f.fail("objectives.sdf_weight", describe(o.sdf_weight), "must be >= 0");
+    if (o.zone_weight < 0) f.fail("objectives.zone_weight", describe(o.zone_weight), "must be >= 0");
+    if (!(o.sdf_weight + o.zone_weight > 0)) f.fail("objectives.sdf_weight", describe(o.sdf_weight), "sdf_weight + zone_weight must be positive");
+    f.rejectUnknown();
+  }
+
+  if (top.has("planner")) {
+    Fields f(top.node("planner"), "planner", file);
+    auto& p = s.planner;
+    p.degree = f.integer("degree", p.degree);
+    if (p.degree < 2 || p.degree > 5) f.fail("planner.degree", std::to_string(p.degree), "the paper allows degrees 2 to 5");
+    p.node_spacing = f.number("node_spacing", p.node_spacing);
+    positive(f, "node_spacing", p.node_spacing);
+    p.generations = f.integer("generations", p.generations);
+    if (p.generations < 1) f.fail("planner.generations", std::to_string(p.generations), "must be at least 1");
+    p.population = f.integer("population", p.population);
+    p.samples = f.integer("samples", p.samples);
+    if (p.samples < 2 || p.samples > 512) f.fail("planner.samples", std::to_string(p.samples), "must be between 2 and 512");
+    p.position_sigma = f.number("position_sigma", p.position_sigma);
+    if (p.position_sigma < 0) f.fail("planner.position_sigma", describe(p.position_sigma), "must be >= 0");
+    p.speed_sigma = f.number("speed_sigma", -1.0);
+    if (f.has("speed_sigma") && p.speed_sigma < 0) f.fail("planner.speed_sigma", describe(p.speed_sigma), "must be >= 0");
+    if (f.has("weight_bounds")) {
+      const YAML::Node wb = f.node("weight_bounds");
+      if (!wb.IsSequence() || wb.size() != 2) f.fail("planner.weight_bounds", "'" + Fields::describeNode(wb) + "'", "expected [min, max]");
+      p.min_weight = f.toNumber(wb[0], "planner.weight_bounds[0]");
+      p.max_weight = f.toNumber(wb[1], "planner.weight_bounds[1]");
+      if (!(p.min_weight > 0 && p.min_weight <= p.max_weight)) f.fail("planner.weight_bounds", describe(p.min_weight) + ", " + describe(p.max_weight), "weights must be positive with min <= max");
+    }
+    p.crossover_probability = f.number("crossover_probability", p.crossover_probability);
+    p.crossover_distribution = f.number("crossover_distribution", p.crossover_distribution);
+    p.mutation_probability = f.number("mutation_probability", p.mutation_probability);
+    p.mutation_distribution = f.number("mutation_distribution", p.mutation_distribution);
+    if (p.crossover_probability < 0 || p.crossover_probability > 1) f.fail("planner.crossover_probability", describe(p.crossover_probability), "must be in [0, 1]");
+    if (p.mutation_probability < 0 || p.mutation_probability > 1) f.fail("planner.mutation_probability", describe(p.mutation_probability), "must be in [0, 1]");
+    p.optimizer = f.text("optimizer", p.optimizer);
+    const std::string handling = f.text("constraint_handling", "constrained_domination");
+    if (handling == "constrained_domination") p.constraint_handling = ConstraintHandling::constrained_domination;
+    else if (handling == "death_penalty") p.constraint_handling = ConstraintHandling::death_penalty;
+    else f.fail("planner.constraint_handling", "'" + handling + "'", "expected constrained_domination or death_penalty");
+    p.seeding_time_limit = f.number("seeding_time_limit", p.seeding_time_limit);
+    positive(f, "seeding_time_limit", p.seeding_time_limit);
+    p.rrt_attempts = f.integer("rrt_attempts", p.rrt_attempts);
+    p.time_limit = f.number("time_limit", p.time_limit);
+    if (p.time_limit < 0) f.fail("planner.time_limit", describe(p.time_limit), "must be >= 0 (0 = none)");
+    p.threads = f.integer("threads", p.threads);
+    if (p.threads < 1) f.fail("planner.threads", std::to_string(p.threads), "must be at least 1");
+    p.dense_samples = f.integer("dense_samples", p.dense_samples);
+    if (p.dense_samples < 1000) f.fail("planner.dense_samples", std::to_string(p.dense_samples), "must be at least 1000");
+    f.rejectUnknown();
+  }
+  {
+    const auto& p = s.planner;
+    const bool nsga = p.optimizer == "nsga2" || p.optimizer == "pagmo-nsga2";
+    if (nsga && (p.population < 8 || p.population % 4 != 0))
+      top.fail("planner.population", std::to_string(p.population), "NSGA-II needs a multiple of 4, at least 8");
+    if (p.population < 2) top.fail("planner.population", std::to_string(p.population), "must be at least 2");
+  }
+  if (top.has("seed")) {
+    const double seed = top.number("seed", 1);
+    if (seed < 0 || seed != std::floor(seed) || seed > 9.0e15) top.fail("seed", describe(seed), "expected a non-negative integer");
+    s.planner.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (top.has("risks")) {
+    Fields f(top.node("risks"), "risks", file);
+    s.risks.wind = f.number("wind", 0);
+    s.risks.communication = f.number("communication", 0);
+    s.risks.localization = f.number("localization", 0);
+    s.risks.battery = f.number("battery", 0);
+    f.rejectUnknown();
+    try {
+      validateRisks(s.risks);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(file + ": " + e.what());
+    }
+  }
+  if (top.has("base_coefficients")) {
+    Fields f(top.node("base_coefficients"), "base_coefficients", file);
+    s.base_coefficients.time = f.number("time", s.base_coefficients.time);
+    s.base_coefficients.safety = f.number("safety", s.base_coefficients.safety);
+    s.base_coefficients.energy = f.number("energy", s.base_coefficients.energy);
+    for (const auto& [k, v] : {std::pair<const char*, double>{"time", s.base_coefficients.time}, {"safety", s.base_coefficients.safety}, {"energy", s.base_coefficients.energy}})
+      if (v < 0) f.fail(std::string("base_coefficients.") + k, describe(v), "must be >= 0");
+    if (!(s.base_coefficients.time + s.base_coefficients.safety + s.base_coefficients.energy > 0))
+      f.fail("base_coefficients", "0", "at least one coefficient must be positive");
+    f.rejectUnknown();
+  }
+  top.rejectUnknown();
+  if (s.field_max_distance < 0) s.field_max_distance = s.objectives.sdf_radius_max + 1.0;
+  return s;
+}
+
+Scenario loadScenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InvalidInput(path + ": cannot read the scenario file (missing or unreadable)");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parseScenario(buffer.str(), path);
+}
+
+LoadedEnvironment buildEnvironment(const Scenario& s) {
+  using Clock = std::chrono::steady_clock;
+  LoadedEnvironment out;
+  const auto t0 = Clock::now();
+  try {
+    out.map = loadOctomap(s.map_file);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(s.file + ": map.file: " + e.what());
+  }
+  const auto t1 = Clock::now();
+  EnvironmentSettings es;
+  es.bounds = s.bounds ? *s.bounds : out.map.occupiedExtent();
+  es.robot_radius = s.robot_radius;
+  es.field_resolution = s.field_resolution;
+  es.field_max_distance = s.field_max_distance;
+  es.unknown_space = s.unknown_space;
+  try {
+    out.environment = std::make_shared<const Environment>(out.map, es, s.zones);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(s.file + ": " + e.what());
+  }
+  out.map_load_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  out.distance_field_ms = std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
+  // The query must be usable: inside the bounds, free, outside every zone.
+  const Environment& env = *out.environment;
+  for (const auto& [name, w] : {std::pair<const char*, const Waypoint*>{"start", &s.start}, {"goal", &s.goal}}) {
+    if (!env.bounds().contains(w->position))
+      throw InvalidInput(s.file + ": " + name + ".position = " + describe(w->position.transpose()) + ": outside the planning bounds");
+    if (!env.pointFree(w->position))
+      throw InvalidInput(s.file + ": " + name + ".position = " + describe(w->position.transpose()) +
+                         ": in collision (an occupied voxel is closer than robot_radius " + describe(s.robot_radius) + " m)");
+    int zone = -1;
+    if (env.nearestZoneDistance(w->position, &zone) <= 0.0)
+      throw InvalidInput(s.file + ": " + name + ".position = " + describe(w->position.transpose()) + ": inside zone '" +
+                         env.zones()[zone].label + "'");
+  }
+  return out;
+}
+
+PlanningProblem planningProblem(const Scenario& s, std::shared_ptr<const Environment> environment) {
+  PlanningProblem p;
+  p.environment = std::move(environment);
+  p.start = s.start;
+  p.goal = s.goal;
+  p.limits = s.limits;
+  p.objectives = s.objectives;
+  p.energy.quadric = s.vehicle.power_model;
+  if (s.vehicle.speed_dependent) {
+    const VehicleProfile vehicle = s.vehicle;
+    p.energy.speed_dependent = [vehicle](const Vec3& direction, double speed) { return vehicle.power(direction, speed); };
+  }
+  return p;
+}
+
+}  // namespace arena
