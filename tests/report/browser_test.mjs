@@ -153,7 +153,7 @@ try {
     requests.push(u);
     return u === url ? route.continue() : route.abort();
   });
-  page.on('request', (r) => { if (!requests.includes(r.url())) requests.push(r.url()); });
+  page.on('request', (r) => requests.push(r.url()));
   const t0 = Date.now();
   await page.goto(url, { waitUntil: 'load' });
   console.log(`loaded in ${Date.now() - t0} ms`);
@@ -162,7 +162,7 @@ try {
   await page.waitForTimeout(300);
   check(problems.length === 0, `no console or page error${problems.length ? `: ${problems.join(' | ')}` : ''}`);
   const foreign = requests.filter((u) => u !== url);
-  check(foreign.length === 0 && requests.includes(url), `no request but the report itself (${requests.join(', ')}${foreign.length ? `: ${foreign.join(', ')}` : ''})`);
+  check(foreign.length === 0 && requests.includes(url), `no request but the report itself (${[...new Set(requests)].join(', ')}${foreign.length ? `: ${foreign.join(', ')}` : ''})`);
 
   stamp('loaded');
   const canvas = page.locator('#scene canvas');
@@ -203,6 +203,28 @@ try {
     check(h === target, `clicking point ${target} of a projection highlights it (highlighted ${h})`);
     await page.locator(`#projections svg:first-child circle.pt[data-index="${target}"]`).dispatchEvent('click');
   }
+  const points = await page.evaluate(() => ['speed', 'accel', 'clearance'].map((k) => {
+    const d = document.querySelector(`#profile-${k} path.series.selected`)?.getAttribute('d') || '';
+    return (d.match(/[ML]/g) || []).length;
+  }));
+  const samples = await page.evaluate(() => window.arenaReport.report.report.profile_samples);
+  check(points.every((n) => n === samples), `the three profiles are drawn with ${samples} samples each (${points.join(', ')})`);
+
+  const point = page.locator('#projections svg:first-child circle.pt[data-index="0"]');
+  await point.hover();
+  const tip = await page.evaluate(() => ({ hidden: document.getElementById('tooltip').hidden, text: document.getElementById('tooltip').textContent }));
+  check(!tip.hidden && tip.text.startsWith('trajectory 0') && tip.text.includes('min'), `hovering a point shows its metrics (${tip.text.slice(0, 60)}...)`);
+
+  await page.evaluate(() => window.scrollTo(0, 0));
+  const withVoxels = pixelStats(decodePng(await canvas.screenshot()));
+  const frames = await page.evaluate(() => window.arenaReport.rendered());
+  await page.locator('input[name="layer-voxels"]').uncheck();
+  await page.waitForFunction((n) => window.arenaReport.rendered() > n, frames);
+  await page.waitForTimeout(200);
+  const without = pixelStats(decodePng(await canvas.screenshot()));
+  check(without.differing < withVoxels.differing * 0.8, `hiding the voxels clears the view (${(100 * withVoxels.differing).toFixed(1)} % -> ${(100 * without.differing).toFixed(1)} % of pixels off the background)`);
+  await page.locator('input[name="layer-voxels"]').check();
+
   check(problems.length === 0, `still no console or page error after the interactions${problems.length ? `: ${problems.join(' | ')}` : ''}`);
 
   if (args.screenshot) {
