@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   problem.goal = {Vec3(59.367, -26.573, 44.997), 0.0};
   problem.energy.quadric = QuadricPowerModel::fromAxisPowers({3102, 3102, 3102, 3102, 3475, 3080});
   std::vector<double> seeding, optimisation, verification, total;
-  for (int r = (std::getenv("ARENA_RUN") ? std::atoi(std::getenv("ARENA_RUN")) : 0); r < runs; ++r) {
+  for (int r = 0; r < runs; ++r) {
     PlannerSettings s;
     s.seed = 1 + r;
     s.threads = threads;

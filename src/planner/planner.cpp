@@ -5,8 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <random>
-#include <cstdio>
-#include <cstdlib>
 
 #include "arena/core/error.hpp"
 #include "arena/optimize/pagmo_bridge.hpp"
@@ -233,15 +231,6 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
     Trajectory trajectory = evaluator.trajectory(ind.x.data());
     TrajectoryMetrics metrics = denseCheck(trajectory, env, problem.energy, problem.limits, settings.dense_samples);
     if (!passesDenseCheck(metrics, problem.limits)) {
-      if (std::getenv("ARENA_DEBUG"))
-        std::fprintf(stderr, "rejected: free %d bounds %d speed %.4f accel %.4f (opt %.4f) minclear %.3f viol %.3g\n",
-                     metrics.collision_free, metrics.within_bounds, metrics.max_speed_mps, metrics.max_accel_mps2,
-                     ind.objectives.size() ? evaluator.evaluate(ind.x).max_acceleration : 0.0, metrics.min_clearance_m, ind.violation);
-      if (std::getenv("ARENA_DEBUG") && result.rejected_by_dense_check == 0) {
-        FILE* f = std::fopen("/tmp/rejected.txt", "w");
-        for (double v : ind.x) std::fprintf(f, "%.17g\n", v);
-        std::fclose(f);
-      }
       ++result.rejected_by_dense_check;
       continue;
     }

@@ -1,0 +1,175 @@
+// `arena plan SCENARIO.yaml` and `arena vote RESULT.json`.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "arena/core/error.hpp"
+#include "arena/io/report.hpp"
+#include "arena/io/result_io.hpp"
+#include "arena/io/scenario_io.hpp"
+#include "command_registry.hpp"
+
+namespace {
+
+using namespace arena;
+namespace fs = std::filesystem;
+
+struct PlanOptions {
+  std::string scenario;
+  std::string out = "out";
+  long long seed = -1;
+  std::string risks;
+  double time_limit = -1;
+  int threads = 0;
+  int generations = 0;
+  bool no_report = false;
+  bool quiet = false;
+};
+
+int runPlan(const PlanOptions& o) {
+  Scenario scenario = loadScenario(o.scenario);
+  if (o.seed >= 0) scenario.planner.seed = static_cast<std::uint64_t>(o.seed);
+  if (!o.risks.empty()) scenario.risks = parseRisks(o.risks, scenario.risks);
+  if (o.time_limit >= 0) scenario.planner.time_limit = o.time_limit;
+  if (o.threads > 0) scenario.planner.threads = o.threads;
+  if (o.generations > 0) scenario.planner.generations = o.generations;
+
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec) throw InvalidInput("--out = " + o.out + ": cannot create the folder (" + ec.message() + ")");
+  // A previous run's files must not pass for this run's if this one fails.
+  for (const char* name : {"result.json", "trajectory.csv", "report.html"}) fs::remove(fs::path(o.out) / name, ec);
+
+  if (!o.quiet) std::cerr << "arena: loading " << scenario.map_file << " and building the distance field\n";
+  const LoadedEnvironment loaded = buildEnvironment(scenario);
+  const PlanningProblem problem = planningProblem(scenario, loaded.environment);
+  PlanObserver progress;
+  if (!o.quiet) {
+    progress = [](const PlanProgress& p) {
+      std::fprintf(stderr, "arena: generation %4d/%d  feasible %2d  best time %.2f s  safety %.4f  energy %.0f J  (%.2f s)\n",
+                   p.generation, p.generations, p.feasible, p.best_time, p.best_safety, p.best_energy, p.elapsed_s);
+    };
+  }
+  PlanResult result;
+  try {
+    result = plan(problem, scenario.planner, progress);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(scenario.file + ": " + e.what());
+  }
+  const auto t_vote = std::chrono::steady_clock::now();
+  PlanRecord record;
+  record.scenario = &scenario;
+  record.result = &result;
+  record.map_file = fs::absolute(scenario.map_file).lexically_normal().string();
+  record.map_resolution = loaded.map.resolution;
+  record.occupied_voxels = loaded.map.occupied.size();
+  record.bounds = loaded.environment->bounds();
+  record.map_load_ms = loaded.map_load_ms;
+  record.distance_field_ms = loaded.distance_field_ms;
+  if (!result.pareto.empty()) record.selection = selectTrajectory(result.pareto, scenario.risks, scenario.base_coefficients);
+  record.vote_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_vote).count();
+
+  const std::string result_path = (fs::path(o.out) / "result.json").string();
+  writeFileAtomically(result_path, resultJson(record));
+  if (!result.pareto.empty()) {
+    const auto& chosen = result.pareto[record.selection.index].trajectory;
+    writeFileAtomically((fs::path(o.out) / "trajectory.csv").string(),
+                        trajectoryCsv(chosen.sample(scenario.planner.samples, scenario.limits.min_speed)));
+  }
+  std::string report_note;
+  if (!o.no_report) {
+    try {
+      writeReport(result_path, (fs::path(o.out) / "report.html").string());
+      report_note = ", report.html";
+    } catch (const InvalidInput& e) {
+      std::cerr << "arena: warning: no report: " << e.what() << '\n';
+    }
+  }
+  std::printf("%s: %s", result_path.c_str(), toString(result.status));
+  if (!result.reason.empty()) std::printf(" (%s)", result.reason.c_str());
+  std::printf("\n  front: %zu trajectories, selected %d", result.pareto.size(),
+              result.pareto.empty() ? -1 : static_cast<int>(record.selection.index));
+  if (!result.pareto.empty()) {
+    const auto& m = result.pareto[record.selection.index].metrics;
+    std::printf(" (%.1f s, %.1f m, %.0f J, min clearance %.2f m)", m.duration_s, m.length_m, m.energy_J, m.min_clearance_m);
+  }
+  std::printf("\n  coefficients: time %.3f, safety %.3f, energy %.3f\n", record.selection.coefficients.time,
+              record.selection.coefficients.safety, record.selection.coefficients.energy);
+  std::printf("  timing: map %.0f ms, field %.0f ms, seeding %.1f ms, optimisation %.1f ms, verification %.1f ms\n",
+              loaded.map_load_ms, loaded.distance_field_ms, result.timing.seeding_ms, result.timing.optimisation_ms,
+              result.timing.verification_ms);
+  std::printf("  wrote %s%s%s\n", result_path.c_str(), result.pareto.empty() ? "" : ", trajectory.csv", report_note.c_str());
+  return (result.status == PlanStatus::ok || result.status == PlanStatus::time_limit) ? 0 : 3;
+}
+
+struct VoteOptions {
+  std::string result;
+  std::string risks;
+  std::string base;
+  std::string out;
+};
+
+int runVote(const VoteOptions& o) {
+  const SavedFront front = readSavedFront(o.result);
+  if (front.objectives.empty()) throw InvalidInput(o.result + ": pareto: empty, there is nothing to vote on");
+  const MissionRisks risks = o.risks.empty() ? front.risks : parseRisks(o.risks, MissionRisks{});
+  VotingCoefficients base = front.base_coefficients;
+  if (!o.base.empty()) {
+    std::stringstream in(o.base);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+      const auto eq = item.find('=');
+      require(eq != std::string::npos, "--base entry", "'" + item + "'", "expected name=value, e.g. safety=0.5");
+      const std::string name = item.substr(0, eq);
+      const double value = std::stod(item.substr(eq + 1));
+      if (name == "time") base.time = value;
+      else if (name == "safety") base.safety = value;
+      else if (name == "energy") base.energy = value;
+      else throw InvalidInput("--base entry '" + item + "': unknown coefficient (expected time, safety or energy)");
+    }
+  }
+  Selection s;
+  s.coefficients = coefficientsFromRisks(risks, base);
+  s.index = vote(front.objectives, s.coefficients, &s.scores);
+  const auto& chosen = front.objectives[s.index];
+  std::printf("selected %zu of %zu: time %.3f, safety %.4f, energy %.1f\n", s.index, front.objectives.size(), chosen[0],
+              chosen[1], chosen[2]);
+  std::printf("risks: wind %.3f, communication %.3f, localization %.3f, battery %.3f\n", risks.wind,
+              risks.communication, risks.localization, risks.battery);
+  std::printf("coefficients: time %.6f, safety %.6f, energy %.6f\n", s.coefficients.time, s.coefficients.safety,
+              s.coefficients.energy);
+  if (!o.out.empty()) writeFileAtomically(o.out, revoteResultJson(o.result, risks, s));
+  return 0;
+}
+
+const arena::cli::RegisterCommand plan_command("plan", [](CLI::App& app) {
+  auto options = std::make_shared<PlanOptions>();
+  auto* cmd = app.add_subcommand("plan", "Plan a Pareto front of trajectories for a scenario and vote on it");
+  cmd->add_option("scenario", options->scenario, "Scenario file (YAML, docs/scenario-schema.md)")->required();
+  cmd->add_option("--out,-o", options->out, "Output folder (result.json, trajectory.csv, report.html)");
+  cmd->add_option("--seed", options->seed, "Seed (overrides the scenario's)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--risks", options->risks, "Mission risks, e.g. wind=0.8,battery=0.3");
+  cmd->add_option("--time-limit", options->time_limit, "Anytime deadline in seconds (0 = none)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", options->threads, "Evaluation threads")->check(CLI::PositiveNumber);
+  cmd->add_option("--generations", options->generations, "N_gen (overrides the scenario's)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--no-report", options->no_report, "Do not write report.html");
+  cmd->add_flag("--quiet,-q", options->quiet, "No progress on stderr");
+  cmd->callback([options] {
+    const int code = runPlan(*options);
+    if (code != 0) throw arena::cli::CommandFailure{code, ""};
+  });
+});
+
+const arena::cli::RegisterCommand vote_command("vote", [](CLI::App& app) {
+  auto options = std::make_shared<VoteOptions>();
+  auto* cmd = app.add_subcommand("vote", "Re-select a trajectory from a saved front for new risks (no optimisation)");
+  cmd->add_option("result", options->result, "Result file written by arena plan")->required();
+  cmd->add_option("--risks", options->risks, "Mission risks, e.g. wind=0.8,battery=0.3 (unnamed risks are 0)");
+  cmd->add_option("--base", options->base, "Base coefficients, e.g. time=0.2,safety=0.5,energy=0.3");
+  cmd->add_option("--out,-o", options->out, "Write the result with the new selection to this file");
+  cmd->callback([options] { runVote(*options); });
+});
+
+}  // namespace

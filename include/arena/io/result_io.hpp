@@ -1,0 +1,53 @@
+#pragma once
+/// @file The result file (JSON; schema in docs/result-schema.md) and the selected trajectory as CSV.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "arena/io/scenario_io.hpp"
+#include "arena/planner/planner.hpp"
+
+namespace arena {
+
+constexpr int kResultSchemaVersion = 1;
+
+/// Everything written about one plan.
+struct PlanRecord {
+  const Scenario* scenario = nullptr;
+  const PlanResult* result = nullptr;
+  std::string map_file;          ///< absolute
+  double map_resolution = 0;
+  std::size_t occupied_voxels = 0;
+  Box3 bounds;
+  double map_load_ms = 0, distance_field_ms = 0;
+  Selection selection;           ///< meaningful when the front is not empty
+  double vote_ms = 0;
+};
+
+/// The result document as JSON text.
+std::string resultJson(const PlanRecord& record);
+
+/// Writes `text` to `path` atomically (a temporary file renamed), so that a failed run leaves no file that
+/// looks valid. Throws InvalidInput naming the path on failure.
+void writeFileAtomically(const std::string& path, const std::string& text);
+
+/// The sampled trajectory as CSV: t, x, y, z, vx, vy, vz, ax, ay, az, speed (SI units).
+std::string trajectoryCsv(const SampledTrajectory& samples);
+
+/// What `arena vote` needs from a saved result.
+struct SavedFront {
+  std::string file;
+  std::vector<std::array<double, 3>> objectives;  ///< {time, safety, energy} per pareto entry
+  MissionRisks risks;
+  VotingCoefficients base_coefficients;
+  int selected = -1;
+};
+
+/// Reads a result file; errors name the file and the missing or bad field.
+SavedFront readSavedFront(const std::string& path);
+
+/// The result file with `risks`, `coefficients`, `selected` and the per-trajectory `vote_score` replaced.
+std::string revoteResultJson(const std::string& path, const MissionRisks& risks, const Selection& selection);
+
+}  // namespace arena

@@ -1,0 +1,221 @@
+#include "arena/io/result_io.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "arena/core/error.hpp"
+
+namespace arena {
+namespace {
+
+using nlohmann::json;
+
+json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+json waypoint(const Waypoint& w) { return {{"position", vec(w.position)}, {"speed", w.speed}}; }
+json coefficients(const VotingCoefficients& k) { return {{"time", k.time}, {"safety", k.safety}, {"energy", k.energy}}; }
+json risks(const MissionRisks& r) {
+  return {{"wind", r.wind}, {"communication", r.communication}, {"localization", r.localization}, {"battery", r.battery}};
+}
+
+json parameters(const Scenario& s) {
+  const PlannerSettings& p = s.planner;
+  const ObjectiveSettings& o = s.objectives;
+  return {
+      {"planner",
+       {{"degree", p.degree}, {"node_spacing", p.node_spacing}, {"generations", p.generations},
+        {"population", p.population}, {"samples", p.samples}, {"position_sigma", p.position_sigma},
+        {"speed_sigma", p.speed_sigma >= 0 ? p.speed_sigma : 0.5 * s.limits.max_speed},
+        {"weight_bounds", {p.min_weight, p.max_weight}}, {"crossover_probability", p.crossover_probability},
+        {"crossover_distribution", p.crossover_distribution}, {"mutation_probability", p.mutation_probability},
+        {"mutation_distribution", p.mutation_distribution}, {"optimizer", p.optimizer},
+        {"constraint_handling",
+         p.constraint_handling == ConstraintHandling::constrained_domination ? "constrained_domination" : "death_penalty"},
+        {"seeding_time_limit", p.seeding_time_limit}, {"rrt_attempts", p.rrt_attempts}, {"time_limit", p.time_limit},
+        {"threads", p.threads}, {"dense_samples", p.dense_samples}}},
+      {"objectives",
+       {{"sdf_radius_min", o.sdf_radius_min}, {"sdf_radius_max", o.sdf_radius_max}, {"zone_radius", o.zone_radius},
+        {"sdf_weight", o.sdf_weight}, {"zone_weight", o.zone_weight},
+        {"zone_aggregation", o.zone_aggregation == ZoneAggregation::nearest ? "nearest" : "sum"}}},
+      {"limits",
+       {{"max_speed", s.limits.max_speed}, {"max_acceleration", s.limits.max_acceleration},
+        {"min_speed", s.limits.min_speed}}},
+      {"distance_field", {{"resolution", s.field_resolution}, {"max_distance", s.field_max_distance}}},
+      {"map", {{"unknown_space", s.unknown_space == UnknownSpace::free ? "free" : "occupied"}}},
+  };
+}
+
+json trajectoryJson(const PlannedTrajectory& t, const std::array<int, 3>& ranks, double score, int samples,
+                    double speed_floor) {
+  json cps = json::array();
+  for (const auto& c : t.trajectory.controlPoints())
+    cps.push_back({c.position.x(), c.position.y(), c.position.z(), c.speed, c.weight});
+  json rows = json::array();
+  for (const auto& s : t.trajectory.sample(samples, speed_floor).samples)
+    rows.push_back({s.t, s.position.x(), s.position.y(), s.position.z(), s.speed});
+  const auto& m = t.metrics;
+  return {
+      {"objectives", {{"time", t.evaluation.time}, {"safety", t.evaluation.safety}, {"energy", t.evaluation.energy}}},
+      {"metrics",
+       {{"duration_s", m.duration_s}, {"length_m", m.length_m}, {"energy_J", m.energy_J},
+        {"min_clearance_m", m.min_clearance_m}, {"mean_clearance_m", m.mean_clearance_m},
+        {"max_speed_mps", m.max_speed_mps}, {"max_accel_mps2", m.max_accel_mps2}}},
+      {"ranks", {{"time", ranks[0]}, {"safety", ranks[1]}, {"energy", ranks[2]}}},
+      {"vote_score", score},
+      {"nurbs", {{"degree", t.trajectory.degree()}, {"knots", t.trajectory.curve().knots()}, {"control_points", cps}}},
+      {"samples", rows},
+  };
+}
+
+json readJson(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InvalidInput(path + ": cannot read the result file (missing or unreadable)");
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InvalidInput(path + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+}
+
+const json& field(const json& j, const char* key, const std::string& file, const std::string& where) {
+  if (!j.is_object() || !j.contains(key)) throw InvalidInput(file + ": " + where + key + ": missing");
+  return j[key];
+}
+
+double number(const json& j, const char* key, const std::string& file, const std::string& where) {
+  const json& v = field(j, key, file, where);
+  if (!v.is_number()) throw InvalidInput(file + ": " + where + key + " = " + v.dump() + ": expected a number");
+  return v.get<double>();
+}
+
+}  // namespace
+
+std::string resultJson(const PlanRecord& rec) {
+  const Scenario& s = *rec.scenario;
+  const PlanResult& r = *rec.result;
+  json doc;
+  doc["schema_version"] = kResultSchemaVersion;
+  doc["arena_version"] = "0.1.0";
+  doc["status"] = toString(r.status);
+  doc["reason"] = r.reason;
+  doc["scenario"] = {{"file", std::filesystem::absolute(s.file).lexically_normal().string()}, {"name", s.name}};
+  doc["map"] = {{"file", rec.map_file}, {"resolution", rec.map_resolution}, {"occupied_voxels", rec.occupied_voxels}};
+  doc["seed"] = s.planner.seed;
+  doc["parameters"] = parameters(s);
+  doc["bounds"] = {{"min", vec(rec.bounds.min)}, {"max", vec(rec.bounds.max)}};
+  doc["robot_radius"] = s.robot_radius;
+  const auto& c = s.vehicle.power_model.coefficients();
+  doc["vehicle"] = {{"name", s.vehicle.name},
+                    {"mass_kg", s.vehicle.mass_kg},
+                    {"speed_dependent", s.vehicle.speed_dependent.has_value()},
+                    {"power_model", {{"a", c[0]}, {"b", c[1]}, {"c", c[2]}, {"g", c[3]}, {"h", c[4]}, {"k", c[5]}}}};
+  json zones = json::array();
+  for (const auto& z : s.zones) {
+    json rot = json::array();
+    for (int i = 0; i < 3; ++i) rot.push_back({z.rotation(i, 0), z.rotation(i, 1), z.rotation(i, 2)});
+    zones.push_back({{"label", z.label}, {"center", vec(z.center)}, {"half_extents", vec(z.half_extents)}, {"rotation", rot}});
+  }
+  doc["zones"] = zones;
+  doc["start"] = waypoint(s.start);
+  doc["goal"] = waypoint(s.goal);
+  doc["risks"] = risks(s.risks);
+  doc["base_coefficients"] = coefficients(s.base_coefficients);
+  doc["coefficients"] = coefficients(r.pareto.empty() ? coefficientsFromRisks(s.risks, s.base_coefficients)
+                                                      : rec.selection.coefficients);
+  doc["selected"] = r.pareto.empty() ? -1 : static_cast<int>(rec.selection.index);
+  doc["timing_ms"] = {{"map_load", rec.map_load_ms},         {"distance_field", rec.distance_field_ms},
+                      {"seeding", r.timing.seeding_ms},      {"optimisation", r.timing.optimisation_ms},
+                      {"verification", r.timing.verification_ms}, {"vote", rec.vote_ms},
+                      {"total", r.timing.total_ms}};
+  doc["generations_run"] = r.generations_run;
+  doc["evaluations"] = r.evaluations;
+  doc["rejected_by_dense_check"] = r.rejected_by_dense_check;
+  json seed_path = json::array();
+  for (const auto& p : r.seed_path.nodes) seed_path.push_back(vec(p));
+  doc["seed_path"] = seed_path;
+  // Ranks within the front, as the vote uses them.
+  std::array<std::vector<int>, 3> ranks;
+  for (int o = 0; o < 3; ++o) {
+    std::vector<double> column;
+    for (const auto& t : r.pareto)
+      column.push_back(o == 0 ? t.evaluation.time : o == 1 ? t.evaluation.safety : t.evaluation.energy);
+    ranks[o] = objectiveRanks(column);
+  }
+  json pareto = json::array();
+  for (std::size_t i = 0; i < r.pareto.size(); ++i)
+    pareto.push_back(trajectoryJson(r.pareto[i], {ranks[0][i], ranks[1][i], ranks[2][i]},
+                                    i < rec.selection.scores.size() ? rec.selection.scores[i] : 0.0, s.planner.samples,
+                                    s.limits.min_speed));
+  doc["pareto"] = pareto;
+  return doc.dump(1) + "\n";
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InvalidInput(path + ": cannot write (is the folder there and writable?)");
+    out << text;
+    out.close();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw InvalidInput(path + ": writing failed");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw InvalidInput(path + ": cannot write (rename failed)");
+  }
+}
+
+std::string trajectoryCsv(const SampledTrajectory& samples) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "t,x,y,z,vx,vy,vz,ax,ay,az,speed\n";
+  for (const auto& s : samples.samples) {
+    out << s.t << ',' << s.position.x() << ',' << s.position.y() << ',' << s.position.z() << ',' << s.velocity.x() << ','
+        << s.velocity.y() << ',' << s.velocity.z() << ',' << s.acceleration.x() << ',' << s.acceleration.y() << ','
+        << s.acceleration.z() << ',' << s.speed << '\n';
+  }
+  return out.str();
+}
+
+SavedFront readSavedFront(const std::string& path) {
+  const json doc = readJson(path);
+  SavedFront f;
+  f.file = path;
+  const json& version = field(doc, "schema_version", path, "");
+  if (!version.is_number_integer() || version.get<int>() != kResultSchemaVersion)
+    throw InvalidInput(path + ": schema_version = " + version.dump() + ": this arena reads version " +
+                       std::to_string(kResultSchemaVersion));
+  const json& pareto = field(doc, "pareto", path, "");
+  if (!pareto.is_array()) throw InvalidInput(path + ": pareto: expected an array");
+  for (std::size_t i = 0; i < pareto.size(); ++i) {
+    const std::string where = "pareto[" + std::to_string(i) + "].objectives.";
+    const json& o = field(pareto[i], "objectives", path, "pareto[" + std::to_string(i) + "].");
+    f.objectives.push_back({number(o, "time", path, where), number(o, "safety", path, where), number(o, "energy", path, where)});
+  }
+  const json& r = field(doc, "risks", path, "");
+  f.risks = {number(r, "wind", path, "risks."), number(r, "communication", path, "risks."),
+             number(r, "localization", path, "risks."), number(r, "battery", path, "risks.")};
+  const json& b = field(doc, "base_coefficients", path, "");
+  f.base_coefficients = {number(b, "time", path, "base_coefficients."), number(b, "safety", path, "base_coefficients."),
+                         number(b, "energy", path, "base_coefficients.")};
+  f.selected = static_cast<int>(number(doc, "selected", path, ""));
+  return f;
+}
+
+std::string revoteResultJson(const std::string& path, const MissionRisks& r, const Selection& selection) {
+  json doc = readJson(path);
+  doc["risks"] = risks(r);
+  doc["coefficients"] = coefficients(selection.coefficients);
+  doc["selected"] = static_cast<int>(selection.index);
+  for (std::size_t i = 0; i < doc["pareto"].size() && i < selection.scores.size(); ++i)
+    doc["pareto"][i]["vote_score"] = selection.scores[i];
+  return doc.dump(1) + "\n";
+}
+
+}  // namespace arena
