@@ -44,6 +44,11 @@ constexpr double kLargest = std::numeric_limits<double>::max();
 // dominance of their keys (minimised).
 
 class Sorter {
+  struct Entry {
+    double key = 0.0;
+    std::uint32_t item = 0;
+  };
+
  public:
   void reserve(std::size_t capacity, std::size_t objectives) {
     objectives_ = objectives;
@@ -233,36 +238,53 @@ class Sorter {
       crowding_out[entries_[t].item] += (entries_[t + 1].key - entries_[t - 1].key) * scale;
   }
 
-  /// Sorts entries_[0, size) by key (ascending, or descending), equal keys in their current order: a
-  /// bottom-up merge sort into merge_buffer_ whose merge steps are branch-free (each output is selected by
-  /// index arithmetic; the buffers hold one spare entry so that reading one past a run stays in bounds).
+  /// Sorts entries_[0, size) by key (ascending, or descending), equal keys in their current order: insertion
+  /// sort of runs of 7, then merges of runs into merge_buffer_ and back (what std::stable_sort does, without
+  /// its per-call allocation). Measured on 8-80 entries: 3-4x faster than a branch-free merge, whose
+  /// loop-carried dependency through the loads costs more than the mispredictions it avoids.
   void stableSort(std::size_t size, bool descending) {
-    Entry* from = entries_.data();
-    Entry* to = merge_buffer_.data();
-    // Width 1: stable compare-exchange of neighbours.
-    for (std::size_t lo = 0; lo + 1 < size; lo += 2) {
-      const Entry a = from[lo], b = from[lo + 1];
-      const bool swap = descending ? b.key > a.key : b.key < a.key;
-      const Entry pair[2] = {a, b};
-      from[lo] = pair[swap];
-      from[lo + 1] = pair[!swap];
+    if (descending)
+      stableSortBy<true>(size);
+    else
+      stableSortBy<false>(size);
+  }
+
+  template <bool Descending>
+  static bool before(const Entry& a, const Entry& b) {
+    return Descending ? a.key > b.key : a.key < b.key;
+  }
+
+  template <bool Descending>
+  void stableSortBy(std::size_t size) {
+    constexpr std::size_t kRun = 7;
+    Entry* data = entries_.data();
+    for (std::size_t lo = 0; lo < size; lo += kRun) {
+      const std::size_t hi = std::min(lo + kRun, size);
+      for (std::size_t k = lo + 1; k < hi; ++k) {
+        const Entry value = data[k];
+        std::size_t p = k;
+        for (; p > lo && before<Descending>(value, data[p - 1]); --p) data[p] = data[p - 1];
+        data[p] = value;
+      }
     }
-    for (std::size_t width = 2; width < size; width *= 2) {
+    Entry* from = data;
+    Entry* to = merge_buffer_.data();
+    for (std::size_t width = kRun; width < size; width *= 2) {
       for (std::size_t lo = 0; lo < size; lo += 2 * width) {
         const std::size_t mid = std::min(lo + width, size), hi = std::min(lo + 2 * width, size);
-        std::size_t i = lo, j = mid;
-        for (std::size_t k = lo; k < hi; ++k) {
-          const double left = from[i].key, right = from[j].key;  // from[hi] may be read (spare entry), not used
-          const bool right_first = descending ? right > left : right < left;  // ties: left first
-          const bool take_right = (j < hi) & ((i >= mid) | right_first);
-          to[k] = from[take_right ? j : i];
-          i += !take_right;
-          j += take_right;
+        std::size_t i = lo, j = mid, k = lo;
+        while (i < mid && j < hi) {
+          if (before<Descending>(from[j], from[i]))
+            to[k++] = from[j++];
+          else
+            to[k++] = from[i++];
         }
+        while (i < mid) to[k++] = from[i++];
+        while (j < hi) to[k++] = from[j++];
       }
       std::swap(from, to);
     }
-    if (from != entries_.data()) std::copy(from, from + size, entries_.data());
+    if (from != data) std::copy(from, from + size, data);
   }
 
   bool identicalToPrevious(std::size_t j) const {
@@ -270,11 +292,6 @@ class Sorter {
       if (sorted_keys_[m * capacity_ + j] != sorted_keys_[m * capacity_ + j - 1]) return false;
     return true;
   }
-
-  struct Entry {
-    double key = 0.0;
-    std::uint32_t item = 0;
-  };
 
   std::size_t objectives_ = 0, capacity_ = 0;
   std::size_t front_count_ = 0, feasible_fronts_ = 0;

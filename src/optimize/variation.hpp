@@ -235,7 +235,8 @@ class Variation {
         mutation_probability_(settings.mutation_probability),
         crossover_exponent_(settings.crossover_distribution),
         mutation_exponent_(settings.mutation_distribution),
-        mutation_log_complement_(std::log1p(-settings.mutation_probability)) {}
+        mutation_log_complement_(std::log1p(-settings.mutation_probability)),
+        none_mutated_(std::exp(static_cast<double>(dimension) * mutation_log_complement_)) {}
 
   /// Simulated binary crossover (Deb & Agrawal 1995) as pagmo 2.18 applies it. With probability cr the pair
   /// is crossed: each variable then with probability 1/2, if the parents differ by more than 1e-14 and the
@@ -293,7 +294,11 @@ class Variation {
     if (!(mutation_probability_ > 0.0)) return;
     for (std::size_t j = 0;; ++j) {
       if (mutation_probability_ < 1.0) {
-        const double skip = std::floor(std::log(1.0 - random.uniform()) / mutation_log_complement_);
+        // skip = floor(log(v) / log(1 - m)) with v = 1 - u in (0, 1]; for the first draw, skip >= n iff
+        // v <= (1 - m)^n (no mutation in this child, 54 % of children by default): no logarithm then.
+        const double v = 1.0 - random.uniform();
+        if (j == 0 && v <= none_mutated_) return;
+        const double skip = std::floor(std::log(v) / mutation_log_complement_);
         if (!(skip < static_cast<double>(dimension_ - j))) return;
         j += static_cast<std::size_t>(skip);
       }
@@ -323,6 +328,7 @@ class Variation {
   double crossover_probability_, mutation_probability_;
   DistributionExponent crossover_exponent_, mutation_exponent_;
   double mutation_log_complement_;
+  double none_mutated_;  ///< (1 - m)^n, the probability that a child is not mutated at all
 };
 
 }  // namespace arena::optimize_detail
