@@ -24,12 +24,6 @@ constexpr double kBuildingGap = 7.0;      ///< m of corridor between building fo
 constexpr double kStackGap = 4.0;
 constexpr double kFenceInset = 4.0;       ///< m between the fence and any footprint
 
-/// value rounded to a multiple of step (1, 0.1, 0.001, ...), as the double nearest k / (1 / step), so that it
-/// prints short ("12.3", not "12.300000000000001").
-double roundTo(double value, double step) {
-  const double inverse = std::round(1.0 / step);
-  return std::round(value * inverse) / inverse;
-}
 std::string text(double v) { return formatNumber(v); }
 std::string pointText(const Vec3& p) { return text(p.x()) + "," + text(p.y()) + "," + text(p.z()); }
 
@@ -477,6 +471,7 @@ Scene generateConstruction(const ConstructionOptions& o) {
                       "--clearance " + text(o.common.clearance),
                       "--zone-margin " + text(o.common.zone_margin)};
   if (!std::isnan(o.jib_yaw_deg)) scene.parameters.push_back("--jib-yaw " + text(o.jib_yaw_deg));
+  if (!o.common.name.empty()) scene.parameters.push_back("--name " + shellWord(o.common.name));
   if (o.common.start) scene.parameters.push_back("--start " + pointText(*o.common.start));
   if (o.common.goal) scene.parameters.push_back("--goal " + pointText(*o.common.goal));
   return scene;

@@ -20,12 +20,6 @@ constexpr double kInsulatorRadius = 0.12;
 constexpr double kTrunkRadius = 0.2;
 constexpr double kMinConductorClearance = 6.0;  ///< m between a conductor and the ground below it
 
-/// value rounded to a multiple of step (1, 0.1, 0.001, ...), as the double nearest k / (1 / step), so that it
-/// prints short ("12.3", not "12.300000000000001").
-double roundTo(double value, double step) {
-  const double inverse = std::round(1.0 / step);
-  return std::round(value * inverse) / inverse;
-}
 
 /// Rolling ground: two products of sines with random wavelengths (60-140 m) and phases; flat for amplitude 0.
 struct Terrain {
@@ -422,6 +416,7 @@ Scene generatePowerline(const PowerlineOptions& o) {
                       "--robot-radius " + text(o.common.robot_radius),
                       "--clearance " + text(o.common.clearance),
                       "--zone-margin " + text(o.common.zone_margin)};
+  if (!o.common.name.empty()) scene.parameters.push_back("--name " + shellWord(o.common.name));
   if (o.common.start) scene.parameters.push_back("--start " + pointText(*o.common.start));
   if (o.common.goal) scene.parameters.push_back("--goal " + pointText(*o.common.goal));
   return scene;

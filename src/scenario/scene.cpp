@@ -13,18 +13,26 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// value rounded to a multiple of step (1, 0.1, 0.001, ...), as the double nearest k / (1 / step), so that it
-/// prints short ("12.3", not "12.300000000000001").
-double roundTo(double value, double step) {
-  const double inverse = std::round(1.0 / step);
-  return std::round(value * inverse) / inverse;
-}
 
 std::string formatPoint(const Vec3& p) {
   return "(" + describe(p.x()) + ", " + describe(p.y()) + ", " + describe(p.z()) + ")";
 }
 
 }  // namespace
+
+double roundTo(double value, double step) {
+  const double inverse = std::round(1.0 / step);
+  return std::round(value * inverse) / inverse;
+}
+
+std::string shellWord(const std::string& word) {
+  const bool safe = !word.empty() && word.find_first_not_of(
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-+/,=") == std::string::npos;
+  if (safe) return word;
+  std::string out = "'";
+  for (const char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
 
 std::string kindName(ObjectKind kind) {
   switch (kind) {

@@ -121,6 +121,13 @@ Vec3 placeWaypoint(const Scene& scene, const OccupancyGrid& grid, const Vec3& pr
 void placeStartAndGoal(Scene& scene, const CommonOptions& options, const Vec3& preferred_start,
                        const Vec3& preferred_goal);
 
+/// `value` rounded to a multiple of `step` (1, 0.1, 0.001, ...) as the double nearest k / (1 / step), so that it
+/// prints short ("12.3", not "12.300000000000001").
+double roundTo(double value, double step);
+
+/// `word` as one POSIX shell word: as is when it holds only safe characters, else single-quoted.
+std::string shellWord(const std::string& word);
+
 /// The scenario file of the scene; `map_file` is the map's path relative to the scenario file.
 ScenarioDocument toScenarioDocument(const Scene& scene, const std::string& map_file,
                                     const std::vector<std::string>& header_comments);
