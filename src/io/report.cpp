@@ -160,7 +160,8 @@ CheckedResult readResult(const std::string& file) {
   if (c.string(map, "map", "file").empty()) c.fail("map.file", "must not be empty");
   if (!(c.number(map, "map", "resolution") > 0.0)) c.fail("map.resolution", "must be positive");
   c.integer(map, "map", "occupied_voxels");
-  c.integer(d, "", "seed");
+  if (!c.member(d, "", "seed").is_number_integer())  // any 64-bit seed, signed or not
+    c.fail("seed", "must be an integer, not " + Checker::typeName(d["seed"]));
   const json& parameters = c.object(d, "", "parameters");
   const json& objectives = c.object(parameters, "parameters", "objectives");
   c.number(objectives, "parameters.objectives", "sdf_radius_min");

@@ -186,6 +186,7 @@ TEST_F(Report, BadResultsNameTheFileAndTheFieldOnOneLine) {
       {"zone.json", "zones[1].rotation[2]: must be an array of 3 numbers", [](json& d) { d["zones"][1]["rotation"][2] = "x"; }},
       {"minspeed.json", "parameters.limits.min_speed: missing", [](json& d) { d["parameters"]["limits"].erase("min_speed"); }},
       {"bounds.json", "bounds.max: must be an array of 3 numbers", [](json& d) { d["bounds"]["max"] = {1, 2}; }},
+      {"seed.json", "seed: must be an integer, not string", [](json& d) { d["seed"] = "1"; }},
       {"map.json", "map.file: ", [](json& d) { d["map"]["file"] = "/nonexistent/map.bt"; }},
       {"resolution.json", "map.resolution = 0.5 but", [](json& d) { d["map"]["resolution"] = 0.5; }},
   };
@@ -220,6 +221,15 @@ TEST_F(Report, AResultWithoutTrajectoriesStillMakesAPage) {
   EXPECT_EQ(s.selected, -1);
   EXPECT_TRUE(data["report"]["clearance"].empty());
   EXPECT_EQ(data["report"]["voxels"]["count"].get<std::size_t>(), s.map_voxels);
+}
+
+TEST_F(Report, AcceptsAnyUnsignedSeedAndExtraFields) {
+  const std::string path = variant("seed64.json", [](json& d) {
+    d["seed"] = 18446744073709551615ull;
+    d["vehicle"]["speed_dependent"] = true;
+    d["something_new"] = {{"x", 1}};
+  });
+  EXPECT_EQ(embedded(buildReportHtml(path, options_))["result"]["seed"].get<std::uint64_t>(), 18446744073709551615ull);
 }
 
 TEST_F(Report, ThinsMapsAboveTheVoxelLimit) {
