@@ -153,7 +153,7 @@ export class FrontPanel {
     for (const { svg, a, b } of this.svgs) {
       const xs = f.map((o) => o[a] * AXES[a].scale);
       const ys = f.map((o) => o[b] * AXES[b].scale);
-      const { sx, sy, g } = frame(svg, { x: range(xs), y: range(ys), xLabel: AXES[a].label, yLabel: AXES[b].label, width: 250, height: 190 });
+      const { sx, sy, g } = frame(svg, { x: range(xs), y: range(ys), xLabel: AXES[a].label, yLabel: AXES[b].label, width: 230, height: 200 });
       const order = f.map((_, i) => i).sort((i, j) => (i === this.selected) - (j === this.selected) || (i === this.highlighted) - (j === this.highlighted));
       for (const i of order) {
         const c = el('circle', {
