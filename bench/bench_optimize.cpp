@@ -108,9 +108,10 @@ void BM_PagmoNsga2Direct(benchmark::State& state) {
 }
 BENCHMARK(BM_PagmoNsga2Direct)->Unit(benchmark::kMillisecond);
 
-/// Batch-parallel evaluation with a 10 us fitness (the authors' evaluation takes about 12 us): threads 1, 2.
+/// Batch-parallel evaluation: threads (first argument) with a fitness that busy-waits the second argument in
+/// microseconds (the authors' evaluation takes about 12 us), 200 generations of 40.
 void BM_ArenaNsga2Threads(benchmark::State& state) {
-  TrivialProblem problem(10.0);
+  TrivialProblem problem(static_cast<double>(state.range(1)));
   arena::Nsga2Settings settings;
   settings.population = kPopulation;
   settings.generations = 200;
@@ -120,7 +121,14 @@ void BM_ArenaNsga2Threads(benchmark::State& state) {
     benchmark::DoNotOptimize(result.population.data());
   }
 }
-BENCHMARK(BM_ArenaNsga2Threads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ArenaNsga2Threads)
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({1, 10})
+    ->Args({2, 10})
+    ->ArgNames({"threads", "fitness_us"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

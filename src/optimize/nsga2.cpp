@@ -338,7 +338,9 @@ class EvaluationPool {
         objectives_count_(problem.objectiveCount()),
         x_(x),
         objectives_(objectives),
-        violation_(violation) {
+        violation_(violation),
+        // Spinning only pays when every thread has a core; with more threads than cores it starves them.
+        spins_(static_cast<unsigned>(threads) <= std::max(1u, std::thread::hardware_concurrency()) ? kSpins : 0) {
     workers_.reserve(static_cast<std::size_t>(threads > 1 ? threads - 1 : 0));
     for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { workerLoop(); });
   }
@@ -346,7 +348,7 @@ class EvaluationPool {
   ~EvaluationPool() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
+      stop_.store(true, std::memory_order_release);
     }
     start_.notify_all();
     for (auto& worker : workers_) worker.join();
@@ -355,37 +357,51 @@ class EvaluationPool {
   EvaluationPool(const EvaluationPool&) = delete;
   EvaluationPool& operator=(const EvaluationPool&) = delete;
 
-  /// Evaluates slots[0..count) and rethrows the first exception a problem evaluation threw.
+  /// Evaluates slots[0..count) and rethrows the first exception a problem evaluation threw. The workers spin
+  /// briefly for the next batch before sleeping on a condition variable, so that a generation's bookkeeping
+  /// (tens of microseconds) does not cost a sleep and a wake-up per worker.
   void evaluate(const std::uint32_t* slots, std::size_t count) {
     slots_ = slots;
     count_ = count;
     next_.store(0, std::memory_order_relaxed);
     error_ = nullptr;
     if (!workers_.empty()) {
+      busy_.store(workers_.size(), std::memory_order_relaxed);
       {
-        std::lock_guard<std::mutex> lock(mutex_);
-        busy_ = workers_.size();
-        ++epoch_;
+        std::lock_guard<std::mutex> lock(mutex_);  // (no lost wake-up for a worker about to sleep)
+        epoch_.fetch_add(1, std::memory_order_release);
       }
       start_.notify_all();
     }
     work();
     if (!workers_.empty()) {
-      std::unique_lock<std::mutex> lock(mutex_);
-      done_.wait(lock, [this] { return busy_ == 0; });
+      for (int spin = 0; spin < spins_ && busy_.load(std::memory_order_acquire) != 0; ++spin) pause();
+      if (busy_.load(std::memory_order_acquire) != 0) {
+        std::unique_lock<std::mutex> lock(mutex_);
+        done_.wait(lock, [this] { return busy_.load(std::memory_order_acquire) == 0; });
+      }
     }
     if (error_) std::rethrow_exception(error_);
   }
 
  private:
+  static constexpr int kSpins = 1000;  // about 30 us of pause instructions
+
+  static void pause() {
+#if defined(__SSE2__)
+    _mm_pause();
+#else
+    std::this_thread::yield();
+#endif
+  }
+
   void work() {
     while (true) {
       const std::size_t k = next_.fetch_add(1, std::memory_order_relaxed);
       if (k >= count_) return;
       const std::size_t slot = slots_[k];
       try {
-        violation_[slot] =
-            problem_.evaluate(x_ + slot * dimension_, objectives_ + slot * objectives_count_);
+        violation_[slot] = problem_.evaluate(x_ + slot * dimension_, objectives_ + slot * objectives_count_);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex_);
         if (!error_) error_ = std::current_exception();
@@ -396,15 +412,22 @@ class EvaluationPool {
 
   void workerLoop() {
     std::uint64_t seen = 0;
-    std::unique_lock<std::mutex> lock(mutex_);
     while (true) {
-      start_.wait(lock, [&] { return stop_ || epoch_ != seen; });
-      if (stop_) return;
-      seen = epoch_;
-      lock.unlock();
+      auto fresh = [&] {
+        return stop_.load(std::memory_order_acquire) || epoch_.load(std::memory_order_acquire) != seen;
+      };
+      for (int spin = 0; spin < spins_ && !fresh(); ++spin) pause();
+      if (!fresh()) {
+        std::unique_lock<std::mutex> lock(mutex_);
+        start_.wait(lock, fresh);
+      }
+      if (stop_.load(std::memory_order_acquire)) return;
+      seen = epoch_.load(std::memory_order_acquire);
       work();
-      lock.lock();
-      if (--busy_ == 0) done_.notify_one();
+      if (busy_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+        std::lock_guard<std::mutex> lock(mutex_);  // (no lost wake-up for the caller about to sleep)
+        done_.notify_one();
+      }
     }
   }
 
@@ -413,6 +436,7 @@ class EvaluationPool {
   double* x_;
   double* objectives_;
   double* violation_;
+  const int spins_;
 
   const std::uint32_t* slots_ = nullptr;
   std::size_t count_ = 0;
@@ -423,9 +447,9 @@ class EvaluationPool {
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable start_, done_;
-  std::uint64_t epoch_ = 0;
-  std::size_t busy_ = 0;
-  bool stop_ = false;
+  std::atomic<std::uint64_t> epoch_{0};
+  std::atomic<std::size_t> busy_{0};
+  std::atomic<bool> stop_{false};
 };
 
 // ---------------------------------------------------------------------------------------------------------

@@ -151,6 +151,21 @@ TEST(Nsga2, SameSeedSameRunAndThreadsDoNotChangeIt) {
   EXPECT_TRUE(differs);
 }
 
+TEST(Nsga2, ManyShortGenerationsOnManyThreadsMatchOneThread) {
+  // The evaluation pool's hand-over (spin, then sleep) run thousands of times: any lost or duplicated batch
+  // would change the result or hang.
+  const t::Zdt zdt(2, 6);
+  const auto one = runNsga2(zdt, {}, small(8, 600, 3));
+  for (const int threads : {2, 5}) {  // 5 > cores: no spinning, a sleep and a wake-up per batch
+    Nsga2Settings settings = small(8, 600, 3);
+    settings.threads = threads;
+    const auto many = runNsga2(zdt, {}, settings);
+    ASSERT_EQ(many.evaluations, one.evaluations);
+    for (std::size_t k = 0; k < one.population.size(); ++k)
+      EXPECT_EQ(many.population[k].x, one.population[k].x) << threads << " threads";
+  }
+}
+
 TEST(Nsga2, ObserverSeesEveryGenerationAndCanStop) {
   const t::Zdt zdt(1, 5);
   std::vector<int> seen;
