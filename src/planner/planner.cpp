@@ -231,6 +231,14 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
     Trajectory trajectory = evaluator.trajectory(ind.x.data());
     TrajectoryMetrics metrics = denseCheck(trajectory, env, problem.energy, problem.limits, settings.dense_samples);
     if (!passesDenseCheck(metrics, problem.limits)) {
+      auto& why = result.rejections;
+      why.collision += !metrics.collision_free;
+      why.bounds += !metrics.within_bounds;
+      why.speed += metrics.max_speed_mps > problem.limits.max_speed * (1 + 1e-9);
+      if (metrics.max_accel_mps2 > problem.limits.max_acceleration * (1 + kAccelerationTolerance)) {
+        ++why.acceleration;
+        why.worst_acceleration = std::max(why.worst_acceleration, metrics.max_accel_mps2);
+      }
       ++result.rejected_by_dense_check;
       continue;
     }
@@ -244,10 +252,13 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
 
   if (result.pareto.empty()) {
     result.status = PlanStatus::no_feasible_trajectory;
-    result.reason = "no feasible trajectory after " + std::to_string(result.generations_run) + " generations" +
-                    (result.rejected_by_dense_check ? " (" + std::to_string(result.rejected_by_dense_check) +
-                                                          " rejected by the dense check)"
-                                                    : "");
+    const auto& why = result.rejections;
+    result.reason = "no feasible trajectory after " + std::to_string(result.generations_run) + " generations";
+    if (result.rejected_by_dense_check)
+      result.reason += " (" + std::to_string(result.rejected_by_dense_check) + " rejected by the dense check: " +
+                       std::to_string(why.collision) + " collision, " + std::to_string(why.acceleration) +
+                       " acceleration up to " + describe(why.worst_acceleration) + " m/s², " +
+                       std::to_string(why.speed) + " speed, " + std::to_string(why.bounds) + " bounds)";
   } else if (run.deadline_reached) {
     result.status = PlanStatus::time_limit;
     result.reason = "time limit of " + describe(settings.time_limit) + " s reached after " +

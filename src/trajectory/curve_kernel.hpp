@@ -87,17 +87,46 @@ struct AccelerationRows {
 
 // A local maximum of |a| above this fraction of a_max is located precisely.
 constexpr double kRefineFraction = 0.7;
-constexpr int kParabolicSteps = 4;
-constexpr int kDipSteps = 8;
+constexpr int kPeakSteps = 10;
+constexpr int kDipSteps = 12;
 // A dip of |P'|² predicted below 1/kDipRatio of its rows' values is searched.
 constexpr double kDipRatio = 1.25;
 
+/// Golden-section search for the maximum of f on [lo, hi] (steps shrink the bracket by 0.618 each); returns
+/// the largest value seen.
+template <class F>
+double goldenMaximum(const F& f, double lo, double hi, int steps) {
+  constexpr double golden = 0.6180339887498949;
+  double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
+  double f1 = f(x1), f2 = f(x2);
+  double best = std::max(f1, f2);
+  for (int it = 0; it < steps; ++it) {
+    if (f1 > f2) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - golden * (hi - lo);
+      f1 = f(x1);
+      best = std::max(best, f1);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + golden * (hi - lo);
+      f2 = f(x2);
+      best = std::max(best, f2);
+    }
+  }
+  return best;
+}
+
 /// The maximum of |a|² over the whole curve from its tabulated rows, where the rows can miss it:
-/// (1) between rows around a local maximum of |a|: successive parabolic interpolation (for the peaks that
-///     may decide the maximum or come near a_max);
+/// (1) between rows around a local maximum of |a|: a parabolic estimate, and a golden-section search where
+///     the estimate comes near a_max;
 /// (2) at a dip of |P'| between two rows: both terms of the acceleration scale as 1/|P'| or 1/|P'|², so a
 ///     narrow near-cusp of the curve (where it doubles back at a non-zero speed) spikes there however fine the
-///     rows are. The dip is searched whenever a cubic model of |P'|² predicts it could matter.
+///     rows are. The interval is searched (golden section on |a|) whenever a cubic model of |P'|² predicts the
+///     dip could matter.
 inline double refineAccelerationMaximum(const std::vector<double>& knots, int n, int p, const double* H,
                                         const AccelerationRows& rows, double a_max) {
   const int M = rows.count;
@@ -131,25 +160,8 @@ inline double refineAccelerationMaximum(const std::vector<double>& knots, int n,
       max_acc2 = std::max(max_acc2, estimate * estimate);
       continue;
     }
-    double u[3] = {rows.u[j - 1], rows.u[j], rows.u[j + 1]};
-    double f[3] = {std::sqrt(rows.acc2[j - 1]), std::sqrt(rows.acc2[j]), std::sqrt(rows.acc2[j + 1])};
-    for (int it = 0; it < kParabolicSteps; ++it) {
-      const double d01 = (f[1] - f[0]) / (u[1] - u[0]), d12 = (f[2] - f[1]) / (u[2] - u[1]);
-      const double curvature = (d12 - d01) / (u[2] - u[0]);
-      double v = curvature < 0.0 ? 0.5 * (u[0] + u[1]) - d01 / (2.0 * curvature) : 0.5 * (u[0] + u[2]);
-      const double guard = 1e-3 * (u[2] - u[0]);
-      v = std::clamp(v, u[0] + guard, u[2] - guard);
-      if (std::abs(v - u[1]) < guard) v = (u[1] - u[0] > u[2] - u[1]) ? u[1] - guard : u[1] + guard;
-      const double fv = acc_at(v);
-      if (v < u[1]) {
-        if (fv >= f[1]) { u[2] = u[1]; f[2] = f[1]; u[1] = v; f[1] = fv; }
-        else { u[0] = v; f[0] = fv; }
-      } else {
-        if (fv >= f[1]) { u[0] = u[1]; f[0] = f[1]; u[1] = v; f[1] = fv; }
-        else { u[2] = v; f[2] = fv; }
-      }
-    }
-    max_acc2 = std::max(max_acc2, f[1] * f[1]);
+    const double peak = goldenMaximum(acc_at, rows.u[j - 1], rows.u[j + 1], kPeakSteps);
+    max_acc2 = std::max(max_acc2, peak * peak);
   }
 
   // (2) Dips of |P'|: on each interval, the cubic Hermite model of |P'|² from its values and slopes (2 g)
@@ -196,33 +208,9 @@ inline double refineAccelerationMaximum(const std::vector<double>& knots, int n,
       const double predicted2 = base_acc2 * ratio * ratio;
       if (predicted2 < threshold2 || predicted2 <= max_acc2) continue;
     }
-    // Successive parabolic interpolation for the minimum of |P'|² (smooth and nearly quadratic at a dip),
-    // from the prediction and the two rows, tracking |a| at every probe.
-    double u[3] = {rows.u[j], rows.u[j] + t_min, rows.u[j + 1]};
-    double f[3] = {f0, 0.0, f1};
-    const auto probe = [&](double at) {
-      double sigma2 = 0.0;
-      const double a = evaluateAcceleration(knots, n, p, H, at, nullptr, &sigma2).squaredNorm();
-      max_acc2 = std::max(max_acc2, a);
-      return sigma2;
-    };
-    f[1] = probe(u[1]);
-    for (int it = 0; it < kDipSteps && max_acc2 <= a_max * a_max; ++it) {
-      const double d01 = (f[1] - f[0]) / (u[1] - u[0]), d12 = (f[2] - f[1]) / (u[2] - u[1]);
-      const double curvature = (d12 - d01) / (u[2] - u[0]);
-      double v = curvature > 0.0 ? 0.5 * (u[0] + u[1]) - d01 / (2.0 * curvature) : 0.5 * (u[0] + u[2]);
-      const double guard = 1e-4 * (u[2] - u[0]);
-      v = std::clamp(v, u[0] + guard, u[2] - guard);
-      if (std::abs(v - u[1]) < guard) break;
-      const double fv = probe(v);
-      if (v < u[1]) {
-        if (fv <= f[1]) { u[2] = u[1]; f[2] = f[1]; u[1] = v; f[1] = fv; }
-        else { u[0] = v; f[0] = fv; }
-      } else {
-        if (fv <= f[1]) { u[0] = u[1]; f[0] = f[1]; u[1] = v; f[1] = fv; }
-        else { u[2] = v; f[2] = fv; }
-      }
-    }
+    // |a| peaks near the dip, not necessarily at it (the speed changes too): search the interval for it.
+    const double peak = goldenMaximum(acc_at, rows.u[j], rows.u[j + 1], kDipSteps);
+    max_acc2 = std::max(max_acc2, peak * peak);
   }
   return max_acc2;
 }

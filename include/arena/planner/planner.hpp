@@ -83,6 +83,11 @@ struct PlanResult {
   int generations_run = 0;
   std::size_t evaluations = 0;
   int rejected_by_dense_check = 0;
+  /// Why the dense check rejected front members (one trajectory may count under several).
+  struct Rejections {
+    int collision = 0, bounds = 0, speed = 0, acceleration = 0;
+    double worst_acceleration = 0;  ///< the largest dense acceleration among the rejected (m/s²)
+  } rejections;
   PlanTiming timing;
 };
 

@@ -1,0 +1,185 @@
+// End to end on the real LiDAR map (map_test_3): the authors' query and five more. Every returned trajectory
+// is re-checked here independently of the planner's own dense check: positions from the NURBS alone at
+// 5000 parameters against the raw voxels (exact distance to the occupied cubes), speed from the curve, and
+// acceleration by finite differences of the velocity over the time rule's timestamps.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "arena/environment/octomap_io.hpp"
+#include "arena/optimize/nsga2.hpp"
+#include "arena/planner/planner.hpp"
+
+namespace arena {
+namespace {
+
+struct MapFixture {
+  std::shared_ptr<const Environment> env;
+  MapFixture() {
+    const VoxelMap map = loadOctomap(std::string(ARENA_TEST_DATA_DIR) + "/map_test_3.bt");
+    EnvironmentSettings s;
+    s.bounds = {Vec3(-35, -33, 1), Vec3(129, 72, 55)};
+    s.robot_radius = 0.5;
+    s.field_resolution = 0.5;
+    s.field_max_distance = 6.0;
+    env = std::make_shared<const Environment>(map, s);
+  }
+};
+
+const MapFixture& fixture() {
+  static const MapFixture f;
+  return f;
+}
+
+PlanningProblem problem(const Vec3& start, const Vec3& goal) {
+  PlanningProblem p;
+  p.environment = fixture().env;
+  p.start = {start, 0.0};
+  p.goal = {goal, 0.0};
+  p.energy.quadric = QuadricPowerModel::fromAxisPowers({3102, 3102, 3102, 3102, 3475, 3080});
+  return p;
+}
+
+/// The independent check of one trajectory: nothing from the planner but the curve.
+void expectDenselyValid(const Trajectory& t, const PlanningProblem& p, const std::string& what) {
+  const Environment& env = *p.environment;
+  const auto dense = t.sample(5000, p.limits.min_speed);
+  double min_clearance = 1e9, max_speed = 0, max_fd_accel = 0;
+  for (std::size_t j = 0; j < dense.samples.size(); ++j) {
+    const auto& s = dense.samples[j];
+    min_clearance = std::min(min_clearance, env.occupancy().distanceToOccupied(s.position, 10.0));
+    max_speed = std::max(max_speed, s.speed);
+    EXPECT_TRUE(env.bounds().contains(s.position)) << what;
+    if (j > 0 && j + 1 < dense.samples.size()) {
+      const auto& a = dense.samples[j - 1];
+      const auto& b = dense.samples[j + 1];
+      if (b.t - a.t > 1e-9) max_fd_accel = std::max(max_fd_accel, ((b.velocity - a.velocity) / (b.t - a.t)).norm());
+    }
+  }
+  EXPECT_GE(min_clearance, env.robotRadius()) << what;
+  EXPECT_LE(max_speed, p.limits.max_speed * (1 + 1e-9)) << what;
+  EXPECT_LE(max_fd_accel, p.limits.max_acceleration * 1.05) << what;
+}
+
+struct Query {
+  const char* name;
+  Vec3 start, goal;
+};
+
+class PlannerOnMap : public ::testing::TestWithParam<Query> {};
+
+TEST_P(PlannerOnMap, FeasibleNonDominatedFrontThatPassesAnIndependentDenseCheck) {
+  const Query q = GetParam();
+  const PlanningProblem p = problem(q.start, q.goal);
+  PlannerSettings s;  // the paper's defaults
+  s.seed = 7;
+  const PlanResult r = plan(p, s);
+  ASSERT_EQ(r.status, PlanStatus::ok) << q.name << ": " << r.reason;
+  ASSERT_FALSE(r.pareto.empty()) << q.name;
+  for (std::size_t i = 0; i < r.pareto.size(); ++i) {
+    expectDenselyValid(r.pareto[i].trajectory, p, std::string(q.name) + " #" + std::to_string(i));
+    EXPECT_TRUE(r.pareto[i].evaluation.feasible());
+    for (std::size_t k = 0; k < r.pareto.size(); ++k) {
+      if (k == i) continue;
+      const auto& a = r.pareto[k].evaluation;
+      const auto& b = r.pareto[i].evaluation;
+      const bool dominates = a.time <= b.time && a.safety <= b.safety && a.energy <= b.energy &&
+                             (a.time < b.time || a.safety < b.safety || a.energy < b.energy);
+      EXPECT_FALSE(dominates) << q.name << ": #" << k << " dominates #" << i;
+      EXPECT_FALSE(a.time == b.time && a.safety == b.safety && a.energy == b.energy) << "duplicate";
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Queries, PlannerOnMap,
+    ::testing::Values(Query{"authors", Vec3(95.367, 15.637, 6.376), Vec3(59.367, -26.573, 44.997)},
+                      Query{"along_the_line", Vec3(-20, 30, 10), Vec3(120, 40, 20)},
+                      Query{"across_the_conductors", Vec3(0, -30, 30), Vec3(0, 60, 30)},
+                      Query{"between_the_scaffolds", Vec3(40, 20, 5), Vec3(90, -20, 8)},
+                      Query{"around_the_pylon", Vec3(118, 30, 10), Vec3(95, -30, 40)},
+                      Query{"high_to_low", Vec3(20, 50, 40), Vec3(-20, -25, 5)}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(PlannerOnMap, VoteFollowsTheRisks) {
+  const PlanningProblem p = problem(Vec3(95.367, 15.637, 6.376), Vec3(59.367, -26.573, 44.997));
+  PlannerSettings s;
+  s.seed = 3;
+  const PlanResult r = plan(p, s);
+  ASSERT_GE(r.pareto.size(), 3u);
+  // In this query time and energy rise together (the LineDrone's power is nearly the same in every
+  // direction), so with equal base coefficients k_T + k_E outweighs k_S for every risk and the fastest
+  // always wins. A safety-leaning base, as the paper's flight test (k_S 0.5), lets the risks move the choice.
+  const VotingCoefficients base{0.2, 0.5, 0.3};
+  const auto pick = [&](MissionRisks risks) { return r.pareto[selectTrajectory(r.pareto, risks, base).index].evaluation; };
+  double previous_safety = 1e9, previous_time = 1e9;
+  for (double level : {0.0, 0.5, 1.0}) {
+    const auto windy = pick({level, 0, 0, 0});
+    EXPECT_LE(windy.safety, previous_safety + 1e-12) << "wind " << level;
+    previous_safety = windy.safety;
+    const auto low_battery = pick({0, 0, 0, level});
+    EXPECT_LE(low_battery.time, previous_time + 1e-12) << "battery " << level;
+    previous_time = low_battery.time;
+  }
+  // The two extremes: full wind risk picks a safer, slower trajectory than full battery risk.
+  const auto windy = pick({1, 0, 0, 0});
+  const auto low_battery = pick({0, 0, 0, 1});
+  EXPECT_LE(windy.safety, low_battery.safety);
+  EXPECT_LE(low_battery.time, windy.time);
+  EXPECT_TRUE(windy.safety < low_battery.safety || low_battery.time < windy.time) << "the risks changed nothing";
+}
+
+TEST(PlannerOnMap, SameSeedSameFrontAndThreadsDoNotChangeIt) {
+  const PlanningProblem p = problem(Vec3(95.367, 15.637, 6.376), Vec3(59.367, -26.573, 44.997));
+  PlannerSettings s;
+  s.generations = 200;
+  s.seed = 11;
+  const PlanResult a = plan(p, s), b = plan(p, s);
+  s.threads = 2;
+  const PlanResult c = plan(p, s);
+  ASSERT_EQ(a.pareto.size(), b.pareto.size());
+  ASSERT_EQ(a.pareto.size(), c.pareto.size());
+  for (std::size_t i = 0; i < a.pareto.size(); ++i) {
+    EXPECT_EQ(a.pareto[i].design, b.pareto[i].design);
+    EXPECT_EQ(a.pareto[i].design, c.pareto[i].design);
+  }
+}
+
+TEST(PlannerOnMap, DeadlineReturnsTheBestFrontSoFarWithAReason) {
+  const PlanningProblem p = problem(Vec3(95.367, 15.637, 6.376), Vec3(59.367, -26.573, 44.997));
+  PlannerSettings s;
+  s.generations = 1000000;
+  s.time_limit = 0.3;
+  const PlanResult r = plan(p, s);
+  EXPECT_EQ(r.status, PlanStatus::time_limit);
+  EXPECT_NE(r.reason.find("time limit"), std::string::npos);
+  EXPECT_LT(r.generations_run, 1000000);
+  EXPECT_FALSE(r.pareto.empty());
+}
+
+TEST(PlannerOnMap, UnreachableGoalIsNoPath) {
+  // A goal sealed in a box of voxels in a small synthetic map.
+  VoxelMap map;
+  for (int x = 8; x <= 12; ++x)
+    for (int y = 8; y <= 12; ++y)
+      for (int z = 8; z <= 12; ++z)
+        if (x == 8 || x == 12 || y == 8 || y == 12 || z == 8 || z == 12) map.occupied.push_back(Index3(x, y, z));
+  EnvironmentSettings es;
+  es.bounds = {Vec3(0, 0, 0), Vec3(20, 20, 20)};
+  es.robot_radius = 0.3;
+  es.field_resolution = 1.0;
+  PlanningProblem p;
+  p.environment = std::make_shared<const Environment>(map, es);
+  p.start = {Vec3(2, 2, 2), 0.0};
+  p.goal = {Vec3(10.5, 10.5, 10.5), 0.0};
+  p.energy.quadric = QuadricPowerModel::fromAxisPowers({3102, 3102, 3102, 3102, 3475, 3080});
+  PlannerSettings s;
+  s.seeding_time_limit = 0.2;
+  const PlanResult r = plan(p, s);
+  EXPECT_EQ(r.status, PlanStatus::no_path);
+  EXPECT_FALSE(r.reason.empty());
+  EXPECT_TRUE(r.pareto.empty());
+}
+
+}  // namespace
+}  // namespace arena
