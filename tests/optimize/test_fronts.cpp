@@ -16,6 +16,13 @@ namespace {
 
 namespace t = arena::testing;
 
+// Under AddressSanitizer (CI's sanitizer build) three seeds instead of five keep the run short.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::uint64_t kSeeds = 3;
+#else
+constexpr std::uint64_t kSeeds = 5;
+#endif
+
 double frontHypervolume(const std::vector<arena::Individual>& population) {
   std::vector<std::vector<double>> points;
   for (const std::size_t i : arena::paretoFront(population)) points.push_back(population[i].objectives);
@@ -46,7 +53,7 @@ TEST_P(ZdtComparison, OursMatchesPagmoAndApproachesTheFront) {
   const t::Zdt zdt(which);
   const double truth = t::hypervolume2d(t::zdtFront(which, 200001), {1.1, 1.1});
   std::vector<double> ours, theirs;
-  for (const std::uint64_t seed : {1u, 2u, 3u, 4u, 5u}) {
+  for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
     arena::Nsga2Settings settings;
     settings.population = 100;
     settings.generations = 250;
