@@ -45,8 +45,8 @@ if(ARENA_TEST_NODE AND TARGET arena_cli)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
   add_test(NAME report_browser
     COMMAND ${ARENA_TEST_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.mjs
-      --arena $<TARGET_FILE:arena_cli> --result ${CMAKE_CURRENT_SOURCE_DIR}/data/report/fixture_result.json
-      --vote-tool $<TARGET_FILE:make_report_data> --work ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
+      --arena $<TARGET_FILE:arena_cli> --scenario ${PROJECT_SOURCE_DIR}/examples/powerline.yaml
+      --work ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
   set_tests_properties(report_js report_browser PROPERTIES LABELS report)
-  set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()

@@ -1,13 +1,16 @@
 // The report in a real headless browser (Debian's chromium, driven by playwright-core from web/node_modules):
-//   node tests/report/browser_test.mjs --arena ARENA --result RESULT.json --work DIR
-//        [--vote-tool CMD] [--screenshot PNG] [--size 1600x1250]
-// 1. `arena report RESULT.json -o DIR/report.html`;
+//   node tests/report/browser_test.mjs --arena ARENA (--scenario SCENARIO.yaml | --result RESULT.json) --work DIR
+//        [--risk-settings "battery=1;wind=1,communication=1,localization=1;battery=1"] [--screenshot PNG]
+//        [--size 1440x1000]
+// 1. with --scenario: `arena plan SCENARIO --out DIR/plan` (which writes result.json and report.html);
+//    then `arena report RESULT.json -o DIR/report.html`;
 // 2. the page loads with no console error, no page error and no request but the file:// of the report;
 // 3. the 3D canvas is not blank (pixel statistics of a screenshot of it);
 // 4. the page's vote on the shared test vectors (tests/data/vote_vectors.json) is the C++ one, exactly;
-// 5. setting the battery slider to 1 selects the trajectory that `CMD vote RESULT.json --risks battery=1`
-//    selects (CMD: --vote-tool, default the arena binary);
-// 6. a click on a point of a 2D projection highlights that trajectory.
+// 5. for each risk setting (battery risk 1 first), the risk sliders set as `arena vote --risks` reads it
+//    (risks not named are 0) select the trajectory that `arena vote RESULT.json --risks SETTING` selects;
+//    the settings must select at least two different trajectories, or the check would prove nothing;
+// 6. hover, click, profiles and the layer toggles do what they should.
 // Exit 0 on success, 1 on failure, 77 (ctest SKIP_RETURN_CODE) when chromium is not installed.
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
@@ -26,7 +29,8 @@ if (!existsSync(chromiumPath)) {
   console.log(`SKIP: ${chromiumPath} is not installed (scripts/setup.sh installs Debian's chromium)`);
   process.exit(77);
 }
-for (const k of ['arena', 'result', 'work']) if (!args[k]) throw new Error(`missing --${k}`);
+for (const k of ['arena', 'work']) if (!args[k]) throw new Error(`missing --${k}`);
+if (!args.result === !args.scenario) throw new Error('give one of --scenario and --result');
 
 let failures = 0;
 const check = (ok, what) => {
@@ -108,25 +112,43 @@ function pixelStats(png) {
   return { colours: counts.size, differing: differing / (width * height) };
 }
 
-function selectedBy(tool, result) {
-  const out = execFileSync(tool[0], [...tool.slice(1), 'vote', result, '--risks', 'battery=1'], { encoding: 'utf8' });
-  try {
-    const j = JSON.parse(out);
-    if (Number.isInteger(j.selected)) return j.selected;
-  } catch {
-    // not JSON: look for "selected ... N"
-  }
-  const m = /selected\D*?(-?\d+)/i.exec(out);
-  if (!m) throw new Error(`cannot read the selected index from: ${out}`);
+// `arena vote RESULT --risks SETTING`: "selected N of M: ..." on its first line.
+function selectedBy(result, setting) {
+  const out = execFileSync(args.arena, ['vote', result, '--risks', setting], { encoding: 'utf8' });
+  const m = /^selected (\d+) of \d+/m.exec(out);
+  if (!m) throw new Error(`arena vote: cannot read the selected index from: ${out}`);
   return Number(m[1]);
 }
 
+// "wind=1,battery=0.5" -> {wind: 1, communication: 0, localization: 0, battery: 0.5} (as arena vote reads it)
+function risksOf(setting) {
+  const risks = { wind: 0, communication: 0, localization: 0, battery: 0 };
+  for (const item of setting.split(',').filter(Boolean)) {
+    const [name, value] = item.split('=');
+    if (!(name in risks)) throw new Error(`unknown risk ${name}`);
+    risks[name] = Number(value);
+  }
+  return risks;
+}
+
 mkdirSync(args.work, { recursive: true });
+let result = args.result;
+if (args.scenario) {
+  const out = join(resolve(args.work), 'plan');
+  rmSync(out, { recursive: true, force: true });
+  execFileSync(args.arena, ['plan', args.scenario, '--out', out, '--quiet'], { stdio: 'inherit' });
+  result = join(out, 'result.json');
+  check(existsSync(result) && existsSync(join(out, 'report.html')), `arena plan wrote ${result} and the report beside it`);
+}
 const html = join(resolve(args.work), 'report.html');
 rmSync(html, { force: true });
-execFileSync(args.arena, ['report', args.result, '-o', html], { stdio: 'inherit' });
+execFileSync(args.arena, ['report', result, '-o', html], { stdio: 'inherit' });
 check(existsSync(html), `arena report wrote ${html}`);
-const expected = selectedBy((args['vote-tool'] || args.arena).split(' '), args.result);
+const settings = (args['risk-settings'] || 'battery=1;wind=1,communication=1,localization=1;battery=1').split(';');
+const expected = settings.map((setting) => selectedBy(result, setting));
+const trajectories = JSON.parse(readFileSync(result, 'utf8')).pareto.length;
+check(trajectories < 2 || new Set(expected).size >= 2,
+  `the risk settings select different trajectories in the C++ vote (${settings.map((x, i) => `${x}: ${expected[i]}`).join('; ')})`);
 const vectors = JSON.parse(readFileSync(join(source, 'tests/data/vote_vectors.json'), 'utf8'));
 
 const tStart = Date.now();
@@ -186,15 +208,20 @@ try {
 
   stamp('vectors checked');
   const before = Number(await page.getAttribute('#vote-selected', 'data-index'));
-  const battery = page.locator('input[name="battery"]');
-  await battery.evaluate((input) => {
-    input.value = '1';
-    input.dispatchEvent(new Event('input', { bubbles: true }));
-  });
-  const after = Number(await page.getAttribute('#vote-selected', 'data-index'));
-  check(after === expected, `battery risk 1 selects trajectory ${after}; the C++ vote selects ${expected} (before: ${before})`);
-
-  stamp('battery slider moved');
+  const setRisks = (risks) => page.evaluate((r) => {
+    for (const [name, value] of Object.entries(r)) {
+      const input = document.querySelector(`input[name="${name}"][data-group="risk"]`);
+      input.value = String(value);
+      input.dispatchEvent(new Event('input', { bubbles: true }));
+    }
+  }, risks);
+  let after = before;
+  for (const [n, setting] of settings.entries()) {
+    await setRisks(risksOf(setting));
+    after = Number(await page.getAttribute('#vote-selected', 'data-index'));
+    check(after === expected[n], `risks ${setting} (others 0) select trajectory ${after} in the page; arena vote --risks ${setting} selects ${expected[n]}`);
+  }
+  stamp('risk sliders moved');
   const dots = page.locator('#projections svg circle.pt');
   if ((await dots.count()) > 1) {
     const target = after === 0 ? 1 : 0;
@@ -228,10 +255,7 @@ try {
   check(problems.length === 0, `still no console or page error after the interactions${problems.length ? `: ${problems.join(' | ')}` : ''}`);
 
   if (args.screenshot) {
-    await battery.evaluate((input, v) => {
-      input.value = String(v);
-      input.dispatchEvent(new Event('input', { bubbles: true }));
-    }, before >= 0 ? Number(await page.evaluate(() => window.arenaReport.report.result.risks.battery)) : 0);
+    await page.locator('#reset').click();
     await page.evaluate(() => window.scrollTo(0, 0));
     await page.waitForTimeout(500);
     await page.screenshot({ path: args.screenshot, fullPage: false });

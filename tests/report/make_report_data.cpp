@@ -4,9 +4,6 @@
 //   make_report_data fixture MAP.bt OUT.json  tests/data/report/fixture_result.json: a small real plan on
 //                                            map_test_3 (RRT-Rope + NSGA-II, dense check, vote) in the
 //                                            format of docs/result-schema.md
-//   make_report_data vote RESULT.json --risks battery=1
-//                                            the C++ vote on a result's front with its risks overridden
-//                                            (prints {"selected": i, ...}); a stand-in for `arena vote`
 // Deterministic: every draw comes from std::mt19937_64 with a fixed seed and a portable mapping to [0, 1).
 #include <algorithm>
 #include <array>
@@ -321,25 +318,6 @@ void writeFixture(const std::string& map_path, const std::string& path) {
             << " rejected\n";
 }
 
-void voteOnResult(const std::string& path, const std::string& risks_text) {
-  std::ifstream in(path);
-  if (!in) throw InvalidInput(path + ": cannot read");
-  const json doc = json::parse(in);
-  const json& r = doc.at("risks");
-  const MissionRisks risks = parseRisks(risks_text, {r.at("wind").get<double>(), r.at("communication").get<double>(),
-                                                     r.at("localization").get<double>(), r.at("battery").get<double>()});
-  const json& b = doc.at("base_coefficients");
-  const VotingCoefficients base{b.at("time").get<double>(), b.at("safety").get<double>(), b.at("energy").get<double>()};
-  const VotingCoefficients k = coefficientsFromRisks(risks, base);
-  std::vector<std::array<double, 3>> front;
-  for (const json& p : doc.at("pareto"))
-    front.push_back({p.at("objectives").at("time").get<double>(), p.at("objectives").at("safety").get<double>(),
-                     p.at("objectives").at("energy").get<double>()});
-  const long selected = front.empty() ? -1 : static_cast<long>(vote(front, k));
-  std::cout << json{{"selected", selected}, {"coefficients", {{"time", k.time}, {"safety", k.safety}, {"energy", k.energy}}}}.dump()
-            << '\n';
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -353,11 +331,7 @@ int main(int argc, char** argv) {
       writeFixture(argv[2], argv[3]);
       return 0;
     }
-    if (what == "vote" && argc == 5 && std::string(argv[3]) == "--risks") {
-      voteOnResult(argv[2], argv[4]);
-      return 0;
-    }
-    std::cerr << "usage: make_report_data vote-vectors OUT.json | fixture MAP.bt OUT.json | vote RESULT.json --risks R\n";
+    std::cerr << "usage: make_report_data vote-vectors OUT.json | fixture MAP.bt OUT.json\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "make_report_data: " << e.what() << '\n';
