@@ -153,6 +153,33 @@ void BM_FieldTrilinear(benchmark::State& state) {
 }
 BENCHMARK(BM_FieldTrilinear);
 
+/// Points 0.7 m apart along a random walk in the bounds: the spatially coherent pattern of trajectory samples.
+std::vector<Vec3> pathPoints(std::size_t n, std::uint64_t seed) {
+  const Box3 b = map().occupiedExtent();
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<Vec3> points(n);
+  Vec3 p = b.min + 0.5 * b.size();
+  Vec3 heading(1, 0, 0);
+  for (auto& q : points) {
+    heading = (heading + 0.3 * Vec3(g(rng), g(rng), 0.3 * g(rng))).normalized();
+    p = (p + 0.7 * heading).cwiseMax(b.min).cwiseMin(b.max);
+    q = p;
+  }
+  return points;
+}
+
+void BM_FieldTrilinearAlongPath(benchmark::State& state) {
+  const auto& field = environment().field();
+  const auto points = pathPoints(4096, 6);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(field.distance(points[i]));
+    i = (i + 1) & 4095;
+  }
+}
+BENCHMARK(BM_FieldTrilinearAlongPath);
+
 void BM_FieldLowerBound(benchmark::State& state) {
   const auto& field = environment().field();
   const auto points = uniformPoints(4096, 2);
