@@ -21,8 +21,8 @@ distance_field:
 
 vehicle: "linedrone"
 
-start: {position: [30.3, 16.9, 5], speed: 0}
-goal:  {position: [83.7, -16.9, 18.1], speed: 0}
+start: {position: [30.3, 16.9, 15], speed: 0}
+goal:  {position: [83.7, -16.9, 27], speed: 0}
 
 zones:                                # non-insertion zones (paper Sec. IV-A)
   - label: "pylon-1"

@@ -21,8 +21,8 @@ distance_field:
 
 vehicle: "linedrone"
 
-start: {position: [36.1, 18.7, 5], speed: 0}
-goal:  {position: [90.6, -18.7, 19.5], speed: 0}
+start: {position: [36.1, 18.7, 18], speed: 0}
+goal:  {position: [90.6, -18.7, 32.4], speed: 0}
 
 zones:                                # non-insertion zones (paper Sec. IV-A)
   - label: "pylon-1"

@@ -21,8 +21,8 @@ distance_field:
 
 vehicle: "linedrone"
 
-start: {position: [30.5, 19.5, 7.9], speed: 0}
-goal:  {position: [88.5, -6.2, 24], speed: 0}
+start: {position: [30.5, 19.5, 22.9], speed: 0}
+goal:  {position: [88.5, -6.2, 37.4], speed: 0}
 
 zones:                                # non-insertion zones (paper Sec. IV-A)
   - label: "pylon-1"

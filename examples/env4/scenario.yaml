@@ -21,8 +21,8 @@ distance_field:
 
 vehicle: "linedrone"
 
-start: {position: [49, 15.9, 4.3], speed: 0}
-goal:  {position: [128.6, -16.9, 17.7], speed: 0}
+start: {position: [49, 16.9, 14.3], speed: 0}
+goal:  {position: [128.6, -16.9, 26.7], speed: 0}
 
 zones:                                # non-insertion zones (paper Sec. IV-A)
   - label: "pylon-1"

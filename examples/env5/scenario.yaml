@@ -21,8 +21,8 @@ distance_field:
 
 vehicle: "linedrone"
 
-start: {position: [11.8, 20.7, 5], speed: 0}
-goal:  {position: [35.4, -20.7, 26.4], speed: 0}
+start: {position: [11.8, 20.7, 22.5], speed: 0}
+goal:  {position: [35.4, -20.7, 40.5], speed: 0}
 
 zones:                                # non-insertion zones (paper Sec. IV-A)
   - label: "pylon-1"

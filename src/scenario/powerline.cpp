@@ -368,7 +368,9 @@ Scene generatePowerline(const PowerlineOptions& o) {
     }
   }
 
-  // Start low on one side, goal at conductor height on the other, around pylon 2 (mid-span for one span).
+  // Start at half the pylon height on one side, goal at nine tenths on the other, around pylon 2 (mid-span for a
+  // single span): the straight line between them crosses the line at about 0.7 H, inside the conductor bundle
+  // (its arms hang between 0.62 H and 0.90 H), next to the pylon.
   const auto alongLine = [&](int span, double t, double side, double height_above_ground) {
     const Vec3 a = pylons[static_cast<std::size_t>(span)].origin;
     const Vec3 b = pylons[static_cast<std::size_t>(span) + 1].origin;
@@ -378,15 +380,16 @@ Scene generatePowerline(const PowerlineOptions& o) {
     p.z() = terrain.height(p.x(), p.y()) + height_above_ground;
     return p;
   };
-  const double conductor_height = pylons.front().design.phase_attachments.front().z();
+  const double low = 0.5 * o.pylon_height;
+  const double high = 0.9 * o.pylon_height;
   Vec3 preferred_start;
   Vec3 preferred_goal;
   if (o.spans >= 2) {
-    preferred_start = alongLine(0, 0.55, 1.0, 5.0);
-    preferred_goal = alongLine(1, 0.45, -1.0, conductor_height);
+    preferred_start = alongLine(0, 0.55, 1.0, low);
+    preferred_goal = alongLine(1, 0.45, -1.0, high);
   } else {
-    preferred_start = alongLine(0, 0.25, 1.0, 5.0);
-    preferred_goal = alongLine(0, 0.75, -1.0, conductor_height);
+    preferred_start = alongLine(0, 0.25, 1.0, low);
+    preferred_goal = alongLine(0, 0.75, -1.0, high);
   }
   placeStartAndGoal(scene, o.common, preferred_start, preferred_goal);
 

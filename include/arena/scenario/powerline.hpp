@@ -14,9 +14,11 @@
 /// (the ground wire sags 0.8 of it). Every random choice (span lengths, heights and sags varied by `jitter`,
 /// terrain, trees) comes from the seed.
 ///
-/// Start and goal: on opposite sides of the line around pylon 2 (around mid-span for a single span), the
-/// start low, the goal at conductor height, so that every path has to cross the conductor bundle and pass the
-/// pylon: over the top, under the sagging conductors, or through the bundle.
+/// Start and goal: on opposite sides of the line, 10 m beyond the arm tips, around pylon 2 (around mid-span for
+/// a single span), the start at 0.5 H, the goal at 0.9 H, so that the straight line between them crosses the
+/// line inside the conductor bundle next to the pylon: every path has to trade threading through the bundle
+/// (short, close to the conductors and through their zones) against going over the ground wire (a climb) or
+/// under the sagging conductors (a longer way down and up).
 
 #include <string>
 
