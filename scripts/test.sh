@@ -15,4 +15,4 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DARENA_SANITIZE=ON -DARENA_BUILD_BENCHMARKS=OFF
 cmake --build build-sanitize -j"$jobs"
 ASAN_OPTIONS="abort_on_error=1:detect_leaks=0" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-  ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -LE "package|report"
+  ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -E "^(package_consumer|report_js|report_browser)$"
