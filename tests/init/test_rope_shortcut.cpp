@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -126,6 +127,8 @@ TEST(RopeShortcut, WrapsASphereCloseToTheAnalyticShortestPath) {
       EXPECT_EQ(nodes.front(), a);
       EXPECT_EQ(nodes.back(), b);
       const double length = lengthOf(nodes);
+      std::printf("[ figure   ] ball: delta %.0f m, rope %.3f m (shortest %.3f m, %+.2f %%), %zu nodes\n", delta, length,
+                  shortest, 100.0 * (length / shortest - 1.0), nodes.size());
       EXPECT_GE(length, shortest - 1e-9) << "delta " << delta;
       EXPECT_LE(length, 1.03 * shortest) << "delta " << delta;
       // Nodes are δ apart along the rope at most; pushing them off it to clear the ball stretches edges a little
@@ -147,6 +150,8 @@ TEST(RopeShortcut, GoesOverAWallCloseToTheShortestPath) {
   const std::vector<Vec3> nodes = ropeShortcut(detour, 5.0, wall);
   expectAllEdgesFree(nodes, wall);
   const double length = lengthOf(nodes);
+  std::printf("[ figure   ] wall: delta 5 m, rope %.3f m (shortest %.3f m, %+.2f %%), %zu nodes\n", length, shortest,
+              100.0 * (length / shortest - 1.0), nodes.size());
   EXPECT_GE(length, shortest - 1e-9);
   EXPECT_LE(length, 1.03 * shortest);
   EXPECT_EQ(nodes.size(), 6u);  // ceil(23.63 / 5) = 5 edges
