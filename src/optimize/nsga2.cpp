@@ -468,6 +468,7 @@ void validate(const MultiObjectiveProblem& problem, const std::vector<std::vecto
   require(s.mutation_distribution >= 1.0 && s.mutation_distribution <= 100.0, "mutation_distribution",
           s.mutation_distribution, "must be in [1, 100]");
   require(s.threads >= 1 && s.threads <= 256, "threads", s.threads, "must be in [1, 256]");
+  require(s.observer_every >= 1, "observer_every", s.observer_every, "must be >= 1");
   require(s.time_limit_s >= 0.0, "time_limit_s", s.time_limit_s, "must be >= 0 (0: no limit)");
   require(s.constraint_handling == ConstraintHandling::constrained_domination ||
               s.constraint_handling == ConstraintHandling::death_penalty,
@@ -568,7 +569,7 @@ class Nsga2Run {
       result.evaluations += N_;
       select();
       result.generations_run = generation;
-      if (observer) {
+      if (observer && (generation % settings_.observer_every == 0 || generation == settings_.generations)) {
         fill(observed_);
         if (!observer(generation, observed_)) {
           result.stopped_by_observer = true;

@@ -179,6 +179,17 @@ TEST(Nsga2, ObserverSeesEveryGenerationAndCanStop) {
   EXPECT_FALSE(result.deadline_reached);
   EXPECT_EQ(result.generations_run, 3);
   EXPECT_EQ(result.evaluations, 12u * 4u);
+
+  Nsga2Settings sparse = small(12, 10);
+  sparse.observer_every = 3;
+  seen.clear();
+  runNsga2(zdt, {}, sparse, [&](int generation, const std::vector<Individual>&) {
+    seen.push_back(generation);
+    return true;
+  });
+  EXPECT_EQ(seen, (std::vector<int>{3, 6, 9, 10}));
+  sparse.observer_every = 0;
+  expectInvalid(zdt, sparse, "observer_every");
 }
 
 TEST(Nsga2, GenerationsAllocateNothing) {

@@ -29,6 +29,9 @@ struct Nsga2Settings {
   int threads = 1;                      ///< > 1: batch evaluation of each generation's offspring in parallel
   ConstraintHandling constraint_handling = ConstraintHandling::constrained_domination;
   double time_limit_s = 0.0;            ///< > 0: anytime deadline, checked between generations
+  /// The observer is called after every `observer_every`-th generation and after the last one (copying the
+  /// population for it costs a few microseconds per call).
+  int observer_every = 1;
 };
 
 struct Individual {
@@ -38,7 +41,8 @@ struct Individual {
   bool feasible() const { return violation <= 0.0; }
 };
 
-/// Called after each generation with (generation, population); return false to stop early.
+/// Called after each generation (see Nsga2Settings::observer_every) with (generation, population); return false
+/// to stop early.
 using Nsga2Observer = std::function<bool(int generation, const std::vector<Individual>& population)>;
 
 struct Nsga2Result {
