@@ -30,7 +30,7 @@ struct Nsga2Settings {
   ConstraintHandling constraint_handling = ConstraintHandling::constrained_domination;
   double time_limit_s = 0.0;            ///< > 0: anytime deadline, checked between generations
   /// The observer is called after every `observer_every`-th generation and after the last one (copying the
-  /// population for it costs a few microseconds per call).
+  /// population for it adds about 2 % to the bookkeeping of 40 x 62).
   int observer_every = 1;
 };
 
