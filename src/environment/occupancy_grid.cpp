@@ -30,6 +30,16 @@ inline double axisDistance(int i, double x, double r) {
   return std::max({lo - x, 0.0, x - hi});
 }
 
+/// Bit of voxel v in a grid of `dims` voxels from `min`, or -1 outside (64-bit arithmetic: any int index is safe).
+inline std::int64_t bitIndex(const Index3& v, const Index3& min, const Index3& dims) {
+  std::int64_t d[3];
+  for (int a = 0; a < 3; ++a) {
+    d[a] = static_cast<std::int64_t>(v[a]) - min[a];
+    if (d[a] < 0 || d[a] >= dims[a]) return -1;
+  }
+  return (d[2] * dims.y() + d[1]) * dims.x() + d[0];
+}
+
 /// Position of the first set bit in [first, last] (inclusive), or -1.
 std::int64_t findFirstSet(const std::vector<std::uint64_t>& bits, std::int64_t first, std::int64_t last) {
   if (first > last) return -1;
@@ -95,11 +105,7 @@ OccupancyGrid::OccupancyGrid(const VoxelMap& map, const Box3& region, UnknownSpa
   const auto total = static_cast<std::size_t>(count);
   bits_.assign((total + 63) / 64, 0);
 
-  const auto linear = [this](const Index3& v) -> std::int64_t {
-    const Index3 d = v - min_index_;
-    if ((d.array() < 0).any() || (d.array() >= dims_.array()).any()) return -1;
-    return (static_cast<std::int64_t>(d.z()) * dims_.y() + d.y()) * dims_.x() + d.x();
-  };
+  const auto linear = [this](const Index3& v) { return bitIndex(v, min_index_, dims_); };
   if (unknown == UnknownSpace::occupied) {
     // Everything is an obstacle except what the map knows to be free; occupied voxels win over free ones.
     std::fill(bits_.begin(), bits_.end(), ~std::uint64_t{0});
@@ -117,10 +123,8 @@ OccupancyGrid::OccupancyGrid(const VoxelMap& map, const Box3& region, UnknownSpa
 }
 
 bool OccupancyGrid::occupied(const Index3& voxel) const {
-  const Index3 d = voxel - min_index_;
-  if ((d.array() < 0).any() || (d.array() >= dims_.array()).any()) return false;
-  const std::int64_t b = (static_cast<std::int64_t>(d.z()) * dims_.y() + d.y()) * dims_.x() + d.x();
-  return (bits_[b >> 6] >> (b & 63)) & 1U;
+  const std::int64_t b = bitIndex(voxel, min_index_, dims_);
+  return b >= 0 && ((bits_[b >> 6] >> (b & 63)) & 1U);
 }
 
 double OccupancyGrid::distanceToOccupied(const Vec3& p, double cap) const {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "arena/core/error.hpp"
@@ -30,6 +31,10 @@ TEST(OccupancyGrid, CoversEveryVoxelMeetingTheClosedRegion) {
   EXPECT_TRUE(b.occupied(Index3(0, 0, 0)));
   EXPECT_FALSE(b.occupied(Index3(1, 0, 0)));
   EXPECT_FALSE(b.occupied(Index3(100, 0, 0)));  // outside the grid: free
+  EXPECT_FALSE(b.occupied(Index3(std::numeric_limits<int>::min(), 0, std::numeric_limits<int>::max())));
+  VoxelMap extreme = singleVoxel(1.0);
+  extreme.occupied.emplace_back(std::numeric_limits<int>::min(), 0, std::numeric_limits<int>::max());
+  EXPECT_EQ(OccupancyGrid(extreme, Box3{Vec3(0, 0, 0), Vec3(2, 2, 2)}).occupiedCount(), 1u);
   EXPECT_EQ(b.occupiedCount(), 1u);
 }
 
