@@ -306,6 +306,33 @@ TEST(Nsga2, NotANumberCountsAsInfinitelyInfeasible) {
   EXPECT_EQ(feasibleCount(result.population), 16u);
 }
 
+TEST(Nsga2, OneObjectiveAndFixedVariables) {
+  // Minimise (x0 - 0.3)^2 + (x1 - 0.3)^2 + (x2 - 0.3)^2 with x3 fixed by equal bounds at 0.7: NSGA-II with one
+  // objective is an elitist GA; the fixed variable never moves.
+  struct Sphere : arena::MultiObjectiveProblem {
+    std::vector<double> lower{0, 0, 0, 0.7}, upper{1, 1, 1, 0.7};
+    std::size_t dimension() const override { return 4; }
+    std::size_t objectiveCount() const override { return 1; }
+    const std::vector<double>& lowerBounds() const override { return lower; }
+    const std::vector<double>& upperBounds() const override { return upper; }
+    double evaluate(const double* x, double* f) const override {
+      f[0] = (x[0] - 0.3) * (x[0] - 0.3) + (x[1] - 0.3) * (x[1] - 0.3) + (x[2] - 0.3) * (x[2] - 0.3);
+      return 0.0;
+    }
+  };
+  const auto result = runNsga2(Sphere(), {}, small(20, 150));
+  double best = INFINITY;
+  for (const auto& individual : result.population) {
+    EXPECT_EQ(individual.x[3], 0.7);
+    best = std::min(best, individual.objectives[0]);
+  }
+  EXPECT_LT(best, 1e-4);
+  // One objective: the front is the best individual (and its duplicates are dropped).
+  const auto front = arena::paretoFront(result.population);
+  ASSERT_EQ(front.size(), 1u);
+  EXPECT_EQ(result.population[front[0]].objectives[0], best);
+}
+
 // ---------------------------------------------------------------------------------------------------------
 // Sorting against brute force
 
