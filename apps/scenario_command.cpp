@@ -1,8 +1,9 @@
 // `arena scenario`: procedural scenes with their scenario files. See docs/scenarios.md.
 //   arena scenario powerline    [--seed N] [options] --out DIR [--images PREFIX]
 //   arena scenario construction [--seed N] [options] --out DIR [--images PREFIX]
+//   arena scenario view SCENARIO.yaml --images PREFIX [--result RESULT.json]
 // Writes DIR/map.bt (the Octomap) and DIR/scenario.yaml (docs/scenario-schema.md); with --images, the top and
-// side views PREFIX-top.png and PREFIX-side.png.
+// side views PREFIX-top.png and PREFIX-side.png. `view` draws those of any scenario, with the front of a result.
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -15,7 +16,12 @@
 
 #include "arena/core/error.hpp"
 #include "arena/environment/octomap_io.hpp"
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
 #include "arena/io/csv.hpp"
+#include "arena/io/scenario_io.hpp"
 #include "arena/io/scenario_writer.hpp"
 #include "arena/scenario/construction.hpp"
 #include "arena/scenario/powerline.hpp"
@@ -69,6 +75,20 @@ void resolvePoints(CommonArgs& a) {
   if (!a.goal.empty()) a.options.goal = parsePoint(a.goal, "--goal");
 }
 
+void writeViews(const VoxelMap& map, const Overlay& overlay, const std::string& prefix, int width) {
+  namespace fs = std::filesystem;
+  RenderOptions options;
+  options.target_width = width;
+  for (const auto& [view, suffix] : {std::make_pair(View::top, "-top.png"), std::make_pair(View::side, "-side.png")}) {
+    const std::string path = prefix + suffix;
+    const fs::path parent = fs::path(path).parent_path();
+    std::error_code ec;
+    if (!parent.empty()) fs::create_directories(parent, ec);
+    writePng(renderView(map, view, overlay, options), path);
+    std::cerr << "  " << path << '\n';
+  }
+}
+
 void writeOutputs(const Scene& scene, const CommonArgs& a, const std::string& kind) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -100,13 +120,7 @@ void writeOutputs(const Scene& scene, const CommonArgs& a, const std::string& ki
     overlay.bounds = scene.bounds;
     overlay.start = scene.start.position;
     overlay.goal = scene.goal.position;
-    for (const auto& [view, suffix] : {std::make_pair(View::top, "-top.png"), std::make_pair(View::side, "-side.png")}) {
-      const std::string path = a.images + suffix;
-      const fs::path parent = fs::path(path).parent_path();
-      if (!parent.empty()) fs::create_directories(parent, ec);
-      writePng(renderView(map, view, overlay), path);
-      std::cerr << "  " << path << '\n';
-    }
+    writeViews(map, overlay, a.images, 900);
   }
 }
 
@@ -178,11 +192,62 @@ void setupConstruction(CLI::App* parent) {
   });
 }
 
+// ---------------------------------------------------------------------------------------------- view
+struct ViewArgs {
+  std::string scenario, images, result;
+  int width = 900;
+};
+
+/// The trajectories of a result.json (its `samples` rows [t, x, y, z, speed]) and the selected index.
+void addResultPaths(const std::string& path, Overlay& overlay) {
+  std::ifstream in(path);
+  if (!in) throw InvalidInput("--result = '" + path + "': cannot be opened");
+  nlohmann::json result;
+  try {
+    result = nlohmann::json::parse(in);
+    for (const auto& trajectory : result.at("pareto")) {
+      std::vector<Vec3> points;
+      for (const auto& row : trajectory.at("samples")) {
+        points.emplace_back(row.at(1).get<double>(), row.at(2).get<double>(), row.at(3).get<double>());
+      }
+      overlay.paths.push_back(std::move(points));
+    }
+    const int selected = result.at("selected").get<int>();
+    if (selected >= 0) overlay.selected_path = static_cast<std::size_t>(selected);
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidInput("--result = '" + path + "': not a result file of arena plan (" + e.what() + ")");
+  }
+}
+
+void setupView(CLI::App* parent) {
+  auto args = std::make_shared<ViewArgs>();
+  CLI::App* cmd = parent->add_subcommand("view", "top and side views (PNG) of a scenario, with a planned front");
+  cmd->add_option("scenario", args->scenario, "scenario file (YAML)")->required();
+  cmd->add_option("--images", args->images, "write PREFIX-top.png and PREFIX-side.png")->required();
+  cmd->add_option("--result", args->result, "draw the front of this result.json (selected: thick, black)");
+  cmd->add_option("--width", args->width, "picture width in pixels (about)")->capture_default_str();
+  cmd->callback([args]() {
+    require(args->width >= 100 && args->width <= 8000, "--width", args->width, "must lie in [100, 8000] pixels");
+    const Scenario scenario = loadScenario(args->scenario);
+    const VoxelMap map = loadOctomap(scenario.map_file);
+    Overlay overlay;
+    overlay.zones = scenario.zones;
+    if (scenario.bounds) overlay.bounds = *scenario.bounds;
+    overlay.start = scenario.start.position;
+    overlay.goal = scenario.goal.position;
+    if (!args->result.empty()) addResultPaths(args->result, overlay);
+    std::cerr << "arena scenario view: " << map.occupied.size() << " voxels, " << overlay.zones.size() << " zones, "
+              << overlay.paths.size() << " trajectories\n";
+    writeViews(map, overlay, args->images, args->width);
+  });
+}
+
 const arena::cli::RegisterCommand registered("scenario", [](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("scenario", "generate a scene (Octomap) and its scenario file");
   cmd->require_subcommand(1);
   setupPowerline(cmd);
   setupConstruction(cmd);
+  setupView(cmd);
 });
 
 }  // namespace

@@ -281,7 +281,7 @@ Scene generatePowerline(const PowerlineOptions& o) {
       double lowest = std::numeric_limits<double>::infinity();
       for (const Vec3& q : wire.curve) lowest = std::min(lowest, q.z() - terrain.height(q.x(), q.y()));
       require(lowest >= kMinConductorClearance, "--sag", o.sag,
-              label + " hangs " + describe(roundTo(lowest, 0.01)) + " m above the ground (at least " +
+              label + " hangs " + text(roundTo(lowest, 0.01)) + " m above the ground (at least " +
                   describe(kMinConductorClearance) + " m needed): lower --sag or raise --pylon-height");
       addPolyline(wire.voxels, wire.curve, 0.0);
       span_objects[static_cast<std::size_t>(s)].push_back(scene.objects.size());

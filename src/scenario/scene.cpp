@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "arena/core/error.hpp"
+#include "arena/io/csv.hpp"
 
 namespace arena::scenario {
 
@@ -14,9 +15,10 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 
-std::string formatPoint(const Vec3& p) {
-  return "(" + describe(p.x()) + ", " + describe(p.y()) + ", " + describe(p.z()) + ")";
-}
+/// Metres for messages: to the millimetre, shortest form.
+std::string metres(double v) { return formatNumber(std::round(v * 1e3) / 1e3); }
+
+std::string formatPoint(const Vec3& p) { return "(" + metres(p.x()) + ", " + metres(p.y()) + ", " + metres(p.z()) + ")"; }
 
 }  // namespace
 
@@ -147,14 +149,14 @@ std::string waypointProblem(const Scene& scene, const OccupancyGrid& grid, const
     const double d = zone.signedDistance(p);
     if (d <= 0.0) return "lies inside the non-insertion zone '" + zone.label + "'";
     if (d < zone_margin) {
-      return "lies " + describe(d) + " m from the non-insertion zone '" + zone.label + "' (less than " +
-             describe(zone_margin) + " m)";
+      return "lies " + metres(d) + " m from the non-insertion zone '" + zone.label + "' (less than " +
+             metres(zone_margin) + " m)";
     }
   }
   const double clearance = grid.distanceToOccupied(p, min_clearance);
   if (clearance < min_clearance) {
-    return "has " + describe(clearance) + " m of clearance to the nearest occupied voxel, less than " +
-           describe(min_clearance) + " m";
+    return "has " + metres(clearance) + " m of clearance to the nearest occupied voxel, less than " +
+           metres(min_clearance) + " m";
   }
   return "";
 }

@@ -401,6 +401,23 @@ Image renderView(const VoxelMap& map, View view, const Overlay& overlay, const R
         canvas.line(ax, ay, bx, by, 0x1f77b4, 2);
       }
   }
+  for (std::size_t i = 0; i < overlay.paths.size(); ++i) {
+    if (overlay.selected_path && *overlay.selected_path == i) continue;
+    const std::vector<Vec3>& path = overlay.paths[i];
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      const auto [ax, ay] = project(path[k]);
+      const auto [bx, by] = project(path[k + 1]);
+      canvas.line(ax, ay, bx, by, 0x2ca25f, 1);
+    }
+  }
+  if (overlay.selected_path && *overlay.selected_path < overlay.paths.size()) {
+    const std::vector<Vec3>& path = overlay.paths[*overlay.selected_path];
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      const auto [ax, ay] = project(path[k]);
+      const auto [bx, by] = project(path[k + 1]);
+      canvas.line(ax, ay, bx, by, 0x000000, 3);
+    }
+  }
   const double marker = std::max(4.0, 1.2 * ppm);
   if (overlay.start) {
     const auto [x, y] = project(*overlay.start);

@@ -50,6 +50,9 @@ struct Overlay {
   std::optional<Box3> bounds;      ///< drawn as a dashed rectangle (grey)
   std::optional<Vec3> start;       ///< green disc
   std::optional<Vec3> goal;        ///< red disc
+  /// Trajectories (polylines), drawn thin in green; the one at `selected_path`, if any, thick in black.
+  std::vector<std::vector<Vec3>> paths;
+  std::optional<std::size_t> selected_path;
 };
 
 struct RenderOptions {

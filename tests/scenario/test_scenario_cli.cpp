@@ -1,0 +1,110 @@
+// `arena scenario`: the files it writes, one-line errors naming the option, and `view`.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "arena/environment/octomap_io.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code;
+  std::string output;
+};
+
+CliRun run(const std::string& arguments) {
+  const std::string log = (fs::temp_directory_path() / "arena_test_scenario_cli.log").string();
+  const std::string command = "'" + std::string(ARENA_CLI) + "' " + arguments + " > '" + log + "' 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(log);
+  CliRun r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>())};
+  fs::remove(log);
+  return r;
+}
+
+std::string temp(const std::string& name) { return (fs::temp_directory_path() / ("arena_test_scenario_cli_" + name)).string(); }
+
+bool isPng(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[8] = {};
+  in.read(head, 8);
+  return in && std::string(head + 1, 3) == "PNG";
+}
+
+class ScenarioCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (std::string(ARENA_CLI).empty()) GTEST_SKIP() << "built without the arena CLI";
+  }
+};
+
+TEST_F(ScenarioCli, WritesMapScenarioAndViews) {
+  const std::string out = temp("out");
+  fs::remove_all(out);
+  const CliRun r = run("scenario powerline --seed 3 --resolution 1 --spans 1 --span-length 40 --pylon-height 24 "
+                    "--corridor-width 50 --out '" + out + "' --images '" + out + "/view'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("zones"), std::string::npos);
+  const arena::VoxelMap map = arena::loadOctomap(out + "/map.bt");
+  EXPECT_EQ(map.resolution, 1.0);
+  const YAML::Node doc = YAML::LoadFile(out + "/scenario.yaml");
+  EXPECT_EQ(doc["map"]["file"].as<std::string>(), "map.bt");
+  EXPECT_EQ(doc["name"].as<std::string>(), "powerline-seed-3");
+  EXPECT_EQ(doc["seed"].as<int>(), 3);
+  EXPECT_EQ(doc["zones"].size(), 2u + 4u);  // two pylons, three conductors and the ground wire
+  EXPECT_TRUE(isPng(out + "/view-top.png"));
+  EXPECT_TRUE(isPng(out + "/view-side.png"));
+  fs::remove_all(out);
+}
+
+TEST_F(ScenarioCli, BadInputIsAOneLineErrorNamingTheOptionAndWritesNothing) {
+  const std::string out = temp("bad");
+  fs::remove_all(out);
+  struct Case {
+    std::string arguments, expected;
+  };
+  for (const Case& c : {Case{"scenario powerline --sag -1", "arena: error: --sag = -1: must be"},
+                        Case{"scenario powerline --spans 0", "arena: error: --spans = 0:"},
+                        Case{"scenario powerline --sag 30", "arena: error: --sag = 30: conductor-1-1 hangs"},
+                        Case{"scenario powerline --start 0,0,10", "arena: error: --start = (0, 0, 10): lies inside the non-insertion zone 'pylon-1'"},
+                        Case{"scenario construction --start 1,2", "arena: error: --start = '1,2': must be three numbers"},
+                        Case{"scenario construction --storeys 12", "arena: error: --storeys = 12:"},
+                        Case{"scenario construction --resolution 2", "arena: error: --resolution = 2:"}}) {
+    const CliRun r = run(c.arguments + " --out '" + out + "'");
+    EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
+    EXPECT_EQ(r.output.rfind(c.expected, 0), 0u) << c.arguments << "\n" << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_FALSE(fs::exists(out)) << c.arguments;
+  }
+  // A start inside a building of the construction site (hollow in the map, still a building).
+  const CliRun inside = run("scenario construction --seed 1 --start 20,16,5 --out '" + out + "'");
+  EXPECT_EQ(inside.code, 2);
+  EXPECT_NE(inside.output.find("--start = (20, 16, 5): lies inside building 'building-1'"), std::string::npos) << inside.output;
+}
+
+TEST_F(ScenarioCli, ViewDrawsAnyScenarioWithItsZones) {
+  // The real map with the authors' query (examples/powerline.yaml).
+  const std::string prefix = temp("view");
+  const CliRun r = run("scenario view '" + std::string(ARENA_SOURCE_DIR) + "/examples/powerline.yaml' --images '" + prefix + "'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(isPng(prefix + "-top.png"));
+  EXPECT_TRUE(isPng(prefix + "-side.png"));
+  fs::remove(prefix + "-top.png");
+  fs::remove(prefix + "-side.png");
+  const CliRun missing = run("scenario view '" + std::string(ARENA_SOURCE_DIR) + "/examples/env1/scenario.yaml' --images '" +
+                          prefix + "' --result /nonexistent/result.json");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.output.find("--result = '/nonexistent/result.json'"), std::string::npos) << missing.output;
+}
+
+}  // namespace
