@@ -375,7 +375,7 @@ class EvaluationPool {
     }
     work();
     if (!workers_.empty()) {
-      for (int spin = 0; spin < spins_ && busy_.load(std::memory_order_acquire) != 0; ++spin) pause();
+      for (int spin = 0; spin < spins_ && busy_.load(std::memory_order_acquire) != 0; ++spin) pause(spin);
       if (busy_.load(std::memory_order_acquire) != 0) {
         std::unique_lock<std::mutex> lock(mutex_);
         done_.wait(lock, [this] { return busy_.load(std::memory_order_acquire) == 0; });
@@ -387,7 +387,13 @@ class EvaluationPool {
  private:
   static constexpr int kSpins = 1000;  // about 30 us of pause instructions
 
-  static void pause() {
+  /// One step of a wait: a pause instruction, and every 64th step a yield, so that a spinning thread gives
+  /// its core away when the machine is busy with other work.
+  static void pause(int step) {
+    if ((step & 63) == 63) {
+      std::this_thread::yield();
+      return;
+    }
 #if defined(__SSE2__)
     _mm_pause();
 #else
@@ -416,7 +422,7 @@ class EvaluationPool {
       auto fresh = [&] {
         return stop_.load(std::memory_order_acquire) || epoch_.load(std::memory_order_acquire) != seen;
       };
-      for (int spin = 0; spin < spins_ && !fresh(); ++spin) pause();
+      for (int spin = 0; spin < spins_ && !fresh(); ++spin) pause(spin);
       if (!fresh()) {
         std::unique_lock<std::mutex> lock(mutex_);
         start_.wait(lock, fresh);
