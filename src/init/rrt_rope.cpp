@@ -61,6 +61,17 @@ class SeededSampler : public ob::RealVectorStateSampler {
   }
 };
 
+/// OMPL's 3-D real vector space without the default random linear projection, which RRT-Connect never
+/// uses. Building it (ProjectionMatrix::ComputeRandom) allocates Eigen matrices inside libompl; under
+/// AddressSanitizer arena's own Eigen code is compiled with Eigen's hand-made aligned allocator (Eigen turns
+/// off its glibc-malloc shortcut when __SANITIZE_ADDRESS__ is defined), and libompl's calls to Eigen's inline
+/// allocation functions bind to arena's copies, so libompl would free() a pointer it did not malloc().
+class PositionSpace : public ob::RealVectorStateSpace {
+ public:
+  PositionSpace() : ob::RealVectorStateSpace(3) {}
+  void registerProjections() override {}
+};
+
 /// Exact motion validation by Environment::segmentFree (no discretisation, no unchecked gap).
 class ExactMotionValidator : public ob::MotionValidator {
  public:
@@ -117,7 +128,7 @@ void silenceOmpl() {
 std::vector<Vec3> runRrtConnect(const Environment& env, const Vec3& start, const Vec3& goal, double range,
                                 std::uint_fast32_t seed, double time_limit_s, std::string* status_name) {
   silenceOmpl();
-  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+  auto space = std::make_shared<PositionSpace>();
   ob::RealVectorBounds bounds(3);
   for (int i = 0; i < 3; ++i) {
     bounds.setLow(static_cast<unsigned int>(i), env.bounds().min[i]);
