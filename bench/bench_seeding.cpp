@@ -8,6 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -45,12 +46,13 @@ arena::RopeSettings settingsFor(const benchmark::State& state) {
 void BM_PlanRopePath(benchmark::State& state) {
   const arena::Environment& env = mapTest3();
   arena::RopeSettings settings = settingsFor(state);
-  double length = 0.0, nodes = 0.0, rrt = 0.0, rope = 0.0, failures = 0.0;
+  double length = 0.0, longest = 0.0, nodes = 0.0, rrt = 0.0, rope = 0.0, failures = 0.0;
   for (auto _ : state) {
     const arena::RopePath path = arena::planRopePath(env, kStart, kGoal, settings);
     benchmark::DoNotOptimize(path.nodes.data());
     if (path.status != arena::SeedStatus::ok) failures += 1.0;
     length += path.length;
+    longest = std::max(longest, path.length);
     nodes += static_cast<double>(path.nodes.size());
     rrt += path.rrt_time_s;
     rope += path.rope_time_s;
@@ -58,6 +60,7 @@ void BM_PlanRopePath(benchmark::State& state) {
   }
   const auto n = static_cast<double>(state.iterations());
   state.counters["length_m"] = length / n;
+  state.counters["max_length_m"] = longest;
   state.counters["nodes"] = nodes / n;
   state.counters["rrt_ms"] = 1e3 * rrt / n;
   state.counters["rope_ms"] = 1e3 * rope / n;
