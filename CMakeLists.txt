@@ -15,6 +15,9 @@ option(ARENA_BUILD_APPS "Build the arena command-line tool" ON)
 option(ARENA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(ARENA_SANITIZE)
+  # Eigen switches allocators under ASan; libompl, built without it, would then free memory through arena's
+  # inline copies of Eigen's aligned allocator. malloc's 16-byte alignment is enough for Eigen's SSE types.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -64,13 +64,8 @@ inline __attribute__((always_inline)) double tabulate(const BasisTable& table, c
     A[0][4] = W0;
     A[1][4] = W1;
     A[2][4] = W2;
-    const double inv_w = 1.0 / A[0][4];
     double C[4], D1[4], D2[4];
-    for (int c = 0; c < 4; ++c) {
-      C[c] = A[0][c] * inv_w;
-      D1[c] = (A[1][c] - A[1][4] * C[c]) * inv_w;
-      D2[c] = (A[2][c] - 2.0 * A[1][4] * D1[c] - A[2][4] * C[c]) * inv_w;
-    }
+    detail::rationalDerivatives(A[0], A[1], A[2], C, D1, D2);
     const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]);
     const double acc2 = pathAcceleration(dP, ddP, C[3], D1[3]).squaredNorm();
     s.acceleration2[j] = acc2;

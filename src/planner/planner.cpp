@@ -187,9 +187,8 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
     ns.time_limit_s = remaining;
     Nsga2Observer watch;
     if (observer) {
-      const int every = std::max(1, settings.generations / 20);
+      ns.observer_every = std::max(1, settings.generations / 20);
       watch = [&](int generation, const std::vector<Individual>& population) {
-        if (generation % every != 0 && generation != settings.generations) return true;
         PlanProgress p;
         p.generation = generation;
         p.generations = settings.generations;

@@ -15,6 +15,16 @@
 
 namespace arena::detail {
 
+/// A4.2 up to the second derivative: C, C', C'' (x, y, z, v) from the homogeneous sums A^(k) = Σ N^(k) (w P, w).
+inline void rationalDerivatives(const double* A0, const double* A1, const double* A2, double* C, double* D1, double* D2) {
+  const double inv_w = 1.0 / A0[4];
+  for (int c = 0; c < 4; ++c) {
+    C[c] = A0[c] * inv_w;
+    D1[c] = (A1[c] - A1[4] * C[c]) * inv_w;
+    D2[c] = (A2[c] - 2.0 * A1[4] * D1[c] - A2[4] * C[c]) * inv_w;
+  }
+}
+
 /// Position, speed and path acceleration at tabulated parameter j (A4.2 for the rational derivatives).
 inline void evaluateTabulated(const BasisTable& table, int j, const double* H, Vec3& position, double& speed,
                               Vec3& acceleration, double* g = nullptr, double* sigma2 = nullptr) {
@@ -31,13 +41,8 @@ inline void evaluateTabulated(const BasisTable& table, int j, const double* H, V
       A2[c] += N2[k] * h[c];
     }
   }
-  const double inv_w = 1.0 / A0[4];
   double C[4], D1[4], D2[4];
-  for (int c = 0; c < 4; ++c) {
-    C[c] = A0[c] * inv_w;
-    D1[c] = (A1[c] - A1[4] * C[c]) * inv_w;
-    D2[c] = (A2[c] - 2.0 * A1[4] * D1[c] - A2[4] * C[c]) * inv_w;
-  }
+  rationalDerivatives(A0, A1, A2, C, D1, D2);
   position = Vec3(C[0], C[1], C[2]);
   speed = C[3];
   const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]);
@@ -63,13 +68,8 @@ inline Vec3 evaluateAcceleration(const std::vector<double>& knots, int n, int p,
       A2[c] += d[2 * stride + k] * h[c];
     }
   }
-  const double inv_w = 1.0 / A0[4];
   double C[4], D1[4], D2[4];
-  for (int c = 0; c < 4; ++c) {
-    C[c] = A0[c] * inv_w;
-    D1[c] = (A1[c] - A1[4] * C[c]) * inv_w;
-    D2[c] = (A2[c] - 2.0 * A1[4] * D1[c] - A2[4] * C[c]) * inv_w;
-  }
+  rationalDerivatives(A0, A1, A2, C, D1, D2);
   const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]);
   if (g) *g = dP.dot(ddP);
   if (sigma2) *sigma2 = dP.squaredNorm();
