@@ -1,0 +1,105 @@
+// `arena plan` and `arena vote` as a user runs them: bad input gives one line naming the file, the field and
+// the value, a non-zero exit and no result file; a good scenario gives a result that `arena vote` re-reads.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int code;
+  std::string out;
+};
+
+CommandRun run(const std::string& args) {
+  const std::string cmd = std::string(ARENA_CLI) + " " + args + " 2>&1";
+  CommandRun r{0, ""};
+  FILE* pipe = popen(cmd.c_str(), "r");
+  char buffer[4096];
+  while (fgets(buffer, sizeof buffer, pipe)) r.out += buffer;
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path workDir(const std::string& name) {
+  const fs::path dir = fs::path(ARENA_BINARY_DIR) / "tests" / "cli_work" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A small valid scenario on the real map, with a short budget.
+std::string scenario(const std::string& extra_planner = "", const std::string& start = "[95.367, 15.637, 6.376]") {
+  return "map: {file: " + std::string(ARENA_TEST_DATA_DIR) + "/map_test_3.bt}\n"
+         "bounds: {min: [-35, -33, 1], max: [129, 72, 55]}\n"
+         "start: {position: " + start + ", speed: 0}\n"
+         "goal: {position: [59.367, -26.573, 44.997], speed: 0}\n"
+         "distance_field: {resolution: 1.0}\n"
+         "planner: {generations: 60" + extra_planner + "}\n";
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+void expectOneLineError(const CommandRun& r, const std::string& needle, const fs::path& out) {
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(needle), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("arena: error: "), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out / "result.json")) << "a failed run left a result";
+}
+
+TEST(PlanCommand, BadInputIsOneLineNamingTheField) {
+  const fs::path dir = workDir("bad");
+  const fs::path out = dir / "out";
+  expectOneLineError(run("plan " + (dir / "missing.yaml").string() + " --out " + out.string()), "missing.yaml", out);
+
+  write(dir / "malformed.yaml", "map: {file: x.bt\nstart: [1, 2\n");
+  expectOneLineError(run("plan " + (dir / "malformed.yaml").string() + " --out " + out.string()), "malformed YAML at line", out);
+
+  write(dir / "unknown.yaml", scenario() + "colour: blue\n");
+  expectOneLineError(run("plan " + (dir / "unknown.yaml").string() + " --out " + out.string()), "colour", out);
+
+  write(dir / "population.yaml", scenario(", population: 41"));
+  expectOneLineError(run("plan " + (dir / "population.yaml").string() + " --out " + out.string()), "planner.population = 41", out);
+
+  write(dir / "collision.yaml", scenario("", "[105.5, -1.5, 10.5]"));  // at a leg of the pylon
+  expectOneLineError(run("plan " + (dir / "collision.yaml").string() + " --out " + out.string()), "in collision", out);
+
+  write(dir / "outside.yaml", scenario("", "[500, 0, 10]"));
+  expectOneLineError(run("plan " + (dir / "outside.yaml").string() + " --out " + out.string()), "outside the planning bounds", out);
+
+  std::string no_map = scenario();
+  no_map.replace(no_map.find("map_test_3.bt"), 13, "no_such_map.bt");
+  write(dir / "nomap.yaml", no_map);
+  expectOneLineError(run("plan " + (dir / "nomap.yaml").string() + " --out " + out.string()), "no_such_map.bt", out);
+}
+
+TEST(PlanCommand, PlansAndVotes) {
+  const fs::path dir = workDir("good");
+  write(dir / "scenario.yaml", scenario());
+  const CommandRun planned = run("plan " + (dir / "scenario.yaml").string() + " --out " + (dir / "out").string() +
+                          " --quiet --no-report --seed 5");
+  ASSERT_EQ(planned.code, 0) << planned.out;
+  ASSERT_TRUE(fs::exists(dir / "out" / "result.json"));
+  ASSERT_TRUE(fs::exists(dir / "out" / "trajectory.csv"));
+  std::ifstream csv(dir / "out" / "trajectory.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "t,x,y,z,vx,vy,vz,ax,ay,az,speed");
+  const CommandRun voted = run("vote " + (dir / "out" / "result.json").string() + " --risks battery=1");
+  EXPECT_EQ(voted.code, 0) << voted.out;
+  EXPECT_EQ(voted.out.rfind("selected ", 0), 0u) << voted.out;
+  EXPECT_NE(voted.out.find("battery 1.000"), std::string::npos) << voted.out;
+  const CommandRun bad_risk = run("vote " + (dir / "out" / "result.json").string() + " --risks gps=1");
+  EXPECT_EQ(bad_risk.code, 2);
+  EXPECT_NE(bad_risk.out.find("gps"), std::string::npos);
+}
+
+}  // namespace
