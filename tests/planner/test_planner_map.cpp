@@ -66,6 +66,8 @@ struct Query {
   Vec3 start, goal;
 };
 
+void PrintTo(const Query& q, std::ostream* os) { *os << q.name; }
+
 class PlannerOnMap : public ::testing::TestWithParam<Query> {};
 
 TEST_P(PlannerOnMap, FeasibleNonDominatedFrontThatPassesAnIndependentDenseCheck) {
