@@ -133,6 +133,9 @@ std::string resultJson(const PlanRecord& rec) {
   doc["generations_run"] = r.generations_run;
   doc["evaluations"] = r.evaluations;
   doc["rejected_by_dense_check"] = r.rejected_by_dense_check;
+  doc["rejections"] = {{"collision", r.rejections.collision}, {"bounds", r.rejections.bounds},
+                       {"speed", r.rejections.speed}, {"acceleration", r.rejections.acceleration},
+                       {"worst_acceleration", r.rejections.worst_acceleration}};
   json seed_path = json::array();
   for (const auto& p : r.seed_path.nodes) seed_path.push_back(vec(p));
   doc["seed_path"] = seed_path;
