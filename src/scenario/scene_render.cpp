@@ -111,11 +111,37 @@ struct Canvas {
   double row(double v) const { return (v1 - v) * ppm; }
 
   void line(double ax, double ay, double bx, double by, std::uint32_t color, int width, int dash = 0) {
+    // Clip to the image grown by a few pixels (Liang-Barsky), so that far-away geometry costs nothing and never
+    // reaches an integer conversion out of range.
+    if (!std::isfinite(ax) || !std::isfinite(ay) || !std::isfinite(bx) || !std::isfinite(by)) return;
+    const double lo_x = -4.0, hi_x = image.width + 4.0, lo_y = -4.0, hi_y = image.height + 4.0;
+    double t0 = 0.0, t1 = 1.0;
+    const double dx = bx - ax, dy = by - ay;
+    for (const auto& [p, q] : {std::make_pair(-dx, ax - lo_x), std::make_pair(dx, hi_x - ax),
+                               std::make_pair(-dy, ay - lo_y), std::make_pair(dy, hi_y - ay)}) {
+      if (p == 0.0) {
+        if (q < 0.0) return;
+        continue;
+      }
+      const double t = q / p;
+      if (p < 0.0) {
+        t0 = std::max(t0, t);
+      } else {
+        t1 = std::min(t1, t);
+      }
+      if (t0 > t1) return;
+    }
+    const double full = std::hypot(dx, dy);
+    const double offset = t0 * full;  // keeps the dash pattern anchored at the original start
+    bx = ax + t1 * dx;
+    by = ay + t1 * dy;
+    ax += t0 * dx;
+    ay += t0 * dy;
     const double length = std::hypot(bx - ax, by - ay);
     const int steps = std::max(1, static_cast<int>(std::ceil(length * 2.0)));
     for (int s = 0; s <= steps; ++s) {
       const double t = static_cast<double>(s) / steps;
-      if (dash > 0 && (static_cast<int>(t * length) / dash) % 2 == 1) continue;
+      if (dash > 0 && (static_cast<long long>(offset + t * length) / dash) % 2 == 1) continue;
       const int x = static_cast<int>(std::floor(ax + (bx - ax) * t));
       const int y = static_cast<int>(std::floor(ay + (by - ay) * t));
       for (int dy = 0; dy < width; ++dy)
@@ -124,6 +150,7 @@ struct Canvas {
   }
 
   void disc(double cx, double cy, double radius, std::uint32_t fill) {
+    if (!(std::abs(cx) < 1e6 && std::abs(cy) < 1e6)) return;
     const int r = static_cast<int>(std::ceil(radius + 1.5));
     for (int dy = -r; dy <= r; ++dy)
       for (int dx = -r; dx <= r; ++dx) {

@@ -74,6 +74,9 @@ std::vector<Index3> VoxelSet::sorted() const {
 }
 
 Index3 VoxelSet::voxelOf(const Vec3& p) const {
+  require(p.allFinite() && (p.array().abs() / resolution_ < 1e9).all(), "point",
+          describe(p.x()) + ", " + describe(p.y()) + ", " + describe(p.z()),
+          "must be finite and within 1e9 voxels of the origin");
   return Index3(floorIndex(p.x(), resolution_), floorIndex(p.y(), resolution_), floorIndex(p.z(), resolution_));
 }
 

@@ -211,6 +211,12 @@ TEST(Render, TopAndSideViewsPutVoxelsAndMarkersWhereTheProjectionSays) {
   const Image zoned = renderView(map, View::top, overlay, options);
   EXPECT_EQ(zoned.get(130, 300 - 150), 0x1f77b4U);  // x = 13, on the edge
   EXPECT_EQ(zoned.get(150, 300 - 150), 0xffffffU);  // centre, not drawn
+  // Geometry far outside the picture is clipped (no overflow, no time): only the part inside is drawn.
+  overlay.zones = {arena::OrientedBox::fromYawPitchRoll("far", Vec3(1e12, 15, 5), Vec3(1e12 - 20, 1, 1), 0, 0, 0)};
+  overlay.paths = {{Vec3(-1e15, 3, 3), Vec3(1e15, 3, 3)}};
+  const Image clipped = renderView(map, View::top, overlay, options);
+  EXPECT_EQ(clipped.get(250, 140), 0x1f77b4U);  // the far box starts at x = 20; its edge y = 16 is row 140
+  EXPECT_EQ(clipped.get(150, 270), 0x2ca25fU);  // the path along y = 3 is row 270
   arena::VoxelMap empty;
   EXPECT_THROW(renderView(empty, View::top, overlay, options), arena::InvalidInput);
 }
