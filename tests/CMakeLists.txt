@@ -12,6 +12,7 @@ foreach(source ${ARENA_TEST_SOURCES})
   add_executable(${target} ${source})
   target_compile_options(${target} PRIVATE -Wall -Wextra)
   target_include_directories(${target} SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE arena GTest::gtest GTest::gtest_main
     ${OCTOMAP_LIBRARIES} Pagmo::pagmo yaml-cpp nlohmann_json::nlohmann_json)
   target_compile_definitions(${target} PRIVATE

@@ -181,7 +181,9 @@ TEST(Evaluator, AccelerationAgreesWithADenseCheckWithin5Percent) {
       ++within;
     } else {
       EXPECT_GT(e.max_acceleration, a_max * 0.95) << "trial " << trial;
-      if (dense.max_accel_mps2 > 1.05 * a_max) EXPECT_GT(e.acceleration_violation, 0.0) << "trial " << trial;
+      if (dense.max_accel_mps2 > 1.05 * a_max) {
+        EXPECT_GT(e.acceleration_violation, 0.0) << "trial " << trial;
+      }
       ++above;
     }
     // The optimiser's time and the dense duration follow the same rule and converge.

@@ -13,6 +13,8 @@
 #include "arena/core/error.hpp"
 #include "arena/environment/octomap_io.hpp"
 
+#include "support/scratch.hpp"
+
 namespace {
 
 using arena::Index3;
@@ -21,7 +23,7 @@ using arena::Vec3;
 using namespace arena::scenario;
 
 std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("arena_test_construction_" + name)).string();
+  return arena::test::scratchPath("construction_" + name);
 }
 
 std::string slurp(const std::string& path) {

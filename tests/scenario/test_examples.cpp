@@ -15,6 +15,8 @@
 #include "arena/environment/octomap_io.hpp"
 #include "arena/environment/oriented_box.hpp"
 
+#include "support/scratch.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -98,7 +100,7 @@ TEST(Examples, RegeneratedByteForByteFromTheirHeaderCommand) {
     const std::string yaml_path = exampleDir(i) + "/scenario.yaml";
     std::string command = headerCommand(yaml_path);
     ASSERT_FALSE(command.empty());
-    const std::string out = (fs::temp_directory_path() / ("arena_test_examples_env" + std::to_string(i))).string();
+    const std::string out = arena::test::scratchPath("examples_env" + std::to_string(i));
     fs::remove_all(out);
     const std::string suffix = "--out DIR";
     ASSERT_EQ(command.compare(command.size() - suffix.size(), suffix.size(), suffix), 0) << command;

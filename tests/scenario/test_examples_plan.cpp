@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/scratch.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -21,7 +23,7 @@ TEST_P(ExamplePlan, NonEmptyFeasibleFront) {
   if (cli.empty()) GTEST_SKIP() << "built without the arena CLI";
   const int env = GetParam();
   const std::string scenario = std::string(ARENA_SOURCE_DIR) + "/examples/env" + std::to_string(env) + "/scenario.yaml";
-  const std::string out = (fs::temp_directory_path() / ("arena_test_examples_plan_env" + std::to_string(env))).string();
+  const std::string out = arena::test::scratchPath("examples_plan_env" + std::to_string(env));
   fs::remove_all(out);
   const std::string command = "'" + cli + "' plan '" + scenario + "' --generations 60 --no-report --quiet --out '" +
                               out + "' > '" + out + ".log' 2>&1";

@@ -17,6 +17,8 @@
 #include "arena/io/scenario_writer.hpp"
 #include "arena/scenario/catenary.hpp"
 
+#include "support/scratch.hpp"
+
 namespace {
 
 using arena::Index3;
@@ -42,7 +44,7 @@ std::string slurp(const std::string& path) {
 }
 
 std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("arena_test_powerline_" + name)).string();
+  return arena::test::scratchPath("powerline_" + name);
 }
 
 bool connected26(const VoxelSet& set) {

@@ -13,6 +13,8 @@
 
 #include "arena/environment/octomap_io.hpp"
 
+#include "support/scratch.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -23,7 +25,7 @@ struct CliRun {
 };
 
 CliRun run(const std::string& arguments) {
-  const std::string log = (fs::temp_directory_path() / "arena_test_scenario_cli.log").string();
+  const std::string log = arena::test::scratchPath("scenario_cli.log");
   const std::string command = "'" + std::string(ARENA_CLI) + "' " + arguments + " > '" + log + "' 2>&1";
   const int status = std::system(command.c_str());
   std::ifstream in(log);
@@ -32,7 +34,7 @@ CliRun run(const std::string& arguments) {
   return r;
 }
 
-std::string temp(const std::string& name) { return (fs::temp_directory_path() / ("arena_test_scenario_cli_" + name)).string(); }
+std::string temp(const std::string& name) { return arena::test::scratchPath("scenario_cli_" + name); }
 
 bool isPng(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

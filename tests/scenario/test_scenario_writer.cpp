@@ -12,6 +12,8 @@
 
 #include "arena/core/error.hpp"
 
+#include "support/scratch.hpp"
+
 namespace {
 
 using arena::OrientedBox;
@@ -162,7 +164,7 @@ TEST(ScenarioWriter, BadDocumentsNameTheField) {
   d.robot_radius = INFINITY;
   EXPECT_NE(errorOf(d).find("robot_radius"), std::string::npos);
   // The atomic writer leaves no file behind a failure.
-  const std::string path = (std::filesystem::temp_directory_path() / "arena_test_writer_bad.yaml").string();
+  const std::string path = arena::test::scratchPath("writer_bad.yaml");
   std::filesystem::remove(path);
   EXPECT_THROW(arena::writeScenarioFile(d, path), arena::InvalidInput);
   EXPECT_FALSE(std::filesystem::exists(path));
