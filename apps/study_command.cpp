@@ -1,0 +1,356 @@
+// `arena study`: the paper's experiments (Sec. V) with one command each; docs/studies.md.
+//   arena study benchmark SCENARIO.yaml   [--runs R] [--budget paper|scenario] ...
+//   arena study sensitivity SCENARIO.yaml [--runs 3] [--step 0.1] [--benchmarks RUNS.jsonl] ...
+//   arena study risks SCENARIO.yaml       [--runs 1] [--step 0.1] [--risks wind,localization,...] ...
+//   arena study merge RUNS.jsonl... --out DIR [--benchmarks RUNS.jsonl]
+//   arena study quality RESULT.json --benchmarks RUNS.jsonl [--out quality.json]
+// Common: --threads N (parallel runs), --shard i/n (this shard's runs only, no analysis), --resume, --out DIR.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "arena/core/error.hpp"
+#include "arena/io/result_io.hpp"
+#include "arena/io/scenario_io.hpp"
+#include "arena/io/study_io.hpp"
+#include "arena/io/study_plots.hpp"
+#include "command_registry.hpp"
+
+namespace {
+
+using namespace arena;
+using namespace arena::study;
+namespace fs = std::filesystem;
+
+struct StudyOptions {
+  std::string scenario;
+  std::string out;
+  int runs = 0;  // 0: the study's default
+  double step = 0.1;
+  std::string risks = "wind,communication,localization,battery";
+  long long seed = -1;
+  std::string budget = "paper";
+  int generations = 0, population = 0;
+  double node_spacing = 0;
+  int threads = 0;
+  std::string shard;
+  bool resume = false;
+  std::string benchmarks;
+  bool quiet = false;
+};
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+void writeText(const fs::path& path, const std::string& text) { writeFileAtomically(path.string(), text); }
+
+void writePlots(const fs::path& dir, const std::string& prefix, const std::array<plot::Plot, 3>& plots,
+                const std::array<std::string, 3>& names, std::vector<std::string>& written) {
+  for (int i = 0; i < 3; ++i) {
+    const fs::path path = dir / (prefix + "-" + names[i] + ".svg");
+    writeText(path, plots[i].svg());
+    written.push_back(path.string());
+  }
+}
+
+/// Benchmarks of `scenario` from a benchmark file or, failing that, from the records themselves.
+std::optional<Benchmarks> findBenchmarks(const std::string& scenario, const std::vector<StudyRecord>& records,
+                                         const std::string& benchmarks_file) {
+  std::vector<StudyRecord> mine;
+  const std::vector<StudyRecord> from_file =
+      benchmarks_file.empty() ? std::vector<StudyRecord>{} : readRecords(benchmarks_file);
+  for (const auto& source : {&from_file, &records})
+    if (mine.empty())
+      for (const auto& r : *source)
+        if (r.task.kind == StudyKind::benchmark && r.scenario == scenario) mine.push_back(r);
+  if (!benchmarks_file.empty() && mine.empty())
+    throw InvalidInput("--benchmarks = " + benchmarks_file + ": no benchmark runs of scenario '" + scenario + "'");
+  if (mine.empty()) return std::nullopt;
+  Benchmarks b = summariseBenchmarks(mergeRecords(mine));
+  if (!b.complete()) {
+    std::cerr << "arena: warning: the benchmarks of '" << scenario
+              << "' lack a feasible run for some objective; no gaps, coverage or hypervolume\n";
+    return std::nullopt;
+  }
+  return b;
+}
+
+/// Summaries, tables and plots of every study and scenario in `records`, written under `dir`.
+std::vector<std::string> analyse(const std::vector<StudyRecord>& records, const fs::path& dir,
+                                 const std::string& benchmarks_file) {
+  std::set<std::string> scenarios;
+  for (const auto& r : records) scenarios.insert(r.scenario);
+  std::vector<std::string> written;
+  for (const auto& scenario : scenarios) {
+    const fs::path out = scenarios.size() > 1 ? dir / scenario : dir;
+    fs::create_directories(out);
+    std::vector<StudyRecord> mine;
+    std::set<StudyKind> kinds;
+    for (const auto& r : records)
+      if (r.scenario == scenario) {
+        mine.push_back(r);
+        kinds.insert(r.task.kind);
+      }
+    const std::optional<Benchmarks> benchmarks = findBenchmarks(scenario, mine, benchmarks_file);
+    if (kinds.count(StudyKind::benchmark)) {
+      const Benchmarks b = summariseBenchmarks(mine);
+      writeText(out / "benchmark.json", benchmarksJson(b));
+      writeText(out / "benchmark.md", benchmarksMarkdown(b));
+      written.push_back((out / "benchmark.json").string());
+      written.push_back((out / "benchmark.md").string());
+    }
+    if (kinds.count(StudyKind::sensitivity)) {
+      const SensitivitySummary s = summariseSensitivity(mine, benchmarks);
+      writeText(out / "sensitivity.json", sensitivityJson(s));
+      writeText(out / "sensitivity.md", sensitivityMarkdown(s));
+      written.push_back((out / "sensitivity.json").string());
+      written.push_back((out / "sensitivity.md").string());
+      writePlots(out, "sensitivity", sensitivityPlots(s), {"time", "safety", "energy"}, written);
+    }
+    if (kinds.count(StudyKind::risks)) {
+      const RiskSummary s = summariseRisks(mine, benchmarks);
+      writeText(out / "risks.json", risksJson(s));
+      writeText(out / "risks.md", risksMarkdown(s));
+      written.push_back((out / "risks.json").string());
+      written.push_back((out / "risks.md").string());
+      writePlots(out, "risks", riskPlots(s), {"mean_clearance", "duration", "energy"}, written);
+    }
+  }
+  return written;
+}
+
+int runStudy(StudyKind kind, const StudyOptions& o) {
+  Scenario scenario = loadScenario(o.scenario);
+  const std::uint64_t study_seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.planner.seed;
+  PlannerSettings plan_settings = scenario.planner;
+  if (o.generations > 0) plan_settings.generations = o.generations;
+  if (o.population > 0) plan_settings.population = o.population;
+  if (o.node_spacing > 0) plan_settings.node_spacing = o.node_spacing;
+  plan_settings.threads = 1;  // parallel over runs, not within one
+  require(o.budget == "paper" || o.budget == "scenario", "--budget", "'" + o.budget + "'", "expected paper or scenario");
+  PlannerSettings benchmark_settings = o.budget == "paper" ? paperBenchmarkSettings(scenario.planner) : scenario.planner;
+  if (o.generations > 0) benchmark_settings.generations = o.generations;
+  if (o.population > 0) benchmark_settings.population = o.population;
+  if (o.node_spacing > 0) benchmark_settings.node_spacing = o.node_spacing;
+  benchmark_settings.threads = 1;
+
+  std::vector<StudyTask> tasks;
+  switch (kind) {
+    case StudyKind::benchmark: tasks = benchmarkTasks(o.runs > 0 ? o.runs : 3, study_seed); break;
+    case StudyKind::sensitivity: tasks = sensitivityTasks(o.runs > 0 ? o.runs : 3, o.step, study_seed); break;
+    case StudyKind::risks: tasks = riskTasks(o.runs > 0 ? o.runs : 1, o.step, splitList(o.risks), study_seed); break;
+  }
+  const bool sharded = !o.shard.empty();
+  std::string runs_name = "runs.jsonl";
+  if (sharded) {
+    const auto [index, count] = parseShard(o.shard);
+    tasks = shardTasks(tasks, index, count);
+    runs_name = "runs-shard-" + std::to_string(index) + "-of-" + std::to_string(count) + ".jsonl";
+  }
+  const fs::path out = o.out.empty() ? fs::path("study-" + std::string(toString(kind))) : fs::path(o.out);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw InvalidInput("--out = " + out.string() + ": cannot create the folder (" + ec.message() + ")");
+  const fs::path runs_path = out / runs_name;
+
+  // --resume: keep the runs already in the file (they must be runs of this study).
+  std::set<std::string> done;
+  if (o.resume && fs::exists(runs_path)) {
+    std::map<std::string, std::uint64_t> seeds;
+    for (const auto& t : tasks) seeds[t.key] = t.seed;
+    for (const auto& r : readRecords(runs_path.string())) {
+      if (r.task.kind != kind || r.scenario != scenario.name) continue;
+      const auto it = seeds.find(r.task.key);
+      if (it != seeds.end() && it->second != r.task.seed)
+        throw InvalidInput(runs_path.string() + ": run '" + r.task.key + "' has seed " + std::to_string(r.task.seed) +
+                           ", this study gives it " + std::to_string(it->second) + " (another --seed?)");
+      done.insert(r.task.key);
+    }
+  } else {
+    std::ofstream truncate(runs_path, std::ios::trunc);
+    if (!truncate) throw InvalidInput("--out = " + out.string() + ": cannot write " + runs_path.string());
+  }
+  std::vector<StudyTask> todo;
+  for (const auto& t : tasks)
+    if (!done.count(t.key)) todo.push_back(t);
+
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (!o.quiet)
+    std::cerr << "arena: " << toString(kind) << " study of " << scenario.name << ": " << todo.size() << " runs to do ("
+              << tasks.size() - todo.size() << " already in " << runs_path.string() << "), " << threads
+              << " threads; loading the map and building the distance field\n";
+  const LoadedEnvironment loaded = buildEnvironment(scenario);
+  const PlanningProblem problem = planningProblem(scenario, loaded.environment);
+
+  std::ofstream lines(runs_path, std::ios::app);
+  if (!lines) throw InvalidInput("--out = " + out.string() + ": cannot append to " + runs_path.string());
+  std::size_t finished = 0;
+  runTasks(
+      todo, threads,
+      [&](const StudyTask& task) {
+        try {
+          return runTask(task, problem, plan_settings, benchmark_settings, scenario.base_coefficients, scenario.name);
+        } catch (const InvalidInput& e) {
+          throw InvalidInput(scenario.file + ": " + e.what());
+        }
+      },
+      [&](const StudyRecord& r) {
+        lines << recordJson(r) << '\n';
+        lines.flush();
+        ++finished;
+        if (!o.quiet) {
+          std::fprintf(stderr, "arena: [%zu/%zu] %s: %s, ", finished, todo.size(), r.task.key.c_str(), r.status.c_str());
+          if (kind == StudyKind::benchmark && !r.front.empty())
+            std::fprintf(stderr, "best %s %.6g, ", toString(r.task.objective),
+                         objectiveValue(r.front.front(), static_cast<int>(r.task.objective)));
+          else
+            std::fprintf(stderr, "front %zu, selected %d, ", r.front.size(), r.selected);
+          std::fprintf(stderr, "%.1f s\n", r.total_ms / 1000.0);
+        }
+      });
+  if (!lines) throw InvalidInput(runs_path.string() + ": write failed");
+  lines.close();
+  std::printf("%s: %zu runs (%zu new)\n", runs_path.string().c_str(), tasks.size() - todo.size() + finished, finished);
+  if (sharded) {
+    std::printf("  shard only: merge the shards with `arena study merge %s/runs-shard-*.jsonl --out DIR`\n",
+                out.string().c_str());
+    return 0;
+  }
+  for (const auto& path : analyse(readRecords(runs_path.string()), out, o.benchmarks))
+    std::printf("  wrote %s\n", path.c_str());
+  return 0;
+}
+
+struct MergeOptions {
+  std::vector<std::string> files;
+  std::string out;
+  std::string benchmarks;
+};
+
+int runMerge(const MergeOptions& o) {
+  std::vector<StudyRecord> all;
+  for (const auto& f : o.files) {
+    auto records = readRecords(f);
+    all.insert(all.end(), records.begin(), records.end());
+  }
+  const auto merged = mergeRecords(all);
+  const fs::path out(o.out);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw InvalidInput("--out = " + o.out + ": cannot create the folder (" + ec.message() + ")");
+  std::string text;
+  for (const auto& r : merged) text += recordJson(r) + "\n";
+  writeText(out / "runs.jsonl", text);
+  std::printf("%s: %zu runs from %zu records in %zu files\n", (out / "runs.jsonl").string().c_str(), merged.size(),
+              all.size(), o.files.size());
+  for (const auto& path : analyse(merged, out, o.benchmarks)) std::printf("  wrote %s\n", path.c_str());
+  return 0;
+}
+
+struct QualityOptions {
+  std::string result;
+  std::string benchmarks;
+  std::string out;
+};
+
+int runQuality(const QualityOptions& o) {
+  const auto front = readResultFront(o.result);
+  if (front.empty()) throw InvalidInput(o.result + ": pareto: empty, there is no front to measure");
+  const auto records = readRecords(o.benchmarks);
+  std::set<std::string> scenarios;
+  for (const auto& r : records)
+    if (r.task.kind == StudyKind::benchmark) scenarios.insert(r.scenario);
+  if (scenarios.size() != 1)
+    throw InvalidInput("--benchmarks = " + o.benchmarks + ": expected benchmark runs of exactly one scenario, found " +
+                       std::to_string(scenarios.size()));
+  const auto benchmarks = findBenchmarks(*scenarios.begin(), records, "");
+  if (!benchmarks)
+    throw InvalidInput("--benchmarks = " + o.benchmarks + ": some objective has no feasible benchmark run");
+  const FrontQuality q = frontQuality(front, *benchmarks);
+  std::printf("%s: %zu trajectories against the benchmarks of %s\n", o.result.c_str(), q.size,
+              benchmarks->scenario.c_str());
+  std::printf("  hypervolume %.4f (normalised by the benchmarks, reference 1.1 per objective, max 1.331)\n",
+              q.hypervolume);
+  const char* names[3] = {"time", "safety", "energy"};
+  for (int j = 0; j < 3; ++j)
+    std::printf("  best %-6s %.6g, benchmark %.6g, gap %+.2f %%\n", names[j], q.extreme[j], benchmarks->value(j),
+                q.gap_percent[j]);
+  const char* metrics[3] = {"mean clearance", "duration", "energy"};
+  for (int k = 0; k < 3; ++k) std::printf("  coverage of the %s range %.1f %%\n", metrics[k], q.coverage_percent[k]);
+  if (!o.out.empty()) writeText(o.out, qualityJson(q, *benchmarks));
+  return 0;
+}
+
+void addCommon(CLI::App* cmd, StudyOptions& o, bool benchmarks_option) {
+  cmd->add_option("scenario", o.scenario, "Scenario file (YAML, docs/scenario-schema.md)")->required();
+  cmd->add_option("--out,-o", o.out, "Output folder (default study-<kind>)");
+  cmd->add_option("--seed", o.seed, "Study seed (default: the scenario's); each run's seed derives from it and the run's key")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--generations", o.generations, "N_gen (overrides the budget)")->check(CLI::PositiveNumber);
+  cmd->add_option("--population", o.population, "N_pop (overrides the budget; a multiple of 4)")->check(CLI::PositiveNumber);
+  cmd->add_option("--node-spacing", o.node_spacing, "δ_rope in m (overrides the budget)")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", o.threads, "Runs in parallel (default: the machine's cores)")->check(CLI::PositiveNumber);
+  cmd->add_option("--shard", o.shard, "Only shard i of n (i/n, 0-based): writes runs-shard-i-of-n.jsonl, no analysis");
+  cmd->add_flag("--resume", o.resume, "Keep the runs already in the output file and do the others");
+  if (benchmarks_option)
+    cmd->add_option("--benchmarks", o.benchmarks, "Benchmark runs (JSON lines of `arena study benchmark`) for gaps, coverage and hypervolume");
+  cmd->add_flag("--quiet,-q", o.quiet, "No progress on stderr");
+}
+
+const arena::cli::RegisterCommand study_command("study", [](CLI::App& app) {
+  CLI::App* study = app.add_subcommand("study", "The paper's experiments: benchmarks, sensitivity, risk sweeps (docs/studies.md)");
+  study->require_subcommand(1);
+
+  auto bench = std::make_shared<StudyOptions>();
+  auto* b = study->add_subcommand("benchmark", "Single-objective benchmarks: each objective alone, best of R runs");
+  addCommon(b, *bench, false);
+  b->add_option("--runs", bench->runs, "R, runs per objective (default 3; the paper 1000)")->check(CLI::PositiveNumber);
+  b->add_option("--budget", bench->budget, "paper (δ_rope 2 m, N_gen 2500, N_pop 200) or scenario (the scenario's planner)");
+  b->callback([bench] { runStudy(StudyKind::benchmark, *bench); });
+
+  auto sens = std::make_shared<StudyOptions>();
+  auto* s = study->add_subcommand("sensitivity", "Voting coefficients over the simplex k_T + k_S + k_E = 1 (paper Fig. 4)");
+  addCommon(s, *sens, true);
+  s->add_option("--runs", sens->runs, "Plans per coefficient set (default 3, as the paper)")->check(CLI::PositiveNumber);
+  s->add_option("--step", sens->step, "Simplex step (default 0.1)");
+  s->callback([sens] { runStudy(StudyKind::sensitivity, *sens); });
+
+  auto risk = std::make_shared<StudyOptions>();
+  auto* r = study->add_subcommand("risks", "Each risk from 0 to 1, the others 0 (paper Fig. 5)");
+  addCommon(r, *risk, true);
+  r->add_option("--runs", risk->runs, "Plans per risk level (default 1)")->check(CLI::PositiveNumber);
+  r->add_option("--step", risk->step, "Risk step (default 0.1)");
+  r->add_option("--risks", risk->risks, "Risks to sweep (default wind,communication,localization,battery)");
+  r->callback([risk] { runStudy(StudyKind::risks, *risk); });
+
+  auto merge = std::make_shared<MergeOptions>();
+  auto* m = study->add_subcommand("merge", "Merge JSON-lines run files (shards) and analyse them");
+  m->add_option("files", merge->files, "Run files (JSON lines)")->required()->check(CLI::ExistingFile);
+  m->add_option("--out,-o", merge->out, "Output folder (runs.jsonl, summaries, plots)")->required();
+  m->add_option("--benchmarks", merge->benchmarks, "Benchmark runs for gaps, coverage and hypervolume");
+  m->callback([merge] { runMerge(*merge); });
+
+  auto quality = std::make_shared<QualityOptions>();
+  auto* q = study->add_subcommand("quality", "Hypervolume, extremes' gaps and coverage of a planned front");
+  q->add_option("result", quality->result, "Result file written by arena plan")->required();
+  q->add_option("--benchmarks", quality->benchmarks, "Benchmark runs of the same scenario")->required();
+  q->add_option("--out,-o", quality->out, "Write the indicators as JSON to this file");
+  q->callback([quality] { runQuality(*quality); });
+});
+
+}  // namespace

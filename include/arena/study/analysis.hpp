@@ -1,0 +1,135 @@
+#pragma once
+/// @file Quality indicators of fronts and the summaries of the three studies (docs/studies.md defines every
+/// figure). Pure computation over StudyRecords; reading and writing them is in include/arena/io/study_io.hpp.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "arena/study/study.hpp"
+
+namespace arena::study {
+
+/// A closed interval [lo, hi] (empty when lo > hi).
+struct Interval {
+  double lo = 0, hi = -1;
+  bool empty() const { return !(lo <= hi); }
+  double length() const { return empty() ? 0.0 : hi - lo; }
+};
+/// The smallest interval holding the finite values (empty if there are none).
+Interval span(const std::vector<double>& values);
+
+/// Coverage of a benchmark range B by values with span S, in percent: 100 |S ∩ B| / |B|. A degenerate B
+/// (|B| = 0) is covered 100 % when S contains it, else 0 %. An empty B or S gives 0.
+double coverage(const std::vector<double>& values, Interval benchmark);
+/// The looser reading: 100 min(1, |S| / |B|) (how wide the values spread, wherever they are).
+double spanRatio(const std::vector<double>& values, Interval benchmark);
+
+/// 100 (value - benchmark) / |benchmark| (positive: worse than the benchmark for a minimised criterion);
+/// NaN when the benchmark is 0 or either value is not finite.
+double gapPercent(double value, double benchmark);
+
+struct Stats {
+  int n = 0;
+  double mean = 0, sd = 0, min = 0, max = 0, median = 0;
+};
+/// Over the finite values (sd: the population standard deviation).
+Stats stats(const std::vector<double>& values);
+/// The values more than `sigmas` standard deviations from the mean (|v - mean| > sigmas · sd), as flags.
+std::vector<bool> outliers(const std::vector<double>& values, double sigmas = 3.0);
+
+/// The dense-check metrics of the risk study (paper Fig. 5).
+enum class Metric { mean_clearance = 0, duration = 1, energy = 2 };
+const char* toString(Metric metric);
+double metricValue(const FrontMember& member, Metric metric);
+/// Objective j (0 time, 1 safety, 2 energy) of a member.
+double objectiveValue(const FrontMember& member, int j);
+
+/// Best of R per criterion (the paper's benchmarks).
+struct Benchmarks {
+  std::string scenario;
+  /// Per objective (time, safety, energy): the best feasible member over the runs, the number of runs and of
+  /// runs with a feasible result, statistics of the runs' best values and of their wall times.
+  std::array<std::optional<FrontMember>, 3> best;
+  std::array<int, 3> runs{}, feasible_runs{};
+  std::array<Stats, 3> values, run_ms;
+  bool complete() const { return best[0] && best[1] && best[2]; }
+  /// The benchmark value of objective j.
+  double value(int j) const;
+  /// Per objective, the largest value among the three benchmark members (the "nadir" of the benchmarks).
+  std::array<double, 3> nadir() const;
+  /// The benchmark range of a metric: from the smallest to the largest value among the three members.
+  Interval range(Metric metric) const;
+};
+/// From benchmark records of one scenario (other kinds are ignored). Throws InvalidInput if they mix scenarios.
+Benchmarks summariseBenchmarks(const std::vector<StudyRecord>& records);
+
+/// Hypervolume (pagmo's exact algorithm) of the front normalised by the benchmarks: objective j is mapped to
+/// (f_j - ideal_j) / (nadir_j - ideal_j), ideal = the benchmark values, nadir = Benchmarks::nadir(), and the
+/// reference point is (1.1, 1.1, 1.1). Members not better than the reference in every objective add nothing.
+/// A perfect front (one point at the ideal) scores 1.1³ = 1.331.
+double normalisedHypervolume(const std::vector<FrontMember>& front, const std::array<double, 3>& ideal,
+                             const std::array<double, 3>& nadir, double reference = 1.1);
+
+struct FrontQuality {
+  std::size_t size = 0;
+  double hypervolume = 0;                 ///< normalisedHypervolume
+  std::array<double, 3> extreme{};        ///< the front's best value per objective
+  std::array<double, 3> gap_percent{};    ///< gapPercent(extreme_j, benchmark_j)
+  std::array<double, 3> coverage_percent{};  ///< per Metric: coverage of the benchmark range by the front
+};
+/// Throws InvalidInput for an empty front or incomplete benchmarks.
+FrontQuality frontQuality(const std::vector<FrontMember>& front, const Benchmarks& benchmarks);
+
+/// Statistics of the quality of many fronts.
+struct QualitySummary {
+  int fronts = 0;
+  Stats hypervolume;
+  std::array<Stats, 3> gap_percent, coverage_percent;
+};
+QualitySummary summariseQuality(const std::vector<FrontQuality>& qualities);
+
+/// The sensitivity study (paper Fig. 4).
+struct SensitivityPoint {
+  VotingCoefficients coefficients;
+  std::array<std::vector<double>, 3> selected;  ///< per objective, the selected trajectory's value per run
+  std::array<double, 3> mean{};                 ///< NaN when no run had a front
+};
+struct SensitivitySummary {
+  std::string scenario;
+  std::vector<SensitivityPoint> points;  ///< in the order of the keys
+  int runs = 0, runs_without_front = 0;
+  std::array<Stats, 3> all;              ///< per objective, over every run of every point
+  /// Per objective, the runs more than 3σ from the mean of `all`: (point index, value).
+  std::array<std::vector<std::pair<std::size_t, double>>, 3> outliers;
+  std::array<double, 3> best_selected{}; ///< per objective, the best selected value over the study
+  std::optional<Benchmarks> benchmarks;  ///< when given
+  std::array<double, 3> best_selected_gap_percent{};  ///< vs the benchmarks (NaN without)
+  std::vector<FrontQuality> qualities;   ///< per run with a front (with benchmarks)
+  QualitySummary quality;
+  Stats run_ms;
+};
+SensitivitySummary summariseSensitivity(const std::vector<StudyRecord>& records,
+                                        const std::optional<Benchmarks>& benchmarks);
+
+/// The risk sweeps (paper Fig. 5).
+struct RiskCurve {
+  std::string risk;
+  std::vector<double> levels;
+  std::array<std::vector<double>, 3> mean;  ///< per Metric, the selected trajectory's mean over the runs
+};
+struct RiskSummary {
+  std::string scenario;
+  std::vector<RiskCurve> curves;
+  int runs = 0, runs_without_front = 0;
+  std::array<Interval, 3> selected_span;    ///< per Metric, over every selected trajectory of every run
+  std::optional<Benchmarks> benchmarks;
+  std::array<double, 3> coverage_percent{}, span_ratio_percent{};  ///< per Metric (NaN without benchmarks)
+  std::vector<FrontQuality> qualities;
+  QualitySummary quality;
+  Stats run_ms;
+};
+RiskSummary summariseRisks(const std::vector<StudyRecord>& records, const std::optional<Benchmarks>& benchmarks);
+
+}  // namespace arena::study

@@ -1,0 +1,53 @@
+#pragma once
+/// @file The paper's single-objective benchmarks (Sec. V-B): the multi-objective problem turned into one
+/// problem per criterion (time, safety, energy), same seeding, same hard constraints, same dense check.
+///
+/// How one objective is optimised: arena's NSGA-II engine (include/arena/optimize/nsga2.hpp) on a wrapper
+/// problem with that one objective and the same total constraint violation. With one objective, NSGA-II's
+/// non-dominated sorting under constrained domination is a total order (feasible first, then by the
+/// objective; infeasible ones by violation) and crowding only breaks ties between equal ranks, so the engine
+/// is an elitist (μ + μ) genetic algorithm with binary tournaments, SBX and polynomial mutation: the same
+/// operators and parameters as the multi-objective planner, so that a gap to the benchmark measures the cost
+/// of the trade-off, not of a different search. The benchmark value of a run is the best feasible member of
+/// the final population that passes the planner's dense check.
+
+#include <optional>
+#include <string>
+
+#include "arena/planner/planner.hpp"
+
+namespace arena::study {
+
+/// The three criteria of the paper, in the order of TrajectoryEvaluation (time, safety, energy).
+enum class Objective { time = 0, safety = 1, energy = 2 };
+const char* toString(Objective objective);
+/// "time", "safety" or "energy"; throws InvalidInput naming `field` otherwise.
+Objective parseObjective(const std::string& text, const std::string& field = "objective");
+/// The objective's value in an evaluation.
+double objectiveValue(const TrajectoryEvaluation& evaluation, Objective objective);
+
+/// The paper's benchmark budget on top of `base`: δ_rope 2 m, N_gen 2500, N_pop 200 (N_nurbs unchanged).
+PlannerSettings paperBenchmarkSettings(PlannerSettings base);
+
+struct BenchmarkResult {
+  PlanStatus status = PlanStatus::no_path;  ///< ok / time_limit with `best`, otherwise no trajectory
+  std::string reason;
+  Objective objective = Objective::time;
+  std::optional<PlannedTrajectory> best;    ///< the best feasible member passing the dense check
+  int control_points = 0;                   ///< of the design (rope nodes)
+  int generations_run = 0;
+  std::size_t evaluations = 0;
+  int rejected_by_dense_check = 0;          ///< feasible members better than `best` that failed the check
+  PlanTiming timing;
+};
+
+/// One single-objective run (deterministic for settings.seed; settings.threads evaluation threads).
+/// Throws InvalidInput on bad settings or problem, like plan().
+BenchmarkResult runSingleObjective(const PlanningProblem& problem, const PlannerSettings& settings,
+                                   Objective objective);
+
+/// The planner's dense-check acceptance (the same rule as plan(): certified collision-free, inside the
+/// bounds, speed <= v_max, acceleration <= a_max + 1 %).
+bool passesDenseCheck(const TrajectoryMetrics& metrics, const VehicleLimits& limits);
+
+}  // namespace arena::study

@@ -1,0 +1,187 @@
+#include "arena/study/benchmark.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "arena/core/error.hpp"
+
+namespace arena::study {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+/// The trajectory problem reduced to one objective; the constraint violation is the planner's.
+class SingleObjectiveProblem final : public MultiObjectiveProblem {
+ public:
+  SingleObjectiveProblem(const TrajectoryEvaluator& evaluator, Objective objective)
+      : evaluator_(evaluator), objective_(objective) {}
+  std::size_t dimension() const override { return evaluator_.layout().dimension(); }
+  std::size_t objectiveCount() const override { return 1; }
+  const std::vector<double>& lowerBounds() const override { return evaluator_.lowerBounds(); }
+  const std::vector<double>& upperBounds() const override { return evaluator_.upperBounds(); }
+  double evaluate(const double* x, double* objectives) const override {
+    const TrajectoryEvaluation e = evaluator_.evaluate(x);
+    objectives[0] = objectiveValue(e, objective_);
+    return e.violation();
+  }
+
+ private:
+  const TrajectoryEvaluator& evaluator_;
+  Objective objective_;
+};
+
+}  // namespace
+
+const char* toString(Objective objective) {
+  switch (objective) {
+    case Objective::time: return "time";
+    case Objective::safety: return "safety";
+    case Objective::energy: return "energy";
+  }
+  return "unknown";
+}
+
+Objective parseObjective(const std::string& text, const std::string& field) {
+  if (text == "time") return Objective::time;
+  if (text == "safety") return Objective::safety;
+  if (text == "energy") return Objective::energy;
+  throw InvalidInput(field + " = '" + text + "': expected time, safety or energy");
+}
+
+double objectiveValue(const TrajectoryEvaluation& e, Objective objective) {
+  switch (objective) {
+    case Objective::time: return e.time;
+    case Objective::safety: return e.safety;
+    case Objective::energy: return e.energy;
+  }
+  return e.time;
+}
+
+PlannerSettings paperBenchmarkSettings(PlannerSettings base) {
+  base.node_spacing = 2.0;
+  base.generations = 2500;
+  base.population = 200;
+  return base;
+}
+
+bool passesDenseCheck(const TrajectoryMetrics& m, const VehicleLimits& limits) {
+  return m.collision_free && m.within_bounds && m.max_speed_mps <= limits.max_speed * (1 + 1e-9) &&
+         m.max_accel_mps2 <= limits.max_acceleration * 1.01;
+}
+
+BenchmarkResult runSingleObjective(const PlanningProblem& problem, const PlannerSettings& settings,
+                                   Objective objective) {
+  const auto t_start = Clock::now();
+  require(problem.environment != nullptr, "environment", "null", "a benchmark needs an environment");
+  require(settings.node_spacing > 0 && std::isfinite(settings.node_spacing), "planner.node_spacing",
+          settings.node_spacing, "must be positive");
+  require(settings.generations >= 1, "planner.generations", settings.generations, "must be at least 1");
+  require(settings.threads >= 1, "planner.threads", settings.threads, "must be at least 1");
+  require(settings.time_limit >= 0 && std::isfinite(settings.time_limit), "planner.time_limit", settings.time_limit,
+          "must be >= 0");
+  const Environment& env = *problem.environment;
+  BenchmarkResult result;
+  result.objective = objective;
+
+  // Seeding exactly as plan(): RRT-Connect + rope with nodes every δ_rope.
+  RopeSettings rope;
+  rope.node_spacing = settings.node_spacing;
+  rope.time_limit_s = settings.time_limit > 0 ? std::min(settings.seeding_time_limit, settings.time_limit)
+                                              : settings.seeding_time_limit;
+  rope.seed = settings.seed;
+  rope.rrt_attempts = settings.rrt_attempts;
+  const RopePath seed_path = planRopePath(env, problem.start.position, problem.goal.position, rope);
+  result.timing.seeding_ms = msSince(t_start);
+  if (seed_path.status != SeedStatus::ok) {
+    result.status = PlanStatus::no_path;
+    result.reason = seed_path.reason;
+    result.timing.total_ms = msSince(t_start);
+    return result;
+  }
+  const auto& nodes = seed_path.nodes;
+  result.control_points = static_cast<int>(nodes.size());
+
+  TrajectoryProblemDefinition def;
+  def.environment = problem.environment;
+  def.start = problem.start;
+  def.goal = problem.goal;
+  def.degree = settings.degree;
+  def.interior_points = static_cast<int>(nodes.size()) - 2;
+  def.samples = settings.samples;
+  def.limits = problem.limits;
+  def.objectives = problem.objectives;
+  def.energy = problem.energy;
+  def.min_weight = settings.min_weight;
+  def.max_weight = settings.max_weight;
+  require(def.interior_points > settings.degree - 2, "planner.node_spacing", settings.node_spacing,
+          "gives too few control points for degree " + std::to_string(settings.degree));
+  const TrajectoryEvaluator evaluator(def);
+  const SingleObjectiveProblem sop(evaluator, objective);
+  std::vector<std::vector<double>> initial;
+  for (double fraction : {0.5, 0.25, 0.1}) {
+    const double speed = std::max(problem.limits.min_speed, fraction * problem.limits.max_speed);
+    initial = initialPopulation(evaluator, nodes, settings, speed);
+    if (evaluator.evaluate(initial.front()).feasible()) break;
+  }
+
+  const auto t_opt = Clock::now();
+  Nsga2Settings ns;
+  ns.generations = settings.generations;
+  ns.population = settings.population;
+  ns.crossover_probability = settings.crossover_probability;
+  ns.crossover_distribution = settings.crossover_distribution;
+  ns.mutation_probability = settings.mutation_probability;
+  ns.mutation_distribution = settings.mutation_distribution;
+  ns.seed = settings.seed;
+  ns.threads = settings.threads;
+  ns.constraint_handling = settings.constraint_handling;
+  ns.time_limit_s =
+      settings.time_limit > 0 ? std::max(1e-3, settings.time_limit - msSince(t_start) / 1000.0) : 0.0;
+  const Nsga2Result run = runNsga2(sop, initial, ns);
+  result.generations_run = run.generations_run;
+  result.evaluations = run.evaluations;
+  result.timing.optimisation_ms = msSince(t_opt);
+
+  // The best feasible member that passes the dense check (members tried in the order of the objective).
+  const auto t_verify = Clock::now();
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < run.population.size(); ++i)
+    if (run.population[i].feasible()) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return run.population[a].objectives[0] < run.population[b].objectives[0];
+  });
+  double last_tried = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t i : order) {
+    const Individual& ind = run.population[i];
+    if (ind.objectives[0] == last_tried) continue;  // a duplicate of a rejected member
+    last_tried = ind.objectives[0];
+    Trajectory trajectory = evaluator.trajectory(ind.x.data());
+    TrajectoryMetrics metrics = denseCheck(trajectory, env, problem.energy, problem.limits, settings.dense_samples);
+    if (!passesDenseCheck(metrics, problem.limits)) {
+      ++result.rejected_by_dense_check;
+      continue;
+    }
+    result.best = PlannedTrajectory{ind.x, std::move(trajectory), evaluator.evaluate(ind.x), metrics};
+    break;
+  }
+  result.timing.verification_ms = msSince(t_verify);
+  if (!result.best) {
+    result.status = PlanStatus::no_feasible_trajectory;
+    result.reason = "no feasible " + std::string(toString(objective)) + " benchmark after " +
+                    std::to_string(result.generations_run) + " generations (" +
+                    std::to_string(result.rejected_by_dense_check) + " rejected by the dense check)";
+  } else if (run.deadline_reached) {
+    result.status = PlanStatus::time_limit;
+    result.reason = "time limit of " + describe(settings.time_limit) + " s reached after " +
+                    std::to_string(result.generations_run) + " generations";
+  } else {
+    result.status = PlanStatus::ok;
+  }
+  result.timing.total_ms = msSince(t_start);
+  return result;
+}
+
+}  // namespace arena::study

@@ -1,0 +1,251 @@
+#include "arena/study/study.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "arena/core/error.hpp"
+
+namespace arena::study {
+namespace {
+
+std::string fixed(double value, int digits = 1) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+int stepsOf(double step) {
+  require(std::isfinite(step) && step > 0 && step <= 1, "step", step, "must be in (0, 1]");
+  const double inverse = 1.0 / step;
+  const int n = static_cast<int>(std::lround(inverse));
+  require(std::abs(inverse - n) < 1e-6 && n <= 100, "step", step, "1/step must be an integer up to 100");
+  return n;
+}
+
+int digitsOf(int steps) { return steps <= 10 ? 1 : (steps <= 100 ? 2 : 3); }
+
+void requireRuns(int runs) { require(runs >= 1, "runs", runs, "must be at least 1"); }
+
+}  // namespace
+
+const char* toString(StudyKind kind) {
+  switch (kind) {
+    case StudyKind::benchmark: return "benchmark";
+    case StudyKind::sensitivity: return "sensitivity";
+    case StudyKind::risks: return "risks";
+  }
+  return "unknown";
+}
+
+StudyKind parseStudyKind(const std::string& text, const std::string& field) {
+  if (text == "benchmark") return StudyKind::benchmark;
+  if (text == "sensitivity") return StudyKind::sensitivity;
+  if (text == "risks") return StudyKind::risks;
+  throw InvalidInput(field + " = '" + text + "': expected benchmark, sensitivity or risks");
+}
+
+FrontMember frontMember(const PlannedTrajectory& t) {
+  FrontMember m;
+  m.time = t.evaluation.time;
+  m.safety = t.evaluation.safety;
+  m.energy = t.evaluation.energy;
+  m.duration_s = t.metrics.duration_s;
+  m.energy_J = t.metrics.energy_J;
+  m.length_m = t.metrics.length_m;
+  m.mean_clearance_m = t.metrics.mean_clearance_m;
+  m.min_clearance_m = t.metrics.min_clearance_m;
+  return m;
+}
+
+std::uint64_t runSeed(std::uint64_t study_seed, const std::string& key) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
+  for (unsigned char c : key) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  std::uint64_t z = study_seed + 0x9E3779B97F4A7C15ull * (h | 1);  // splitmix64
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return z >> 1;  // below 2^63: exact in every JSON reader that keeps integers
+}
+
+std::vector<StudyTask> benchmarkTasks(int runs, std::uint64_t study_seed) {
+  requireRuns(runs);
+  std::vector<StudyTask> tasks;
+  for (Objective o : {Objective::time, Objective::safety, Objective::energy})
+    for (int r = 0; r < runs; ++r) {
+      StudyTask t;
+      t.kind = StudyKind::benchmark;
+      t.objective = o;
+      t.run = r;
+      t.key = std::string(toString(o)) + "/run=" + std::to_string(r);
+      t.seed = runSeed(study_seed, t.key);
+      tasks.push_back(t);
+    }
+  return tasks;
+}
+
+std::vector<StudyTask> sensitivityTasks(int runs, double step, std::uint64_t study_seed) {
+  requireRuns(runs);
+  const int n = stepsOf(step);
+  const int digits = digitsOf(n);
+  std::vector<StudyTask> tasks;
+  for (int i = 0; i <= n; ++i)        // k_T = i / n
+    for (int j = 0; i + j <= n; ++j)  // k_S = j / n, k_E = 1 - k_T - k_S
+      for (int r = 0; r < runs; ++r) {
+        StudyTask t;
+        t.kind = StudyKind::sensitivity;
+        t.run = r;
+        t.coefficients.time = static_cast<double>(i) / n;
+        t.coefficients.safety = static_cast<double>(j) / n;
+        t.coefficients.energy = static_cast<double>(n - i - j) / n;
+        t.key = "kT=" + fixed(t.coefficients.time, digits) + ",kS=" + fixed(t.coefficients.safety, digits) +
+                ",kE=" + fixed(t.coefficients.energy, digits) + "/run=" + std::to_string(r);
+        t.seed = runSeed(study_seed, t.key);
+        tasks.push_back(t);
+      }
+  return tasks;
+}
+
+std::vector<StudyTask> riskTasks(int runs, double step, const std::vector<std::string>& risks,
+                                 std::uint64_t study_seed) {
+  requireRuns(runs);
+  const int n = stepsOf(step);
+  const int digits = digitsOf(n);
+  require(!risks.empty(), "risks", "none", "name at least one risk");
+  std::set<std::string> seen;
+  std::vector<StudyTask> tasks;
+  for (const auto& risk : risks) {
+    parseRisks(risk + "=0");  // throws InvalidInput for an unknown name
+    require(seen.insert(risk).second, "risks", "'" + risk + "'", "named twice");
+    for (int i = 0; i <= n; ++i)
+      for (int r = 0; r < runs; ++r) {
+        StudyTask t;
+        t.kind = StudyKind::risks;
+        t.run = r;
+        t.risk = risk;
+        t.level = static_cast<double>(i) / n;
+        t.key = risk + "=" + fixed(t.level, digits) + "/run=" + std::to_string(r);
+        t.seed = runSeed(study_seed, t.key);
+        tasks.push_back(t);
+      }
+  }
+  return tasks;
+}
+
+std::vector<StudyTask> shardTasks(const std::vector<StudyTask>& tasks, int index, int count) {
+  require(count >= 1, "--shard count", count, "must be at least 1");
+  require(index >= 0 && index < count, "--shard index", index, "must be in [0, " + std::to_string(count) + ")");
+  std::vector<StudyTask> mine;
+  for (std::size_t i = static_cast<std::size_t>(index); i < tasks.size(); i += static_cast<std::size_t>(count))
+    mine.push_back(tasks[i]);
+  return mine;
+}
+
+std::pair<int, int> parseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  const std::string bad = "'" + text + "'";
+  require(slash != std::string::npos && slash > 0 && slash + 1 < text.size(), "--shard", bad,
+          "expected i/n, e.g. 0/8 (i from 0 to n-1)");
+  int index = 0, count = 0;
+  std::size_t used_i = 0, used_n = 0;
+  try {
+    index = std::stoi(text.substr(0, slash), &used_i);
+    count = std::stoi(text.substr(slash + 1), &used_n);
+  } catch (const std::exception&) {
+    throw InvalidInput("--shard = " + bad + ": expected i/n with integers, e.g. 0/8");
+  }
+  require(used_i == slash && used_n == text.size() - slash - 1, "--shard", bad, "expected i/n with integers, e.g. 0/8");
+  require(count >= 1, "--shard", bad, "n must be at least 1");
+  require(index >= 0 && index < count, "--shard", bad, "i must be in [0, n)");
+  return {index, count};
+}
+
+StudyRecord runTask(const StudyTask& task, const PlanningProblem& problem, const PlannerSettings& plan_settings,
+                    const PlannerSettings& benchmark_settings, const VotingCoefficients& base,
+                    const std::string& scenario_name) {
+  StudyRecord record;
+  record.task = task;
+  record.scenario = scenario_name;
+  if (task.kind == StudyKind::benchmark) {
+    PlannerSettings s = benchmark_settings;
+    s.seed = task.seed;
+    const BenchmarkResult r = runSingleObjective(problem, s, task.objective);
+    record.status = toString(r.status);
+    record.reason = r.reason;
+    if (r.best) record.front.push_back(frontMember(*r.best));
+    record.node_spacing = s.node_spacing;
+    record.generations = s.generations;
+    record.population = s.population;
+    record.generations_run = r.generations_run;
+    record.evaluations = r.evaluations;
+    record.rejected_by_dense_check = r.rejected_by_dense_check;
+    record.total_ms = r.timing.total_ms;
+    return record;
+  }
+  PlannerSettings s = plan_settings;
+  s.seed = task.seed;
+  const PlanResult r = plan(problem, s);
+  record.status = toString(r.status);
+  record.reason = r.reason;
+  for (const auto& t : r.pareto) record.front.push_back(frontMember(t));
+  record.node_spacing = s.node_spacing;
+  record.generations = s.generations;
+  record.population = s.population;
+  record.generations_run = r.generations_run;
+  record.evaluations = r.evaluations;
+  record.rejected_by_dense_check = r.rejected_by_dense_check;
+  record.total_ms = r.timing.total_ms;
+  if (task.kind == StudyKind::sensitivity) {
+    record.coefficients = task.coefficients;
+  } else {
+    record.coefficients = coefficientsFromRisks(parseRisks(task.risk + "=" + describe(task.level)), base);
+  }
+  if (!r.pareto.empty()) {
+    std::vector<std::array<double, 3>> objectives;
+    for (const auto& m : record.front) objectives.push_back({m.time, m.safety, m.energy});
+    record.selected = static_cast<int>(vote(objectives, record.coefficients));
+  }
+  return record;
+}
+
+void runTasks(const std::vector<StudyTask>& tasks, int threads, const std::function<StudyRecord(const StudyTask&)>& run,
+              const std::function<void(const StudyRecord&)>& done) {
+  require(threads >= 1, "--threads", threads, "must be at least 1");
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::mutex lock;
+  std::exception_ptr error;
+  auto worker = [&] {
+    while (!failed) {
+      const std::size_t i = next++;
+      if (i >= tasks.size()) return;
+      try {
+        StudyRecord record = run(tasks[i]);
+        std::lock_guard<std::mutex> guard(lock);
+        if (!failed) done(record);
+      } catch (...) {
+        std::lock_guard<std::mutex> guard(lock);
+        if (!error) error = std::current_exception();
+        failed = true;
+      }
+    }
+  };
+  const int n = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), tasks.size()));
+  if (n <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < n; ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace arena::study
