@@ -66,6 +66,26 @@ void setRiskRamp(RiskEstimatorSettings& s, const std::string& name, double zero_
   *target = RiskMapping::ramp(name, zero_at, one_at);
 }
 
+void setRiskRamp(RiskEstimatorSettings& s, const std::string& spec) {
+  const auto eq = spec.find('=');
+  const auto colon = spec.find(':', eq == std::string::npos ? 0 : eq);
+  if (eq == std::string::npos || colon == std::string::npos)
+    throw InvalidInput("risk mapping '" + spec + "': expected name=zero_at:one_at, e.g. wind_speed=4:12");
+  auto number = [&](const std::string& text) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(text, &used);
+    } catch (const std::exception&) {
+      used = std::string::npos;
+    }
+    if (used != text.size() || text.empty())
+      throw InvalidInput("risk mapping '" + spec + "': '" + text + "' is not a number");
+    return v;
+  };
+  setRiskRamp(s, spec.substr(0, eq), number(spec.substr(eq + 1, colon - eq - 1)), number(spec.substr(colon + 1)));
+}
+
 MissionRisks estimateRisks(const TelemetrySample& x, const RiskEstimatorSettings& s, double energy_needed_J) {
   for (const auto& [value, field] :
        {std::pair<double, const char*>{x.wind_speed_mps, "wind_speed_mps"}, {x.wind_gust_mps, "wind_gust_mps"},

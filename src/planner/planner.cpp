@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <random>
 
 #include "arena/core/error.hpp"
@@ -19,11 +20,13 @@ double msSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 /// The trajectory problem in the optimiser's terms: objectives (time, safety, energy) and one violation.
 class TrajectoryProblem final : public MultiObjectiveProblem {
  public:
-  explicit TrajectoryProblem(const TrajectoryEvaluator& evaluator) : evaluator_(evaluator) {}
+  /// `lower`, `upper`: the evaluator's bounds, or narrower ones (a pinned start tangent).
+  TrajectoryProblem(const TrajectoryEvaluator& evaluator, std::vector<double> lower, std::vector<double> upper)
+      : evaluator_(evaluator), lower_(std::move(lower)), upper_(std::move(upper)) {}
   std::size_t dimension() const override { return evaluator_.layout().dimension(); }
   std::size_t objectiveCount() const override { return 3; }
-  const std::vector<double>& lowerBounds() const override { return evaluator_.lowerBounds(); }
-  const std::vector<double>& upperBounds() const override { return evaluator_.upperBounds(); }
+  const std::vector<double>& lowerBounds() const override { return lower_; }
+  const std::vector<double>& upperBounds() const override { return upper_; }
   double evaluate(const double* x, double* objectives) const override {
     const TrajectoryEvaluation e = evaluator_.evaluate(x);
     objectives[0] = e.time;
@@ -34,6 +37,7 @@ class TrajectoryProblem final : public MultiObjectiveProblem {
 
  private:
   const TrajectoryEvaluator& evaluator_;
+  std::vector<double> lower_, upper_;
 };
 
 void validateSettings(const PlannerSettings& s) {
@@ -49,6 +53,11 @@ void validateSettings(const PlannerSettings& s) {
   require(s.threads >= 1, "planner.threads", s.threads, "must be at least 1");
   require(s.dense_samples >= 1000, "planner.dense_samples", s.dense_samples, "must be at least 1000");
   require(s.rrt_attempts >= 1, "planner.rrt_attempts", s.rrt_attempts, "must be at least 1");
+  require(s.stall_generations >= 0, "planner.stall_generations", s.stall_generations, "must be >= 0");
+  require(s.stall_tolerance >= 0 && std::isfinite(s.stall_tolerance), "planner.stall_tolerance", s.stall_tolerance,
+          "must be >= 0");
+  require(std::isfinite(s.start_tangent_length), "planner.start_tangent_length", s.start_tangent_length,
+          "must be finite");
   static const char* optimizers[] = {"nsga2", "pagmo-nsga2", "pagmo-moead", "pagmo-nspso", "pagmo-maco"};
   require(std::find(std::begin(optimizers), std::end(optimizers), s.optimizer) != std::end(optimizers),
           "planner.optimizer", "'" + s.optimizer + "'",
@@ -109,6 +118,32 @@ std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& ev
   return population;
 }
 
+std::vector<ControlPoint> resamplePath(const std::vector<ControlPoint>& path, int count) {
+  require(!path.empty(), "warm_start path", "empty", "needs at least one point");
+  require(count >= 2, "resample count", count, "must be at least 2");
+  for (const auto& p : path) {
+    for (int a = 0; a < 3; ++a) requireFinite(p.position[a], "warm_start path position");
+    requireFinite(p.speed, "warm_start path speed");
+  }
+  std::vector<double> s(path.size(), 0.0);  // arc length at each point
+  for (std::size_t k = 1; k < path.size(); ++k) s[k] = s[k - 1] + (path[k].position - path[k - 1].position).norm();
+  std::vector<ControlPoint> out(count);
+  std::size_t k = 0;
+  for (int j = 0; j < count; ++j) {
+    const double target = s.back() * j / (count - 1);
+    while (k + 2 < path.size() && s[k + 1] < target) ++k;
+    if (path.size() == 1) {
+      out[j] = {path[0].position, path[0].speed, 1.0};
+      continue;
+    }
+    const double span = s[k + 1] - s[k];
+    const double f = span > 0 ? std::clamp((target - s[k]) / span, 0.0, 1.0) : 0.0;
+    out[j] = {path[k].position + f * (path[k + 1].position - path[k].position),
+              path[k].speed + f * (path[k + 1].speed - path[k].speed), 1.0};
+  }
+  return out;
+}
+
 Selection selectTrajectory(const std::vector<PlannedTrajectory>& pareto, const MissionRisks& risks,
                            const VotingCoefficients& base) {
   Selection s;
@@ -159,13 +194,36 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   require(def.interior_points > settings.degree - 2, "planner.node_spacing", settings.node_spacing,
           "gives too few control points for degree " + std::to_string(settings.degree));
   const TrajectoryEvaluator evaluator(def);
-  const TrajectoryProblem mop(evaluator);
+  const auto& layout = evaluator.layout();
+  std::vector<double> lower = evaluator.lowerBounds(), upper = evaluator.upperBounds();
+  if (problem.start_direction.squaredNorm() > 0) {
+    // A pinned start tangent (replanning): P_1 on the ray from the start along the current velocity.
+    for (int a = 0; a < 3; ++a) requireFinite(problem.start_direction[a], "start_direction");
+    const double length = settings.start_tangent_length > 0 ? settings.start_tangent_length : 0.5 * settings.node_spacing;
+    const Vec3 p1 = problem.start.position + length * problem.start_direction.normalized();
+    const std::size_t b = layout.interiorIndex(1);
+    for (int a = 0; a < 3; ++a) lower[b + a] = upper[b + a] = std::clamp(p1[a], lower[b + a], upper[b + a]);
+  }
+  const TrajectoryProblem mop(evaluator, lower, upper);
+  auto clip = [&](std::vector<double>& z) {
+    for (std::size_t k = 0; k < z.size(); ++k) z[k] = std::clamp(z[k], lower[k], upper[k]);
+  };
   // The first individual must be feasible when possible: try the rope at decreasing speeds.
   std::vector<std::vector<double>> initial;
   for (double fraction : {0.5, 0.25, 0.1}) {
     const double speed = std::max(problem.limits.min_speed, fraction * problem.limits.max_speed);
     initial = initialPopulation(evaluator, nodes, settings, speed);
+    for (auto& z : initial) clip(z);
     if (evaluator.evaluate(initial.front()).feasible()) break;
+  }
+  // Warm start: the guide paths replace the last Gaussian individuals.
+  const std::size_t warm = std::min(settings.warm_start.size(), initial.size() - 1);
+  for (std::size_t k = 0; k < warm; ++k) {
+    std::vector<ControlPoint> points = resamplePath(settings.warm_start[k], layout.controlPointCount());
+    for (auto& p : points) p.speed = std::clamp(p.speed, problem.limits.min_speed, problem.limits.max_speed);
+    std::vector<double> z = layout.encode(points);
+    clip(z);
+    initial[initial.size() - 1 - k] = std::move(z);
   }
 
   // 3. Optimisation.
@@ -186,9 +244,31 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
     ns.constraint_handling = settings.constraint_handling;
     ns.time_limit_s = remaining;
     Nsga2Observer watch;
-    if (observer) {
-      ns.observer_every = std::max(1, settings.generations / 20);
+    const int report_every = std::max(1, settings.generations / 20);
+    const int stall_every = settings.stall_generations;
+    std::array<double, 3> stall_best{};
+    bool stall_started = false;
+    if (observer || stall_every > 0) {
+      ns.observer_every = !observer ? stall_every : stall_every > 0 ? std::gcd(report_every, stall_every) : report_every;
       watch = [&](int generation, const std::vector<Individual>& population) {
+        bool go_on = true;
+        if (stall_every > 0 && generation % stall_every == 0) {
+          // Early stop when no objective's best feasible value improved by more than the tolerance.
+          std::array<double, 3> best;
+          best.fill(std::numeric_limits<double>::infinity());
+          for (const auto& ind : population)
+            if (ind.feasible())
+              for (int m = 0; m < 3; ++m) best[m] = std::min(best[m], ind.objectives[m]);
+          if (std::isfinite(best[0])) {
+            bool improved = !stall_started;
+            for (int m = 0; m < 3 && !improved; ++m)
+              improved = best[m] < stall_best[m] - settings.stall_tolerance * std::abs(stall_best[m]);
+            stall_best = best;
+            stall_started = true;
+            go_on = improved;
+          }
+        }
+        if (!observer || (generation % report_every != 0 && generation != settings.generations && go_on)) return go_on;
         PlanProgress p;
         p.generation = generation;
         p.generations = settings.generations;
@@ -203,7 +283,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
         if (p.feasible == 0) p.best_time = p.best_safety = p.best_energy = 0;
         p.elapsed_s = msSince(t_start) / 1000.0;
         observer(p);
-        return true;
+        return go_on;
       };
     }
     run = runNsga2(mop, initial, ns, watch);

@@ -75,6 +75,8 @@ struct RiskEstimatorSettings {
 /// gps_satellites, hdop, battery_soc, energy_ratio) by a ramp from `zero_at` to `one_at`; throws
 /// InvalidInput on an unknown name. Used by the CLI option `--mapping name=zero_at:one_at`.
 void setRiskRamp(RiskEstimatorSettings& settings, const std::string& name, double zero_at, double one_at);
+/// The same from "name=zero_at:one_at" (e.g. "wind_speed=4:12"); throws InvalidInput naming the bad text.
+void setRiskRamp(RiskEstimatorSettings& settings, const std::string& spec);
 
 /// The four risks of one sample. `energy_needed_J` < 0 means unknown: BR then comes from the state of charge
 /// alone. Throws InvalidInput naming the field if a sample value is not finite.

@@ -23,6 +23,11 @@ struct PlanningProblem {
   VehicleLimits limits;
   EnergyModel energy;
   ObjectiveSettings objectives;
+  /// Beyond the paper, for replanning in flight (docs/mission.md): the direction of the velocity at the start.
+  /// Zero (the default): free. Otherwise the first interior control point is fixed at
+  /// start + PlannerSettings::start_tangent_length * direction / |direction| (clipped to the bounds), so that
+  /// every trajectory leaves the start along it (a clamped NURBS is tangent to P_1 - P_0 at u = 0).
+  Vec3 start_direction = Vec3::Zero();
 };
 
 /// Hyperparameters (paper Table I and Sec. V defaults).
@@ -46,6 +51,19 @@ struct PlannerSettings {
   int threads = 1;
   int dense_samples = 2000;
   std::uint64_t seed = 1;
+
+  // Beyond the paper, for replanning in flight (docs/mission.md); the defaults leave a plan as above.
+  /// Warm start: guide paths (points with speeds, from near the start to near the goal). Each is resampled at
+  /// equal arc length to the control-point count (ends replaced by start and goal, interior weights 1), and
+  /// the resamplings replace the last members of the initial population (at most N_pop - 1 of them; the
+  /// RRT-Rope individual stays first).
+  std::vector<std::vector<ControlPoint>> warm_start;
+  /// Early stop: every `stall_generations` generations, stop if no objective's best feasible value improved
+  /// by more than `stall_tolerance` (relative) since the previous check. 0 = never.
+  int stall_generations = 0;
+  double stall_tolerance = 1e-3;
+  /// |P_1 - P_0| (m) when PlanningProblem::start_direction is set; <= 0: node_spacing / 2.
+  double start_tangent_length = 0.0;
 };
 
 enum class PlanStatus {
@@ -99,6 +117,10 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
 /// (σ = position_sigma) and speeds (σ = speed_sigma), weights 1, clipped to the bounds.
 std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& evaluator, const std::vector<Vec3>& nodes,
                                                    const PlannerSettings& settings, double initial_speed);
+
+/// A guide path resampled at `count` >= 2 points of equal arc length (ends included), speeds interpolated
+/// linearly along it, weights 1. Throws InvalidInput on an empty path.
+std::vector<ControlPoint> resamplePath(const std::vector<ControlPoint>& path, int count);
 
 /// The vote over a front (eq. voting_equation with eq. coefficient_adjustment_functions).
 struct Selection {

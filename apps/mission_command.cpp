@@ -1,0 +1,188 @@
+// `arena mission SCENARIO.yaml --telemetry TELEMETRY.csv [--out DIR]`: a simulated mission that adapts in
+// flight (docs/mission.md). Writes DIR/mission.json, DIR/flown.csv, DIR/result.json (the first plan with the
+// mission attached) and DIR/report.html.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "arena/core/error.hpp"
+#include "arena/io/mission_io.hpp"
+#include "arena/io/report.hpp"
+#include "arena/io/result_io.hpp"
+#include "arena/io/scenario_io.hpp"
+#include "arena/io/telemetry_io.hpp"
+#include "arena/mission/mission.hpp"
+#include "command_registry.hpp"
+
+namespace {
+
+using namespace arena;
+namespace fs = std::filesystem;
+
+struct MissionOptions {
+  std::string scenario, telemetry;
+  std::string out = "out-mission";
+  long long seed = -1;
+  int generations = 0;
+  std::vector<std::string> mappings;
+  std::string base;
+  MissionSettings settings;
+  bool cold = false;
+  bool no_report = false;
+  bool quiet = false;
+};
+
+// "time=0.3,safety=0.45,energy=0.25": coefficients not named keep their value in `base`.
+VotingCoefficients parseBase(const std::string& text, VotingCoefficients base) {
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto eq = item.find('=');
+    require(eq != std::string::npos, "--base entry", "'" + item + "'", "expected name=value, e.g. safety=0.5");
+    const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = std::string::npos;
+    }
+    require(used == value.size() && !value.empty(), "--base entry", "'" + item + "'", "the value is not a number");
+    if (name == "time") base.time = v;
+    else if (name == "safety") base.safety = v;
+    else if (name == "energy") base.energy = v;
+    else throw InvalidInput("--base entry '" + item + "': unknown coefficient (expected time, safety or energy)");
+  }
+  coefficientsFromRisks(MissionRisks{}, base);  // validates
+  return base;
+}
+
+int runMission(MissionOptions o) {
+  Scenario scenario = loadScenario(o.scenario);
+  if (o.seed >= 0) scenario.planner.seed = static_cast<std::uint64_t>(o.seed);
+  if (o.generations > 0) scenario.planner.generations = o.generations;
+  MissionSettings settings = o.settings;
+  for (const auto& m : o.mappings) setRiskRamp(settings.risks, m);
+  settings.warm_start = !o.cold;
+  settings.base_coefficients = o.base.empty() ? scenario.base_coefficients : parseBase(o.base, scenario.base_coefficients);
+  const std::vector<TelemetrySample> telemetry = readTelemetry(o.telemetry);
+
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec) throw InvalidInput("--out = " + o.out + ": cannot create the folder (" + ec.message() + ")");
+  for (const char* name : {"mission.json", "flown.csv", "result.json", "report.html"}) fs::remove(fs::path(o.out) / name, ec);
+
+  if (!o.quiet) std::cerr << "arena: loading " << scenario.map_file << " and building the distance field\n";
+  const LoadedEnvironment loaded = buildEnvironment(scenario);
+  const PlanningProblem problem = planningProblem(scenario, loaded.environment);
+  if (!o.quiet) std::cerr << "arena: flying " << o.telemetry << '\n';
+  MissionResult mission;
+  try {
+    mission = flyMission(problem, scenario.planner, telemetry, settings);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(scenario.file + ": " + e.what());
+  }
+
+  PlanRecord first;
+  first.scenario = &scenario;
+  first.result = &mission.first_plan;
+  first.map_file = fs::absolute(scenario.map_file).lexically_normal().string();
+  first.map_resolution = loaded.map.resolution;
+  first.occupied_voxels = loaded.map.occupied.size();
+  first.bounds = loaded.environment->bounds();
+  first.map_load_ms = loaded.map_load_ms;
+  first.distance_field_ms = loaded.distance_field_ms;
+  first.selection = mission.first_selection;
+  MissionRecord record;
+  record.scenario = &scenario;
+  record.mission = &mission;
+  record.settings = &settings;
+  record.telemetry_file = fs::absolute(o.telemetry).lexically_normal().string();
+  record.trajectory_samples = scenario.planner.samples;
+
+  const fs::path out(o.out);
+  writeFileAtomically((out / "mission.json").string(), missionJson(record));
+  const std::string result_path = (out / "result.json").string();
+  writeFileAtomically(result_path, resultWithMissionJson(first, record));
+  if (!mission.flown.empty()) writeFileAtomically((out / "flown.csv").string(), flownPathCsv(mission));
+  std::string report_note;
+  if (!o.no_report && !mission.flown.empty()) {
+    try {
+      writeReport(result_path, (out / "report.html").string());
+      report_note = ", report.html";
+    } catch (const InvalidInput& e) {
+      std::cerr << "arena: warning: no report: " << e.what() << '\n';
+    }
+  }
+
+  const MissionSummary& s = mission.summary;
+  if (mission.flown.empty()) {
+    std::printf("%s: the first plan found no trajectory: %s (%s)\n", (out / "mission.json").c_str(),
+                toString(mission.first_plan.status), mission.first_plan.reason.c_str());
+    return 3;
+  }
+  std::printf("%s: %s after %.1f s, %.1f m, %.0f J flown; %d replans (%d adopted), median replan %.1f ms\n",
+              (out / "mission.json").c_str(), s.arrived ? "arrived" : "not arrived", s.duration_s, s.length_m,
+              s.energy_J, s.replans, s.adopted, s.median_replan_ms);
+  std::printf("  %-6s %-22s %-27s %-23s %8s %8s %8s %8s\n", "t (s)", "trigger", "risks W/C/L/B",
+              "k time/safety/energy", "dur (s)", "E (kJ)", "clear(m)", "plan ms");
+  for (const auto& r : mission.replans) {
+    char risks[64], coefficients[64];
+    std::snprintf(risks, sizeof risks, "%.2f/%.2f/%.2f/%.2f", r.risks.wind, r.risks.communication,
+                  r.risks.localization, r.risks.battery);
+    std::snprintf(coefficients, sizeof coefficients, "%.2f/%.2f/%.2f", r.coefficients.time, r.coefficients.safety,
+                  r.coefficients.energy);
+    if (r.chosen)
+      std::printf("  %6.1f %-22s %-27s %-23s %8.1f %8.1f %8.2f %8.1f\n", r.t, r.trigger.c_str(), risks, coefficients,
+                  r.chosen->metrics.duration_s, r.chosen->metrics.energy_J / 1000, r.chosen->metrics.mean_clearance_m,
+                  r.timing.total_ms);
+    else
+      std::printf("  %6.1f %-22s %-27s not adopted: %s (%s)\n", r.t, r.trigger.c_str(), risks, toString(r.status),
+                  r.reason.c_str());
+  }
+  std::printf("  flown path: largest step %.3f m (%.2f of v_max x step), largest turn between steps %.1f deg\n",
+              s.max_step_m, s.max_step_ratio, s.max_direction_change_deg);
+  std::printf("  wrote %s, result.json, flown.csv%s\n", (out / "mission.json").c_str(), report_note.c_str());
+  return s.arrived ? 0 : 3;
+}
+
+const arena::cli::RegisterCommand mission_command("mission", [](CLI::App& app) {
+  auto o = std::make_shared<MissionOptions>();
+  auto* cmd = app.add_subcommand("mission", "Fly a simulated mission that replans in flight from telemetry risks");
+  cmd->add_option("scenario", o->scenario, "Scenario file (YAML, docs/scenario-schema.md)")->required();
+  cmd->add_option("--telemetry", o->telemetry, "Telemetry CSV (columns in docs/mission.md)")->required();
+  cmd->add_option("--out,-o", o->out, "Output folder (mission.json, flown.csv, result.json, report.html)")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Seed (overrides the scenario's)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--generations", o->generations, "N_gen of the first plan (overrides the scenario's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--replan-generations", o->settings.replan_generations, "N_gen of a replan")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--stall-generations", o->settings.stall_generations,
+                  "Stop a replan when the front's extremes did not improve over this many generations (0 = never)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--replan-period", o->settings.replan_period_s, "Replan every so many seconds (0 = only on risk changes)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--risk-threshold", o->settings.risk_threshold, "Replan when a risk moved by more than this")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--control-step", o->settings.control_step_s, "Simulated control step, s")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--min-remaining", o->settings.min_remaining_m, "No replan closer than this to the goal, m")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--base", o->base, "Base coefficients of the vote, e.g. time=0.3,safety=0.45,energy=0.25 "
+                                     "(default: the scenario's)");
+  cmd->add_option("--mapping", o->mappings, "Replace a risk mapping by a ramp, name=zero_at:one_at; repeatable");
+  cmd->add_flag("--cold", o->cold, "Replans without the warm start (RRT-Rope and the Gaussian filter only)");
+  cmd->add_flag("--no-report", o->no_report, "Do not write report.html");
+  cmd->add_flag("--quiet,-q", o->quiet, "No progress on stderr");
+  cmd->callback([o] {
+    const int code = runMission(*o);
+    if (code != 0) throw arena::cli::CommandFailure{code, ""};
+  });
+});
+
+}  // namespace
