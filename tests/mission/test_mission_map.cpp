@@ -1,0 +1,156 @@
+// The simulated mission on the real-map example (examples/powerline.yaml, map_test_3) with the example
+// telemetry (examples/telemetry): the flown path is continuous in position, speed and direction, every
+// flown trajectory passes the dense check, and the vote follows the risks (rising wind: more clearance than
+// the calm vote on the same front; draining battery: shorter and cheaper). Reduced budgets (first plan 300
+// generations, replans <= 150 with the early stop) keep it fast.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "arena/io/scenario_io.hpp"
+#include "arena/io/telemetry_io.hpp"
+#include "arena/mission/mission.hpp"
+
+using namespace arena;
+
+namespace {
+
+struct Example {
+  Scenario scenario;
+  LoadedEnvironment loaded;
+  PlanningProblem problem;
+};
+
+const Example& example() {
+  static const std::unique_ptr<Example> e = [] {
+    auto x = std::make_unique<Example>();
+    x->scenario = loadScenario(std::string(ARENA_SOURCE_DIR) + "/examples/powerline.yaml");
+    x->scenario.planner.generations = 300;
+    x->loaded = buildEnvironment(x->scenario);
+    x->problem = planningProblem(x->scenario, x->loaded.environment);
+    return x;
+  }();
+  return *e;
+}
+
+MissionResult fly(const std::string& telemetry, const VotingCoefficients& base) {
+  const Example& e = example();
+  MissionSettings s;
+  s.replan_generations = 150;
+  s.base_coefficients = base;
+  return flyMission(e.problem, e.scenario.planner,
+                    readTelemetry(std::string(ARENA_SOURCE_DIR) + "/examples/telemetry/" + telemetry), s);
+}
+
+double angleDeg(const Vec3& a, const Vec3& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+}
+
+}  // namespace
+
+TEST(MissionOnMap, CalmFlightIsContinuousAndEveryFlownTrajectoryPassesTheDenseCheck) {
+  const Example& e = example();
+  const MissionSettings settings;
+  const MissionResult m = fly("calm.csv", e.scenario.base_coefficients);
+  ASSERT_TRUE(m.summary.arrived);
+  ASSERT_GE(m.replans.size(), 3u);  // the 10 s period over a ~37 s flight
+  EXPECT_LT((m.flown.front().position - e.problem.start.position).norm(), 1e-9);
+  EXPECT_LT((m.flown.back().position - e.problem.goal.position).norm(), 1e-6);
+  const double dt = settings.control_step_s;
+  // No jump: consecutive states at most the distance flown in one control step at v_max apart.
+  for (std::size_t k = 1; k < m.flown.size(); ++k) {
+    const double step = (m.flown[k].position - m.flown[k - 1].position).norm();
+    ASSERT_LE(step, e.problem.limits.max_speed * (m.flown[k].t - m.flown[k - 1].t) * (1 + 1e-9)) << "t " << m.flown[k].t;
+    ASSERT_TRUE(e.loaded.environment->pointFree(m.flown[k].position)) << "t " << m.flown[k].t;
+  }
+  int adopted = 0;
+  for (std::size_t i = 0; i < m.replans.size(); ++i) {
+    const MissionReplan& r = m.replans[i];
+    SCOPED_TRACE("replan at t = " + std::to_string(r.t));
+    ASSERT_TRUE(r.adopted) << r.reason;
+    ++adopted;
+    // Every flown trajectory passes the dense collision check (re-run here, independently of the planner).
+    const TrajectoryMetrics check = denseCheck(r.chosen->trajectory, *e.loaded.environment, e.problem.energy,
+                                               e.problem.limits, 2000);
+    EXPECT_TRUE(check.collision_free);
+    EXPECT_TRUE(check.within_bounds);
+    EXPECT_LE(check.max_speed_mps, e.problem.limits.max_speed * (1 + 1e-9));
+    if (i == 0) continue;
+    EXPECT_GT(r.warm_designs, 0);
+    // The new plan starts where the vehicle is, with its speed and its direction.
+    const TrajectorySample s0 = r.chosen->trajectory.state(0.0);
+    const auto before = std::find_if(m.flown.begin(), m.flown.end(), [&](const FlownState& f) { return f.t >= r.t - 1e-9; });
+    ASSERT_NE(before, m.flown.end());
+    EXPECT_LT((s0.position - before->position).norm(), 1e-9);
+    EXPECT_NEAR(s0.speed, before->speed, 1e-9);
+    ASSERT_GT(before->speed, 0.5);
+    EXPECT_LT(angleDeg(s0.velocity, before->velocity), 1e-6);
+    // And the step across the switch is an ordinary step.
+    const auto after = before + 1;
+    ASSERT_NE(after, m.flown.end());
+    EXPECT_EQ(after->plan, static_cast<int>(i));
+    EXPECT_LE((after->position - before->position).norm(), e.problem.limits.max_speed * dt * (1 + 1e-9));
+    EXPECT_LT(angleDeg(after->velocity, before->velocity), 10.0);
+  }
+  EXPECT_EQ(adopted, static_cast<int>(m.replans.size()));
+  EXPECT_LE(m.summary.max_step_ratio, 1.0 + 1e-9);
+}
+
+// On these fronts time and energy ranks coincide and the safety ranks are their reverse (docs/mission.md), so
+// the vote picks an end of the front; base coefficients near the tipping point show both directions.
+TEST(MissionOnMap, RisingWindChoosesMoreClearanceThanTheCalmVote) {
+  const MissionResult m = fly("wind_rising.csv", {0.30, 0.45, 0.25});
+  ASSERT_TRUE(m.summary.arrived);
+  int windy = 0;
+  double chosen_sum = 0, calm_sum = 0;
+  for (const MissionReplan& r : m.replans) {
+    if (!r.adopted) continue;
+    SCOPED_TRACE("replan at t = " + std::to_string(r.t));
+    // With k_S0 = 0.45, k_T0 = 0.30, k_E0 = 0.25 the safest end wins once WR > 0.4 (k_S > k_T + k_E).
+    if (r.risks.wind > 0.45) {
+      ++windy;
+      EXPECT_GT(r.chosen->metrics.mean_clearance_m, r.calm_choice.mean_clearance_m);
+      EXPECT_GT(r.coefficients.safety, r.coefficients.time + r.coefficients.energy);
+      chosen_sum += r.chosen->metrics.mean_clearance_m;
+      calm_sum += r.calm_choice.mean_clearance_m;
+    }
+  }
+  EXPECT_GE(windy, 3);
+  EXPECT_GT(chosen_sum / windy, calm_sum / windy);
+}
+
+TEST(MissionOnMap, DrainingBatteryChoosesShorterAndCheaperTrajectories) {
+  const MissionResult m = fly("battery_draining.csv", {0.25, 0.55, 0.20});
+  ASSERT_TRUE(m.summary.arrived);
+  int drained = 0;
+  for (const MissionReplan& r : m.replans) {
+    if (!r.adopted) continue;
+    SCOPED_TRACE("replan at t = " + std::to_string(r.t));
+    // With k_S0 = 0.55, k_T0 = 0.25, k_E0 = 0.20 the calm vote picks the safest end; the fastest end wins once
+    // BR > 0.1 / 0.8875 = 0.113.
+    if (r.risks.battery > 0.15) {
+      ++drained;
+      EXPECT_LT(r.chosen->metrics.duration_s, r.calm_choice.duration_s);
+      EXPECT_LT(r.chosen->metrics.energy_J, r.calm_choice.energy_J);
+    }
+  }
+  EXPECT_GE(drained, 3);
+  // The battery risk rises along the flight (the telemetry drains at 12 kW against ~3.3 kW planned).
+  EXPECT_GT(m.flown.back().risks.battery, 0.9);
+  EXPECT_LT(m.flown.front().risks.battery, 0.05);
+}
+
+TEST(MissionOnMap, GpsDegradationRaisesTheLocalizationRiskAndTheSafetyCoefficient) {
+  const MissionResult m = fly("gps_degradation.csv", {1.0 / 3, 1.0 / 3, 1.0 / 3});
+  ASSERT_TRUE(m.summary.arrived);
+  ASSERT_GE(m.replans.size(), 4u);
+  double previous = -1;
+  for (const MissionReplan& r : m.replans) {
+    EXPECT_GE(r.risks.localization, previous);  // the telemetry only degrades
+    previous = r.risks.localization;
+  }
+  EXPECT_GT(m.replans.back().risks.localization, 0.8);
+  EXPECT_GT(m.replans.back().coefficients.safety, m.replans.front().coefficients.safety);
+}
