@@ -87,8 +87,13 @@ int runMission(MissionOptions o) {
     throw InvalidInput(scenario.file + ": " + e.what());
   }
 
+  // The first plan's record carries the risks and base coefficients its vote used, so that the report's live
+  // vote reproduces the selection.
+  Scenario voted = scenario;
+  if (!mission.replans.empty()) voted.risks = mission.replans.front().risks;
+  voted.base_coefficients = settings.base_coefficients;
   PlanRecord first;
-  first.scenario = &scenario;
+  first.scenario = &voted;
   first.result = &mission.first_plan;
   first.map_file = fs::absolute(scenario.map_file).lexically_normal().string();
   first.map_resolution = loaded.map.resolution;

@@ -59,6 +59,7 @@ class Report {
       $('front-panel').append(html('p', { class: 'empty' }, `No trajectory: ${r0(this.result)}`));
     }
     this.table();
+    this.missionPanel();
     this.refresh();
     document.body.dataset.ready = 'true';
   }
@@ -207,6 +208,7 @@ class Report {
       ['voxels', 'occupied voxels'], ['zones', 'zones'], ['endpoints', 'start / goal'], ['front', 'Pareto trajectories'],
       ['selected', 'selected (thick)'], ['seed', 'seed path'], ['bounds', 'bounds'],
     ];
+    if (this.result.mission) layers.push(['mission', 'flown path and replans']);
     const box = $('layers');
     for (const [name, label] of layers) {
       const input = html('input', { type: 'checkbox', name: `layer-${name}` });
@@ -344,6 +346,40 @@ class Report {
       body.append(tr);
       return { tr, score: tds[4] };
     });
+  }
+
+  /** The replans of a simulated mission (result.mission, docs/mission.md), when present. */
+  missionPanel() {
+    const mission = this.result.mission;
+    if (!mission) return;
+    const section = html('section', { id: 'mission-panel', class: 'panel', style: 'grid-column: 1 / -1' });
+    const s = mission.summary;
+    section.append(html('h2', {}, 'Simulated mission'),
+      html('p', {}, `${s.arrived ? 'Arrived' : 'Not arrived'} after ${fmt(s.duration_s, 1)} s: ${fmt(s.length_m, 1)} m, ` +
+        `${fmtEnergy(s.energy_J)} flown; ${s.replans} replans (${s.adopted} adopted), median replan ${fmt(s.median_replan_ms, 1)} ms; ` +
+        `largest step ${fmt(s.max_step_m, 3)} m, largest turn between steps ${fmt(s.max_direction_change_deg, 1)}°. ` +
+        `Telemetry: ${mission.telemetry}. In the 3D view: the flown path (orange), each replan's choice (yellow).`));
+    const t = html('table', { id: 'replans' });
+    const head = html('tr');
+    for (const c of ['t (s)', 'trigger', 'risks W/C/L/B', 'k T/S/E', 'status', 'front', 'chosen', 'duration (s)', 'energy (kJ)', 'mean clear. (m)', 'planning (ms)', 'generations', 'warm'])
+      head.append(html('th', {}, c));
+    t.append(html('thead'));
+    t.tHead.append(head);
+    const body = html('tbody');
+    for (const r of mission.replans) {
+      const k = r.coefficients;
+      const m = r.chosen ? r.chosen.metrics : {};
+      const cells = [fmt(r.t, 1), r.trigger, ['wind', 'communication', 'localization', 'battery'].map((n) => fmt(r.risks[n])).join('/'),
+        r.adopted ? `${fmt(k.time)}/${fmt(k.safety)}/${fmt(k.energy)}` : '–', r.adopted ? r.status : `${r.status}: ${r.reason}`,
+        String(r.front_size), r.adopted ? String(r.selected) : '–', fmt(m.duration_s, 1), fmt(m.energy_J / 1000, 1),
+        fmt(m.mean_clearance_m), fmt(r.planning_ms, 1), String(r.generations_run), r.warm ? String(r.warm_designs) : 'no'];
+      const tr = html('tr');
+      tr.append(...cells.map((c) => html('td', {}, c)));
+      body.append(tr);
+    }
+    t.append(body);
+    section.append(t);
+    document.querySelector('main').append(section);
   }
 
   updateTable() {

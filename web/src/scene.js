@@ -86,6 +86,7 @@ export class ReportScene {
     this.layers.seed = this.buildSeedPath();
     this.layers.front = this.buildFront();
     this.layers.selected = new THREE.Group();
+    this.layers.mission = this.buildMission();
     for (const layer of Object.values(this.layers)) this.scene.add(layer);
     this.marker = new THREE.Mesh(new THREE.SphereGeometry(this.tubeRadius() * 2.2, 16, 12), new THREE.MeshBasicMaterial({ color: 0xffffff }));
     this.marker.visible = false;
@@ -198,6 +199,34 @@ export class ReportScene {
       new THREE.LineDashedMaterial({ color: 0xc8d0e0, dashSize: this.diagonal * 0.01, gapSize: this.diagonal * 0.006 }));
     line.computeLineDistances();
     group.add(line);
+    return group;
+  }
+
+  /**
+   * A simulated mission (result.mission, `arena mission`, docs/mission.md), when present: the flown path as an
+   * orange tube, each adopted replan's chosen trajectory as a thin yellow line from a small sphere where it
+   * started.
+   */
+  buildMission() {
+    const group = new THREE.Group();
+    const mission = this.model.result.mission;
+    if (!mission || !mission.flown || mission.flown.rows.length < 2) return group;
+    const cols = mission.flown.columns;
+    const [ix, iy, iz] = ['x', 'y', 'z'].map((c) => cols.indexOf(c));
+    const flown = mission.flown.rows.map((r) => new THREE.Vector3(r[ix], r[iy], r[iz]));
+    group.add(new THREE.Mesh(tube(flown, this.tubeRadius() * 1.4),
+      new THREE.MeshLambertMaterial({ color: 0xff8c1a, emissive: 0xff8c1a, emissiveIntensity: 0.3, transparent: true, opacity: 0.75 })));
+    const dot = new THREE.SphereGeometry(this.tubeRadius() * 1.8, 12, 8);
+    const dotMaterial = new THREE.MeshBasicMaterial({ color: 0xffd166 });
+    for (const replan of mission.replans) {
+      if (!replan.adopted || !replan.chosen) continue;
+      const pts = replan.chosen.samples.map((r) => new THREE.Vector3(r[1], r[2], r[3]));
+      group.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(pts),
+        new THREE.LineBasicMaterial({ color: 0xffd166, transparent: true, opacity: 0.7 })));
+      const m = new THREE.Mesh(dot, dotMaterial);
+      m.position.set(...replan.start.position);
+      group.add(m);
+    }
     return group;
   }
 
