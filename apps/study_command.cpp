@@ -39,6 +39,7 @@ struct StudyOptions {
   std::string risks = "wind,communication,localization,battery";
   long long seed = -1;
   std::string budget = "paper";
+  std::string objectives = "time,safety,energy";
   int generations = 0, population = 0;
   double node_spacing = 0;
   int threads = 0;
@@ -151,7 +152,12 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
 
   std::vector<StudyTask> tasks;
   switch (kind) {
-    case StudyKind::benchmark: tasks = benchmarkTasks(o.runs > 0 ? o.runs : 3, study_seed); break;
+    case StudyKind::benchmark: {
+      std::vector<Objective> objectives;
+      for (const auto& name : splitList(o.objectives)) objectives.push_back(parseObjective(name, "--objectives"));
+      tasks = benchmarkTasks(o.runs > 0 ? o.runs : 3, study_seed, objectives);
+      break;
+    }
     case StudyKind::sensitivity: tasks = sensitivityTasks(o.runs > 0 ? o.runs : 3, o.step, study_seed); break;
     case StudyKind::risks: tasks = riskTasks(o.runs > 0 ? o.runs : 1, o.step, splitList(o.risks), study_seed); break;
   }
@@ -320,6 +326,7 @@ const arena::cli::RegisterCommand study_command("study", [](CLI::App& app) {
   auto* b = study->add_subcommand("benchmark", "Single-objective benchmarks: each objective alone, best of R runs");
   addCommon(b, *bench, false);
   b->add_option("--runs", bench->runs, "R, runs per objective (default 3; the paper 1000)")->check(CLI::PositiveNumber);
+  b->add_option("--objectives", bench->objectives, "Objectives to benchmark (default time,safety,energy)");
   b->add_option("--budget", bench->budget, "paper (δ_rope 2 m, N_gen 2500, N_pop 200) or scenario (the scenario's planner)");
   b->callback([bench] { runStudy(StudyKind::benchmark, *bench); });
 

@@ -73,7 +73,7 @@ bool passesDenseCheck(const TrajectoryMetrics& m, const VehicleLimits& limits) {
 }
 
 BenchmarkResult runSingleObjective(const PlanningProblem& problem, const PlannerSettings& settings,
-                                   Objective objective) {
+                                   Objective objective, int incumbent_every) {
   const auto t_start = Clock::now();
   require(problem.environment != nullptr, "environment", "null", "a benchmark needs an environment");
   require(settings.node_spacing > 0 && std::isfinite(settings.node_spacing), "planner.node_spacing",
@@ -140,39 +140,76 @@ BenchmarkResult runSingleObjective(const PlanningProblem& problem, const Planner
   ns.constraint_handling = settings.constraint_handling;
   ns.time_limit_s =
       settings.time_limit > 0 ? std::max(1e-3, settings.time_limit - msSince(t_start) / 1000.0) : 0.0;
-  const Nsga2Result run = runNsga2(sop, initial, ns);
+  // Dense check of candidates; the best passing one is kept.
+  double verify_ms = 0;
+  double last_tried = std::numeric_limits<double>::quiet_NaN();
+  auto tryCandidate = [&](const Individual& ind, int generation) {
+    const double value = ind.objectives[0];
+    if (value == last_tried) return false;  // the same point (or a duplicate) was checked already
+    if (result.best && !(value < objectiveValue(result.best->evaluation, objective))) return false;
+    last_tried = value;
+    const auto t0 = Clock::now();
+    Trajectory trajectory = evaluator.trajectory(ind.x.data());
+    TrajectoryMetrics metrics = denseCheck(trajectory, env, problem.energy, problem.limits, settings.dense_samples);
+    bool ok = passesDenseCheck(metrics, problem.limits);
+    if (!ok) {
+      auto& why = result.rejections;
+      why.collision += !metrics.collision_free;
+      why.bounds += !metrics.within_bounds;
+      why.speed += metrics.max_speed_mps > problem.limits.max_speed * (1 + 1e-9);
+      if (metrics.max_accel_mps2 > problem.limits.max_acceleration * 1.01) {
+        ++why.acceleration;
+        why.worst_acceleration = std::max(why.worst_acceleration, metrics.max_accel_mps2);
+      }
+      ++result.rejected_by_dense_check;
+    } else {
+      result.best = PlannedTrajectory{ind.x, std::move(trajectory), evaluator.evaluate(ind.x), metrics};
+      result.best_generation = generation;
+    }
+    verify_ms += msSince(t0);
+    return ok;
+  };
+  auto bestFeasible = [](const std::vector<Individual>& population) -> const Individual* {
+    const Individual* best = nullptr;
+    for (const auto& ind : population)
+      if (ind.feasible() && (!best || ind.objectives[0] < best->objectives[0])) best = &ind;
+    return best;
+  };
+  Nsga2Observer incumbents;
+  if (incumbent_every > 0) {
+    ns.observer_every = incumbent_every;
+    incumbents = [&](int generation, const std::vector<Individual>& population) {
+      if (const Individual* best = bestFeasible(population)) tryCandidate(*best, generation);
+      return true;
+    };
+  }
+  const Nsga2Result run = runNsga2(sop, initial, ns, incumbents);
   result.generations_run = run.generations_run;
   result.evaluations = run.evaluations;
-  result.timing.optimisation_ms = msSince(t_opt);
+  result.timing.optimisation_ms = msSince(t_opt) - verify_ms;
 
-  // The best feasible member that passes the dense check (members tried in the order of the objective).
-  const auto t_verify = Clock::now();
+  // The final population, best first, until one passes (or none can beat the incumbent).
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < run.population.size(); ++i)
     if (run.population[i].feasible()) order.push_back(i);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return run.population[a].objectives[0] < run.population[b].objectives[0];
   });
-  double last_tried = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t i : order) {
-    const Individual& ind = run.population[i];
-    if (ind.objectives[0] == last_tried) continue;  // a duplicate of a rejected member
-    last_tried = ind.objectives[0];
-    Trajectory trajectory = evaluator.trajectory(ind.x.data());
-    TrajectoryMetrics metrics = denseCheck(trajectory, env, problem.energy, problem.limits, settings.dense_samples);
-    if (!passesDenseCheck(metrics, problem.limits)) {
-      ++result.rejected_by_dense_check;
-      continue;
-    }
-    result.best = PlannedTrajectory{ind.x, std::move(trajectory), evaluator.evaluate(ind.x), metrics};
-    break;
+    if (result.best && !(run.population[i].objectives[0] < objectiveValue(result.best->evaluation, objective))) break;
+    if (tryCandidate(run.population[i], run.generations_run)) break;
   }
-  result.timing.verification_ms = msSince(t_verify);
+  result.timing.verification_ms = verify_ms;
   if (!result.best) {
     result.status = PlanStatus::no_feasible_trajectory;
     result.reason = "no feasible " + std::string(toString(objective)) + " benchmark after " +
                     std::to_string(result.generations_run) + " generations (" +
-                    std::to_string(result.rejected_by_dense_check) + " rejected by the dense check)";
+                    std::to_string(result.rejected_by_dense_check) + " candidates rejected by the dense check: " +
+                    std::to_string(result.rejections.collision) + " collision, " +
+                    std::to_string(result.rejections.acceleration) + " acceleration up to " +
+                    describe(result.rejections.worst_acceleration) + " m/s², " +
+                    std::to_string(result.rejections.speed) + " speed, " + std::to_string(result.rejections.bounds) +
+                    " bounds)";
   } else if (run.deadline_reached) {
     result.status = PlanStatus::time_limit;
     result.reason = "time limit of " + describe(settings.time_limit) + " s reached after " +

@@ -75,10 +75,11 @@ std::uint64_t runSeed(std::uint64_t study_seed, const std::string& key) {
   return z >> 1;  // below 2^63: exact in every JSON reader that keeps integers
 }
 
-std::vector<StudyTask> benchmarkTasks(int runs, std::uint64_t study_seed) {
+std::vector<StudyTask> benchmarkTasks(int runs, std::uint64_t study_seed, const std::vector<Objective>& objectives) {
   requireRuns(runs);
+  require(!objectives.empty(), "objectives", "none", "name at least one objective");
   std::vector<StudyTask> tasks;
-  for (Objective o : {Objective::time, Objective::safety, Objective::energy})
+  for (Objective o : objectives)
     for (int r = 0; r < runs; ++r) {
       StudyTask t;
       t.kind = StudyKind::benchmark;

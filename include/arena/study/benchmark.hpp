@@ -8,8 +8,14 @@
 /// objective; infeasible ones by violation) and crowding only breaks ties between equal ranks, so the engine
 /// is an elitist (μ + μ) genetic algorithm with binary tournaments, SBX and polynomial mutation: the same
 /// operators and parameters as the multi-objective planner, so that a gap to the benchmark measures the cost
-/// of the trade-off, not of a different search. The benchmark value of a run is the best feasible member of
-/// the final population that passes the planner's dense check.
+/// of the trade-off, not of a different search.
+///
+/// The benchmark value of a run is the best trajectory that passes the planner's dense check among the final
+/// population and the incumbents met during the run: every `incumbent_every` generations the best feasible
+/// member, if it improved on the last one tried, is densely checked and kept when it passes. Without this a
+/// single-objective population converges to one point, and when the optimiser's constraint rows miss an
+/// acceleration peak of that point (the dense check's 40 times more rows find it), the whole final
+/// population fails the check and the run returns nothing.
 
 #include <optional>
 #include <string>
@@ -37,14 +43,16 @@ struct BenchmarkResult {
   int control_points = 0;                   ///< of the design (rope nodes)
   int generations_run = 0;
   std::size_t evaluations = 0;
-  int rejected_by_dense_check = 0;          ///< feasible members better than `best` that failed the check
+  int rejected_by_dense_check = 0;          ///< candidates (incumbents and final members) that failed the check
+  PlanResult::Rejections rejections;        ///< why (one candidate may count under several)
+  int best_generation = -1;                 ///< the generation `best` was found in
   PlanTiming timing;
 };
 
 /// One single-objective run (deterministic for settings.seed; settings.threads evaluation threads).
 /// Throws InvalidInput on bad settings or problem, like plan().
 BenchmarkResult runSingleObjective(const PlanningProblem& problem, const PlannerSettings& settings,
-                                   Objective objective);
+                                   Objective objective, int incumbent_every = 10);
 
 /// The planner's dense-check acceptance (the same rule as plan(): certified collision-free, inside the
 /// bounds, speed <= v_max, acceleration <= a_max + 1 %).

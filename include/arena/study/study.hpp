@@ -60,8 +60,10 @@ struct StudyRecord {
 /// splitmix64 of the study seed and the FNV-1a hash of the key.
 std::uint64_t runSeed(std::uint64_t study_seed, const std::string& key);
 
-/// `runs` single-objective runs per objective (R of the paper).
-std::vector<StudyTask> benchmarkTasks(int runs, std::uint64_t study_seed);
+/// `runs` single-objective runs per objective (R of the paper), for the named objectives (default all three).
+std::vector<StudyTask> benchmarkTasks(int runs, std::uint64_t study_seed,
+                                      const std::vector<Objective>& objectives = {Objective::time, Objective::safety,
+                                                                                  Objective::energy});
 /// The simplex k_T + k_S + k_E = 1 with `step` (1/step must be an integer up to 100), `runs` plans per point.
 std::vector<StudyTask> sensitivityTasks(int runs, double step, std::uint64_t study_seed);
 /// Each named risk from 0 to 1 with `step`, the others 0, `runs` plans per level.
