@@ -1,0 +1,93 @@
+// The planner's additions for replanning in flight (include/arena/planner/planner.hpp): guide paths resampled
+// at equal arc length, a start tangent pinned along the current velocity, the warm start and the early stop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "arena/core/error.hpp"
+#include "arena/io/scenario_io.hpp"
+#include "arena/mission/mission.hpp"
+
+using namespace arena;
+
+TEST(ResamplePath, EqualArcLengthWithInterpolatedSpeeds) {
+  // An L of lengths 3 and 1: 5 points every 1 m.
+  const std::vector<ControlPoint> path = {{Vec3(0, 0, 0), 0.0, 1}, {Vec3(3, 0, 0), 1.5, 1}, {Vec3(3, 1, 0), 2.0, 1}};
+  const auto r = resamplePath(path, 5);
+  ASSERT_EQ(r.size(), 5u);
+  const Vec3 expected[] = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {3, 1, 0}};
+  const double speeds[] = {0.0, 0.5, 1.0, 1.5, 2.0};
+  for (int j = 0; j < 5; ++j) {
+    EXPECT_LT((r[j].position - expected[j]).norm(), 1e-12) << j;
+    EXPECT_NEAR(r[j].speed, speeds[j], 1e-12) << j;
+    EXPECT_EQ(r[j].weight, 1.0);
+  }
+  EXPECT_THROW(resamplePath({}, 4), InvalidInput);
+  EXPECT_THROW(resamplePath(path, 1), InvalidInput);
+}
+
+namespace {
+
+struct Example {
+  Scenario scenario;
+  LoadedEnvironment loaded;
+  PlanningProblem problem;
+};
+
+const Example& example() {
+  static const std::unique_ptr<Example> e = [] {
+    auto x = std::make_unique<Example>();
+    x->scenario = loadScenario(std::string(ARENA_SOURCE_DIR) + "/examples/powerline.yaml");
+    x->scenario.planner.generations = 150;
+    x->loaded = buildEnvironment(x->scenario);
+    x->problem = planningProblem(x->scenario, x->loaded.environment);
+    return x;
+  }();
+  return *e;
+}
+
+}  // namespace
+
+TEST(Replan, PinnedStartTangentWarmStartAndEarlyStop) {
+  const Example& e = example();
+  const PlanResult first = plan(e.problem, e.scenario.planner);
+  ASSERT_FALSE(first.pareto.empty()) << first.reason;
+  // A mid-flight state on the fastest trajectory.
+  const Trajectory& flying = first.pareto.front().trajectory;
+  const TrajectorySample state = flying.state(0.3);
+  ASSERT_GT(state.speed, 1.0);
+  PlanningProblem p = e.problem;
+  p.start = {state.position, state.speed};
+  p.start_direction = state.velocity;
+  PlannerSettings s = e.scenario.planner;
+  s.generations = 400;
+  s.stall_generations = 25;
+  s.warm_start = warmStartPaths(first.pareto, 0, p.start, e.scenario.limits.min_speed, 39);
+  ASSERT_EQ(s.warm_start.size(), std::min<std::size_t>(first.pareto.size(), 39));
+  // The shifted front starts at the current state.
+  for (const auto& guide : s.warm_start) EXPECT_LT((guide.front().position - state.position).norm(), 1e-12);
+  const PlanResult replan = plan(p, s);
+  ASSERT_FALSE(replan.pareto.empty()) << replan.reason;
+  EXPECT_LT(replan.generations_run, 400);               // the early stop
+  EXPECT_EQ(replan.generations_run % 25, 0);            // at a check
+  const double length = 0.5 * s.node_spacing;           // start_tangent_length <= 0: δ_rope / 2
+  for (const auto& t : replan.pareto) {
+    const auto cps = t.trajectory.controlPoints();
+    EXPECT_LT((cps[0].position - state.position).norm(), 1e-12);
+    EXPECT_NEAR(cps[0].speed, state.speed, 1e-12);
+    EXPECT_LT((cps[1].position - (state.position + length * state.velocity.normalized())).norm(), 1e-9);
+    const TrajectorySample s0 = t.trajectory.state(0.0);
+    EXPECT_GT(s0.velocity.normalized().dot(state.velocity.normalized()), 1 - 1e-12);
+  }
+}
+
+TEST(Replan, RejectsBadSettings) {
+  const Example& e = example();
+  PlannerSettings s = e.scenario.planner;
+  s.stall_generations = -1;
+  EXPECT_THROW(plan(e.problem, s), InvalidInput);
+  s = e.scenario.planner;
+  s.stall_tolerance = std::nan("");
+  EXPECT_THROW(plan(e.problem, s), InvalidInput);
+}
