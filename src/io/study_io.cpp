@@ -60,13 +60,14 @@ json memberJson(const FrontMember& m) {
 const char* kObjectives[3] = {"time", "safety", "energy"};
 
 json qualitySummaryJson(const QualitySummary& q) {
-  json gap, cov;
+  json gap, excess, cov;
   for (int j = 0; j < 3; ++j) {
     gap[kObjectives[j]] = statsJson(q.gap_percent[j]);
+    excess[kObjectives[j]] = statsJson(q.excess[j]);
     cov[toString(static_cast<Metric>(j))] = statsJson(q.coverage_percent[j]);
   }
   return {{"fronts", q.fronts}, {"hypervolume", statsJson(q.hypervolume)}, {"gap_percent", gap},
-          {"coverage_percent", cov}};
+          {"excess", excess}, {"coverage_percent", cov}};
 }
 
 json benchmarksObject(const Benchmarks& b) {
@@ -109,6 +110,8 @@ std::string qualityMarkdown(const QualitySummary& q) {
   for (int j = 0; j < 3; ++j)
     md << "| " << gap_names[j] << " | " << pct(q.gap_percent[j].median) << " | " << pct(q.gap_percent[j].min)
        << " | " << pct(q.gap_percent[j].max) << " |\n";
+  md << "| safest: excess over the safety benchmark (absolute) | " << fmt(q.excess[1].median, 4) << " | "
+     << fmt(q.excess[1].min, 4) << " | " << fmt(q.excess[1].max, 4) << " |\n";
   const char* cov_names[3] = {"coverage of the mean-clearance range", "coverage of the duration range",
                               "coverage of the energy range"};
   for (int k = 0; k < 3; ++k)
@@ -435,14 +438,16 @@ std::string qualityJson(const FrontQuality& q, const Benchmarks& b) {
   out["size"] = q.size;
   out["hypervolume"] = num(q.hypervolume);
   out["hypervolume_reference"] = "objectives normalised by the benchmarks (ideal 0, nadir 1), reference (1.1, 1.1, 1.1)";
-  json ex, gap, cov;
+  json ex, gap, excess, cov;
   for (int j = 0; j < 3; ++j) {
     ex[kObjectives[j]] = num(q.extreme[j]);
+    excess[kObjectives[j]] = num(q.excess[j]);
     gap[kObjectives[j]] = num(q.gap_percent[j]);
     cov[toString(static_cast<Metric>(j))] = num(q.coverage_percent[j]);
   }
   out["extremes"] = ex;
   out["gap_percent"] = gap;
+  out["excess"] = excess;
   out["coverage_percent"] = cov;
   out["benchmarks"] = benchmarksObject(b);
   return out.dump(1) + "\n";

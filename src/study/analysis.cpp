@@ -178,6 +178,7 @@ FrontQuality frontQuality(const std::vector<FrontMember>& front, const Benchmark
     q.extreme[j] = std::numeric_limits<double>::infinity();
     for (const auto& m : front) q.extreme[j] = std::min(q.extreme[j], objectiveValue(m, j));
     q.gap_percent[j] = gapPercent(q.extreme[j], ideal[j]);
+    q.excess[j] = q.extreme[j] - ideal[j];
   }
   for (int k = 0; k < 3; ++k) {
     std::vector<double> v;
@@ -191,17 +192,19 @@ QualitySummary summariseQuality(const std::vector<FrontQuality>& qualities) {
   QualitySummary s;
   s.fronts = static_cast<int>(qualities.size());
   std::vector<double> hv;
-  std::array<std::vector<double>, 3> gap, cov;
+  std::array<std::vector<double>, 3> gap, excess, cov;
   for (const auto& q : qualities) {
     hv.push_back(q.hypervolume);
     for (int j = 0; j < 3; ++j) {
       gap[j].push_back(q.gap_percent[j]);
+      excess[j].push_back(q.excess[j]);
       cov[j].push_back(q.coverage_percent[j]);
     }
   }
   s.hypervolume = stats(hv);
   for (int j = 0; j < 3; ++j) {
     s.gap_percent[j] = stats(gap[j]);
+    s.excess[j] = stats(excess[j]);
     s.coverage_percent[j] = stats(cov[j]);
   }
   return s;

@@ -129,6 +129,9 @@ TEST(FrontQuality, GapsCoverageAndHypervolume) {
   EXPECT_NEAR(q.gap_percent[0], 7.8, 1e-9);
   EXPECT_NEAR(q.gap_percent[1], 0.0, 1e-12);
   EXPECT_NEAR(q.gap_percent[2], 15.0, 1e-9);
+  EXPECT_NEAR(q.excess[0], 7.8, 1e-9);
+  EXPECT_NEAR(q.excess[1], 0.0, 1e-12);
+  EXPECT_NEAR(q.excess[2], 600.0, 1e-9);
   // Duration range 101..202 covered by 108..190: 82 / 101.
   EXPECT_NEAR(q.coverage_percent[static_cast<int>(Metric::duration)], 100.0 * 82 / 101, 1e-9);
   // Clearance range 2.5..5.5 covered by 2..5: 2.5 / 3.

@@ -77,6 +77,7 @@ struct FrontQuality {
   double hypervolume = 0;                 ///< normalisedHypervolume
   std::array<double, 3> extreme{};        ///< the front's best value per objective
   std::array<double, 3> gap_percent{};    ///< gapPercent(extreme_j, benchmark_j)
+  std::array<double, 3> excess{};         ///< extreme_j - benchmark_j (for a benchmark of 0, e.g. safety)
   std::array<double, 3> coverage_percent{};  ///< per Metric: coverage of the benchmark range by the front
 };
 /// Throws InvalidInput for an empty front or incomplete benchmarks.
@@ -86,7 +87,7 @@ FrontQuality frontQuality(const std::vector<FrontMember>& front, const Benchmark
 struct QualitySummary {
   int fronts = 0;
   Stats hypervolume;
-  std::array<Stats, 3> gap_percent, coverage_percent;
+  std::array<Stats, 3> gap_percent, excess, coverage_percent;
 };
 QualitySummary summariseQuality(const std::vector<FrontQuality>& qualities);
 

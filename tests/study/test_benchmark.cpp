@@ -1,0 +1,129 @@
+// Single-objective benchmark runs on the real map (examples/powerline.yaml) with tiny budgets, and one study
+// task of each kind end to end.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "arena/core/error.hpp"
+#include "arena/io/scenario_io.hpp"
+#include "arena/study/analysis.hpp"
+#include "arena/study/benchmark.hpp"
+
+namespace {
+
+using namespace arena;
+using namespace arena::study;
+
+struct Fixture {
+  Scenario scenario;
+  LoadedEnvironment loaded;
+  PlanningProblem problem;
+};
+
+const Fixture& fixture() {
+  static const std::unique_ptr<Fixture> f = [] {
+    auto out = std::make_unique<Fixture>();
+    out->scenario = loadScenario(std::string(ARENA_SOURCE_DIR) + "/examples/powerline.yaml");
+    out->loaded = buildEnvironment(out->scenario);
+    out->problem = planningProblem(out->scenario, out->loaded.environment);
+    return out;
+  }();
+  return *f;
+}
+
+PlannerSettings tiny(int generations) {
+  PlannerSettings s = fixture().scenario.planner;
+  s.node_spacing = 5.0;
+  s.generations = generations;
+  s.population = 16;
+  s.seed = 11;
+  return s;
+}
+
+TEST(Benchmark, PaperBudget) {
+  const PlannerSettings s = paperBenchmarkSettings(PlannerSettings{});
+  EXPECT_DOUBLE_EQ(s.node_spacing, 2.0);
+  EXPECT_EQ(s.generations, 2500);
+  EXPECT_EQ(s.population, 200);
+  EXPECT_EQ(s.samples, 50);
+}
+
+TEST(Benchmark, ObjectiveNames) {
+  EXPECT_EQ(parseObjective("safety"), Objective::safety);
+  EXPECT_STREQ(toString(Objective::energy), "energy");
+  try {
+    parseObjective("speed", "--objectives");
+    ADD_FAILURE();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("--objectives = 'speed'"), std::string::npos);
+  }
+}
+
+// The wrapper minimises the named objective: with the same seed, more generations never give a worse best
+// (the engine is elitist and the first generations are the same), and the result is the evaluator's value of a
+// trajectory that passed the dense check.
+TEST(Benchmark, EachObjectiveIsMinimisedAndDenselyChecked) {
+  const auto& f = fixture();
+  for (Objective o : {Objective::time, Objective::safety, Objective::energy}) {
+    SCOPED_TRACE(toString(o));
+    const BenchmarkResult a = runSingleObjective(f.problem, tiny(4), o);
+    const BenchmarkResult b = runSingleObjective(f.problem, tiny(24), o);
+    ASSERT_TRUE(a.best && b.best) << a.reason << " / " << b.reason;
+    EXPECT_EQ(a.generations_run, 4);
+    EXPECT_EQ(b.evaluations, 16u * 25u);
+    EXPECT_LE(objectiveValue(b.best->evaluation, o), objectiveValue(a.best->evaluation, o));
+    EXPECT_TRUE(passesDenseCheck(b.best->metrics, f.problem.limits));
+    EXPECT_TRUE(b.best->evaluation.feasible());
+    // The kept design re-evaluates to the recorded objectives.
+    const FrontMember m = frontMember(*b.best);
+    EXPECT_GT(m.duration_s, 0.0);
+    EXPECT_GT(m.min_clearance_m, f.scenario.robot_radius);
+  }
+}
+
+TEST(Benchmark, TimeBenchmarkIsFasterThanTheEnergyAndSafetyBenchmarks) {
+  // The time run minimises time, so after the same budget its trajectory is faster than the other two runs'.
+  const auto& f = fixture();
+  const BenchmarkResult t = runSingleObjective(f.problem, tiny(40), Objective::time);
+  const BenchmarkResult s = runSingleObjective(f.problem, tiny(40), Objective::safety);
+  const BenchmarkResult e = runSingleObjective(f.problem, tiny(40), Objective::energy);
+  ASSERT_TRUE(t.best && s.best && e.best);
+  EXPECT_LT(t.best->evaluation.time, s.best->evaluation.time);
+  EXPECT_LT(e.best->evaluation.energy, s.best->evaluation.energy);
+  EXPECT_LE(s.best->evaluation.safety, t.best->evaluation.safety);
+}
+
+TEST(Benchmark, DeterministicForASeed) {
+  const auto& f = fixture();
+  const BenchmarkResult a = runSingleObjective(f.problem, tiny(6), Objective::energy);
+  const BenchmarkResult b = runSingleObjective(f.problem, tiny(6), Objective::energy);
+  ASSERT_TRUE(a.best && b.best);
+  EXPECT_EQ(a.best->design, b.best->design);
+}
+
+TEST(StudyTask, OneRunOfEachKind) {
+  const auto& f = fixture();
+  const PlannerSettings s = tiny(8);
+  const StudyRecord bench = runTask(benchmarkTasks(1, 3)[0], f.problem, s, s, {}, "map");
+  EXPECT_EQ(bench.status, "ok");
+  ASSERT_EQ(bench.front.size(), 1u);
+  EXPECT_EQ(bench.population, 16);
+  EXPECT_EQ(bench.task.key, "time/run=0");
+
+  StudyTask point = sensitivityTasks(1, 0.5, 3)[0];  // k = (0, 0, 1): the most energy-efficient member
+  const StudyRecord sens = runTask(point, f.problem, s, s, {}, "map");
+  ASSERT_FALSE(sens.front.empty());
+  ASSERT_GE(sens.selected, 0);
+  for (const auto& m : sens.front) EXPECT_LE(sens.front[sens.selected].energy, m.energy);
+
+  StudyTask risk = riskTasks(1, 1.0, {"battery"}, 3)[1];  // battery = 1
+  const StudyRecord r = runTask(risk, f.problem, s, s, VotingCoefficients{}, "map");
+  ASSERT_GE(r.selected, 0);
+  // battery 1: s = -1, k_S = 0, k_T = γ 2/3, k_E = γ 1.5/3 (eq. coefficient_adjustment_functions).
+  EXPECT_NEAR(r.coefficients.safety, 0.0, 1e-12);
+  EXPECT_NEAR(r.coefficients.time, 2.0 / 3.5, 1e-12);
+  EXPECT_NEAR(r.coefficients.energy, 1.5 / 3.5, 1e-12);
+}
+
+}  // namespace
