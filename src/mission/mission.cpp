@@ -311,7 +311,9 @@ MissionResult flyMission(const PlanningProblem& problem, const PlannerSettings& 
     if (chord.squaredNorm() > 0) m.energy_J += problem.energy.power(chord, 0.5 * (a.speed + b.speed)) * step_dt;
     m.max_step_m = std::max(m.max_step_m, chord.norm());
     if (step_dt > 0) m.max_step_ratio = std::max(m.max_step_ratio, chord.norm() / (limits.max_speed * step_dt));
-    if (a.velocity.norm() > 1e-3 && b.velocity.norm() > 1e-3) {
+    // Turns at low speed (taking off, stopping at the goal) are not discontinuities: only above v_max / 4.
+    const double fast = 0.25 * limits.max_speed;
+    if (a.velocity.norm() >= fast && b.velocity.norm() >= fast) {
       const double c = std::clamp(a.velocity.normalized().dot(b.velocity.normalized()), -1.0, 1.0);
       m.max_direction_change_deg = std::max(m.max_direction_change_deg, std::acos(c) * 180.0 / 3.14159265358979323846);
     }

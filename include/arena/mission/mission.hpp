@@ -68,7 +68,8 @@ struct MissionSummary {
   int replans = 0, adopted = 0;                       ///< replans after the first plan
   double max_step_m = 0;         ///< largest distance between two consecutive flown states
   double max_step_ratio = 0;     ///< the largest of that distance / (speed bound over the step × step)
-  double max_direction_change_deg = 0;  ///< largest turn of the velocity between two consecutive states
+  /// Largest turn of the velocity between two consecutive states both faster than v_max / 4.
+  double max_direction_change_deg = 0;
   double return_home_J = 0;      ///< energy of the return home (goal -> start) in the energy still needed
   double mean_planning_ms = 0, median_replan_ms = 0;
 };
