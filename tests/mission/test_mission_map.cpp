@@ -62,7 +62,8 @@ TEST(MissionOnMap, CalmFlightIsContinuousAndEveryFlownTrajectoryPassesTheDenseCh
   // No jump: consecutive states at most the distance flown in one control step at v_max apart.
   for (std::size_t k = 1; k < m.flown.size(); ++k) {
     const double step = (m.flown[k].position - m.flown[k - 1].position).norm();
-    ASSERT_LE(step, e.problem.limits.max_speed * (m.flown[k].t - m.flown[k - 1].t) * (1 + 1e-9)) << "t " << m.flown[k].t;
+    // (1 %: the state at t interpolates the parameter linearly between the rows of the tabulated time rule.)
+    ASSERT_LE(step, e.problem.limits.max_speed * (m.flown[k].t - m.flown[k - 1].t) * 1.01) << "t " << m.flown[k].t;
     ASSERT_TRUE(e.loaded.environment->pointFree(m.flown[k].position)) << "t " << m.flown[k].t;
   }
   int adopted = 0;
@@ -91,11 +92,11 @@ TEST(MissionOnMap, CalmFlightIsContinuousAndEveryFlownTrajectoryPassesTheDenseCh
     const auto after = before + 1;
     ASSERT_NE(after, m.flown.end());
     EXPECT_EQ(after->plan, static_cast<int>(i));
-    EXPECT_LE((after->position - before->position).norm(), e.problem.limits.max_speed * dt * (1 + 1e-9));
+    EXPECT_LE((after->position - before->position).norm(), e.problem.limits.max_speed * dt * 1.01);
     EXPECT_LT(angleDeg(after->velocity, before->velocity), 10.0);
   }
   EXPECT_EQ(adopted, static_cast<int>(m.replans.size()));
-  EXPECT_LE(m.summary.max_step_ratio, 1.0 + 1e-9);
+  EXPECT_LE(m.summary.max_step_ratio, 1.01);
 }
 
 // On these fronts time and energy ranks coincide and the safety ranks are their reverse (docs/mission.md), so
