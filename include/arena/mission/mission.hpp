@@ -18,7 +18,7 @@ struct MissionSettings {
   double control_step_s = 0.1;   ///< simulated control step (s): the flown path's resolution, risks per step
   double replan_period_s = 10.0; ///< replan at least this often (s of mission time); 0: only on risk changes
   double risk_threshold = 0.1;   ///< replan when a risk moved by more than this since the last plan
-  double min_remaining_m = 10.0; ///< no replan closer than this to the goal (along the flown trajectory)
+  double min_remaining_m = 10.0; ///< no replan closer than this to the goal (straight-line distance, m)
   bool warm_start = true;        ///< seed replans with the previous front (besides RRT-Rope)
   /// The replans' optimiser budget (the first plan uses the scenario's settings): N_gen and an early stop
   /// once the front's extremes stop improving (PlannerSettings::stall_generations / stall_tolerance).
