@@ -13,25 +13,35 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
+/// Selection in the engine is by comparison only, so any positive weight gives full pressure towards speed among
+/// equal safety costs; this one changes a safety cost by 1e-6 for a 1000 s trajectory.
+constexpr double kTieBreakPerSecond = 1e-9;
+
 /// The trajectory problem reduced to one objective; the constraint violation is the planner's.
 class SingleObjectiveProblem final : public MultiObjectiveProblem {
  public:
-  SingleObjectiveProblem(const TrajectoryEvaluator& evaluator, Objective objective)
-      : evaluator_(evaluator), objective_(objective) {}
+  SingleObjectiveProblem(const TrajectoryEvaluator& evaluator, Objective objective, bool time_tie_break)
+      : evaluator_(evaluator), objective_(objective), tie_break_(time_tie_break) {}
   std::size_t dimension() const override { return evaluator_.layout().dimension(); }
   std::size_t objectiveCount() const override { return 1; }
   const std::vector<double>& lowerBounds() const override { return evaluator_.lowerBounds(); }
   const std::vector<double>& upperBounds() const override { return evaluator_.upperBounds(); }
   double evaluate(const double* x, double* objectives) const override {
     const TrajectoryEvaluation e = evaluator_.evaluate(x);
-    objectives[0] = objectiveValue(e, objective_);
+    objectives[0] = objectiveValue(e, objective_) + (tie_break_ ? kTieBreakPerSecond * e.time : 0.0);
     return e.violation();
   }
 
  private:
   const TrajectoryEvaluator& evaluator_;
   Objective objective_;
+  bool tie_break_;
 };
+
+/// Order of the wrapper's objective vectors.
+bool better(const std::vector<double>& a, const std::vector<double>& b) {
+  return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end());
+}
 
 }  // namespace
 
@@ -73,7 +83,7 @@ bool passesDenseCheck(const TrajectoryMetrics& m, const VehicleLimits& limits) {
 }
 
 BenchmarkResult runSingleObjective(const PlanningProblem& problem, const PlannerSettings& settings,
-                                   Objective objective, int incumbent_every) {
+                                   Objective objective, int incumbent_every, bool settings_tie_break) {
   const auto t_start = Clock::now();
   require(problem.environment != nullptr, "environment", "null", "a benchmark needs an environment");
   require(settings.node_spacing > 0 && std::isfinite(settings.node_spacing), "planner.node_spacing",
@@ -119,7 +129,8 @@ BenchmarkResult runSingleObjective(const PlanningProblem& problem, const Planner
   require(def.interior_points > settings.degree - 2, "planner.node_spacing", settings.node_spacing,
           "gives too few control points for degree " + std::to_string(settings.degree));
   const TrajectoryEvaluator evaluator(def);
-  const SingleObjectiveProblem sop(evaluator, objective);
+  const bool tie_break = objective == Objective::safety && settings_tie_break;
+  const SingleObjectiveProblem sop(evaluator, objective, tie_break);
   std::vector<std::vector<double>> initial;
   for (double fraction : {0.5, 0.25, 0.1}) {
     const double speed = std::max(problem.limits.min_speed, fraction * problem.limits.max_speed);
@@ -142,12 +153,11 @@ BenchmarkResult runSingleObjective(const PlanningProblem& problem, const Planner
       settings.time_limit > 0 ? std::max(1e-3, settings.time_limit - msSince(t_start) / 1000.0) : 0.0;
   // Dense check of candidates; the best passing one is kept.
   double verify_ms = 0;
-  double last_tried = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> last_tried, best_key;
   auto tryCandidate = [&](const Individual& ind, int generation) {
-    const double value = ind.objectives[0];
-    if (value == last_tried) return false;  // the same point (or a duplicate) was checked already
-    if (result.best && !(value < objectiveValue(result.best->evaluation, objective))) return false;
-    last_tried = value;
+    if (ind.objectives == last_tried) return false;  // the same point (or a duplicate) was checked already
+    if (result.best && !better(ind.objectives, best_key)) return false;
+    last_tried = ind.objectives;
     const auto t0 = Clock::now();
     Trajectory trajectory = evaluator.trajectory(ind.x.data());
     TrajectoryMetrics metrics = denseCheck(trajectory, env, problem.energy, problem.limits, settings.dense_samples);
@@ -165,6 +175,7 @@ BenchmarkResult runSingleObjective(const PlanningProblem& problem, const Planner
     } else {
       result.best = PlannedTrajectory{ind.x, std::move(trajectory), evaluator.evaluate(ind.x), metrics};
       result.best_generation = generation;
+      best_key = ind.objectives;
     }
     verify_ms += msSince(t0);
     return ok;
@@ -172,7 +183,7 @@ BenchmarkResult runSingleObjective(const PlanningProblem& problem, const Planner
   auto bestFeasible = [](const std::vector<Individual>& population) -> const Individual* {
     const Individual* best = nullptr;
     for (const auto& ind : population)
-      if (ind.feasible() && (!best || ind.objectives[0] < best->objectives[0])) best = &ind;
+      if (ind.feasible() && (!best || better(ind.objectives, best->objectives))) best = &ind;
     return best;
   };
   Nsga2Observer incumbents;
@@ -193,10 +204,10 @@ BenchmarkResult runSingleObjective(const PlanningProblem& problem, const Planner
   for (std::size_t i = 0; i < run.population.size(); ++i)
     if (run.population[i].feasible()) order.push_back(i);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return run.population[a].objectives[0] < run.population[b].objectives[0];
+    return better(run.population[a].objectives, run.population[b].objectives);
   });
   for (std::size_t i : order) {
-    if (result.best && !(run.population[i].objectives[0] < objectiveValue(result.best->evaluation, objective))) break;
+    if (result.best && !better(run.population[i].objectives, best_key)) break;
     if (tryCandidate(run.population[i], run.generations_run)) break;
   }
   result.timing.verification_ms = verify_ms;

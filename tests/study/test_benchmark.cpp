@@ -83,15 +83,28 @@ TEST(Benchmark, EachObjectiveIsMinimisedAndDenselyChecked) {
 }
 
 TEST(Benchmark, TimeBenchmarkIsFasterThanTheEnergyAndSafetyBenchmarks) {
-  // The time run minimises time, so after the same budget its trajectory is faster than the other two runs'.
+  // The time run minimises time, so after the same budget its trajectory is faster than the other two runs'
+  // (the safety run without its time tie-break).
   const auto& f = fixture();
   const BenchmarkResult t = runSingleObjective(f.problem, tiny(40), Objective::time);
-  const BenchmarkResult s = runSingleObjective(f.problem, tiny(40), Objective::safety);
+  const BenchmarkResult s = runSingleObjective(f.problem, tiny(40), Objective::safety, 10, false);
   const BenchmarkResult e = runSingleObjective(f.problem, tiny(40), Objective::energy);
   ASSERT_TRUE(t.best && s.best && e.best);
   EXPECT_LT(t.best->evaluation.time, s.best->evaluation.time);
   EXPECT_LT(e.best->evaluation.energy, s.best->evaluation.energy);
   EXPECT_LE(s.best->evaluation.safety, t.best->evaluation.safety);
+}
+
+TEST(Benchmark, SafetyTiesAreBrokenByTime) {
+  // On the real map many paths cost 0 safety; alone, the safety run returns a slow one; with the tie-break
+  // (the default) the fastest of them it met.
+  const auto& f = fixture();
+  const BenchmarkResult alone = runSingleObjective(f.problem, tiny(40), Objective::safety, 10, false);
+  const BenchmarkResult tied = runSingleObjective(f.problem, tiny(40), Objective::safety, 10, true);
+  ASSERT_TRUE(alone.best && tied.best);
+  EXPECT_DOUBLE_EQ(alone.best->evaluation.safety, 0.0);
+  EXPECT_DOUBLE_EQ(tied.best->evaluation.safety, 0.0);
+  EXPECT_LT(tied.best->evaluation.time, alone.best->evaluation.time);
 }
 
 TEST(Benchmark, DeterministicForASeed) {

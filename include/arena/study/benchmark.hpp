@@ -10,6 +10,15 @@
 /// operators and parameters as the multi-objective planner, so that a gap to the benchmark measures the cost
 /// of the trade-off, not of a different search.
 ///
+/// Safety ties: a path at least r_sdf,max from every voxel and r_ch from every zone costs 0, and there are many;
+/// minimising safety alone returns any of them, typically a slow detour (1219 s instead of about 40 s on the
+/// real map), which makes the benchmark ranges of duration and energy meaningless. With
+/// `safety_time_tie_break` (the default) the minimised value is F_Safety + 1e-9 F_Time (F_Time in s): the
+/// engine selects by comparison only, so among equal safety costs the faster wins with full pressure, while a
+/// safety cost is traded for time only where 1e-9 per second outweighs it (at most 1e-6 for a 1000 s path).
+/// A two-objective (safety, time) wrapper was tried first: its search spreads along the time axis and, at small
+/// budgets, ends with a worse safety than the safety run alone.
+///
 /// The benchmark value of a run is the best trajectory that passes the planner's dense check among the final
 /// population and the incumbents met during the run: every `incumbent_every` generations the best feasible
 /// member, if it improved on the last one tried, is densely checked and kept when it passes. Without this a
@@ -52,7 +61,7 @@ struct BenchmarkResult {
 /// One single-objective run (deterministic for settings.seed; settings.threads evaluation threads).
 /// Throws InvalidInput on bad settings or problem, like plan().
 BenchmarkResult runSingleObjective(const PlanningProblem& problem, const PlannerSettings& settings,
-                                   Objective objective, int incumbent_every = 10);
+                                   Objective objective, int incumbent_every = 10, bool safety_time_tie_break = true);
 
 /// The planner's dense-check acceptance (the same rule as plan(): certified collision-free, inside the
 /// bounds, speed <= v_max, acceleration <= a_max + 1 %).

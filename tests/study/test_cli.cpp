@@ -1,0 +1,104 @@
+// `arena study` end to end with tiny budgets: two shards merged equal one unsharded study, --resume does
+// nothing more, and bad options are one-line errors naming the option.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include "arena/io/study_io.hpp"
+#include "support/scratch.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace arena::study;
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+int run(const std::string& args, const std::string& log) {
+  const std::string command = "'" + std::string(ARENA_CLI) + "' study " + args + " > '" + log + "' 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+const std::string kScenario = std::string(ARENA_SOURCE_DIR) + "/examples/powerline.yaml";
+const std::string kTiny = " --generations 4 --population 8 --node-spacing 5 -q ";
+
+TEST(StudyCli, ShardsMergeToTheUnshardedStudy) {
+  if (std::string(ARENA_CLI).empty()) GTEST_SKIP() << "built without the arena CLI";
+  const std::string dir = arena::test::scratchPath("study_cli");
+  fs::remove_all(dir);
+  const std::string log = dir + ".log";
+  ASSERT_EQ(run("benchmark '" + kScenario + "' --runs 1 --threads 2" + kTiny + "--out '" + dir + "/b'", log), 0)
+      << readAll(log);
+  const std::string bench = dir + "/b/runs.jsonl";
+  ASSERT_EQ(readRecords(bench).size(), 3u);
+  EXPECT_TRUE(fs::exists(dir + "/b/benchmark.md"));
+  const std::string sens = "sensitivity '" + kScenario + "' --runs 1 --step 0.5 --threads 2" + kTiny;
+  ASSERT_EQ(run(sens + "--out '" + dir + "/all' --benchmarks '" + bench + "'", log), 0) << readAll(log);
+  for (int i = 0; i < 2; ++i)
+    ASSERT_EQ(run(sens + "--shard " + std::to_string(i) + "/2 --out '" + dir + "/shards'", log), 0) << readAll(log);
+  EXPECT_FALSE(fs::exists(dir + "/shards/sensitivity.json"));  // shards are not analysed
+  ASSERT_EQ(run("merge '" + dir + "/shards/runs-shard-1-of-2.jsonl' '" + dir + "/shards/runs-shard-0-of-2.jsonl' --out '" +
+                    dir + "/merged' --benchmarks '" + bench + "'",
+                log),
+            0)
+      << readAll(log);
+  const auto all = mergeRecords(readRecords(dir + "/all/runs.jsonl"));
+  const auto merged = readRecords(dir + "/merged/runs.jsonl");
+  ASSERT_EQ(all.size(), 6u);  // (0,0,1) (0,.5,.5) (0,1,0) (.5,0,.5) (.5,.5,0) (1,0,0)
+  ASSERT_EQ(merged.size(), all.size());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    EXPECT_EQ(merged[i].task.key, all[i].task.key);
+    EXPECT_EQ(merged[i].task.seed, all[i].task.seed);
+    EXPECT_EQ(merged[i].selected, all[i].selected);
+    ASSERT_EQ(merged[i].front.size(), all[i].front.size()) << all[i].task.key;
+    for (std::size_t k = 0; k < all[i].front.size(); ++k) EXPECT_EQ(merged[i].front[k].time, all[i].front[k].time);
+  }
+  for (const char* f : {"sensitivity.json", "sensitivity.md", "sensitivity-time.svg", "sensitivity-safety.svg",
+                        "sensitivity-energy.svg"})
+    EXPECT_TRUE(fs::exists(dir + "/merged/" + f)) << f;
+  EXPECT_NE(readAll(dir + "/merged/sensitivity.md").find("hypervolume"), std::string::npos);
+  EXPECT_NE(readAll(dir + "/merged/sensitivity-time.svg").find("<svg"), std::string::npos);
+
+  // --resume with everything done runs nothing and keeps the file.
+  const std::string before = readAll(dir + "/all/runs.jsonl");
+  ASSERT_EQ(run(sens + "--resume --out '" + dir + "/all'", log), 0) << readAll(log);
+  EXPECT_NE(readAll(log).find("6 runs (0 new)"), std::string::npos) << readAll(log);
+  EXPECT_EQ(readAll(dir + "/all/runs.jsonl"), before);
+  // --resume with another study seed refuses the file.
+  EXPECT_EQ(run(sens + "--resume --seed 99 --out '" + dir + "/all'", log), 2);
+  EXPECT_NE(readAll(log).find("another --seed"), std::string::npos) << readAll(log);
+  fs::remove_all(dir);
+  fs::remove(log);
+}
+
+TEST(StudyCli, BadOptionsAreOneLineErrors) {
+  if (std::string(ARENA_CLI).empty()) GTEST_SKIP() << "built without the arena CLI";
+  const std::string dir = arena::test::scratchPath("study_cli_errors");
+  const std::string log = dir + ".log";
+  struct Case {
+    std::string args, expected;
+  };
+  for (const Case& c : {Case{"sensitivity '" + kScenario + "' --shard 2/2 --out '" + dir + "'", "--shard = '2/2'"},
+                        Case{"sensitivity '" + kScenario + "' --step 0.3 --out '" + dir + "'", "step = 0.29999"},
+                        Case{"risks '" + kScenario + "' --risks wind,rain --out '" + dir + "'", "rain"},
+                        Case{"benchmark '" + kScenario + "' --objectives speed --out '" + dir + "'", "--objectives = 'speed'"},
+                        Case{"benchmark '" + kScenario + "' --budget huge --out '" + dir + "'", "--budget = 'huge'"}}) {
+    EXPECT_EQ(run(c.args, log), 2) << c.args << "\n" << readAll(log);
+    const std::string out = readAll(log);
+    EXPECT_NE(out.find("arena: error: "), std::string::npos) << out;
+    EXPECT_NE(out.find(c.expected), std::string::npos) << out;
+    EXPECT_EQ(out.find('\n'), out.size() - 1) << out;
+  }
+  fs::remove_all(dir);
+  fs::remove(log);
+}
+
+}  // namespace
