@@ -26,8 +26,7 @@ int simplexSteps(const SensitivitySummary& s) {
 }  // namespace
 
 std::array<plot::Plot, 3> sensitivityPlots(const SensitivitySummary& s) {
-  const char* titles[3] = {"Time cost of the selected trajectory (s)", "Safety cost of the selected trajectory",
-                           "Energy cost of the selected trajectory (J)"};
+  const char* titles[3] = {"Selected: time cost (s)", "Selected: safety cost", "Selected: energy cost (J)"};
   const int digits[3] = {2, 4, 0};
   const int n = simplexSteps(s);
   const double h = 0.5 / n;
@@ -37,8 +36,8 @@ std::array<plot::Plot, 3> sensitivityPlots(const SensitivitySummary& s) {
     p.title = std::string(titles[j]) + " — " + s.scenario;
     p.x_label = "k_T";
     p.y_label = "k_S";
-    p.width = 640;
-    p.height = 520;
+    p.width = 720;
+    p.height = 500;
     p.color_scale_label = j == 0 ? "time (s)" : (j == 1 ? "safety" : "energy (J)");
     plot::HeatMap hm;
     for (int i = 0; i <= n + 1; ++i) {
@@ -56,7 +55,7 @@ std::array<plot::Plot, 3> sensitivityPlots(const SensitivitySummary& s) {
     p.x_range = std::make_pair(-h, 1 + h);
     p.y_range = std::make_pair(-h, 1 + h);
     // The k_E axis at 45°: k_E = 0 on the hypotenuse (0.5, 0.5), 1 at the origin, ticks every 0.2.
-    p.series.push_back(plot::Series::polyline("k_E axis (45°): 0 at (0.5, 0.5) → 1 at (0, 0)", {0.5, 0.0},
+    p.series.push_back(plot::Series::polyline("k_E axis (45°)", {0.5, 0.0},
                                               {0.5, 0.0}, "#444444"));
     p.series.back().dashed = true;
     std::vector<double> tx, ty;
@@ -65,7 +64,7 @@ std::array<plot::Plot, 3> sensitivityPlots(const SensitivitySummary& s) {
       tx.push_back(0.5 * (1 - ke));
       ty.push_back(0.5 * (1 - ke));
     }
-    auto ticks = plot::Series::markers("k_E = 0, 0.2, …, 1", tx, ty, "#444444");
+    auto ticks = plot::Series::markers("k_E = 0 … 1 by 0.2", tx, ty, "#444444");
     ticks.marker = plot::Marker::cross;
     ticks.marker_size = 4;
     p.series.push_back(ticks);
@@ -77,8 +76,8 @@ std::array<plot::Plot, 3> sensitivityPlots(const SensitivitySummary& s) {
         oy.push_back(s.points[point].coefficients.safety);
         largest = std::max(largest, value);
       }
-      auto marks = plot::Series::markers("runs > 3σ from the mean (" + std::to_string(s.outliers[j].size()) +
-                                             "; max " + fmt(largest, digits[j]) + ")",
+      auto marks = plot::Series::markers("> 3σ: " + std::to_string(s.outliers[j].size()) + " runs, max " +
+                                             fmt(largest, digits[j]),
                                          ox, oy, "#d62728");
       marks.marker = plot::Marker::square;
       marks.marker_size = 6;
@@ -91,8 +90,8 @@ std::array<plot::Plot, 3> sensitivityPlots(const SensitivitySummary& s) {
         for (double v : point.selected[j])
           if (!found && v == s.all[j].max) {
             found = true;
-            auto mx = plot::Series::markers("largest value " + fmt(v, digits[j]), {point.coefficients.time},
-                                            {point.coefficients.safety}, "#ffffff");
+            auto mx = plot::Series::markers("max " + fmt(v, digits[j]), {point.coefficients.time},
+                                            {point.coefficients.safety}, "#000000");
             mx.marker = plot::Marker::diamond;
             mx.marker_size = 5;
             p.series.push_back(mx);
@@ -103,8 +102,7 @@ std::array<plot::Plot, 3> sensitivityPlots(const SensitivitySummary& s) {
 }
 
 std::array<plot::Plot, 3> riskPlots(const RiskSummary& s) {
-  const char* titles[3] = {"Mean obstacle distance of the selected trajectory", "Duration of the selected trajectory",
-                           "Energy of the selected trajectory"};
+  const char* titles[3] = {"Selected: mean obstacle distance", "Selected: duration", "Selected: energy"};
   const char* ylabels[3] = {"mean distance to obstacles (m)", "duration (s)", "energy (J)"};
   const char* colors[4] = {"#1f77b4", "#2ca02c", "#d62728", "#9467bd"};
   const char* bench_names[3] = {"fastest benchmark", "safest benchmark", "most efficient benchmark"};
