@@ -29,6 +29,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "arena/core/error.hpp"
@@ -52,7 +53,7 @@ const std::vector<Method> kMethods = {
 };
 
 struct Run {
-  std::string method;
+  std::string scenario, method;
   std::uint64_t seed = 0;
   std::string status, reason;
   int front = 0, rejected = 0, rope_nodes = 0;
@@ -88,8 +89,8 @@ double signTest(int wins, int losses) {
   const int n = wins + losses, k = std::min(wins, losses);
   if (n == 0) return 1.0;
   double tail = 0.0;
-  for (int i = 0; i <= k; ++i) tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) -
-                                                n * std::log(2.0));
+  for (int i = 0; i <= k; ++i)
+    tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) - n * std::log(2.0));
   return std::min(1.0, 2.0 * tail);
 }
 
@@ -127,7 +128,34 @@ void computeHypervolumes(std::vector<Run>& runs, std::vector<double>& best, std:
   }
 }
 
-void printSummary(const std::string& scenario, std::vector<Run>& runs) {
+/// method -> (scenario, seed) -> hypervolume.
+using HypervolumesBySeed = std::map<std::string, std::map<std::pair<std::string, std::uint64_t>, double>>;
+
+/// Paired comparison: the same seed gives every method the same rope and initial population.
+void printPaired(const HypervolumesBySeed& hv_by_seed, const char* unit) {
+  for (std::size_t a = 0; a < kMethods.size(); ++a)
+    for (std::size_t b = a + 1; b < kMethods.size(); ++b) {
+      const auto A = hv_by_seed.find(kMethods[a].key), B = hv_by_seed.find(kMethods[b].key);
+      if (A == hv_by_seed.end() || B == hv_by_seed.end()) continue;
+      int wins = 0, losses = 0, ties = 0;
+      std::vector<double> diff;
+      for (const auto& [key, hv] : A->second) {
+        const auto it = B->second.find(key);
+        if (it == B->second.end()) continue;
+        diff.push_back(hv - it->second);
+        if (hv > it->second + 1e-12) ++wins;
+        else if (hv < it->second - 1e-12) ++losses;
+        else ++ties;
+      }
+      if (diff.empty()) continue;
+      std::printf("paired %s vs %s: hypervolume higher on %d %s, lower on %d, equal on %d; median difference "
+                  "%+.3f [%+.3f, %+.3f]; sign test p = %.2g\n",
+                  kMethods[a].key.c_str(), kMethods[b].key.c_str(), wins, unit, losses, ties, quantile(diff, 0.5),
+                  quantile(diff, 0.0), quantile(diff, 1.0), signTest(wins, losses));
+    }
+}
+
+HypervolumesBySeed printSummary(const std::string& scenario, std::vector<Run>& runs) {
   std::vector<double> best, worst;
   computeHypervolumes(runs, best, worst);
   std::printf("\nscenario %s: %zu runs; normalisation over all front points: time [%.4g, %.4g] s, safety [%.4g, "
@@ -143,7 +171,7 @@ void printSummary(const std::string& scenario, std::vector<Run>& runs) {
   std::printf("| method | runs | ok | front | rejected | hypervolume | hypervolume (ok runs) | best time (s) | "
               "best safety | best energy (J) | evaluations | optimisation wall (ms) | plan CPU (ms) |\n"
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  std::map<std::string, std::map<std::uint64_t, double>> hv_by_seed;
+  HypervolumesBySeed hv_by_seed;
   for (const auto& m : kMethods) {
     std::vector<double> front, rejected, hv, hv_ok, bt, bs, be, ev, ms, cpu;
     int count = 0, ok = 0;
@@ -161,7 +189,7 @@ void printSummary(const std::string& scenario, std::vector<Run>& runs) {
       ev.push_back(static_cast<double>(r.evaluations));
       ms.push_back(r.optimisation_ms);
       cpu.push_back(r.plan_cpu_ms);
-      hv_by_seed[m.key][r.seed] = r.hypervolume;
+      hv_by_seed[m.key][{r.scenario, r.seed}] = r.hypervolume;
     }
     if (count == 0) continue;
     std::printf("| %s | %d | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", m.label.c_str(), count,
@@ -170,27 +198,8 @@ void printSummary(const std::string& scenario, std::vector<Run>& runs) {
                 cell(bs, "%.3f").c_str(), cell(be, "%.0f").c_str(), cell(ev, "%.0f").c_str(),
                 cell(ms, "%.0f").c_str(), cell(cpu, "%.0f").c_str());
   }
-  // Paired comparison: the same seed gives every method the same rope and initial population.
-  for (std::size_t a = 0; a < kMethods.size(); ++a)
-    for (std::size_t b = a + 1; b < kMethods.size(); ++b) {
-      const auto& A = hv_by_seed[kMethods[a].key];
-      const auto& B = hv_by_seed[kMethods[b].key];
-      int wins = 0, losses = 0, ties = 0;
-      std::vector<double> diff;
-      for (const auto& [seed, hv] : A) {
-        const auto it = B.find(seed);
-        if (it == B.end()) continue;
-        diff.push_back(hv - it->second);
-        if (hv > it->second + 1e-12) ++wins;
-        else if (hv < it->second - 1e-12) ++losses;
-        else ++ties;
-      }
-      if (diff.empty()) continue;
-      std::printf("paired %s vs %s: hypervolume higher on %d seeds, lower on %d, equal on %d; median difference "
-                  "%+.3f [%+.3f, %+.3f]; sign test p = %.2g\n",
-                  kMethods[a].key.c_str(), kMethods[b].key.c_str(), wins, losses, ties, quantile(diff, 0.5),
-                  quantile(diff, 0.0), quantile(diff, 1.0), signTest(wins, losses));
-    }
+  printPaired(hv_by_seed, "seeds");
+  return hv_by_seed;
 }
 
 const char* kRunsHeader =
@@ -248,12 +257,12 @@ std::vector<std::string> splitCsv(const std::string& line) {
   return out;
 }
 
-/// Reads PREFIX.runs.csv and PREFIX.fronts.csv for each comma-separated prefix (e.g. two batches of seeds of
-/// one scenario) and prints the summary of their union.
+/// Reads PREFIX.runs.csv and PREFIX.fronts.csv for each comma-separated prefix, prints the summary of each
+/// scenario (runs grouped by the scenario column; the normalisation is per scenario), then the paired
+/// comparison pooled over all (scenario, seed) pairs.
 int recompute(const std::string& prefixes) {
-  std::string scenario;
   std::vector<Run> runs;
-  std::map<std::pair<std::string, std::uint64_t>, std::size_t> index;
+  std::map<std::tuple<std::string, std::string, std::uint64_t>, std::size_t> index;
   for (const std::string& prefix : splitCsv(prefixes)) {
     std::ifstream runs_in(prefix + ".runs.csv"), fronts_in(prefix + ".fronts.csv");
     if (!runs_in || !fronts_in) {
@@ -267,31 +276,47 @@ int recompute(const std::string& prefixes) {
       const auto f = splitCsv(line);
       if (f.size() < 14) continue;
       Run r;
-      scenario = f[0];
+      r.scenario = f[0];
       r.method = f[1];
       r.seed = std::stoull(f[2]);
       r.status = f[3];
       r.front = std::stoi(f[4]);
-    r.rejected = std::stoi(f[5]);
+      r.rejected = std::stoi(f[5]);
       r.best_time = std::stod(f[8]);
       r.best_safety = std::stod(f[9]);
       r.best_energy = std::stod(f[10]);
       r.evaluations = std::stoull(f[11]);
       r.optimisation_ms = std::stod(f[13]);
       if (f.size() > 14) r.plan_cpu_ms = std::stod(f[14]);
-    if (f.size() > 15) r.initial_feasible = std::stoi(f[15]);
-      index[{r.method, r.seed}] = runs.size();
+      if (f.size() > 15) r.initial_feasible = std::stoi(f[15]);
+      index[{r.scenario, r.method, r.seed}] = runs.size();
       runs.push_back(r);
     }
     std::getline(fronts_in, line);
     while (std::getline(fronts_in, line)) {
       const auto f = splitCsv(line);
       if (f.size() < 6) continue;
-      const auto it = index.find({f[1], std::stoull(f[2])});
-      if (it != index.end()) runs[it->second].points.push_back({std::stod(f[3]), std::stod(f[4]), std::stod(f[5])});
+      const auto it = index.find({f[0], f[1], std::stoull(f[2])});
+      if (it != index.end())
+        runs[it->second].points.push_back({std::stod(f[3]), std::stod(f[4]), std::stod(f[5])});
     }
   }
-  printSummary(scenario, runs);
+  std::vector<std::string> scenarios;
+  for (const auto& r : runs)
+    if (std::find(scenarios.begin(), scenarios.end(), r.scenario) == scenarios.end())
+      scenarios.push_back(r.scenario);
+  HypervolumesBySeed pooled;
+  for (const auto& name : scenarios) {
+    std::vector<Run> group;
+    for (const auto& r : runs)
+      if (r.scenario == name) group.push_back(r);
+    for (const auto& [method, values] : printSummary(name, group))
+      pooled[method].insert(values.begin(), values.end());
+  }
+  if (scenarios.size() > 1) {
+    std::printf("\npooled over %zu scenarios:\n", scenarios.size());
+    printPaired(pooled, "(scenario, seed) pairs");
+  }
   return 0;
 }
 
@@ -331,7 +356,8 @@ int main(int argc, char** argv) {
   for (const auto& m : kMethods)
     if (("," + methods + ",").find("," + m.key + ",") != std::string::npos) selected.push_back(&m);
   if (selected.empty()) {
-    std::fprintf(stderr, "error: --methods = %s: expected a comma-separated subset of cd,dp,pagmo\n", methods.c_str());
+    std::fprintf(stderr, "error: --methods = %s: expected a comma-separated subset of cd,dp,pagmo\n",
+                 methods.c_str());
     return 2;
   }
 
@@ -366,6 +392,7 @@ int main(int argc, char** argv) {
         s.optimizer = m->optimizer;
         s.constraint_handling = m->handling;
         Run r;
+        r.scenario = name;
         r.method = m->key;
         r.seed = seed;
         try {
@@ -396,7 +423,8 @@ int main(int argc, char** argv) {
         }
         std::fprintf(stderr,
                      "seed %llu %-5s: %s, front %d, rejected %d, rope %d nodes %.2f m, initial feasible %d, best "
-                     "time %.3f s safety %.4f energy %.1f J, %zu evaluations, optimisation %.0f ms, plan CPU %.0f ms\n",
+                     "time %.3f s safety %.4f energy %.1f J, %zu evaluations, optimisation %.0f ms, plan CPU "
+                     "%.0f ms\n",
                      static_cast<unsigned long long>(seed), m->key.c_str(), r.status.c_str(), r.front, r.rejected,
                      r.rope_nodes, r.rope_length, r.initial_feasible, r.best_time, r.best_safety, r.best_energy,
                      r.evaluations, r.optimisation_ms, r.plan_cpu_ms);
