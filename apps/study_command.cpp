@@ -155,7 +155,7 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
     case StudyKind::benchmark: {
       std::vector<Objective> objectives;
       for (const auto& name : splitList(o.objectives)) objectives.push_back(parseObjective(name, "--objectives"));
-      tasks = benchmarkTasks(o.runs > 0 ? o.runs : 3, study_seed, objectives);
+      tasks = benchmarkTasks(o.runs > 0 ? o.runs : 3, study_seed, objectives, budgetTag(benchmark_settings));
       break;
     }
     case StudyKind::sensitivity: tasks = sensitivityTasks(o.runs > 0 ? o.runs : 3, o.step, study_seed); break;

@@ -138,7 +138,10 @@ Benchmarks summariseBenchmarks(const std::vector<StudyRecord>& records) {
     ++out.feasible_runs[j];
     const FrontMember& m = r.front.front();
     values[j].push_back(objectiveValue(m, j));
-    if (!out.best[j] || objectiveValue(m, j) < objectiveValue(*out.best[j], j)) out.best[j] = m;
+    // Ties (several safety benchmarks at 0) go to the faster trajectory, as in the safety run's tie-break.
+    if (!out.best[j] || objectiveValue(m, j) < objectiveValue(*out.best[j], j) ||
+        (objectiveValue(m, j) == objectiveValue(*out.best[j], j) && m.time < out.best[j]->time))
+      out.best[j] = m;
   }
   for (int j = 0; j < 3; ++j) {
     out.values[j] = stats(values[j]);

@@ -75,7 +75,17 @@ std::uint64_t runSeed(std::uint64_t study_seed, const std::string& key) {
   return z >> 1;  // below 2^63: exact in every JSON reader that keeps integers
 }
 
-std::vector<StudyTask> benchmarkTasks(int runs, std::uint64_t study_seed, const std::vector<Objective>& objectives) {
+std::string budgetTag(const PlannerSettings& s) {
+  const PlannerSettings paper = paperBenchmarkSettings(s);
+  if (s.node_spacing == paper.node_spacing && s.generations == paper.generations && s.population == paper.population)
+    return "";
+  char text[96];
+  std::snprintf(text, sizeof text, "ds=%g,gen=%d,pop=%d", s.node_spacing, s.generations, s.population);
+  return text;
+}
+
+std::vector<StudyTask> benchmarkTasks(int runs, std::uint64_t study_seed, const std::vector<Objective>& objectives,
+                                      const std::string& budget_tag) {
   requireRuns(runs);
   require(!objectives.empty(), "objectives", "none", "name at least one objective");
   std::vector<StudyTask> tasks;
@@ -85,7 +95,7 @@ std::vector<StudyTask> benchmarkTasks(int runs, std::uint64_t study_seed, const 
       t.kind = StudyKind::benchmark;
       t.objective = o;
       t.run = r;
-      t.key = std::string(toString(o)) + "/run=" + std::to_string(r);
+      t.key = std::string(toString(o)) + (budget_tag.empty() ? "" : "/" + budget_tag) + "/run=" + std::to_string(r);
       t.seed = runSeed(study_seed, t.key);
       tasks.push_back(t);
     }

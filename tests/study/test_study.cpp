@@ -15,6 +15,7 @@
 namespace {
 
 using namespace arena::study;
+using arena::PlannerSettings;
 
 TEST(Tasks, SimplexHas66PointsSummingToOne) {
   const auto tasks = sensitivityTasks(3, 0.1, 7);
@@ -50,6 +51,14 @@ TEST(Tasks, BenchmarksAndRisks) {
   ASSERT_EQ(b.size(), 12u);
   EXPECT_EQ(b[4].objective, Objective::safety);
   EXPECT_EQ(b[4].key, "safety/run=0");
+  PlannerSettings other = paperBenchmarkSettings(PlannerSettings{});
+  EXPECT_EQ(budgetTag(other), "");
+  other.node_spacing = 5;
+  EXPECT_EQ(budgetTag(other), "ds=5,gen=2500,pop=200");
+  const auto tagged = benchmarkTasks(1, 1, {Objective::time}, budgetTag(other));
+  ASSERT_EQ(tagged.size(), 1u);
+  EXPECT_EQ(tagged[0].key, "time/ds=5,gen=2500,pop=200/run=0");
+  EXPECT_NE(tagged[0].seed, b[0].seed);
   const auto r = riskTasks(2, 0.1, {"wind", "battery"}, 1);
   ASSERT_EQ(r.size(), 2u * 11u * 2u);
   EXPECT_EQ(r[0].key, "wind=0.0/run=0");

@@ -61,9 +61,14 @@ struct StudyRecord {
 std::uint64_t runSeed(std::uint64_t study_seed, const std::string& key);
 
 /// `runs` single-objective runs per objective (R of the paper), for the named objectives (default all three).
+/// Keys are "<objective>/run=<r>", or "<objective>/<budget_tag>/run=<r>" with a non-empty `budget_tag` (used for
+/// budgets other than the paper's, so that runs of several budgets merge into one benchmark set).
 std::vector<StudyTask> benchmarkTasks(int runs, std::uint64_t study_seed,
                                       const std::vector<Objective>& objectives = {Objective::time, Objective::safety,
-                                                                                  Objective::energy});
+                                                                                  Objective::energy},
+                                      const std::string& budget_tag = "");
+/// "" for the paper's benchmark budget (δ_rope 2 m, 2500 × 200), else "ds=<δ>,gen=<N_gen>,pop=<N_pop>".
+std::string budgetTag(const PlannerSettings& settings);
 /// The simplex k_T + k_S + k_E = 1 with `step` (1/step must be an integer up to 100), `runs` plans per point.
 std::vector<StudyTask> sensitivityTasks(int runs, double step, std::uint64_t study_seed);
 /// Each named risk from 0 to 1 with `step`, the others 0, `runs` plans per level.
