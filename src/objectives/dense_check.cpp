@@ -22,13 +22,17 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
           trajectory.curve().lastParameter(), "the dense check expects a knot vector on [0, 1]");
   std::vector<double> H(5 * n);
   for (int i = 0; i < n; ++i) detail::toHomogeneous(points[i], &H[5 * i]);
-  // Rows: `samples` uniform parameters and the curve's own distinct interior knots, in increasing order.
+  // Rows: `samples` uniform parameters and the curve's own distinct interior knots with a parameter just
+  // below each (both one-sided derivatives), in increasing order.
   const auto& knots = trajectory.curve().knots();
   std::vector<double> u(samples);
   for (int j = 0; j < samples; ++j) u[j] = static_cast<double>(j) / (samples - 1);
   u.back() = 1.0;
   for (std::size_t i = p + 1; i + p + 1 < knots.size(); ++i)
-    if (knots[i] != knots[i - 1]) u.push_back(knots[i]);
+    if (knots[i] != knots[i - 1]) {
+      u.push_back(knots[i]);
+      u.push_back(std::nextafter(knots[i], 0.0) - 1e-12);
+    }
   std::sort(u.begin(), u.end());
   u.erase(std::unique(u.begin(), u.end()), u.end());
   const int rows = static_cast<int>(u.size());
@@ -38,13 +42,14 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
   const double r = env.robotRadius();
   const double err = field.resolution() * (std::sqrt(3.0) / 2.0);
   std::vector<Vec3> pos(rows);
-  std::vector<double> speed(rows), trilinear(rows), margin(rows), acc2(rows), g(rows), sigma2(rows);
+  std::vector<double> speed(rows), trilinear(rows), margin(rows), acc2(rows);
+  std::vector<detail::RowQuantities> quantities(rows);
   TrajectoryMetrics m;
   m.within_bounds = true;
   for (int j = 0; j < rows; ++j) {
     Vec3 x, a;
     double v;
-    detail::evaluateTabulated(table, j, H.data(), x, v, a, &g[j], &sigma2[j]);
+    detail::evaluateTabulated(table, j, H.data(), x, v, a, &quantities[j]);
     acc2[j] = a.squaredNorm();
     pos[j] = x;
     speed[j] = v;
@@ -56,8 +61,8 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
   accel_rows.count = rows;
   accel_rows.u = u.data();
   accel_rows.acc2 = acc2.data();
-  accel_rows.g = g.data();
-  accel_rows.sigma2 = sigma2.data();
+  accel_rows.q = quantities.data();
+  accel_rows.table = &table;
   m.max_accel_mps2 = std::sqrt(detail::refineAccelerationMaximum(knots, n, p, H.data(), accel_rows, limits.max_acceleration));
   samples = rows;
 

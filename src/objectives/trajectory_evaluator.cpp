@@ -26,9 +26,8 @@ struct Scratch {
   Vec3 positions[kMaxSamples];
   double speeds[kMaxSamples];
   double margins[kMaxSamples];
-  double acceleration2[kMaxRows];  // per tabulated parameter: |a|², P'·P'', |P'|²
-  double tangent_dot[kMaxRows];
-  double tangent2[kMaxRows];
+  double acceleration2[kMaxRows];  // per tabulated parameter: |a|² and what the peak search needs
+  detail::RowQuantities quantities[kMaxRows];
 };
 
 // The curve at every tabulated row, with the degree known at compile time so that the small products unroll.
@@ -69,8 +68,7 @@ inline __attribute__((always_inline)) double tabulate(const BasisTable& table, c
     const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]);
     const double acc2 = pathAcceleration(dP, ddP, C[3], D1[3]).squaredNorm();
     s.acceleration2[j] = acc2;
-    s.tangent_dot[j] = dP.dot(ddP);
-    s.tangent2[j] = dP.squaredNorm();
+    detail::setRowQuantities(dP, ddP, s.quantities[j]);
     max_acc2 = std::max(max_acc2, acc2);
     if (next_sample < N && table.sampleRow(next_sample) == j) {
       s.positions[next_sample] = Vec3(C[0], C[1], C[2]);
@@ -179,8 +177,8 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
   rows.count = M;
   rows.u = table_->parameters().data();
   rows.acc2 = s.acceleration2;
-  rows.g = s.tangent_dot;
-  rows.sigma2 = s.tangent2;
+  rows.q = s.quantities;
+  rows.table = table_.get();
   max_acc2 = std::max(max_acc2, detail::refineAccelerationMaximum(table_->knots(), n, p, H, rows,
                                                                    def_.limits.max_acceleration));
   out.max_acceleration = std::sqrt(max_acc2);

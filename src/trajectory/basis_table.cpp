@@ -26,17 +26,17 @@ BasisTable::BasisTable(std::vector<double> knots, int degree, std::vector<double
   for (std::size_t j = 0; j < parameters_.size(); ++j) sample_rows_[j] = static_cast<int>(j);
   const int p = degree_;
   first_.resize(parameters_.size());
-  values_.resize(parameters_.size() * 3 * (p + 1));
-  double ders[3 * 8];
+  values_.resize(parameters_.size() * kOrders * (p + 1));
+  double ders[kOrders * 8];
   for (std::size_t j = 0; j < parameters_.size(); ++j) {
     const double u = std::clamp(parameters_[j], knots_.front(), knots_.back());
     require(parameters_[j] == u, "basis parameter", parameters_[j], "must lie in the knot range");
     const int span = findSpan(control_points_ - 1, p, u, knots_.data());
-    const int order = std::min(2, p);
+    const int order = std::min(kOrders - 1, p);
     basisFunctionDerivatives(span, u, p, order, knots_.data(), ders);
     first_[j] = span - p;
-    double* out = &values_[j * 3 * (p + 1)];
-    for (int k = 0; k < 3; ++k)
+    double* out = &values_[j * kOrders * (p + 1)];
+    for (int k = 0; k < kOrders; ++k)
       for (int i = 0; i <= p; ++i) out[k * (p + 1) + i] = (k <= order) ? ders[k * (p + 1) + i] : 0.0;
   }
 }
@@ -60,7 +60,7 @@ std::shared_ptr<const BasisTable> BasisTable::uniform(int control_points, int de
     for (std::size_t i = degree + 1; i + degree + 1 < knots.size(); ++i) {
       if (knots[i] == knots[i - 1]) continue;
       extra.push_back(knots[i]);
-      if (degree == 2) extra.push_back(std::nextafter(knots[i], 0.0) - 1e-12);
+      extra.push_back(std::nextafter(knots[i], 0.0) - 1e-12);
     }
   }
   // Merge, keeping the rows of the uniform samples.

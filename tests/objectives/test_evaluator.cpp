@@ -1,7 +1,9 @@
 // The objectives and constraints of one evaluation, against values worked by hand and a dense check.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <random>
 #include <thread>
 
@@ -149,9 +151,9 @@ TEST(Evaluator, ThinObstacleBetweenSamplesIsFound) {
   EXPECT_TRUE(ev2.evaluate(collinearDesign(ev2, 2.0)).feasible());
 }
 
-std::vector<double> randomDesign(const TrajectoryEvaluator& ev, std::mt19937_64& rng) {
+std::vector<double> randomDesign(const TrajectoryEvaluator& ev, std::mt19937_64& rng, double sigma = 1.5) {
   const auto& d = ev.definition();
-  std::normal_distribution<double> jitter(0.0, 1.5);
+  std::normal_distribution<double> jitter(0.0, sigma);
   std::uniform_real_distribution<double> speed(0.3, 2.0), weight(0.5, 2.0);
   std::vector<ControlPoint> pts(ev.layout().controlPointCount());
   for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -192,6 +194,137 @@ TEST(Evaluator, AccelerationAgreesWithADenseCheckWithin5Percent) {
   }
   EXPECT_GT(within, 20);  // both cases are exercised
   EXPECT_GT(above, 20);
+}
+
+// The acceleration maximum against a brute-force scan (20 000 parameters, then a fine search around the
+// largest), on curves built to hide peaks between the rows: near-cusps, heavy weights, zero end speeds.
+double bruteForceMaxAcceleration(const Trajectory& t) {
+  constexpr int kScan = 20000;
+  double best = 0.0, best_u = 0.0;
+  for (int k = 0; k <= kScan; ++k) {
+    const double u = static_cast<double>(k) / kScan, a = t.state(u).acceleration.norm();
+    if (a > best) {
+      best = a;
+      best_u = u;
+    }
+  }
+  for (int k = -200; k <= 200; ++k) {
+    const double u = std::clamp(best_u + k * (1.0 / (kScan * 100.0)), 0.0, 1.0);
+    best = std::max(best, t.state(u).acceleration.norm());
+  }
+  return best;
+}
+
+// Checks the evaluator and the dense check on one curve against the brute force: a curve over a_max by more
+// than 1 % is never feasible, and a curve within it has its maximum located to 1 % (from 0.7 a_max up).
+void expectAccelerationFound(const TrajectoryEvaluator& ev, const std::vector<double>& z, const Environment& env,
+                             const std::string& what, int* within = nullptr) {
+  const Trajectory t = ev.trajectory(z.data());
+  const double truth = bruteForceMaxAcceleration(t);
+  const double a_max = ev.definition().limits.max_acceleration;
+  const auto e = ev.evaluate(z);
+  const auto dense = denseCheck(t, env, ev.definition().energy, ev.definition().limits, 2000);
+  if (truth > 1.01 * a_max) {
+    EXPECT_GT(e.acceleration_violation, 0.0) << what << ": true maximum " << truth << ", evaluator " << e.max_acceleration;
+    EXPECT_GT(dense.max_accel_mps2, a_max) << what << ": true maximum " << truth;
+  } else if (truth <= a_max) {
+    // The evaluator locates a maximum precisely where it matters, from 0.7 a_max up; below, it is an
+    // estimate. The dense check reports it to 1 % everywhere.
+    if (truth >= 0.7 * a_max) {
+      EXPECT_NEAR(e.max_acceleration, truth, 0.01 * truth) << what;
+    } else {
+      EXPECT_LT(e.max_acceleration, 0.75 * a_max) << what;
+    }
+    EXPECT_NEAR(dense.max_accel_mps2, truth, 0.01 * truth) << what;
+    if (within) ++*within;
+  }
+}
+
+TEST(Evaluator, AccelerationMaximumMatchesABruteForceScan) {
+  const auto env = smallWorld({}, /*wall=*/false);
+  auto def = straightLine(env, 10.0, 10.0, 12);
+  def.start.speed = def.goal.speed = 0.0;
+  def.limits.max_acceleration = 2.2;  // so that about half the random curves are within it
+  const TrajectoryEvaluator ev(def);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int within = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    auto pts = ev.controlPoints(randomDesign(ev, rng, trial % 2 ? 0.5 : 1.5).data());
+    // Every third curve doubles back on itself near a random interior point (a near-cusp), with a heavy
+    // weight on it: the narrow spikes that rows 0.01 apart straddle.
+    if (trial % 3 == 0) {
+      const int i = 1 + static_cast<int>(unit(rng) * (pts.size() - 3));
+      pts[i + 1].position = pts[i].position - (0.05 + 0.3 * unit(rng)) * (pts[i].position - pts[i - 1].position);
+      pts[i].weight = 2.0;
+      pts[i + 1].speed = 0.2 + 0.5 * unit(rng);
+    }
+    expectAccelerationFound(ev, ev.layout().encode(pts), *env, "trial " + std::to_string(trial), &within);
+  }
+  EXPECT_GT(within, 10);  // the within-limit case is exercised
+}
+
+// Curves the optimiser found on examples/env2 and env6 (seeds 1 and 5, paper defaults) whose acceleration
+// peaks the rows of an earlier evaluator missed: a near-cusp 1.3 % before the goal (3.74 m/s² between rows
+// at 0.98 and 0.99) and a peak followed by a dip within two rows (2.44 m/s² with the rows rising through it).
+TEST(Evaluator, AccelerationPeaksTheOptimiserOnceHidBetweenRows) {
+  const std::vector<std::vector<ControlPoint>> curves = {
+      {
+        {Vec3(36.100000000000001, 18.699999999999999, 18), 0, 1.0917763624006107},
+        {Vec3(35.971843596484632, 18.793795737642991, 17.958807915212475), 0.61748963832792114, 1.131710709916214},
+        {Vec3(36.880535894710007, 17.74615165245357, 17.333146288853008), 1.0842483562930314, 0.99640199617302661},
+        {Vec3(36.162817711513931, 18.23937707589921, 17.56304749961437), 1.9974048294611533, 0.8967986521864949},
+        {Vec3(47.544378226337578, 5.5618163284891571, 10.976021685701054), 1.9999546115941376, 1.0044731269098255},
+        {Vec3(51.604023275837108, 0.2581475113819941, 12.992911393154301), 1.9963742821578576, 0.66174069853681028},
+        {Vec3(57.697733617035198, -7.6103929629449407, 14.848825342506913), 1.9976880306441054, 1.1243215193388096},
+        {Vec3(62.250837446200727, -12.785158403152135, 16.903809068742309), 1.9999391261447854, 1.0316264563695645},
+        {Vec3(63.051216671976924, -12.132763969817105, 16.50528950244879), 1.5033412041271521, 0.5020892162312659},
+        {Vec3(64.367964351647061, -14.267968772333196, 18.033468289988097), 1.9997694093084482, 1.0567743316584264},
+        {Vec3(86.603646108467913, -19.459051614915758, 30.70707055249693), 1.996998299513413, 1.1876591949190451},
+        {Vec3(83.656886725287691, -18.452877485407072, 29.133122174321258), 1.3781649949605395, 0.59577466793880662},
+        {Vec3(90.187324046936581, -20.464685834458578, 32.651216827462889), 1.9271369588438403, 1.0813826616504636},
+        {Vec3(90.716370851278754, -18.214786334067622, 32.149745724852792), 0.41111381497165933, 0.76645425973286363},
+        {Vec3(90.599999999999994, -18.699999999999999, 32.399999999999999), 0, 0.87765125616936757},
+      },
+      {
+        {Vec3(6.4000000000000004, 33.600000000000001, 3), 0, 0.50001175345676385},
+        {Vec3(5.4147685863037989, 34.238065560249019, 3.1452150171381801), 1.999925003411047, 1.5501429190938145},
+        {Vec3(19.152388351172398, 27.958540335137126, 20.887837899009337), 1.9999435671314532, 1.2976108379793125},
+        {Vec3(19.536993557184257, 28.06636832007791, 21.494590851879835), 1.1801594265291357, 1.0835919603092359},
+        {Vec3(19.909852392621712, 27.397525816516747, 22.284411252003721), 0.51529743760316027, 0.82829826022184738},
+        {Vec3(19.743032200886489, 28.805643292757043, 22.657743258929695), 1.219427784307261, 0.99867740739109523},
+        {Vec3(22.358058208026677, 28.256235745183439, 23.234007984077355), 0.964902987240428, 0.93075871868400961},
+        {Vec3(21.370274866403978, 28.635986985481249, 23.255037837462389), 1.957849595096804, 0.91493452001655096},
+        {Vec3(35.62886439661203, 27.269281288353636, 25.256975636552021), 1.9999746698402481, 1.1029795590254692},
+        {Vec3(64.702975033106014, 30.540919736431867, 20.688011273492215), 1.9998410004583427, 1.6295917665717248},
+        {Vec3(65.28297419803728, 30.394456442994901, 20.568027198969453), 1.2919460112951409, 0.50171643935479759},
+        {Vec3(65.767484805790346, 30.415158909131634, 20.410422356497701), 0.94983302952249071, 0.93862604732078148},
+        {Vec3(66.099563662251541, 30.21803654741834, 20.108091993605147), 1.1069333009405895, 0.66708989700972077},
+        {Vec3(66.820278006988246, 30.870572699603638, 19.961286577121246), 1.7329908124716851, 0.94117892664902125},
+        {Vec3(73.924004552318365, 31.760222205378891, 10.675760929022299), 1.8295680998090647, 1.0509164746314772},
+        {Vec3(73.599999999999994, 32.200000000000003, 11.1), 0, 0.93501201735148609},
+      },
+  };
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    const auto& pts = curves[c];
+    VoxelMap map;
+    map.resolution = 1.0;
+    map.occupied.push_back(Index3(0, -40, 0));
+    EnvironmentSettings s;
+    s.bounds = {Vec3(0, -40, 0), Vec3(100, 50, 50)};
+    s.robot_radius = 0.5;
+    s.field_resolution = 1.0;
+    s.field_max_distance = 3.0;
+    const auto env = std::make_shared<const Environment>(map, s);
+    TrajectoryProblemDefinition def;
+    def.environment = env;
+    def.start = {pts.front().position, pts.front().speed};
+    def.goal = {pts.back().position, pts.back().speed};
+    def.interior_points = static_cast<int>(pts.size()) - 2;
+    const TrajectoryEvaluator ev(def);
+    expectAccelerationFound(ev, ev.layout().encode(pts), *env, "curve " + std::to_string(c));
+    EXPECT_FALSE(ev.evaluate(ev.layout().encode(pts)).feasible());
+  }
 }
 
 TEST(Evaluator, CertifiedFeasibleMeansDenselyCollisionFree) {

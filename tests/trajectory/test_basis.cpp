@@ -101,10 +101,10 @@ TEST(Basis, TableMatchesDirectEvaluation) {
   for (int j = 0; j < table->size(); ++j) {
     const double u = table->parameter(j);
     const int span = findSpan(13, 3, u, knots.data());
-    double d[12];
-    basisFunctionDerivatives(span, u, 3, 2, knots.data(), d);
+    double d[16];
+    basisFunctionDerivatives(span, u, 3, 3, knots.data(), d);
     EXPECT_EQ(table->firstIndex(j), span - 3);
-    for (int k = 0; k < 12; ++k) EXPECT_DOUBLE_EQ(table->values(j)[k], d[k]);
+    for (int k = 0; k < 16; ++k) EXPECT_DOUBLE_EQ(table->values(j)[k], d[k]);
   }
   EXPECT_EQ(BasisTable::uniform(14, 3, 50, true).get(), table.get());  // cached
 }

@@ -73,6 +73,27 @@ TEST(Kinematics, AccelerationMatchesFiniteDifferencesOfVelocityInTime) {
   }
 }
 
+TEST(Kinematics, AccelerationSlopeMatchesFiniteDifferences) {
+  // P(u) and v(u) polynomials, whose derivatives are exact: d|a|²/du against central differences of
+  // |pathAcceleration|².
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> c(-3.0, 3.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3 p1(c(rng), c(rng), c(rng)), p2(c(rng), c(rng), c(rng)), p3(c(rng), c(rng), c(rng));
+    const double v0 = 1.0 + std::abs(c(rng)), v1 = c(rng), v2 = c(rng);
+    // P = p1 u + p2 u² + p3 u³, v = v0 + v1 u + v2 u².
+    const auto acc2 = [&](double u) {
+      const Vec3 dP = p1 + 2 * u * p2 + 3 * u * u * p3, ddP = 2 * p2 + 6 * u * p3;
+      return pathAcceleration(dP, ddP, v0 + v1 * u + v2 * u * u, v1 + 2 * v2 * u).squaredNorm();
+    };
+    const double u = 0.1 + 0.8 * (trial / 200.0), h = 1e-6;
+    const Vec3 dP = p1 + 2 * u * p2 + 3 * u * u * p3, ddP = 2 * p2 + 6 * u * p3, dddP = 6 * p3;
+    const double slope = pathAccelerationSlope(dP, ddP, dddP, v0 + v1 * u + v2 * u * u, v1 + 2 * v2 * u, 2 * v2);
+    const double fd = (acc2(u + h) - acc2(u - h)) / (2 * h);
+    EXPECT_NEAR(slope, fd, 1e-5 * (1.0 + std::abs(fd))) << "trial " << trial;
+  }
+}
+
 TEST(Kinematics, VelocityIsSpeedAlongTheTangent) {
   const auto traj = Trajectory::fromControlPoints(3, wavyPoints(5, 8));
   for (double u : {0.1, 0.5, 0.9}) {

@@ -9,14 +9,14 @@ namespace arena {
 
 class BasisTable {
  public:
-  /// N_{i,p}, N'_{i,p}, N''_{i,p} at each parameter, on the clamped uniform knot vector on [0, 1].
+  /// N_{i,p}, N'_{i,p}, N''_{i,p}, N'''_{i,p} at each parameter, on the clamped uniform knot vector on [0, 1].
   BasisTable(int control_points, int degree, std::vector<double> parameters);
   /// The same on any valid clamped knot vector (control points = knots.size() - degree - 1).
   BasisTable(std::vector<double> knots, int degree, std::vector<double> parameters);
 
   /// `samples` parameters u_j = j / (samples - 1), plus (if `with_knots`) the midpoints between them and every
-  /// distinct interior knot (and, for degree 2, whose second derivative jumps there, a parameter just below
-  /// it), all in increasing order;
+  /// distinct interior knot and a parameter just below it (where the derivatives of order p and up jump:
+  /// the rows on both sides hold both one-sided values), all in increasing order;
   /// sampleRow(j) is the row of u_j. Shared and cached (thread-safe).
   static std::shared_ptr<const BasisTable> uniform(int control_points, int degree, int samples, bool with_knots = false);
 
@@ -31,8 +31,9 @@ class BasisTable {
   const std::vector<double>& knots() const { return knots_; }
   /// Index of the first of the degree + 1 control points that influence parameter j.
   int firstIndex(int j) const { return first_[j]; }
-  /// 3 (degree + 1) values at parameter j: N, then N', then N'' for control points firstIndex(j) ... + degree.
-  const double* values(int j) const { return &values_[static_cast<std::size_t>(j) * 3 * (degree_ + 1)]; }
+  /// 4 (degree + 1) values at parameter j: N, then N', N'', N''' for control points firstIndex(j) ... + degree.
+  const double* values(int j) const { return &values_[static_cast<std::size_t>(j) * kOrders * (degree_ + 1)]; }
+  static constexpr int kOrders = 4;
 
  private:
   int control_points_;

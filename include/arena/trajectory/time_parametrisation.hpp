@@ -36,4 +36,22 @@ inline Vec3 pathAcceleration(const Vec3& dP, const Vec3& ddP, double v, double d
   return (v * dv * inv_sigma2) * dP + (v * v * inv_sigma2) * (ddP - along * dP);
 }
 
+/// d|a|²/du for the acceleration of pathAcceleration, from P', P'', P''' and v, v', v''. With σ² = |P'|² and
+/// g = P'·P'', a = α P' + β P'' where β = v²/σ² and α = v v'/σ² - v² g/σ⁴, so
+/// a' = α' P' + (α + β') P'' + β P''' and d|a|²/du = 2 a·a'.
+inline double pathAccelerationSlope(const Vec3& dP, const Vec3& ddP, const Vec3& dddP, double v, double dv,
+                                    double ddv) {
+  const double sigma2 = dP.squaredNorm();
+  if (!(sigma2 > 0.0)) return 0.0;
+  const double s2 = 1.0 / sigma2, s4 = s2 * s2;
+  const double g = dP.dot(ddP), dg = ddP.squaredNorm() + dP.dot(dddP);
+  const double alpha = v * dv * s2 - v * v * g * s4, beta = v * v * s2;
+  const double dbeta = 2.0 * v * dv * s2 - 2.0 * v * v * g * s4;
+  const double dalpha = (dv * dv + v * ddv) * s2 - 2.0 * v * dv * g * s4 - (2.0 * v * dv * g + v * v * dg) * s4 +
+                        4.0 * v * v * g * g * s4 * s2;
+  const Vec3 a = alpha * dP + beta * ddP;
+  const Vec3 da = dalpha * dP + (alpha + dbeta) * ddP + beta * dddP;
+  return 2.0 * a.dot(da);
+}
+
 }  // namespace arena
