@@ -75,6 +75,10 @@ TEST(PlanCommand, BadInputIsOneLineNamingTheField) {
   write(dir / "outside.yaml", scenario("", "[500, 0, 10]"));
   expectOneLineError(run("plan " + (dir / "outside.yaml").string() + " --out " + out.string()), "outside the planning bounds", out);
 
+  // Free of voxels but inside a non-insertion zone (a box written by hand around that point).
+  write(dir / "zone.yaml", scenario() + "zones:\n  - {label: \"cable-box\", center: [95.367, 15.637, 6.376], half_extents: [2, 2, 2]}\n");
+  expectOneLineError(run("plan " + (dir / "zone.yaml").string() + " --out " + out.string()), "inside zone 'cable-box'", out);
+
   std::string no_map = scenario();
   no_map.replace(no_map.find("map_test_3.bt"), 13, "no_such_map.bt");
   write(dir / "nomap.yaml", no_map);
