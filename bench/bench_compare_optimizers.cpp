@@ -6,12 +6,14 @@
 // three methods the same rope and the same initial population.
 //
 //   bench_compare_optimizers [--scenario FILE] [--runs R] [--first-seed S] [--generations G] [--population P]
-//                            [--methods cd,dp,pagmo] [--out PREFIX] [--recompute PREFIX]
+//                            [--methods cd,dp,pagmo] [--out PREFIX] [--recompute PREFIX[,PREFIX...]]
 //
 // Writes PREFIX.runs.csv (one row per run) and PREFIX.fronts.csv (every front point of every run), then prints
 // per method the median [min, max] of the front size, the hypervolume, the best time / safety / energy, the
-// evaluations and the optimisation wall time, and per-seed hypervolume wins. --recompute PREFIX reads the
-// two CSV files back and prints the summary again (no optimisation).
+// evaluations, the optimisation wall time and the plan's CPU time, and the paired per-seed hypervolume
+// comparison (wins, median difference, sign test). --recompute PREFIX,... reads the CSV files back (several
+// batches and scenarios), prints each scenario's summary again (no optimisation) and the comparison pooled
+// over the scenarios. Results and the command used: docs/optimizer.md, "On the trajectory problem".
 //
 // Hypervolume (docs/optimizer.md, "On the trajectory problem"): per scenario, every objective is normalised
 // over ALL front points of ALL runs and methods, f' = (f - best) / (worst - best), and the one reference point
