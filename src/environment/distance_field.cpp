@@ -39,14 +39,6 @@ constexpr double kMaxNodes = 1073741824.0;
 /// Largest max_distance / h: squared distances in node steps stay below 2^24, exact in float.
 constexpr double kMaxStepsToMaxDistance = 4000.0;
 
-std::string formatBox(const Box3& box) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "[(" << box.min.x() << ", " << box.min.y() << ", " << box.min.z() << "), (" << box.max.x() << ", "
-      << box.max.y() << ", " << box.max.z() << ")]";
-  return out.str();
-}
-
 inline int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
 /// Asks the kernel to back [data, data + bytes) with transparent huge pages where it can. Filling a field of tens
@@ -200,7 +192,7 @@ DistanceField::DistanceField(const OccupancyGrid& occupancy, const Box3& region,
   require(max_distance * inv_h_ <= kMaxStepsToMaxDistance, "max_distance", max_distance,
           "must be at most 4000 field nodes (resolution " + describe(h_) + " m)");
   if (!region.min.allFinite() || !region.max.allFinite() || !region.valid()) {
-    throw InvalidInput("field region = " + formatBox(region) + ": must be finite with min < max on every axis");
+    throw InvalidInput("field region = " + toString(region) + ": must be finite with min < max on every axis");
   }
 
   // The node lattice: whole cells covering the region, node (0, 0, 0) at absolute node index `origin`.
@@ -210,7 +202,7 @@ DistanceField::DistanceField(const OccupancyGrid& occupancy, const Box3& region,
     const double lo = std::floor(region.min[a] * inv_h_);
     const double hi = std::ceil(region.max[a] * inv_h_);
     if (std::abs(lo) > 1e9 || std::abs(hi) > 1e9) {
-      throw InvalidInput("field region = " + formatBox(region) + ": too far from the origin for nodes of " +
+      throw InvalidInput("field region = " + toString(region) + ": too far from the origin for nodes of " +
                          describe(h_) + " m");
     }
     origin[a] = static_cast<int>(lo);
@@ -220,7 +212,7 @@ DistanceField::DistanceField(const OccupancyGrid& occupancy, const Box3& region,
     region_.max[a] = hi * h_;
   }
   if (count > kMaxNodes) {
-    throw InvalidInput("field region = " + formatBox(region) + ": needs " + describe(count) + " nodes of " +
+    throw InvalidInput("field region = " + toString(region) + ": needs " + describe(count) + " nodes of " +
                        describe(h_) + " m, more than the limit of 2^30");
   }
   const std::size_t nx = dims_.x();

@@ -14,14 +14,6 @@ namespace {
 /// Clearances within this of the robot radius count as collisions; sphere tracing never steps less than this.
 constexpr double kContactTolerance = 1e-4;
 
-std::string formatBox(const Box3& box) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "[(" << box.min.x() << ", " << box.min.y() << ", " << box.min.z() << "), (" << box.max.x() << ", "
-      << box.max.y() << ", " << box.max.z() << ")]";
-  return out.str();
-}
-
 void validateSettings(const EnvironmentSettings& s) {
   require(std::isfinite(s.robot_radius) && s.robot_radius > 0.0, "robot_radius", s.robot_radius, "must be positive");
   require(std::isfinite(s.field_resolution) && s.field_resolution > 0.0, "field_resolution", s.field_resolution,
@@ -29,7 +21,7 @@ void validateSettings(const EnvironmentSettings& s) {
   require(std::isfinite(s.field_max_distance) && s.field_max_distance > 0.0, "field_max_distance",
           s.field_max_distance, "must be positive");
   if (!s.bounds.min.allFinite() || !s.bounds.max.allFinite() || !s.bounds.valid()) {
-    throw InvalidInput("bounds = " + formatBox(s.bounds) + ": must be finite with min < max on every axis");
+    throw InvalidInput("bounds = " + toString(s.bounds) + ": must be finite with min < max on every axis");
   }
 }
 

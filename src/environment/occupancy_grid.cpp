@@ -15,14 +15,6 @@ constexpr double kMaxVoxels = 8589934592.0;
 /// Index range accepted per axis (Octomap keys span [-32768, 32767]; this leaves room for finer lattices).
 constexpr double kMaxIndex = 1073741824.0;
 
-std::string formatBox(const Box3& box) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "[(" << box.min.x() << ", " << box.min.y() << ", " << box.min.z() << "), (" << box.max.x() << ", "
-      << box.max.y() << ", " << box.max.z() << ")]";
-  return out.str();
-}
-
 /// Distance along one axis from coordinate x to the closed interval [i r, (i+1) r].
 inline double axisDistance(int i, double x, double r) {
   const double lo = i * r;
@@ -81,7 +73,7 @@ OccupancyGrid::OccupancyGrid(const VoxelMap& map, const Box3& region, UnknownSpa
   require(std::isfinite(voxel_size_) && voxel_size_ > 0.0, source + " resolution", voxel_size_,
           "must be a positive number of metres");
   if (!region.min.allFinite() || !region.max.allFinite() || !region.valid()) {
-    throw InvalidInput("occupancy region = " + formatBox(region) + ": must be finite with min < max on every axis");
+    throw InvalidInput("occupancy region = " + toString(region) + ": must be finite with min < max on every axis");
   }
   // Every voxel whose closed cube meets the closed region: i r <= max and (i+1) r >= min.
   double count = 1.0;
@@ -90,7 +82,7 @@ OccupancyGrid::OccupancyGrid(const VoxelMap& map, const Box3& region, UnknownSpa
     const double lo = std::ceil(region.min[a] / voxel_size_) - 1.0;
     const double hi = std::floor(region.max[a] / voxel_size_);
     if (std::abs(lo) > kMaxIndex || std::abs(hi) > kMaxIndex) {
-      throw InvalidInput("occupancy region = " + formatBox(region) + ": too far from the origin for voxels of " +
+      throw InvalidInput("occupancy region = " + toString(region) + ": too far from the origin for voxels of " +
                          describe(voxel_size_) + " m");
     }
     min_index_[a] = static_cast<int>(lo);
@@ -99,7 +91,7 @@ OccupancyGrid::OccupancyGrid(const VoxelMap& map, const Box3& region, UnknownSpa
     count *= dims_[a];
   }
   if (count > kMaxVoxels) {
-    throw InvalidInput("occupancy region = " + formatBox(region) + ": covers " + describe(count) +
+    throw InvalidInput("occupancy region = " + toString(region) + ": covers " + describe(count) +
                        " voxels of " + describe(voxel_size_) + " m, more than the limit of 2^33");
   }
   const auto total = static_cast<std::size_t>(count);

@@ -32,19 +32,6 @@ constexpr double kFirstPushFraction = 1.0 / 1024.0;
 constexpr double kPushGrowth = 1.4142135623730951;
 constexpr int kMaxPushIterations = 64;
 
-std::string formatPoint(const Vec3& p) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-  return out.str();
-}
-
-double polylineLength(const std::vector<Vec3>& path) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
-  return length;
-}
-
 /// Drops consecutive duplicates (zero-length edges).
 std::vector<Vec3> withoutDuplicates(const std::vector<Vec3>& path) {
   std::vector<Vec3> out;
@@ -282,10 +269,10 @@ std::vector<Vec3> ropeShortcut(const std::vector<Vec3>& path, double node_spacin
   require(path.size() >= 2, "path", path.size(), "needs at least 2 points (start and goal)");
   require(std::isfinite(node_spacing) && node_spacing > 0.0, "node_spacing", node_spacing, "must be positive and finite");
   for (std::size_t i = 0; i < path.size(); ++i)
-    require(path[i].allFinite(), "path[" + std::to_string(i) + "]", formatPoint(path[i]), "must be finite");
+    require(path[i].allFinite(), "path[" + std::to_string(i) + "]", toString(path[i]), "must be finite");
   for (std::size_t i = 1; i < path.size(); ++i)
     require(segment_free(path[i - 1], path[i]), "path edge " + std::to_string(i - 1) + "-" + std::to_string(i),
-            formatPoint(path[i - 1]) + " -> " + formatPoint(path[i]), "is not free");
+            toString(path[i - 1]) + " -> " + toString(path[i]), "is not free");
 
   std::vector<Vec3> rope = withoutDuplicates(path);
   double length = polylineLength(rope);

@@ -28,19 +28,6 @@
 namespace arena {
 namespace {
 
-std::string formatPoint(const Vec3& p) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-  return out.str();
-}
-
-double polylineLength(const std::vector<Vec3>& path) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
-  return length;
-}
-
 // ---- OMPL glue (OMPL types stay in this file) ----
 
 namespace ob = ompl::base;
@@ -169,12 +156,12 @@ std::vector<Vec3> runRrtConnect(const Environment& env, const Vec3& start, const
 }
 
 void requireFreeEnd(const Environment& env, const Vec3& p, const std::string& field) {
-  require(p.allFinite(), field, formatPoint(p), "must be finite");
-  require(env.bounds().contains(p), field, formatPoint(p),
-          "outside the planning bounds [" + formatPoint(env.bounds().min) + ", " + formatPoint(env.bounds().max) + "]");
+  require(p.allFinite(), field, toString(p), "must be finite");
+  require(env.bounds().contains(p), field, toString(p),
+          "outside the planning bounds [" + toString(env.bounds().min) + ", " + toString(env.bounds().max) + "]");
   // segmentFree(p, p) as well: it counts clearances within its contact tolerance of the radius as contact,
   // and a start that no segment can leave would only show up as a timeout.
-  require(env.pointFree(p) && env.segmentFree(p, p), field, formatPoint(p),
+  require(env.pointFree(p) && env.segmentFree(p, p), field, toString(p),
           "in collision (an occupied voxel is closer than the robot radius " + describe(env.robotRadius()) + " m)");
 }
 
@@ -196,7 +183,7 @@ RopePath planRopePath(const Environment& env, const Vec3& start, const Vec3& goa
           "must be from 1 to 1000");
   requireFreeEnd(env, start, "start");
   requireFreeEnd(env, goal, "goal");
-  require((goal - start).norm() > 1e-9, "goal", formatPoint(goal), "coincides with the start");
+  require((goal - start).norm() > 1e-9, "goal", toString(goal), "coincides with the start");
 
   RopePath result;
   const auto segment_free = [&env](const Vec3& a, const Vec3& b) { return env.segmentFree(a, b); };

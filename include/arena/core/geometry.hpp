@@ -1,6 +1,9 @@
 #pragma once
 /// @file Small geometric value types shared by every part of arena.
 
+#include <string>
+#include <vector>
+
 #include <Eigen/Core>
 
 namespace arena {
@@ -21,6 +24,14 @@ struct Box3 {
   Box3 expanded(double margin) const { return {min.array() - margin, max.array() + margin}; }
   bool valid() const { return (min.array() < max.array()).all(); }
 };
+
+/// "[(x0, y0, z0), (x1, y1, z1)]" with full precision, for messages.
+std::string toString(const Box3& box);
+/// "(x, y, z)" with full precision, for messages.
+std::string toString(const Vec3& point);
+
+/// Sum of the lengths of the edges of a polyline.
+double polylineLength(const std::vector<Vec3>& path);
 
 /// A fixed end of the trajectory: position and speed norm (paper Sec. IV-A, (x_a, y_a, z_a, v_a)).
 struct Waypoint {
