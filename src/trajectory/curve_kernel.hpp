@@ -158,7 +158,9 @@ constexpr int kDipSteps = 12;
 constexpr double kDipRatio = 1.25;
 // An interval over which P' may change by more than this fraction of its length (h |P''| / |P'| at either
 // end) is not resolved by its rows: the tangent can turn about, |P'| can collapse, and |a| can spike inside.
-constexpr double kResolvedChange = 0.5;
+// (0.5 searched so many intervals of ordinary optimised curves that a plan took twice as long, and found
+// nothing more on the examples' 35 plans or the brute-force tests.)
+constexpr double kResolvedChange = 1.0;
 
 /// Golden-section search for the maximum of f on [lo, hi] (steps shrink the bracket by 0.618 each); returns
 /// the largest value seen.
