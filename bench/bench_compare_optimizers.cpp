@@ -212,19 +212,7 @@ const char* kRunsHeader =
 /// which this program does not use), rebuilt from the rope to count its feasible members: the share of
 /// infeasible individuals at the start is what separates constrained domination from the death penalty.
 int initialFeasible(const PlanningProblem& problem, const PlannerSettings& settings, const std::vector<Vec3>& nodes) {
-  TrajectoryProblemDefinition def;
-  def.environment = problem.environment;
-  def.start = problem.start;
-  def.goal = problem.goal;
-  def.degree = settings.degree;
-  def.interior_points = static_cast<int>(nodes.size()) - 2;
-  def.samples = settings.samples;
-  def.limits = problem.limits;
-  def.objectives = problem.objectives;
-  def.energy = problem.energy;
-  def.min_weight = settings.min_weight;
-  def.max_weight = settings.max_weight;
-  const TrajectoryEvaluator evaluator(def);
+  const TrajectoryEvaluator evaluator(trajectoryProblemDefinition(problem, settings, nodes));
   const std::vector<double> lower = evaluator.lowerBounds(), upper = evaluator.upperBounds();
   std::vector<std::vector<double>> initial;
   for (double fraction : {0.5, 0.25, 0.1}) {

@@ -154,6 +154,25 @@ Selection selectTrajectory(const std::vector<PlannedTrajectory>& pareto, const M
   return s;
 }
 
+TrajectoryProblemDefinition trajectoryProblemDefinition(const PlanningProblem& problem, const PlannerSettings& settings,
+                                                       const std::vector<Vec3>& nodes) {
+  TrajectoryProblemDefinition def;
+  def.environment = problem.environment;
+  def.start = problem.start;
+  def.goal = problem.goal;
+  def.degree = settings.degree;
+  def.interior_points = static_cast<int>(nodes.size()) - 2;
+  def.samples = settings.samples;
+  def.limits = problem.limits;
+  def.objectives = problem.objectives;
+  def.energy = problem.energy;
+  def.min_weight = settings.min_weight;
+  def.max_weight = settings.max_weight;
+  require(def.interior_points > settings.degree - 2, "planner.node_spacing", settings.node_spacing,
+          "gives too few control points for degree " + std::to_string(settings.degree));
+  return def;
+}
+
 PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings, const PlanObserver& observer) {
   const auto t_start = Clock::now();
   validateSettings(settings);
@@ -179,20 +198,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   const auto& nodes = result.seed_path.nodes;
 
   // 2. The problem and its initial population.
-  TrajectoryProblemDefinition def;
-  def.environment = problem.environment;
-  def.start = problem.start;
-  def.goal = problem.goal;
-  def.degree = settings.degree;
-  def.interior_points = static_cast<int>(nodes.size()) - 2;
-  def.samples = settings.samples;
-  def.limits = problem.limits;
-  def.objectives = problem.objectives;
-  def.energy = problem.energy;
-  def.min_weight = settings.min_weight;
-  def.max_weight = settings.max_weight;
-  require(def.interior_points > settings.degree - 2, "planner.node_spacing", settings.node_spacing,
-          "gives too few control points for degree " + std::to_string(settings.degree));
+  const TrajectoryProblemDefinition def = trajectoryProblemDefinition(problem, settings, nodes);
   const TrajectoryEvaluator evaluator(def);
   const auto& layout = evaluator.layout();
   std::vector<double> lower = evaluator.lowerBounds(), upper = evaluator.upperBounds();

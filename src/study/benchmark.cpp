@@ -114,20 +114,7 @@ BenchmarkResult runSingleObjective(const PlanningProblem& problem, const Planner
   const auto& nodes = seed_path.nodes;
   result.control_points = static_cast<int>(nodes.size());
 
-  TrajectoryProblemDefinition def;
-  def.environment = problem.environment;
-  def.start = problem.start;
-  def.goal = problem.goal;
-  def.degree = settings.degree;
-  def.interior_points = static_cast<int>(nodes.size()) - 2;
-  def.samples = settings.samples;
-  def.limits = problem.limits;
-  def.objectives = problem.objectives;
-  def.energy = problem.energy;
-  def.min_weight = settings.min_weight;
-  def.max_weight = settings.max_weight;
-  require(def.interior_points > settings.degree - 2, "planner.node_spacing", settings.node_spacing,
-          "gives too few control points for degree " + std::to_string(settings.degree));
+  const TrajectoryProblemDefinition def = trajectoryProblemDefinition(problem, settings, nodes);
   const TrajectoryEvaluator evaluator(def);
   const bool tie_break = objective == Objective::safety && settings_tie_break;
   const SingleObjectiveProblem sop(evaluator, objective, tie_break);

@@ -109,6 +109,11 @@ struct PlanResult {
   PlanTiming timing;
 };
 
+/// The optimiser's problem for a rope of `nodes` (start and goal included): the nodes' count sets the
+/// interior control points. Throws InvalidInput (planner.node_spacing) when they are too few for the degree.
+TrajectoryProblemDefinition trajectoryProblemDefinition(const PlanningProblem& problem, const PlannerSettings& settings,
+                                                       const std::vector<Vec3>& nodes);
+
 /// Throws InvalidInput on a bad problem or settings (naming the field); expected failures are statuses.
 PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings, const PlanObserver& observer = {});
 
