@@ -36,31 +36,6 @@ struct MissionOptions {
   bool quiet = false;
 };
 
-// "time=0.3,safety=0.45,energy=0.25": coefficients not named keep their value in `base`.
-VotingCoefficients parseBase(const std::string& text, VotingCoefficients base) {
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    const auto eq = item.find('=');
-    require(eq != std::string::npos, "--base entry", "'" + item + "'", "expected name=value, e.g. safety=0.5");
-    const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(value, &used);
-    } catch (const std::exception&) {
-      used = std::string::npos;
-    }
-    require(used == value.size() && !value.empty(), "--base entry", "'" + item + "'", "the value is not a number");
-    if (name == "time") base.time = v;
-    else if (name == "safety") base.safety = v;
-    else if (name == "energy") base.energy = v;
-    else throw InvalidInput("--base entry '" + item + "': unknown coefficient (expected time, safety or energy)");
-  }
-  coefficientsFromRisks(MissionRisks{}, base);  // validates
-  return base;
-}
-
 int runMission(MissionOptions o) {
   Scenario scenario = loadScenario(o.scenario);
   if (o.seed >= 0) scenario.planner.seed = static_cast<std::uint64_t>(o.seed);
@@ -68,7 +43,7 @@ int runMission(MissionOptions o) {
   MissionSettings settings = o.settings;
   for (const auto& m : o.mappings) setRiskRamp(settings.risks, m);
   settings.warm_start = !o.cold;
-  settings.base_coefficients = o.base.empty() ? scenario.base_coefficients : parseBase(o.base, scenario.base_coefficients);
+  settings.base_coefficients = o.base.empty() ? scenario.base_coefficients : parseCoefficients(o.base, scenario.base_coefficients);
   const std::vector<TelemetrySample> telemetry = readTelemetry(o.telemetry);
 
   std::error_code ec;

@@ -115,21 +115,7 @@ int runVote(const VoteOptions& o) {
   const SavedFront front = readSavedFront(o.result);
   if (front.objectives.empty()) throw InvalidInput(o.result + ": pareto: empty, there is nothing to vote on");
   const MissionRisks risks = o.risks.empty() ? front.risks : parseRisks(o.risks, MissionRisks{});
-  VotingCoefficients base = front.base_coefficients;
-  if (!o.base.empty()) {
-    std::stringstream in(o.base);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-      const auto eq = item.find('=');
-      require(eq != std::string::npos, "--base entry", "'" + item + "'", "expected name=value, e.g. safety=0.5");
-      const std::string name = item.substr(0, eq);
-      const double value = std::stod(item.substr(eq + 1));
-      if (name == "time") base.time = value;
-      else if (name == "safety") base.safety = value;
-      else if (name == "energy") base.energy = value;
-      else throw InvalidInput("--base entry '" + item + "': unknown coefficient (expected time, safety or energy)");
-    }
-  }
+  const VotingCoefficients base = o.base.empty() ? front.base_coefficients : parseCoefficients(o.base, front.base_coefficients);
   Selection s;
   s.coefficients = coefficientsFromRisks(risks, base);
   s.index = vote(front.objectives, s.coefficients, &s.scores);

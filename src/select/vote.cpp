@@ -50,6 +50,35 @@ MissionRisks parseRisks(const std::string& text, MissionRisks risks) {
   return risks;
 }
 
+VotingCoefficients parseCoefficients(const std::string& text, VotingCoefficients base) {
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (item.empty()) continue;
+    const auto eq = item.find('=');
+    require(eq != std::string::npos, "--base entry", "'" + item + "'", "expected name=value, e.g. safety=0.5");
+    const std::string name = item.substr(0, eq), value_text = item.substr(eq + 1);
+    double value = 0.0;
+    std::size_t used = 0;
+    try {
+      value = std::stod(value_text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    require(used == value_text.size() && !value_text.empty(), "--base entry", "'" + item + "'", "not a number");
+    if (name == "time")
+      base.time = value;
+    else if (name == "safety")
+      base.safety = value;
+    else if (name == "energy")
+      base.energy = value;
+    else
+      throw InvalidInput("--base entry '" + item + "': unknown coefficient (expected time, safety or energy)");
+  }
+  coefficientsFromRisks(MissionRisks{}, base);  // validates the base coefficients
+  return base;
+}
+
 VotingCoefficients coefficientsFromRisks(const MissionRisks& r, const VotingCoefficients& base) {
   validateRisks(r);
   const auto check = [](double v, const char* name) {

@@ -100,5 +100,22 @@ TEST(ParseRisks, NamesAndErrors) {
   EXPECT_THROW(parseRisks("wind"), InvalidInput);
 }
 
+TEST(ParseCoefficients, NamesKeepsTheOthersAndErrors) {
+  const auto c = parseCoefficients("safety=0.5,energy=0.2", VotingCoefficients{0.1, 0.1, 0.1});
+  EXPECT_DOUBLE_EQ(c.time, 0.1);  // not named: kept
+  EXPECT_DOUBLE_EQ(c.safety, 0.5);
+  EXPECT_DOUBLE_EQ(c.energy, 0.2);
+  try {
+    parseCoefficients("time=abc", {});
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("time=abc"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parseCoefficients("speed=1", {}), InvalidInput);
+  EXPECT_THROW(parseCoefficients("time", {}), InvalidInput);
+  EXPECT_THROW(parseCoefficients("time=-1", {}), InvalidInput);                // negative
+  EXPECT_THROW(parseCoefficients("time=0,safety=0,energy=0", {}), InvalidInput);  // zero sum
+}
+
 }  // namespace
 }  // namespace arena

@@ -30,6 +30,10 @@ void validateRisks(const MissionRisks& risks);
 /// keep their value in `base`. Throws InvalidInput naming the bad entry.
 MissionRisks parseRisks(const std::string& text, MissionRisks base = {});
 
+/// Parses base coefficients "time=0.3,safety=0.45,energy=0.25"; coefficients not named keep their value in
+/// `base`. Throws InvalidInput naming the bad entry, or when the result is not valid base coefficients.
+VotingCoefficients parseCoefficients(const std::string& text, VotingCoefficients base);
+
 /// eq. coefficient_adjustment_functions: with s = WR/2 + CR/4 + LR/4 - BR,
 ///   k_S = γ k_S0 (1 + s),  k_T = γ k_T0 (1 - s),  k_E = γ k_E0 (1 + WR/2 + BR/2),  k_S + k_T + k_E = 1.
 /// Throws InvalidInput unless the base coefficients are finite, >= 0, and give a positive sum.
