@@ -173,6 +173,20 @@ TrajectoryProblemDefinition trajectoryProblemDefinition(const PlanningProblem& p
   return def;
 }
 
+Nsga2Settings nsga2Settings(const PlannerSettings& settings) {
+  Nsga2Settings ns;
+  ns.generations = settings.generations;
+  ns.population = settings.population;
+  ns.crossover_probability = settings.crossover_probability;
+  ns.crossover_distribution = settings.crossover_distribution;
+  ns.mutation_probability = settings.mutation_probability;
+  ns.mutation_distribution = settings.mutation_distribution;
+  ns.seed = settings.seed;
+  ns.threads = settings.threads;
+  ns.constraint_handling = settings.constraint_handling;
+  return ns;
+}
+
 PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings, const PlanObserver& observer) {
   const auto t_start = Clock::now();
   validateSettings(settings);
@@ -238,16 +252,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   const double remaining =
       settings.time_limit > 0 ? std::max(1e-3, settings.time_limit - msSince(t_start) / 1000.0) : 0.0;
   if (settings.optimizer == "nsga2") {
-    Nsga2Settings ns;
-    ns.generations = settings.generations;
-    ns.population = settings.population;
-    ns.crossover_probability = settings.crossover_probability;
-    ns.crossover_distribution = settings.crossover_distribution;
-    ns.mutation_probability = settings.mutation_probability;
-    ns.mutation_distribution = settings.mutation_distribution;
-    ns.seed = settings.seed;
-    ns.threads = settings.threads;
-    ns.constraint_handling = settings.constraint_handling;
+    Nsga2Settings ns = nsga2Settings(settings);
     ns.time_limit_s = remaining;
     Nsga2Observer watch;
     const int report_every = std::max(1, settings.generations / 20);

@@ -17,13 +17,19 @@ void validateRisks(const MissionRisks& r) {
   check(r.battery, "battery");
 }
 
-MissionRisks parseRisks(const std::string& text, MissionRisks risks) {
+namespace {
+
+/// Calls assign(name, value) for each "name=value" of a comma-separated list; `option` names the list in
+/// errors. assign returns false for an unknown name.
+template <class Assign>
+void parseAssignments(const std::string& text, const std::string& option, const std::string& expected,
+                      const Assign& assign) {
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
     if (item.empty()) continue;
     const auto eq = item.find('=');
-    require(eq != std::string::npos, "--risks entry", "'" + item + "'", "expected name=value, e.g. wind=0.8");
+    require(eq != std::string::npos, option + " entry", "'" + item + "'", "expected name=value");
     const std::string name = item.substr(0, eq), value_text = item.substr(eq + 1);
     double value = 0.0;
     std::size_t used = 0;
@@ -32,49 +38,35 @@ MissionRisks parseRisks(const std::string& text, MissionRisks risks) {
     } catch (const std::exception&) {
       used = 0;
     }
-    require(used == value_text.size() && !value_text.empty(), "risks." + name, "'" + value_text + "'",
-            "not a number");
-    if (name == "wind")
-      risks.wind = value;
-    else if (name == "communication")
-      risks.communication = value;
-    else if (name == "localization")
-      risks.localization = value;
-    else if (name == "battery")
-      risks.battery = value;
-    else
-      throw InvalidInput("--risks entry '" + item + "': unknown risk '" + name +
-                         "' (expected wind, communication, localization or battery)");
+    require(used == value_text.size() && !value_text.empty(), option + " entry", "'" + item + "'", "not a number");
+    if (!assign(name, value))
+      throw InvalidInput(option + " entry '" + item + "': unknown name '" + name + "' (expected " + expected + ")");
   }
+}
+
+}  // namespace
+
+MissionRisks parseRisks(const std::string& text, MissionRisks risks) {
+  parseAssignments(text, "--risks", "wind, communication, localization or battery", [&](const std::string& name, double v) {
+    if (name == "wind") risks.wind = v;
+    else if (name == "communication") risks.communication = v;
+    else if (name == "localization") risks.localization = v;
+    else if (name == "battery") risks.battery = v;
+    else return false;
+    return true;
+  });
   validateRisks(risks);
   return risks;
 }
 
 VotingCoefficients parseCoefficients(const std::string& text, VotingCoefficients base) {
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (item.empty()) continue;
-    const auto eq = item.find('=');
-    require(eq != std::string::npos, "--base entry", "'" + item + "'", "expected name=value, e.g. safety=0.5");
-    const std::string name = item.substr(0, eq), value_text = item.substr(eq + 1);
-    double value = 0.0;
-    std::size_t used = 0;
-    try {
-      value = std::stod(value_text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    require(used == value_text.size() && !value_text.empty(), "--base entry", "'" + item + "'", "not a number");
-    if (name == "time")
-      base.time = value;
-    else if (name == "safety")
-      base.safety = value;
-    else if (name == "energy")
-      base.energy = value;
-    else
-      throw InvalidInput("--base entry '" + item + "': unknown coefficient (expected time, safety or energy)");
-  }
+  parseAssignments(text, "--base", "time, safety or energy", [&](const std::string& name, double v) {
+    if (name == "time") base.time = v;
+    else if (name == "safety") base.safety = v;
+    else if (name == "energy") base.energy = v;
+    else return false;
+    return true;
+  });
   coefficientsFromRisks(MissionRisks{}, base);  // validates the base coefficients
   return base;
 }

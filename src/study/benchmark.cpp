@@ -126,16 +126,7 @@ BenchmarkResult runSingleObjective(const PlanningProblem& problem, const Planner
   }
 
   const auto t_opt = Clock::now();
-  Nsga2Settings ns;
-  ns.generations = settings.generations;
-  ns.population = settings.population;
-  ns.crossover_probability = settings.crossover_probability;
-  ns.crossover_distribution = settings.crossover_distribution;
-  ns.mutation_probability = settings.mutation_probability;
-  ns.mutation_distribution = settings.mutation_distribution;
-  ns.seed = settings.seed;
-  ns.threads = settings.threads;
-  ns.constraint_handling = settings.constraint_handling;
+  Nsga2Settings ns = nsga2Settings(settings);
   ns.time_limit_s =
       settings.time_limit > 0 ? std::max(1e-3, settings.time_limit - msSince(t_start) / 1000.0) : 0.0;
   // Dense check of candidates; the best passing one is kept.

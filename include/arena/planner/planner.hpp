@@ -114,6 +114,10 @@ struct PlanResult {
 TrajectoryProblemDefinition trajectoryProblemDefinition(const PlanningProblem& problem, const PlannerSettings& settings,
                                                        const std::vector<Vec3>& nodes);
 
+/// arena's NSGA-II with the planner's budget, operators, seed, threads and constraint handling (no deadline,
+/// no observer).
+Nsga2Settings nsga2Settings(const PlannerSettings& settings);
+
 /// Throws InvalidInput on a bad problem or settings (naming the field); expected failures are statuses.
 PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings, const PlanObserver& observer = {});
 
