@@ -173,6 +173,16 @@ TrajectoryProblemDefinition trajectoryProblemDefinition(const PlanningProblem& p
   return def;
 }
 
+RopeSettings ropeSettings(const PlannerSettings& settings) {
+  RopeSettings rope;
+  rope.node_spacing = settings.node_spacing;
+  rope.time_limit_s = settings.time_limit > 0 ? std::min(settings.seeding_time_limit, settings.time_limit)
+                                              : settings.seeding_time_limit;
+  rope.seed = settings.seed;
+  rope.rrt_attempts = settings.rrt_attempts;
+  return rope;
+}
+
 Nsga2Settings nsga2Settings(const PlannerSettings& settings) {
   Nsga2Settings ns;
   ns.generations = settings.generations;
@@ -195,12 +205,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   PlanResult result;
 
   // 1. Seeding: RRT-Connect + rope, nodes every δ_rope (paper Sec. IV-B-1).
-  RopeSettings rope;
-  rope.node_spacing = settings.node_spacing;
-  rope.time_limit_s = settings.time_limit > 0 ? std::min(settings.seeding_time_limit, settings.time_limit)
-                                              : settings.seeding_time_limit;
-  rope.seed = settings.seed;
-  rope.rrt_attempts = settings.rrt_attempts;
+  const RopeSettings rope = ropeSettings(settings);
   result.seed_path = planRopePath(env, problem.start.position, problem.goal.position, rope);
   result.timing.seeding_ms = msSince(t_start);
   if (result.seed_path.status != SeedStatus::ok) {

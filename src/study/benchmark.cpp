@@ -97,12 +97,7 @@ BenchmarkResult runSingleObjective(const PlanningProblem& problem, const Planner
   result.objective = objective;
 
   // Seeding exactly as plan(): RRT-Connect + rope with nodes every δ_rope.
-  RopeSettings rope;
-  rope.node_spacing = settings.node_spacing;
-  rope.time_limit_s = settings.time_limit > 0 ? std::min(settings.seeding_time_limit, settings.time_limit)
-                                              : settings.seeding_time_limit;
-  rope.seed = settings.seed;
-  rope.rrt_attempts = settings.rrt_attempts;
+  const RopeSettings rope = ropeSettings(settings);
   const RopePath seed_path = planRopePath(env, problem.start.position, problem.goal.position, rope);
   result.timing.seeding_ms = msSince(t_start);
   if (seed_path.status != SeedStatus::ok) {

@@ -114,6 +114,10 @@ struct PlanResult {
 TrajectoryProblemDefinition trajectoryProblemDefinition(const PlanningProblem& problem, const PlannerSettings& settings,
                                                        const std::vector<Vec3>& nodes);
 
+/// The seeding of plan(): RRT-Connect + rope with the planner's δ_rope, attempts, seed and seeding time limit
+/// (capped by the plan's time limit).
+RopeSettings ropeSettings(const PlannerSettings& settings);
+
 /// arena's NSGA-II with the planner's budget, operators, seed, threads and constraint handling (no deadline,
 /// no observer).
 Nsga2Settings nsga2Settings(const PlannerSettings& settings);
