@@ -63,7 +63,10 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
   accel_rows.acc2 = acc2.data();
   accel_rows.q = quantities.data();
   accel_rows.table = &table;
-  m.max_accel_mps2 = std::sqrt(detail::refineAccelerationMaximum(knots, n, p, H.data(), accel_rows, limits.max_acceleration));
+  std::vector<double> span_coefficients(detail::SpanPolynomials::coefficientCount(table));
+  std::vector<unsigned char> span_ready(detail::SpanPolynomials::spanCount(table));
+  detail::SpanPolynomials curve(table, H.data(), span_coefficients.data(), span_ready.data());
+  m.max_accel_mps2 = std::sqrt(detail::refineAccelerationMaximum(curve, accel_rows, limits.max_acceleration));
   samples = rows;
 
   double min_trilinear = std::numeric_limits<double>::infinity(), sum = 0.0;
@@ -92,7 +95,7 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
 
   bool free = true;
   for (int j = 0; j < samples && free; ++j) free = margin[j] >= 0.0;
-  const auto point = [&](double u) { return detail::evaluatePosition(knots, n, p, H.data(), u); };
+  const auto point = [&](double u) { return detail::evaluatePosition(curve, u); };
   const auto margin_at = [&](const Vec3& x) {
     double c = field.lowerBound(x) - r;
     if (c < 0.0) c = env.exactClearance(x, r + field.resolution()) - r;

@@ -28,6 +28,8 @@ struct Scratch {
   double margins[kMaxSamples];
   double acceleration2[kMaxRows];  // per tabulated parameter: |a|² and what the peak search needs
   detail::RowQuantities quantities[kMaxRows];
+  double span_coefficients[6 * 5 * kMaxControlPoints];  // SpanPolynomials, degree <= 5
+  unsigned char span_ready[kMaxControlPoints];
 };
 
 // The curve at every tabulated row, with the degree known at compile time so that the small products unroll.
@@ -179,8 +181,8 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
   rows.acc2 = s.acceleration2;
   rows.q = s.quantities;
   rows.table = table_.get();
-  max_acc2 = std::max(max_acc2, detail::refineAccelerationMaximum(table_->knots(), n, p, H, rows,
-                                                                   def_.limits.max_acceleration));
+  detail::SpanPolynomials curve(*table_, H, s.span_coefficients, s.span_ready);
+  max_acc2 = std::max(max_acc2, detail::refineAccelerationMaximum(curve, rows, def_.limits.max_acceleration));
   out.max_acceleration = std::sqrt(max_acc2);
   out.acceleration_violation =
       std::max(0.0, out.max_acceleration - def_.limits.max_acceleration) / def_.limits.max_acceleration;
@@ -244,8 +246,7 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
 
   // Arcs between samples: certified by the clearance balls, bisected with exact checks where needed.
   if (deep == 0.0 && shallow == 0.0) {
-    const std::vector<double>& knots = table_->knots();
-    const auto point = [&](double u) { return detail::evaluatePosition(knots, n, p, H, u); };
+    const auto point = [&](double u) { return detail::evaluatePosition(curve, u); };
     const auto margin = [&](const Vec3& x) {
       double c = field.lowerBound(x) - r;
       if (c < 0.0) c = env.exactClearance(x, r + field.resolution()) - r;

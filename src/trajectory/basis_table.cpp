@@ -39,6 +39,20 @@ BasisTable::BasisTable(std::vector<double> knots, int degree, std::vector<double
     for (int k = 0; k < kOrders; ++k)
       for (int i = 0; i <= p; ++i) out[k * (p + 1) + i] = (k <= order) ? ders[k * (p + 1) + i] : 0.0;
   }
+  // Power form per span: the k-th function's e-th Taylor coefficient at U_s is N^(e)(U_s) Δ^e / e!.
+  power_basis_.assign(static_cast<std::size_t>(control_points_ - p) * (p + 1) * (p + 1), 0.0);
+  std::vector<double> all_orders(static_cast<std::size_t>(p + 1) * (p + 1));
+  for (int span = p; span < control_points_; ++span) {
+    const double length = knots_[span + 1] - knots_[span];
+    if (!(length > 0.0)) continue;
+    basisFunctionDerivatives(span, knots_[span], p, p, knots_.data(), all_orders.data());
+    double* M = &power_basis_[static_cast<std::size_t>(span - p) * (p + 1) * (p + 1)];
+    double scale = 1.0;  // Δ^e / e!
+    for (int e = 0; e <= p; ++e) {
+      for (int k = 0; k <= p; ++k) M[k * (p + 1) + e] = all_orders[e * (p + 1) + k] * scale;
+      scale *= length / (e + 1);
+    }
+  }
 }
 
 std::shared_ptr<const BasisTable> BasisTable::uniform(int control_points, int degree, int samples, bool with_knots) {

@@ -97,25 +97,86 @@ inline void evaluateTabulated(const BasisTable& table, int j, const double* H, V
   if (q) setRowQuantities(dP, ddP, *q);
 }
 
-/// Path acceleration at any u on the clamped knot vector `knots` (degree p <= 5, n control points); also
-/// g = P'·P'' (half the derivative of |P'|²) and σ² = |P'|² when asked.
-inline Vec3 evaluateAcceleration(const std::vector<double>& knots, int n, int p, const double* H, double u,
-                                 double* g = nullptr, double* sigma2 = nullptr) {
-  const int span = findSpan(n - 1, p, u, knots.data());
-  double d[3 * 8];
-  basisFunctionDerivatives(span, u, p, 2, knots.data(), d);
-  const int stride = p + 1;
-  double A0[5] = {0, 0, 0, 0, 0}, A1[5] = {0, 0, 0, 0, 0}, A2[5] = {0, 0, 0, 0, 0};
-  const double* h = H + 5 * (span - p);
-  for (int k = 0; k < stride; ++k, h += 5) {
-    for (int c = 0; c < 5; ++c) {
-      A0[c] += d[k] * h[c];
-      A1[c] += d[stride + k] * h[c];
-      A2[c] += d[2 * stride + k] * h[c];
+/// One curve's homogeneous sums A(u) = sum_k N_k(u) (w P, w)_k as polynomials on each knot span, in the power
+/// form t = (u - U_s) / (U_{s+1} - U_s) of BasisTable::powerBasis. A span's coefficients are computed the first
+/// time a parameter in it is asked for (the searches between rows touch a few spans per curve); A and its
+/// derivatives then cost one Horner pass instead of A2.3 and the sums over the control points. The caller
+/// provides the storage (the evaluator keeps it on its stack): coefficientCount(table) doubles and
+/// spanCount(table) flags.
+class SpanPolynomials {
+ public:
+  static int spanCount(const BasisTable& table) { return table.controlPointCount() - table.degree(); }
+  static int coefficientCount(const BasisTable& table) { return spanCount(table) * (table.degree() + 1) * 5; }
+
+  SpanPolynomials(const BasisTable& table, const double* H, double* coefficients, unsigned char* ready)
+      : table_(table), H_(H), coefficients_(coefficients), ready_(ready) {
+    std::fill(ready_, ready_ + spanCount(table), static_cast<unsigned char>(0));
+  }
+
+  const double* homogeneous() const { return H_; }
+
+  /// A^(0), ..., A^(ORDERS - 1) (ORDERS <= 4) at u in the knot range.
+  template <int ORDERS>
+  void evaluate(double u, double A[4][5]) {
+    switch (table_.degree()) {
+      case 2: return evaluateDegree<2, ORDERS>(u, A);
+      case 3: return evaluateDegree<3, ORDERS>(u, A);
+      case 4: return evaluateDegree<4, ORDERS>(u, A);
+      default: return evaluateDegree<5, ORDERS>(u, A);
     }
   }
+
+ private:
+  template <int P, int ORDERS>
+  void evaluateDegree(double u, double A[4][5]) {
+    const double* U = table_.knots().data();
+    const int span = findSpan(table_.controlPointCount() - 1, P, u, U);
+    const double* c = coefficients(span);
+    const double inv_length = 1.0 / (U[span + 1] - U[span]);
+    const double t = (u - U[span]) * inv_length;
+    // Horner's rule carried through the derivatives (d/dt), then scaled to d/du.
+    double B[ORDERS][5] = {};
+    for (int e = P; e >= 0; --e) {
+      for (int o = ORDERS - 1; o >= 1; --o)
+        for (int k = 0; k < 5; ++k) B[o][k] = B[o][k] * t + o * B[o - 1][k];
+      for (int k = 0; k < 5; ++k) B[0][k] = B[0][k] * t + c[e * 5 + k];
+    }
+    double scale = 1.0;
+    for (int o = 0; o < ORDERS; ++o, scale *= inv_length)
+      for (int k = 0; k < 5; ++k) A[o][k] = B[o][k] * scale;
+  }
+
+  // c[e * 5 + k]: the coefficient of t^e of component k on `span`.
+  const double* coefficients(int span) {
+    const int p = table_.degree();
+    const int index = span - p;
+    double* c = coefficients_ + static_cast<std::size_t>(index) * (p + 1) * 5;
+    if (!ready_[index]) {
+      const double* M = table_.powerBasis(span);
+      const double* h = H_ + 5 * (span - p);
+      for (int e = 0; e <= p; ++e)
+        for (int k = 0; k < 5; ++k) {
+          double sum = 0.0;
+          for (int i = 0; i <= p; ++i) sum += M[i * (p + 1) + e] * h[5 * i + k];
+          c[e * 5 + k] = sum;
+        }
+      ready_[index] = 1;
+    }
+    return c;
+  }
+
+  const BasisTable& table_;
+  const double* H_;
+  double* coefficients_;
+  unsigned char* ready_;
+};
+
+/// Path acceleration at any u; also g = P'·P'' (half the derivative of |P'|²) and σ² = |P'|² when asked.
+inline Vec3 evaluateAcceleration(SpanPolynomials& curve, double u, double* g = nullptr, double* sigma2 = nullptr) {
+  double A[4][5];
+  curve.evaluate<3>(u, A);
   double C[4], D1[4], D2[4];
-  rationalDerivatives(A0, A1, A2, C, D1, D2);
+  rationalDerivatives(A[0], A[1], A[2], C, D1, D2);
   const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]);
   if (g) *g = dP.dot(ddP);
   if (sigma2) *sigma2 = dP.squaredNorm();
@@ -123,17 +184,9 @@ inline Vec3 evaluateAcceleration(const std::vector<double>& knots, int n, int p,
 }
 
 /// |a|² and d|a|²/du at any u (for the peak search between rows).
-inline void evaluateAccelerationAndSlope(const std::vector<double>& knots, int n, int p, const double* H, double u,
-                                         double& acc2, double& slope) {
-  const int span = findSpan(n - 1, p, u, knots.data());
-  double d[4 * 8] = {};
-  basisFunctionDerivatives(span, u, p, std::min(3, p), knots.data(), d);
-  const int stride = p + 1;
-  double A[4][5] = {};
-  const double* h = H + 5 * (span - p);
-  for (int k = 0; k < stride; ++k, h += 5)
-    for (int o = 0; o < 4; ++o)
-      for (int c = 0; c < 5; ++c) A[o][c] += d[o * stride + k] * h[c];
+inline void evaluateAccelerationAndSlope(SpanPolynomials& curve, double u, double& acc2, double& slope) {
+  double A[4][5];
+  curve.evaluate<4>(u, A);
   accelerationAndSlope(A[0], A[1], A[2], A[3], acc2, slope);
 }
 
@@ -158,8 +211,9 @@ constexpr int kDipSteps = 12;
 constexpr double kDipRatio = 1.25;
 // An interval over which P' may change by more than this fraction of its length (h |P''| / |P'| at either
 // end) is not resolved by its rows: the tangent can turn about, |P'| can collapse, and |a| can spike inside.
-// (0.5 searched so many intervals of ordinary optimised curves that a plan took twice as long, and found
-// nothing more on the examples' 35 plans or the brute-force tests.)
+// Such an interval is split (AccelerationSearch). Optimised curves often turn sharply just after a
+// slow start, where the first sample intervals are not resolved: splitting them costs a few evaluations
+// where the golden-section search used before cost fourteen.
 constexpr double kResolvedChange = 1.0;
 
 /// Golden-section search for the maximum of f on [lo, hi] (steps shrink the bracket by 0.618 each); returns
@@ -251,108 +305,171 @@ double hermitePeakSearch(const F& value_and_slope, double lo, double flo, double
   return best;
 }
 
-/// The maximum of |a|² over the whole curve from its tabulated rows, where the rows can miss it:
-/// (1) between two rows: the cubic Hermite model of |a|² from its values and exact slopes (d|a|²/du) at both
-///     rows predicts an interior peak; where the prediction comes near a_max the peak is located precisely
-///     (hermitePeakSearch);
-/// (2) at a dip of |P'| between two rows: both terms of the acceleration scale as 1/|P'| or 1/|P'|², so a
-///     narrow near-cusp of the curve (where it doubles back at a non-zero speed) spikes there however fine the
-///     rows are. The interval is searched (golden section on |a|) whenever a cubic model of |P'|² predicts the
-///     dip could matter;
-/// (3) on an interval its rows do not resolve (P' changes by more than kResolvedChange of its length across
-///     it, as at a near-cusp seen from rows too far apart for the cubic models): the interval is searched.
-inline double refineAccelerationMaximum(const std::vector<double>& knots, int n, int p, const double* H,
-                                        const AccelerationRows& rows, double a_max) {
-  const int M = rows.count;
-  const RowQuantities* q = rows.q;
-  double max_acc2 = 0.0;
-  for (int j = 0; j < M; ++j) max_acc2 = std::max(max_acc2, rows.acc2[j]);
-  // Already above a_max at a row: infeasible whatever lies between rows, and the rows' value (a lower bound
-  // of the true maximum) measures the violation well enough for the search.
-  const double a_max2 = a_max * a_max;
-  if (max_acc2 > a_max2) return max_acc2;
-  const auto acc_at = [&](double u) { return evaluateAcceleration(knots, n, p, H, u).norm(); };
-  const double refine_above2 = (kRefineFraction * a_max) * (kRefineFraction * a_max);
+/// One end of an interval of the acceleration search: |a|², the row quantities, and d|a|²/du once known.
+struct SearchPoint {
+  double u, acc2;
+  RowQuantities q;
+  double slope = 0.0;
+  bool has_slope = false;
+  int row = -1;  // the tabulated row it is (its slope is computed from the table when needed), or -1
+};
 
-  // (1) Peaks between rows, from the Hermite model of |a|² with the slopes of both rows (computed once per
-  // row, only where an interval reaches kSlopeFraction a_max).
-  const double slope_above2 = (kSlopeFraction * a_max) * (kSlopeFraction * a_max);
-  const auto value_and_slope = [&](double u, double& f, double& s) {
-    evaluateAccelerationAndSlope(knots, n, p, H, u, f, s);
-  };
-  double slope_left = 0.0;
-  int slope_row = -1;  // the row whose slope slope_left holds
-  for (int j = 0; j + 1 < M && max_acc2 <= a_max2; ++j) {
-    const double h = rows.u[j + 1] - rows.u[j];
-    if (!(h > 0.0) || std::max(rows.acc2[j], rows.acc2[j + 1]) < slope_above2) continue;
-    const double s0 = slope_row == j ? slope_left : rowSlope(*rows.table, j, H);
-    const double s1 = rowSlope(*rows.table, j + 1, H);
-    slope_left = s1;
-    slope_row = j + 1;
-    if (s0 <= 0.0 && s1 >= 0.0) continue;  // the cubic has no interior maximum
-    const double estimate = hermiteExtrema(rows.acc2[j], rows.acc2[j + 1], s0, s1, h).max_value;
-    if (estimate <= std::max(rows.acc2[j], rows.acc2[j + 1])) continue;
-    if (estimate < refine_above2) {
-      max_acc2 = std::max(max_acc2, estimate);
-      continue;
+/// The maximum of |a|² over the whole curve from its tabulated rows, where the rows can miss it. Each
+/// interval between consecutive rows is examined:
+/// (3) an interval its ends do not resolve (P' may change by more than kResolvedChange of its length across
+///     it: h |P''| / |P'| above it at either end, as at a near-cusp, where the tangent can turn about and
+///     |P'| collapse) is split at its middle, recursively (at most kMaxSplits deep, then a golden-section
+///     search), and the halves are examined in turn;
+/// (1) on a resolved interval, the cubic Hermite model of |a|² from its values and exact slopes (d|a|²/du) at
+///     both ends predicts an interior peak; where the prediction comes near a_max the peak is located
+///     precisely (hermitePeakSearch);
+/// (2) at a dip of |P'| inside a resolved interval: both terms of the acceleration scale as 1/|P'| or
+///     1/|P'|², so a narrow near-cusp of the curve (where it doubles back at a non-zero speed) spikes there
+///     however fine the rows are. The interval is searched (golden section on |a|) whenever a cubic model of
+///     |P'|² predicts the dip could matter.
+/// The search stops as soon as |a|² exceeds a_max² somewhere: the trajectory is infeasible, and that value
+/// (a lower bound of the true maximum) measures the violation well enough for the optimiser.
+class AccelerationSearch {
+ public:
+  static constexpr int kMaxSplits = 8;
+
+  AccelerationSearch(SpanPolynomials& curve, const AccelerationRows& rows, double a_max)
+      : curve_(curve),
+        rows_(rows),
+        a_max2_(a_max * a_max),
+        refine_above2_((kRefineFraction * a_max) * (kRefineFraction * a_max)),
+        slope_above2_((kSlopeFraction * a_max) * (kSlopeFraction * a_max)) {}
+
+  double run() {
+    const int M = rows_.count;
+    for (int j = 0; j < M; ++j) max_acc2_ = std::max(max_acc2_, rows_.acc2[j]);
+    if (max_acc2_ > a_max2_ || M < 2) return max_acc2_;
+    SearchPoint left = rowPoint(0);
+    for (int j = 0; j + 1 < M && max_acc2_ <= a_max2_; ++j) {
+      SearchPoint right = rowPoint(j + 1);
+      interval(left, right, 0);
+      left = right;  // keeps its slope if one was computed
     }
-    max_acc2 = std::max(max_acc2, hermitePeakSearch(value_and_slope, rows.u[j], rows.acc2[j], s0, rows.u[j + 1],
-                                                    rows.acc2[j + 1], s1));
+    return max_acc2_;
   }
 
-  // (2) Dips of |P'|: on each interval, the cubic Hermite model of |P'|² from its values and slopes (2 g)
-  // at both rows predicts its minimum; where that minimum could make |a| (which scales as 1/|P'|²) exceed the
-  // threshold, the interval is searched for the peak of |a|.
-  for (int j = 0; j + 1 < M && max_acc2 <= a_max2; ++j) {
-    const double h = rows.u[j + 1] - rows.u[j];
-    if (!(h > 0.0)) continue;
-    const double f0 = q[j].sigma2, f1 = q[j + 1].sigma2, d0 = 2.0 * q[j].g, d1 = 2.0 * q[j + 1].g;
-    if (d0 >= 0.0 && d1 <= 0.0) continue;  // |P'|² rises then falls (or is monotone): no interior minimum
+ private:
+  SearchPoint rowPoint(int j) const {
+    SearchPoint point;
+    point.u = rows_.u[j];
+    point.acc2 = rows_.acc2[j];
+    point.q = rows_.q[j];
+    point.row = j;
+    return point;
+  }
+
+  SearchPoint evaluatedPoint(double u) {
+    double A[4][5], C[4], D1[4], D2[4], D3[4];
+    curve_.evaluate<4>(u, A);
+    rationalDerivatives(A[0], A[1], A[2], C, D1, D2);
+    rationalThirdDerivative(A[0], A[1], A[2], A[3], C, D1, D2, D3);
+    const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]), dddP(D3[0], D3[1], D3[2]);
+    SearchPoint point;
+    point.u = u;
+    point.acc2 = pathAcceleration(dP, ddP, C[3], D1[3]).squaredNorm();
+    setRowQuantities(dP, ddP, point.q);
+    point.slope = pathAccelerationSlope(dP, ddP, dddP, C[3], D1[3], D2[3]);
+    point.has_slope = true;
+    return point;
+  }
+
+  double slope(SearchPoint& point) const {
+    if (!point.has_slope) {
+      point.slope = rowSlope(*rows_.table, point.row, curve_.homogeneous());
+      point.has_slope = true;
+    }
+    return point.slope;
+  }
+
+  double accelerationAt(double u) { return evaluateAcceleration(curve_, u).norm(); }
+
+  void interval(SearchPoint& a, SearchPoint& b, int depth) {
+    const double h = b.u - a.u;
+    if (!(h > 0.0)) return;
+    const double limit2 = kResolvedChange * kResolvedChange;
+    const double h2 = h * h;
+    if (h2 * a.q.second2 > limit2 * a.q.sigma2 || h2 * b.q.second2 > limit2 * b.q.sigma2) {
+      // (3) Not resolved: split.
+      if (depth >= kMaxSplits) {
+        const double peak = goldenMaximum([&](double u) { return accelerationAt(u); }, a.u, b.u, kDipSteps);
+        max_acc2_ = std::max(max_acc2_, peak * peak);
+        return;
+      }
+      SearchPoint middle = evaluatedPoint(0.5 * (a.u + b.u));
+      max_acc2_ = std::max(max_acc2_, middle.acc2);
+      if (max_acc2_ > a_max2_) return;
+      interval(a, middle, depth + 1);
+      if (max_acc2_ > a_max2_) return;
+      interval(middle, b, depth + 1);
+      return;
+    }
+    peakBetween(a, b, h);
+    if (max_acc2_ <= a_max2_) dipBetween(a, b, h);
+  }
+
+  // (1) Peaks of |a|² between the ends, from the Hermite model with the slopes of both ends (computed only
+  // where the interval reaches kSlopeFraction a_max).
+  void peakBetween(SearchPoint& a, SearchPoint& b, double h) {
+    if (std::max(a.acc2, b.acc2) < slope_above2_) return;
+    const double s0 = slope(a), s1 = slope(b);
+    if (s0 <= 0.0 && s1 >= 0.0) return;  // the cubic has no interior maximum
+    const double estimate = hermiteExtrema(a.acc2, b.acc2, s0, s1, h).max_value;
+    if (estimate <= std::max(a.acc2, b.acc2)) return;
+    if (estimate < refine_above2_) {
+      max_acc2_ = std::max(max_acc2_, estimate);
+      return;
+    }
+    const auto value_and_slope = [&](double u, double& f, double& s) { evaluateAccelerationAndSlope(curve_, u, f, s); };
+    max_acc2_ = std::max(max_acc2_, hermitePeakSearch(value_and_slope, a.u, a.acc2, s0, b.u, b.acc2, s1));
+  }
+
+  // (2) Dips of |P'|: the cubic Hermite model of |P'|² from its values and slopes (2 g) at both ends predicts
+  // its minimum; where that minimum could make |a| (which scales as 1/|P'|²) exceed the threshold, the
+  // interval is searched for the peak of |a|.
+  void dipBetween(const SearchPoint& a, const SearchPoint& b, double h) {
+    const double f0 = a.q.sigma2, f1 = b.q.sigma2, d0 = 2.0 * a.q.g, d1 = 2.0 * b.q.g;
+    if (d0 >= 0.0 && d1 <= 0.0) return;  // |P'|² rises then falls (or is monotone): no interior minimum
     const double secant = (f1 - f0) / h;
     // The cubic departs from its chord by at most (h / 4) max(|d0 - secant|, |d1 - secant|): skip the
-    // intervals where it cannot dip below 1 / kDipRatio of the smaller row value.
+    // intervals where it cannot dip below 1 / kDipRatio of the smaller end value.
     const double base_sigma2 = std::min(f0, f1);
     if (0.25 * h * std::max(std::abs(d0 - secant), std::abs(d1 - secant)) <= (1.0 - 1.0 / kDipRatio) * base_sigma2)
-      continue;
+      return;
     const HermiteExtrema dip = hermiteExtrema(f0, f1, d0, d1, h);
-    if (dip.t_min < 0.0) continue;
+    if (dip.t_min < 0.0) return;
     if (dip.min_value > 0.0) {
-      // A shallow dip changes |a| smoothly: the peak search above covers it.
+      // A shallow dip changes |a| smoothly: the peak search covers it.
       const double ratio = base_sigma2 / dip.min_value;
-      if (ratio < kDipRatio) continue;
-      const double predicted2 = std::max(rows.acc2[j], rows.acc2[j + 1]) * ratio * ratio;
-      if (predicted2 < refine_above2 || predicted2 <= max_acc2) continue;
+      if (ratio < kDipRatio) return;
+      const double predicted2 = std::max(a.acc2, b.acc2) * ratio * ratio;
+      if (predicted2 < refine_above2_ || predicted2 <= max_acc2_) return;
     }
     // |a| peaks near the dip, not necessarily at it (the speed changes too): search the interval for it.
-    const double peak = goldenMaximum(acc_at, rows.u[j], rows.u[j + 1], kDipSteps);
-    max_acc2 = std::max(max_acc2, peak * peak);
+    const double peak = goldenMaximum([&](double u) { return accelerationAt(u); }, a.u, b.u, kDipSteps);
+    max_acc2_ = std::max(max_acc2_, peak * peak);
   }
 
-  // (3) Intervals the rows do not resolve.
-  const double limit = kResolvedChange * kResolvedChange;
-  for (int j = 0; j + 1 < M && max_acc2 <= a_max2; ++j) {
-    const double h2 = (rows.u[j + 1] - rows.u[j]) * (rows.u[j + 1] - rows.u[j]);
-    if (h2 * q[j].second2 <= limit * q[j].sigma2 && h2 * q[j + 1].second2 <= limit * q[j + 1].sigma2) continue;
-    const double peak = goldenMaximum(acc_at, rows.u[j], rows.u[j + 1], kDipSteps);
-    max_acc2 = std::max(max_acc2, peak * peak);
-  }
-  return max_acc2;
+  SpanPolynomials& curve_;
+  const AccelerationRows& rows_;
+  const double a_max2_, refine_above2_, slope_above2_;
+  double max_acc2_ = 0.0;
+};
+
+inline double refineAccelerationMaximum(SpanPolynomials& curve, const AccelerationRows& rows, double a_max) {
+  return AccelerationSearch(curve, rows, a_max).run();
 }
 
-/// Position at any u in [0, 1] on the clamped knot vector `knots` (degree p, n control points).
-inline Vec3 evaluatePosition(const std::vector<double>& knots, int n, int p, const double* H, double u) {
-  const int span = findSpan(n - 1, p, u, knots.data());
-  double Nb[8];
-  basisFunctions(span, u, p, knots.data(), Nb);
-  double A[4] = {0, 0, 0, 0};
-  const double* h = H + 5 * (span - p);
-  for (int k = 0; k <= p; ++k, h += 5) {
-    A[0] += Nb[k] * h[0];
-    A[1] += Nb[k] * h[1];
-    A[2] += Nb[k] * h[2];
-    A[3] += Nb[k] * h[4];
-  }
-  return Vec3(A[0] / A[3], A[1] / A[3], A[2] / A[3]);
+/// Position at any u.
+inline Vec3 evaluatePosition(SpanPolynomials& curve, double u) {
+  double A[4][5];
+  curve.evaluate<1>(u, A);
+  const double inv_w = 1.0 / A[0][4];
+  return Vec3(A[0][0] * inv_w, A[0][1] * inv_w, A[0][2] * inv_w);
 }
 
 inline void toHomogeneous(const ControlPoint& c, double* h) {

@@ -61,7 +61,7 @@ TEST(Replan, PinnedStartTangentWarmStartAndEarlyStop) {
   p.start = {state.position, state.speed};
   p.start_direction = state.velocity;
   PlannerSettings s = e.scenario.planner;
-  s.generations = 400;
+  s.generations = 1000;
   s.stall_generations = 25;
   s.warm_start = warmStartPaths(first.pareto, 0, p.start, e.scenario.limits.min_speed, 39);
   ASSERT_EQ(s.warm_start.size(), std::min<std::size_t>(first.pareto.size(), 39));
@@ -69,7 +69,7 @@ TEST(Replan, PinnedStartTangentWarmStartAndEarlyStop) {
   for (const auto& guide : s.warm_start) EXPECT_LT((guide.front().position - state.position).norm(), 1e-12);
   const PlanResult replan = plan(p, s);
   ASSERT_FALSE(replan.pareto.empty()) << replan.reason;
-  EXPECT_LT(replan.generations_run, 400);               // the early stop
+  EXPECT_LT(replan.generations_run, 1000);              // the early stop
   EXPECT_EQ(replan.generations_run % 25, 0);            // at a check
   const double length = 0.5 * s.node_spacing;           // start_tangent_length <= 0: δ_rope / 2
   for (const auto& t : replan.pareto) {

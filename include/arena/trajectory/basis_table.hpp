@@ -35,6 +35,13 @@ class BasisTable {
   const double* values(int j) const { return &values_[static_cast<std::size_t>(j) * kOrders * (degree_ + 1)]; }
   static constexpr int kOrders = 4;
 
+  /// The basis on knot span s (degree <= s < controlPointCount(), U_s < U_{s+1}) in power form:
+  /// N_{s-p+k, p}(u) = sum_e M[k (p + 1) + e] t^e with t = (u - U_s) / (U_{s+1} - U_s); zeros for an empty span.
+  /// (The Taylor coefficients at U_s from A2.3, so exact up to rounding.)
+  const double* powerBasis(int span) const {
+    return &power_basis_[static_cast<std::size_t>(span - degree_) * (degree_ + 1) * (degree_ + 1)];
+  }
+
  private:
   int control_points_;
   int degree_;
@@ -43,6 +50,7 @@ class BasisTable {
   std::vector<int> first_;
   std::vector<int> sample_rows_;
   std::vector<double> values_;
+  std::vector<double> power_basis_;
 };
 
 }  // namespace arena
