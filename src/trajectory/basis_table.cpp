@@ -68,8 +68,8 @@ std::shared_ptr<const BasisTable> BasisTable::uniform(int control_points, int de
   parameters.back() = 1.0;
   std::vector<double> extra;
   if (with_knots) {
-    // Midpoints of the sample intervals: acceleration peaks are narrower than the objectives' sampling.
-    for (int j = 0; j + 1 < samples; ++j) extra.push_back(0.5 * (parameters[j] + parameters[j + 1]));
+    // (No midpoints: the acceleration search models |a|² between rows from its exact slopes and splits the
+    // intervals its rows do not resolve, so the midpoint rows it once needed only cost time.)
     const auto knots = clampedUniformKnots(control_points, degree);
     for (std::size_t i = degree + 1; i + degree + 1 < knots.size(); ++i) {
       if (knots[i] == knots[i - 1]) continue;

@@ -344,6 +344,9 @@ class AccelerationSearch {
     const int M = rows_.count;
     for (int j = 0; j < M; ++j) max_acc2_ = std::max(max_acc2_, rows_.acc2[j]);
     if (max_acc2_ > a_max2_ || M < 2) return max_acc2_;
+    // Peaks are also modelled near the curve's own maximum (from 0.6 of it), so that the reported maximum
+    // stays within a few percent of the true one on curves far below a_max.
+    slope_above2_ = std::min(slope_above2_, 0.36 * max_acc2_);
     SearchPoint left = rowPoint(0);
     for (int j = 0; j + 1 < M && max_acc2_ <= a_max2_; ++j) {
       SearchPoint right = rowPoint(j + 1);
@@ -456,7 +459,8 @@ class AccelerationSearch {
 
   SpanPolynomials& curve_;
   const AccelerationRows& rows_;
-  const double a_max2_, refine_above2_, slope_above2_;
+  const double a_max2_, refine_above2_;
+  double slope_above2_;
   double max_acc2_ = 0.0;
 };
 

@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <stdexcept>
+#include <thread>
 
 #include "arena/core/error.hpp"
 #include "arena/io/study_io.hpp"
@@ -111,20 +113,28 @@ TEST(RunTasks, EveryTaskOnceOnTwoThreads) {
 }
 
 TEST(RunTasks, AnExceptionStopsAndIsRethrown) {
-  const auto tasks = benchmarkTasks(50, 1);
-  std::atomic<int> started{0};
-  EXPECT_THROW(runTasks(
-                   tasks, 2,
-                   [&](const StudyTask& t) -> StudyRecord {
-                     ++started;
-                     if (t.key == "time/run=3") throw arena::InvalidInput("bad run");
-                     StudyRecord r;
-                     r.task = t;
-                     return r;
-                   },
-                   [](const StudyRecord&) {}),
-               arena::InvalidInput);
-  EXPECT_LT(started.load(), 150);
+  const auto tasks = benchmarkTasks(50, 1);  // 150 tasks; "time/run=3" is the fourth
+  for (int threads : {1, 2}) {
+    std::atomic<int> started{0};
+    EXPECT_THROW(runTasks(
+                     tasks, threads,
+                     [&](const StudyTask& t) -> StudyRecord {
+                       ++started;
+                       if (t.key == "time/run=3") throw arena::InvalidInput("bad run");
+                       // Tasks that take a while, as real plans do: the other worker must stop at its next
+                       // task, not run through the whole list while the exception travels.
+                       std::this_thread::sleep_for(std::chrono::milliseconds(2));
+                       StudyRecord r;
+                       r.task = t;
+                       return r;
+                     },
+                     [](const StudyRecord&) {}),
+                 arena::InvalidInput);
+    if (threads == 1)
+      EXPECT_EQ(started.load(), 4);
+    else
+      EXPECT_LT(started.load(), 50) << threads << " threads";
+  }
 }
 
 StudyRecord sampleRecord() {

@@ -14,8 +14,7 @@ class BasisTable {
   /// The same on any valid clamped knot vector (control points = knots.size() - degree - 1).
   BasisTable(std::vector<double> knots, int degree, std::vector<double> parameters);
 
-  /// `samples` parameters u_j = j / (samples - 1), plus (if `with_knots`) the midpoints between them and every
-  /// distinct interior knot and a parameter just below it (where the derivatives of order p and up jump:
+  /// `samples` parameters u_j = j / (samples - 1), plus (if `with_knots`) every distinct interior knot and a parameter just below it (where the derivatives of order p and up jump:
   /// the rows on both sides hold both one-sided values), all in increasing order;
   /// sampleRow(j) is the row of u_j. Shared and cached (thread-safe).
   static std::shared_ptr<const BasisTable> uniform(int control_points, int degree, int samples, bool with_knots = false);
