@@ -56,21 +56,19 @@ inline __attribute__((always_inline)) double tabulate(const BasisTable& table, c
       W1 += b1 * hk[4];
       W2 += b2 * hk[4];
     }
-    double A[3][5];
-    for (int c = 0; c < 4; ++c) {
-      A[0][c] = X0[c];
-      A[1][c] = X1[c];
-      A[2][c] = X2[c];
-    }
-    A[0][4] = W0;
-    A[1][4] = W1;
-    A[2][4] = W2;
-    double C[4], D1[4], D2[4];
-    detail::rationalDerivatives(A[0], A[1], A[2], C, D1, D2);
-    const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]);
-    const double acc2 = pathAcceleration(dP, ddP, C[3], D1[3]).squaredNorm();
+    // A4.2 in vector registers: C = A0 / w, C' = (A1 - w' C) / w, C'' = (A2 - 2 w' C' - w'' C) / w.
+    const double inv_w = 1.0 / W0, dw = W1 * inv_w, ddw = W2 * inv_w;
+    const v4 C = X0 * inv_w;
+    const v4 D1 = X1 * inv_w - dw * C;
+    const v4 D2 = X2 * inv_w - (2.0 * dw) * D1 - ddw * C;
+    detail::RowQuantities& q = s.quantities[j];
+    q.sigma2 = D1[0] * D1[0] + D1[1] * D1[1] + D1[2] * D1[2];
+    q.g = D1[0] * D2[0] + D1[1] * D2[1] + D1[2] * D2[2];
+    q.second2 = D2[0] * D2[0] + D2[1] * D2[1] + D2[2] * D2[2];
+    const double cx = D1[1] * D2[2] - D1[2] * D2[1], cy = D1[2] * D2[0] - D1[0] * D2[2],
+                 cz = D1[0] * D2[1] - D1[1] * D2[0];
+    const double acc2 = pathAccelerationSquaredNorm(q.sigma2, cx * cx + cy * cy + cz * cz, C[3], D1[3]);
     s.acceleration2[j] = acc2;
-    detail::setRowQuantities(dP, ddP, s.quantities[j]);
     max_acc2 = std::max(max_acc2, acc2);
     if (next_sample < N && table.sampleRow(next_sample) == j) {
       s.positions[next_sample] = Vec3(C[0], C[1], C[2]);
@@ -191,9 +189,10 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
   const double floor_speed = def_.limits.min_speed;
   for (int i = 0; i + 1 < N; ++i) {
     const Vec3 chord = s.positions[i + 1] - s.positions[i];
-    const double dt = segmentDuration(chord.norm(), s.speeds[i], s.speeds[i + 1], floor_speed);
+    const double length = chord.norm();
+    const double dt = segmentDuration(length, s.speeds[i], s.speeds[i + 1], floor_speed);
     out.time += dt;
-    out.energy += def_.energy.power(chord, 0.5 * (s.speeds[i] + s.speeds[i + 1])) * dt;
+    out.energy += def_.energy.power(chord, length, 0.5 * (s.speeds[i] + s.speeds[i + 1])) * dt;
   }
 
   // Safety (eq. safety_cost) and the collision constraint, from the distance field at the samples.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "arena/core/geometry.hpp"
@@ -57,18 +58,52 @@ inline void accelerationAndSlope(const double* A0, const double* A1, const doubl
   slope = pathAccelerationSlope(dP, ddP, dddP, C[3], D1[3], D2[3]);
 }
 
-/// d|a|²/du at tabulated row j.
-inline double rowSlope(const BasisTable& table, int j, const double* H) {
-  const int stride = table.degree() + 1;
+/// d|a|²/du alone from the homogeneous sums A^(0..3) (the rows already hold |a|²).
+inline double slopeFromSums(const double* A0, const double* A1, const double* A2, const double* A3) {
+  double C[4], D1[4], D2[4], D3[4];
+  rationalDerivatives(A0, A1, A2, C, D1, D2);
+  rationalThirdDerivative(A0, A1, A2, A3, C, D1, D2, D3);
+  const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]), dddP(D3[0], D3[1], D3[2]);
+  return pathAccelerationSlope(dP, ddP, dddP, C[3], D1[3], D2[3]);
+}
+
+/// d|a|²/du at tabulated row j (degree P).
+template <int P>
+inline double rowSlopeOfDegree(const BasisTable& table, int j, const double* H) {
   const double* N = table.values(j);
   const double* h = H + 5 * table.firstIndex(j);
-  double A[4][5] = {};
-  for (int k = 0; k < stride; ++k, h += 5)
-    for (int d = 0; d < 4; ++d)
-      for (int c = 0; c < 5; ++c) A[d][c] += N[d * stride + k] * h[c];
-  double acc2, slope;
-  accelerationAndSlope(A[0], A[1], A[2], A[3], acc2, slope);
-  return slope;
+  // (x, y, z, v) in a vector of four, the weight apart, as in the evaluator's rows.
+  typedef double v4 __attribute__((vector_size(32)));
+  v4 X[4] = {};
+  double W[4] = {};
+  for (int k = 0; k <= P; ++k, h += 5) {
+    v4 hv;
+    std::memcpy(&hv, h, sizeof hv);
+    for (int d = 0; d < 4; ++d) {
+      const double b = N[d * (P + 1) + k];
+      X[d] += b * hv;
+      W[d] += b * h[4];
+    }
+  }
+  double A[4][5];
+  for (int d = 0; d < 4; ++d) {
+    for (int c = 0; c < 4; ++c) A[d][c] = X[d][c];
+    A[d][4] = W[d];
+  }
+  return slopeFromSums(A[0], A[1], A[2], A[3]);
+}
+
+/// d|a|²/du at tabulated row j.
+inline double rowSlope(const BasisTable& table, int j, const double* H) {
+  switch (table.degree()) {  // BasisTable allows degrees 1 to 7
+    case 1: return rowSlopeOfDegree<1>(table, j, H);
+    case 2: return rowSlopeOfDegree<2>(table, j, H);
+    case 3: return rowSlopeOfDegree<3>(table, j, H);
+    case 4: return rowSlopeOfDegree<4>(table, j, H);
+    case 5: return rowSlopeOfDegree<5>(table, j, H);
+    case 6: return rowSlopeOfDegree<6>(table, j, H);
+    default: return rowSlopeOfDegree<7>(table, j, H);
+  }
 }
 
 /// Position, speed and path acceleration at tabulated parameter j (A4.2 for the rational derivatives), and
@@ -118,11 +153,14 @@ class SpanPolynomials {
   /// A^(0), ..., A^(ORDERS - 1) (ORDERS <= 4) at u in the knot range.
   template <int ORDERS>
   void evaluate(double u, double A[4][5]) {
-    switch (table_.degree()) {
+    switch (table_.degree()) {  // BasisTable allows degrees 1 to 7
+      case 1: return evaluateDegree<1, ORDERS>(u, A);
       case 2: return evaluateDegree<2, ORDERS>(u, A);
       case 3: return evaluateDegree<3, ORDERS>(u, A);
       case 4: return evaluateDegree<4, ORDERS>(u, A);
-      default: return evaluateDegree<5, ORDERS>(u, A);
+      case 5: return evaluateDegree<5, ORDERS>(u, A);
+      case 6: return evaluateDegree<6, ORDERS>(u, A);
+      default: return evaluateDegree<7, ORDERS>(u, A);
     }
   }
 
@@ -374,8 +412,8 @@ class AccelerationSearch {
     const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]), dddP(D3[0], D3[1], D3[2]);
     SearchPoint point;
     point.u = u;
-    point.acc2 = pathAcceleration(dP, ddP, C[3], D1[3]).squaredNorm();
     setRowQuantities(dP, ddP, point.q);
+    point.acc2 = pathAccelerationSquaredNorm(point.q.sigma2, dP.cross(ddP).squaredNorm(), C[3], D1[3]);
     point.slope = pathAccelerationSlope(dP, ddP, dddP, C[3], D1[3], D2[3]);
     point.has_slope = true;
     return point;

@@ -75,6 +75,10 @@ TEST(QuadricFit, ClosedFormCoefficientsByHandForTheLineDrone) {
   const double expected = (-B - std::sqrt(B * B - 4 * A)) / (2 * A);
   const QuadricPowerModel model(c);
   expectRelativeNear(model.power({1, 0, 1}), expected, 1e-12);
+  // The evaluator's form for a chord of known length (no normalisation) is the same power.
+  expectRelativeNear(model.power(Vec3(3, 0, 3), std::sqrt(18.0)), expected, 1e-12);
+  for (const Vec3& d : {Vec3(1, 2, -3), Vec3(-0.2, 0.1, 0.05), Vec3(0, 0, -7), Vec3(4, -1, 0.5)})
+    expectRelativeNear(model.power(d, d.norm()), model.power(d), 1e-12);
   EXPECT_GT(expected, 3102.0);
   EXPECT_LT(expected, 3475.0);
 }

@@ -39,6 +39,10 @@ struct EnergyModel {
   double power(const Vec3& direction, double speed) const {
     return speed_dependent ? speed_dependent(direction, speed) : quadric.power(direction);
   }
+  /// The same along a chord whose length is known.
+  double power(const Vec3& chord, double length, double speed) const {
+    return speed_dependent ? speed_dependent(chord, speed) : quadric.power(chord, length);
+  }
 };
 
 /// F_sdf of eq. sdf_cost in its continuous form (NOTES.md): (r_min / (r_max - r_min)) (r_max / d - 1),

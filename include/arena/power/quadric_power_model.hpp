@@ -2,6 +2,7 @@
 /// @file The paper's steady-state power model (Sec. IV-A-3, eqs. quadric_surface ... energy_cost).
 
 #include <array>
+#include <cmath>
 
 #include "arena/core/geometry.hpp"
 
@@ -32,6 +33,16 @@ class QuadricPowerModel {
   /// P(v̂) in W for a unit direction (eq. simplified_quadric_equation). `direction` need not be normalised;
   /// a zero vector returns the mean of the six axis powers (hover is not part of the paper's model).
   double power(const Vec3& direction) const;
+  /// The same for a direction whose norm is known (> 0): without normalising, P = 2 |d| / (-B + sqrt(B² - 4 A))
+  /// with A = a dx² + b dy² + c dz² and B = g dx + h dy + k dz (the root of power() scaled by |d|).
+  double power(const Vec3& direction, double norm) const {
+    if (!(norm > 0.0)) return hover_like_;
+    const auto& c = coefficients_;
+    const double A = c[0] * direction.x() * direction.x() + c[1] * direction.y() * direction.y() +
+                     c[2] * direction.z() * direction.z();
+    const double B = c[3] * direction.x() + c[4] * direction.y() + c[5] * direction.z();
+    return 2.0 * norm / (-B + std::sqrt(B * B - 4.0 * A));
+  }
 
   const std::array<double, 6>& coefficients() const { return coefficients_; }
   /// The six axis powers this model returns (exact for a model built by fromAxisPowers).

@@ -36,6 +36,17 @@ inline Vec3 pathAcceleration(const Vec3& dP, const Vec3& ddP, double v, double d
   return (v * dv * inv_sigma2) * dP + (v * v * inv_sigma2) * (ddP - along * dP);
 }
 
+/// |a|² of pathAcceleration from σ² = |P'|², c² = |P' × P''|² and v, v': the tangential part v v' P'/σ² and
+/// the normal part (v²/σ²)(P'' - (P'·P''/σ²) P') are orthogonal, and the normal one has length
+/// (v²/σ²) |P' × P''| / σ, so |a|² = v² v'²/σ² + v⁴ c²/σ⁶ (the cross product keeps it exact on straight
+/// paths, where |P''|² - (P'·P'')²/σ² would cancel). Zero where σ² = 0, as pathAcceleration.
+inline double pathAccelerationSquaredNorm(double sigma2, double cross2, double v, double dv) {
+  if (!(sigma2 > 0.0)) return 0.0;
+  const double inv_sigma2 = 1.0 / sigma2;
+  const double beta = v * v * inv_sigma2;
+  return (v * v * dv * dv + beta * beta * cross2) * inv_sigma2;
+}
+
 /// d|a|²/du for the acceleration of pathAcceleration, from P', P'', P''' and v, v', v''. With σ² = |P'|² and
 /// g = P'·P'', a = α P' + β P'' where β = v²/σ² and α = v v'/σ² - v² g/σ⁴, so
 /// a' = α' P' + (α + β') P'' + β P''' and d|a|²/du = 2 a·a'.
