@@ -22,8 +22,8 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
           trajectory.curve().lastParameter(), "the dense check expects a knot vector on [0, 1]");
   std::vector<double> H(5 * n);
   for (int i = 0; i < n; ++i) detail::toHomogeneous(points[i], &H[5 * i]);
-  // Rows: `samples` uniform parameters and the curve's own distinct interior knots with a parameter just
-  // below each (both one-sided derivatives), in increasing order.
+  // Rows: `samples` uniform parameters and the curve's own distinct interior knots (for degrees <= 2 with a
+  // parameter just below each, as BasisTable::uniform), in increasing order.
   const auto& knots = trajectory.curve().knots();
   std::vector<double> u(samples);
   for (int j = 0; j < samples; ++j) u[j] = static_cast<double>(j) / (samples - 1);
@@ -31,7 +31,7 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
   for (std::size_t i = p + 1; i + p + 1 < knots.size(); ++i)
     if (knots[i] != knots[i - 1]) {
       u.push_back(knots[i]);
-      u.push_back(std::nextafter(knots[i], 0.0) - 1e-12);
+      if (p <= 2) u.push_back(std::nextafter(knots[i], 0.0) - 1e-12);  // as BasisTable::uniform
     }
   std::sort(u.begin(), u.end());
   u.erase(std::unique(u.begin(), u.end()), u.end());

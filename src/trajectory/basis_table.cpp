@@ -39,6 +39,10 @@ BasisTable::BasisTable(std::vector<double> knots, int degree, std::vector<double
     for (int k = 0; k < kOrders; ++k)
       for (int i = 0; i <= p; ++i) out[k * (p + 1) + i] = (k <= order) ? ders[k * (p + 1) + i] : 0.0;
   }
+  at_knot_.assign(parameters_.size(), 0);
+  for (std::size_t j = 0; j < parameters_.size(); ++j)
+    for (int i = p + 1; i < control_points_; ++i)
+      if (parameters_[j] == knots_[i] && knots_[i] != knots_[i - 1]) at_knot_[j] = 1;
   // Power form per span: the k-th function's e-th Taylor coefficient at U_s is N^(e)(U_s) Δ^e / e!.
   power_basis_.assign(static_cast<std::size_t>(control_points_ - p) * (p + 1) * (p + 1), 0.0);
   std::vector<double> all_orders(static_cast<std::size_t>(p + 1) * (p + 1));
@@ -74,7 +78,7 @@ std::shared_ptr<const BasisTable> BasisTable::uniform(int control_points, int de
     for (std::size_t i = degree + 1; i + degree + 1 < knots.size(); ++i) {
       if (knots[i] == knots[i - 1]) continue;
       extra.push_back(knots[i]);
-      extra.push_back(std::nextafter(knots[i], 0.0) - 1e-12);
+      if (degree <= 2) extra.push_back(std::nextafter(knots[i], 0.0) - 1e-12);
     }
   }
   // Merge, keeping the rows of the uniform samples.

@@ -135,7 +135,7 @@ inline void evaluateTabulated(const BasisTable& table, int j, const double* H, V
 /// One curve's homogeneous sums A(u) = sum_k N_k(u) (w P, w)_k as polynomials on each knot span, in the power
 /// form t = (u - U_s) / (U_{s+1} - U_s) of BasisTable::powerBasis. A span's coefficients are computed the first
 /// time a parameter in it is asked for (the searches between rows touch a few spans per curve); A and its
-/// derivatives then cost one Horner pass instead of A2.3 and the sums over the control points. The caller
+/// derivatives then cost a few sums over powers of t instead of A2.3 and the sums over the control points. The caller
 /// provides the storage (the evaluator keeps it on its stack): coefficientCount(table) doubles and
 /// spanCount(table) flags.
 class SpanPolynomials {
@@ -169,33 +169,38 @@ class SpanPolynomials {
   void evaluateDegree(double u, double A[4][5]) {
     const double* U = table_.knots().data();
     const int span = findSpan(table_.controlPointCount() - 1, P, u, U);
-    const double* c = coefficients(span);
+    const double* c = coefficients<P>(span);
     const double inv_length = 1.0 / (U[span + 1] - U[span]);
     const double t = (u - U[span]) * inv_length;
-    // Horner's rule carried through the derivatives (d/dt), then scaled to d/du.
-    double B[ORDERS][5] = {};
-    for (int e = P; e >= 0; --e) {
-      for (int o = ORDERS - 1; o >= 1; --o)
-        for (int k = 0; k < 5; ++k) B[o][k] = B[o][k] * t + o * B[o - 1][k];
-      for (int k = 0; k < 5; ++k) B[0][k] = B[0][k] * t + c[e * 5 + k];
-    }
+    double power[P + 1];  // t^e
+    power[0] = 1.0;
+    for (int e = 1; e <= P; ++e) power[e] = power[e - 1] * t;
+    // A^(o)(u) = inv_length^o sum_{e >= o} e! / (e - o)! c_e t^(e - o).
     double scale = 1.0;
-    for (int o = 0; o < ORDERS; ++o, scale *= inv_length)
-      for (int k = 0; k < 5; ++k) A[o][k] = B[o][k] * scale;
+    for (int o = 0; o < ORDERS; ++o, scale *= inv_length) {
+      double sum[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+      for (int e = o; e <= P; ++e) {
+        double falling = 1.0;
+        for (int i = 0; i < o; ++i) falling *= e - i;
+        const double f = falling * power[e - o];
+        for (int k = 0; k < 5; ++k) sum[k] += f * c[e * 5 + k];
+      }
+      for (int k = 0; k < 5; ++k) A[o][k] = sum[k] * scale;
+    }
   }
 
   // c[e * 5 + k]: the coefficient of t^e of component k on `span`.
+  template <int P>
   const double* coefficients(int span) {
-    const int p = table_.degree();
-    const int index = span - p;
-    double* c = coefficients_ + static_cast<std::size_t>(index) * (p + 1) * 5;
+    const int index = span - P;
+    double* c = coefficients_ + static_cast<std::size_t>(index) * (P + 1) * 5;
     if (!ready_[index]) {
       const double* M = table_.powerBasis(span);
-      const double* h = H_ + 5 * (span - p);
-      for (int e = 0; e <= p; ++e)
+      const double* h = H_ + 5 * index;
+      for (int e = 0; e <= P; ++e)
         for (int k = 0; k < 5; ++k) {
           double sum = 0.0;
-          for (int i = 0; i <= p; ++i) sum += M[i * (p + 1) + e] * h[5 * i + k];
+          for (int i = 0; i <= P; ++i) sum += M[i * (P + 1) + e] * h[5 * i + k];
           c[e * 5 + k] = sum;
         }
       ready_[index] = 1;
@@ -347,8 +352,10 @@ double hermitePeakSearch(const F& value_and_slope, double lo, double flo, double
 struct SearchPoint {
   double u, acc2;
   RowQuantities q;
-  double slope = 0.0;
-  bool has_slope = false;
+  double slope = 0.0;       // d|a|²/du from the right (the table's rows are right-sided at knots)
+  double left_slope = 0.0;  // from the left, where they differ (interior knots, degree >= 3)
+  bool has_slope = false, has_left_slope = false;
+  bool at_knot = false;
   int row = -1;  // the tabulated row it is (its slope is computed from the table when needed), or -1
 };
 
@@ -401,6 +408,7 @@ class AccelerationSearch {
     point.acc2 = rows_.acc2[j];
     point.q = rows_.q[j];
     point.row = j;
+    point.at_knot = rows_.table->atInteriorKnot(j);
     return point;
   }
 
@@ -425,6 +433,18 @@ class AccelerationSearch {
       point.has_slope = true;
     }
     return point.slope;
+  }
+
+  // The slope at the right end of an interval: from the left span at an interior knot, where P''' jumps
+  // (degree >= 3; below that the table has a row just left of each knot, and |a| itself jumps there).
+  double leftSlope(SearchPoint& point) {
+    if (!point.at_knot || rows_.table->degree() <= 2) return slope(point);
+    if (!point.has_left_slope) {
+      double acc2;
+      evaluateAccelerationAndSlope(curve_, std::nextafter(point.u, 0.0) - 1e-12, acc2, point.left_slope);
+      point.has_left_slope = true;
+    }
+    return point.left_slope;
   }
 
   double accelerationAt(double u) { return evaluateAcceleration(curve_, u).norm(); }
@@ -457,7 +477,7 @@ class AccelerationSearch {
   // where the interval reaches kSlopeFraction a_max).
   void peakBetween(SearchPoint& a, SearchPoint& b, double h) {
     if (std::max(a.acc2, b.acc2) < slope_above2_) return;
-    const double s0 = slope(a), s1 = slope(b);
+    const double s0 = slope(a), s1 = leftSlope(b);
     if (s0 <= 0.0 && s1 >= 0.0) return;  // the cubic has no interior maximum
     const double estimate = hermiteExtrema(a.acc2, b.acc2, s0, s1, h).max_value;
     if (estimate <= std::max(a.acc2, b.acc2)) return;

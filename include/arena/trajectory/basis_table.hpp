@@ -14,8 +14,10 @@ class BasisTable {
   /// The same on any valid clamped knot vector (control points = knots.size() - degree - 1).
   BasisTable(std::vector<double> knots, int degree, std::vector<double> parameters);
 
-  /// `samples` parameters u_j = j / (samples - 1), plus (if `with_knots`) every distinct interior knot and a parameter just below it (where the derivatives of order p and up jump:
-  /// the rows on both sides hold both one-sided values), all in increasing order;
+  /// `samples` parameters u_j = j / (samples - 1), plus (if `with_knots`) every distinct interior knot, and for
+  /// degrees 1 and 2 a parameter just below each knot too (there P'' jumps, and with it the acceleration: the
+  /// rows on both sides hold both one-sided values; from degree 3 only P''' jumps, which the acceleration
+  /// search takes from the left span itself), all in increasing order;
   /// sampleRow(j) is the row of u_j. Shared and cached (thread-safe).
   static std::shared_ptr<const BasisTable> uniform(int control_points, int degree, int samples, bool with_knots = false);
 
@@ -28,6 +30,8 @@ class BasisTable {
   int sampleCount() const { return static_cast<int>(sample_rows_.size()); }
   int sampleRow(int j) const { return sample_rows_[j]; }
   const std::vector<double>& knots() const { return knots_; }
+  /// Whether parameter j is one of the distinct interior knots (where derivatives of order >= degree jump).
+  bool atInteriorKnot(int j) const { return at_knot_[j] != 0; }
   /// Index of the first of the degree + 1 control points that influence parameter j.
   int firstIndex(int j) const { return first_[j]; }
   /// 4 (degree + 1) values at parameter j: N, then N', N'', N''' for control points firstIndex(j) ... + degree.
@@ -50,6 +54,7 @@ class BasisTable {
   std::vector<int> sample_rows_;
   std::vector<double> values_;
   std::vector<double> power_basis_;
+  std::vector<unsigned char> at_knot_;
 };
 
 }  // namespace arena
