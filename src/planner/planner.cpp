@@ -8,6 +8,7 @@
 #include <random>
 
 #include "arena/core/error.hpp"
+#include "arena/core/parallel.hpp"
 #include "arena/optimize/pagmo_bridge.hpp"
 
 namespace arena {
@@ -321,10 +322,16 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
 
   // 4. The front, each member re-checked densely from its NURBS definition.
   const auto t_verify = Clock::now();
-  for (std::size_t i : paretoFront(run.population)) {
-    const Individual& ind = run.population[i];
+  const std::vector<std::size_t> members = paretoFront(run.population);
+  std::vector<TrajectoryMetrics> checks(members.size());
+  parallelFor(members.size(), settings.threads, [&](std::size_t k) {
+    checks[k] = denseCheck(evaluator.trajectory(run.population[members[k]].x.data()), env, problem.energy,
+                           problem.limits, settings.dense_samples);
+  });
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    const Individual& ind = run.population[members[k]];
     Trajectory trajectory = evaluator.trajectory(ind.x.data());
-    TrajectoryMetrics metrics = denseCheck(trajectory, env, problem.energy, problem.limits, settings.dense_samples);
+    const TrajectoryMetrics& metrics = checks[k];
     if (!passesDenseCheck(metrics, problem.limits)) {
       auto& why = result.rejections;
       why.collision += !metrics.collision_free;

@@ -1,14 +1,13 @@
 #include "arena/study/study.hpp"
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <mutex>
 #include <set>
-#include <thread>
 
 #include "arena/core/error.hpp"
+#include "arena/core/parallel.hpp"
 
 namespace arena::study {
 namespace {
@@ -229,34 +228,12 @@ StudyRecord runTask(const StudyTask& task, const PlanningProblem& problem, const
 void runTasks(const std::vector<StudyTask>& tasks, int threads, const std::function<StudyRecord(const StudyTask&)>& run,
               const std::function<void(const StudyRecord&)>& done) {
   require(threads >= 1, "--threads", threads, "must be at least 1");
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
   std::mutex lock;
-  std::exception_ptr error;
-  auto worker = [&] {
-    while (!failed) {
-      const std::size_t i = next++;
-      if (i >= tasks.size()) return;
-      try {
-        StudyRecord record = run(tasks[i]);
-        std::lock_guard<std::mutex> guard(lock);
-        if (!failed) done(record);
-      } catch (...) {
-        std::lock_guard<std::mutex> guard(lock);
-        if (!error) error = std::current_exception();
-        failed = true;
-      }
-    }
-  };
-  const int n = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), tasks.size()));
-  if (n <= 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < n; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
-  if (error) std::rethrow_exception(error);
+  parallelFor(tasks.size(), threads, [&](std::size_t i) {
+    StudyRecord record = run(tasks[i]);
+    std::lock_guard<std::mutex> guard(lock);
+    done(record);
+  });
 }
 
 }  // namespace arena::study
