@@ -1,6 +1,7 @@
 // The full plan with the paper's defaults on the example (map_test_3, the authors' query), excluding map
 // load and distance-field build: seeding, optimisation and the dense check reported separately.
-//   build-release/bench/bench_plan [--threads N] [--runs R] [--generations G]
+//   build-release/bench/bench_plan [--threads N] [--runs R] [--generations G] [SCENARIO.yaml]
+// (default: examples/powerline.yaml, the README's main job)
 // Prints one line per run and the medians.
 #include <algorithm>
 #include <ctime>
@@ -9,7 +10,7 @@
 #include <cstring>
 #include <vector>
 
-#include "arena/environment/octomap_io.hpp"
+#include "arena/io/scenario_io.hpp"
 #include "arena/planner/planner.hpp"
 
 using namespace arena;
@@ -20,29 +21,33 @@ static double median(std::vector<double> v) {
 }
 
 int main(int argc, char** argv) {
-  int threads = 1, runs = 7, generations = 1000;
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--runs")) runs = std::atoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--generations")) generations = std::atoi(argv[i + 1]);
+  int threads = 1, runs = 7, generations = -1;
+  std::string path = std::string(ARENA_SOURCE_DIR) + "/examples/powerline.yaml";
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i][0] != '-') {
+      path = argv[i];
+    } else if (i + 1 < argc) {
+      if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
+      if (!std::strcmp(argv[i], "--runs")) runs = std::atoi(argv[i + 1]);
+      if (!std::strcmp(argv[i], "--generations")) generations = std::atoi(argv[i + 1]);
+      ++i;
+    }
   }
-  const VoxelMap map = loadOctomap(std::string(ARENA_TEST_DATA_DIR) + "/map_test_3.bt");
-  EnvironmentSettings es;
-  es.bounds = {Vec3(-30, -30, 1), Vec3(125, 70, 55)};
-  es.robot_radius = 0.5;
-  es.field_resolution = 0.5;
-  es.field_max_distance = 6.0;
-  PlanningProblem problem;
-  problem.environment = std::make_shared<const Environment>(map, es);
-  problem.start = {Vec3(95.367, 15.637, 6.376), 0.0};
-  problem.goal = {Vec3(59.367, -26.573, 44.997), 0.0};
-  problem.energy.quadric = QuadricPowerModel::fromAxisPowers({3102, 3102, 3102, 3102, 3475, 3080});
+  // The scenario exactly as `arena plan` plans it (default: the README's main job, the real map with its ten
+  // non-insertion zones): map, bounds, radius, vehicle, zones and hyperparameters from the file.
+  const Scenario scenario = loadScenario(path);
+  const LoadedEnvironment loaded = buildEnvironment(scenario);
+  const PlanningProblem problem = planningProblem(scenario, loaded.environment);
+  std::printf("%s: %zu zones, %d generations x %d, N = %d, node spacing %.1f m\n", path.c_str(),
+              loaded.environment->zones().size(), generations > 0 ? generations : scenario.planner.generations,
+              scenario.planner.population,
+              scenario.planner.samples, scenario.planner.node_spacing);
   std::vector<double> seeding, optimisation, verification, total, cpu;
   for (int r = 0; r < runs; ++r) {
-    PlannerSettings s;
+    PlannerSettings s = scenario.planner;
     s.seed = 1 + r;
     s.threads = threads;
-    s.generations = generations;
+    if (generations > 0) s.generations = generations;
     const std::clock_t cpu0 = std::clock();
     const PlanResult result = plan(problem, s);
     cpu.push_back(1000.0 * (std::clock() - cpu0) / CLOCKS_PER_SEC);

@@ -38,6 +38,11 @@ double OrientedBox::signedDistance(const Vec3& p) const {
   return outside + inside;
 }
 
+Box3 OrientedBox::bounds() const {
+  const Vec3 reach = rotation.cwiseAbs() * half_extents;
+  return {center - reach, center + reach};
+}
+
 void OrientedBox::validate(const std::string& field) const {
   const std::string name = label.empty() ? field : field + " ('" + label + "')";
   if (!center.allFinite()) {

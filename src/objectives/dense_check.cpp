@@ -22,21 +22,29 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
           trajectory.curve().lastParameter(), "the dense check expects a knot vector on [0, 1]");
   std::vector<double> H(5 * n);
   for (int i = 0; i < n; ++i) detail::toHomogeneous(points[i], &H[5 * i]);
-  // Rows: `samples` uniform parameters and the curve's own distinct interior knots (for degrees <= 2 with a
-  // parameter just below each, as BasisTable::uniform), in increasing order.
   const auto& knots = trajectory.curve().knots();
-  std::vector<double> u(samples);
-  for (int j = 0; j < samples; ++j) u[j] = static_cast<double>(j) / (samples - 1);
-  u.back() = 1.0;
-  for (std::size_t i = p + 1; i + p + 1 < knots.size(); ++i)
-    if (knots[i] != knots[i - 1]) {
-      u.push_back(knots[i]);
-      if (p <= 2) u.push_back(std::nextafter(knots[i], 0.0) - 1e-12);  // as BasisTable::uniform
-    }
-  std::sort(u.begin(), u.end());
-  u.erase(std::unique(u.begin(), u.end()), u.end());
-  const int rows = static_cast<int>(u.size());
-  const BasisTable table(knots, p, u);
+  // Rows: `samples` uniform parameters and the curve's own distinct interior knots (for degrees <= 2 with a
+  // parameter just below each), in increasing order: BasisTable::uniform's rows, shared and cached for the
+  // planner's uniform knot vectors (one table for a whole front).
+  std::shared_ptr<const BasisTable> shared;
+  if (knots == clampedUniformKnots(n, p)) {
+    shared = BasisTable::uniform(n, p, samples, /*with_knots=*/true);
+  } else {
+    std::vector<double> u(samples);
+    for (int j = 0; j < samples; ++j) u[j] = static_cast<double>(j) / (samples - 1);
+    u.back() = 1.0;
+    for (std::size_t i = p + 1; i + p + 1 < knots.size(); ++i)
+      if (knots[i] != knots[i - 1]) {
+        u.push_back(knots[i]);
+        if (p <= 2) u.push_back(std::nextafter(knots[i], 0.0) - 1e-12);  // as BasisTable::uniform
+      }
+    std::sort(u.begin(), u.end());
+    u.erase(std::unique(u.begin(), u.end()), u.end());
+    shared = std::make_shared<const BasisTable>(knots, p, std::move(u));
+  }
+  const BasisTable& table = *shared;
+  const std::vector<double>& u = table.parameters();
+  const int rows = table.size();
 
   const DistanceField& field = env.field();
   const double r = env.robotRadius();
@@ -82,12 +90,21 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
     }
   }
   m.mean_clearance_m = sum / samples;
-  // Exact minimum clearance: only samples whose trilinear value could hold the minimum need an exact query.
-  m.min_clearance_m = std::numeric_limits<double>::infinity();
-  const double cap = std::max(field.maxDistance(), r);
+  // Exact minimum clearance, up to the field's reach (max_distance - the trilinear error, beyond which the
+  // field cannot tell the rows apart: the value reported for a trajectory that never comes closer). The
+  // exact value of a row lies within err of its trilinear value, so rows are queried from the smallest
+  // trilinear value up, each capped by the best so far, until no remaining row can beat it.
+  const double reach = std::max(field.maxDistance() - err, r);
+  std::vector<int> candidates;
+  for (int j = 0; j < samples; ++j)
+    if (trilinear[j] - err < std::min(reach, min_trilinear + err)) candidates.push_back(j);
+  std::sort(candidates.begin(), candidates.end(), [&](int a, int b) { return trilinear[a] < trilinear[b]; });
+  m.min_clearance_m = reach;
+  for (int j : candidates) {
+    if (trilinear[j] - err >= m.min_clearance_m) break;
+    m.min_clearance_m = std::min(m.min_clearance_m, env.exactClearance(pos[j], m.min_clearance_m));
+  }
   for (int j = 0; j < samples; ++j) {
-    if (trilinear[j] - err <= min_trilinear + err)
-      m.min_clearance_m = std::min(m.min_clearance_m, env.exactClearance(pos[j], std::min(cap, trilinear[j] + err + 1e-6)));
     double c = field.lowerBound(pos[j]) - r;
     if (c < 0.0) c = env.exactClearance(pos[j], r + field.resolution()) - r;
     margin[j] = c;

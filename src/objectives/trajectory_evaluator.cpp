@@ -132,6 +132,7 @@ TrajectoryEvaluator::TrajectoryEvaluator(TrajectoryProblemDefinition definition)
           "must be positive");
   sdf_weight_ = O.sdf_weight / (O.sdf_weight + O.zone_weight);
   zone_weight_ = O.zone_weight / (O.sdf_weight + O.zone_weight);
+  for (const auto& zone : def_.environment->zones()) zone_reach_.push_back(zone.bounds().expanded(O.zone_radius));
   validatePoint(def_.start, "start", *def_.environment, L);
   validatePoint(def_.goal, "goal", *def_.environment, L);
   DesignBounds b;
@@ -211,12 +212,16 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
     sdf_max = std::max(sdf_max, f_sdf);
     if (!zones.empty()) {
       double f_ch = 0.0;
+      // Zones whose reach does not hold x are farther than zone_radius: cost 0, distance not needed (and
+      // the nearest zone only matters when it is within zone_radius).
       if (O.zone_aggregation == ZoneAggregation::nearest) {
         double nearest = std::numeric_limits<double>::infinity();
-        for (const auto& zone : zones) nearest = std::min(nearest, zone.signedDistance(x));
+        for (std::size_t z = 0; z < zones.size(); ++z)
+          if (zone_reach_[z].contains(x)) nearest = std::min(nearest, zones[z].signedDistance(x));
         f_ch = zoneCost(nearest, O.zone_radius);
       } else {
-        for (const auto& zone : zones) f_ch += zoneCost(zone.signedDistance(x), O.zone_radius);
+        for (std::size_t z = 0; z < zones.size(); ++z)
+          if (zone_reach_[z].contains(x)) f_ch += zoneCost(zones[z].signedDistance(x), O.zone_radius);
       }
       zone_sum += f_ch;
       zone_max = std::max(zone_max, f_ch);

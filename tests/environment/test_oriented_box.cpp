@@ -56,6 +56,27 @@ TEST(OrientedBox, RotatedBoxes) {
   EXPECT_NEAR(rolled.signedDistance(Vec3(1, 6, 1)), 1.0, 1e-12);
 }
 
+TEST(OrientedBox, BoundsHoldTheCornersAndTouchThem) {
+  // Unit cube turned 45 degrees about z: its world box is sqrt2 wide in x and y, 1 in z.
+  const OrientedBox diamond = OrientedBox::fromYawPitchRoll("d", Vec3(1, 2, 3), Vec3(1, 1, 1), kPi / 4, 0, 0);
+  const Box3 b = diamond.bounds();
+  EXPECT_TRUE(b.min.isApprox(Vec3(1 - std::sqrt(2.0), 2 - std::sqrt(2.0), 2), 1e-12));
+  EXPECT_TRUE(b.max.isApprox(Vec3(1 + std::sqrt(2.0), 2 + std::sqrt(2.0), 4), 1e-12));
+  // Any rotation: every corner lies inside, and each face of the bounds is touched by a corner.
+  const OrientedBox box = OrientedBox::fromYawPitchRoll("t", Vec3(-1, 0.5, 2), Vec3(3, 1, 0.5), 0.7, -0.4, 1.1);
+  const Box3 c = box.bounds();
+  Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 local((k & 1 ? 1 : -1) * 3.0, (k & 2 ? 1 : -1) * 1.0, (k & 4 ? 1 : -1) * 0.5);
+    const Vec3 corner = box.center + box.rotation * local;
+    EXPECT_TRUE(c.expanded(1e-12).contains(corner)) << k;
+    lo = lo.cwiseMin(corner);
+    hi = hi.cwiseMax(corner);
+  }
+  EXPECT_TRUE(lo.isApprox(c.min, 1e-12));
+  EXPECT_TRUE(hi.isApprox(c.max, 1e-12));
+}
+
 TEST(OrientedBox, DistanceIsInvariantUnderAJointRigidMotion) {
   // Rotating and translating box and point together keeps the distance (the world-frame cases of the
   // axis-aligned box, moved by an arbitrary rotation).

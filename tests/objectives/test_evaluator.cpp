@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <random>
 #include <thread>
@@ -164,6 +165,67 @@ std::vector<double> randomDesign(const TrajectoryEvaluator& ev, std::mt19937_64&
     pts[i].weight = weight(rng);
   }
   return ev.layout().encode(pts);
+}
+
+TEST(Evaluator, ZoneCostMatchesEveryZoneAtEverySample) {
+  // The evaluator skips a zone whose reach (bounds + zone_radius) does not hold a sample; the safety must
+  // equal eq. safety_cost with every zone's exact distance at every sample, for both aggregations.
+  std::vector<OrientedBox> zones = {
+      OrientedBox::fromYawPitchRoll("a", Vec3(12, 9, 12), Vec3(6, 1, 1), 0.4, 0.2, 0.0),
+      OrientedBox::fromYawPitchRoll("b", Vec3(25, 12, 14), Vec3(1, 5, 1), -0.7, 0.0, 0.3),
+      OrientedBox::fromYawPitchRoll("c", Vec3(30, 7, 9), Vec3(2, 2, 2), 1.0, 0.5, 0.5),
+      OrientedBox::fromYawPitchRoll("far", Vec3(5, 18, 3), Vec3(1, 1, 1), 0.0, 0.0, 0.0)};
+  const auto env = smallWorld(zones, /*wall=*/false);
+  for (const auto aggregation : {ZoneAggregation::nearest, ZoneAggregation::sum}) {
+    auto def = straightLine(env, 10.0, 12.0, 8);
+    def.objectives.zone_aggregation = aggregation;
+    def.objectives.sdf_weight = 0.0;  // F_safety = mean + max of F_ch
+    const TrajectoryEvaluator ev(def);
+    std::mt19937_64 rng(7);
+    int touched = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+      const auto z = randomDesign(ev, rng, 2.5);
+      const auto samples = ev.trajectory(z.data()).sample(def.samples, def.limits.min_speed);
+      double sum = 0, mx = 0;
+      for (const auto& x : samples.samples) {
+        double f = 0.0, nearest = std::numeric_limits<double>::infinity();
+        for (const auto& zone : zones) {
+          nearest = std::min(nearest, zone.signedDistance(x.position));
+          f += zoneCost(zone.signedDistance(x.position), def.objectives.zone_radius);
+        }
+        if (aggregation == ZoneAggregation::nearest) f = zoneCost(nearest, def.objectives.zone_radius);
+        sum += f;
+        mx = std::max(mx, f);
+      }
+      touched += mx > 0.0;
+      EXPECT_NEAR(ev.evaluate(z).safety, sum / def.samples + mx, 1e-9) << "trial " << trial;
+    }
+    EXPECT_GT(touched, 10);  // most trials come within zone_radius of a zone
+  }
+}
+
+TEST(DenseCheck, MinimumClearanceIsTheExactMinimumOverItsRows) {
+  // min_clearance_m: exact (voxel) clearance minimised over the dense rows, capped at the field's reach
+  // (max_distance - sqrt3/2 resolution). Brute force: every uniform row exactly, and a 10x finer scan below it.
+  const auto env = smallWorld();
+  const TrajectoryEvaluator ev(straightLine(env, 10.0, 14.0, 10));
+  const double reach = env->field().maxDistance() - env->field().resolution() * std::sqrt(3.0) / 2.0;
+  std::mt19937_64 rng(3);
+  int near = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const Trajectory t = ev.trajectory(randomDesign(ev, rng, 2.0).data());
+    const auto dense = denseCheck(t, *env, ev.definition().energy, ev.definition().limits, 1000);
+    double rows = reach, fine = reach;
+    for (int k = 0; k <= 9990; ++k) {
+      const double c = std::min(reach, env->exactClearance(t.state(k / 9990.0).position, reach));
+      fine = std::min(fine, c);
+      if (k % 10 == 0) rows = std::min(rows, c);
+    }
+    EXPECT_LE(dense.min_clearance_m, rows + 1e-9) << "trial " << trial;  // its rows include these
+    EXPECT_GE(dense.min_clearance_m, fine - 0.02) << "trial " << trial;  // and a few knots between them
+    near += rows < reach - 1.0;
+  }
+  EXPECT_GT(near, 6);  // most trials pass within the field's reach of the wall
 }
 
 TEST(Evaluator, AccelerationAgreesWithADenseCheckWithin5Percent) {

@@ -24,6 +24,9 @@ struct OrientedBox {
   /// Exact signed Euclidean distance: positive outside, 0 on the surface, minus the depth inside.
   double signedDistance(const Vec3& p) const;
 
+  /// The smallest axis-aligned box holding it: half sizes sum_j |R_ij| e_j about the centre.
+  Box3 bounds() const;
+
   /// Throws InvalidInput (naming `field`) on non-finite values, non-positive extents or a non-rotation.
   void validate(const std::string& field) const;
 };

@@ -66,6 +66,7 @@ class TrajectoryEvaluator {
   std::shared_ptr<const BasisTable> table_;
   std::vector<double> lower_, upper_;
   double sdf_weight_, zone_weight_;  // normalised k_a, k_b
+  std::vector<Box3> zone_reach_;     // each zone's bounds grown by zone_radius: outside, its cost is 0
 };
 
 }  // namespace arena
