@@ -44,6 +44,7 @@ inline __attribute__((always_inline)) double tabulate(const BasisTable& table, c
     typedef double v4 __attribute__((vector_size(32)));
     v4 X0 = {0, 0, 0, 0}, X1 = X0, X2 = X0;
     double W0 = 0, W1 = 0, W2 = 0;
+#pragma GCC unroll 8
     for (int k = 0; k <= P; ++k) {
       const double* hk = h + 5 * k;
       v4 hv;

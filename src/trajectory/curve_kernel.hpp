@@ -76,9 +76,11 @@ inline double rowSlopeOfDegree(const BasisTable& table, int j, const double* H) 
   typedef double v4 __attribute__((vector_size(32)));
   v4 X[4] = {};
   double W[4] = {};
+#pragma GCC unroll 8
   for (int k = 0; k <= P; ++k, h += 5) {
     v4 hv;
     std::memcpy(&hv, h, sizeof hv);
+#pragma GCC unroll 4
     for (int d = 0; d < 4; ++d) {
       const double b = N[d * (P + 1) + k];
       X[d] += b * hv;
@@ -174,19 +176,29 @@ class SpanPolynomials {
     const double t = (u - U[span]) * inv_length;
     double power[P + 1];  // t^e
     power[0] = 1.0;
+#pragma GCC unroll 8
     for (int e = 1; e <= P; ++e) power[e] = power[e - 1] * t;
     // A^(o)(u) = inv_length^o sum_{e >= o} e! / (e - o)! c_e t^(e - o).
     double scale = 1.0;
+#pragma GCC unroll 4
     for (int o = 0; o < ORDERS; ++o, scale *= inv_length) {
       double sum[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+#pragma GCC unroll 8
       for (int e = o; e <= P; ++e) {
-        double falling = 1.0;
-        for (int i = 0; i < o; ++i) falling *= e - i;
-        const double f = falling * power[e - o];
+        const double f = fallingFactorial(e, o) * power[e - o];
+#pragma GCC unroll 5
         for (int k = 0; k < 5; ++k) sum[k] += f * c[e * 5 + k];
       }
+#pragma GCC unroll 5
       for (int k = 0; k < 5; ++k) A[o][k] = sum[k] * scale;
     }
+  }
+
+  // e! / (e - o)!, folded at compile time in the unrolled loops above.
+  static constexpr double fallingFactorial(int e, int o) {
+    double f = 1.0;
+    for (int i = 0; i < o; ++i) f *= e - i;
+    return f;
   }
 
   // c[e * 5 + k]: the coefficient of t^e of component k on `span`.
@@ -197,12 +209,16 @@ class SpanPolynomials {
     if (!ready_[index]) {
       const double* M = table_.powerBasis(span);
       const double* h = H_ + 5 * index;
-      for (int e = 0; e <= P; ++e)
-        for (int k = 0; k < 5; ++k) {
-          double sum = 0.0;
-          for (int i = 0; i <= P; ++i) sum += M[i * (P + 1) + e] * h[5 * i + k];
-          c[e * 5 + k] = sum;
+      for (int e = 0; e <= P; ++e) {
+        double sum[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+#pragma GCC unroll 8
+        for (int i = 0; i <= P; ++i) {
+          const double m = M[i * (P + 1) + e];
+#pragma GCC unroll 5
+          for (int k = 0; k < 5; ++k) sum[k] += m * h[5 * i + k];
         }
+        for (int k = 0; k < 5; ++k) c[e * 5 + k] = sum[k];
+      }
       ready_[index] = 1;
     }
     return c;
