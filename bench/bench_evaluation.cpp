@@ -1,9 +1,13 @@
 // One full evaluation (decode, NURBS, all objectives and constraints) on map_test_3, 12 interior control
 // points, N = 50: the target is <= 3 µs median on one core.
 //   build-release/bench/bench_evaluation --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+//   valgrind --tool=callgrind --toggle-collect='*TrajectoryEvaluator::evaluate*' build-release/bench/bench_evaluation --each-design-once
+//   (instructions per evaluation: the total over 64)
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
 #include <random>
+#include <string>
 
 #include "arena/environment/environment.hpp"
 #include "arena/environment/octomap_io.hpp"
@@ -70,4 +74,20 @@ BENCHMARK(BM_FullEvaluation);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// `--each-design-once`: evaluate the 64 designs once each and exit, for a load-independent instruction count
+// (valgrind --tool=callgrind --toggle-collect='*TrajectoryEvaluator::evaluate*' ... : total / 64).
+int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--each-design-once") {
+      double checksum = 0.0;
+      for (const auto& z : fixture().designs) {
+        const auto e = fixture().evaluator->evaluate(z);
+        checksum += e.time + e.safety + e.energy + e.max_acceleration + e.collision_violation;
+      }
+      std::printf("%zu evaluations, checksum %.12g\n", fixture().designs.size(), checksum);
+      return 0;
+    }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  return 0;
+}
