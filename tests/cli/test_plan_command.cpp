@@ -9,25 +9,15 @@
 #include <sstream>
 #include <string>
 
+#include "support/command.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int code;
-  std::string out;
-};
+using arena::test::CommandRun;
 
-CommandRun run(const std::string& args) {
-  const std::string cmd = std::string(ARENA_CLI) + " " + args + " 2>&1";
-  CommandRun r{0, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buffer[4096];
-  while (fgets(buffer, sizeof buffer, pipe)) r.out += buffer;
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CommandRun run(const std::string& args) { return arena::test::runArena(args); }
 
 fs::path workDir(const std::string& name) {
   const fs::path dir = fs::path(ARENA_BINARY_DIR) / "tests" / "cli_work" / name;

@@ -13,27 +13,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/command.hpp"
 #include "support/scratch.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int code;
-  std::string out;
-};
+using arena::test::CommandRun;
 
-CommandRun run(const std::string& args) {
-  const std::string cmd = std::string(ARENA_CLI) + " " + args + " 2>&1";
-  CommandRun r{0, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buffer[4096];
-  while (fgets(buffer, sizeof buffer, pipe)) r.out += buffer;
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CommandRun run(const std::string& args) { return arena::test::runArena(args); }
 
 std::string write(const std::string& name, const std::string& text) {
   const std::string path = arena::test::scratchPath(name);

@@ -13,25 +13,16 @@
 #include "arena/io/telemetry_io.hpp"
 #include "arena/mission/mission.hpp"
 
+#include "support/example.hpp"
+
 using namespace arena;
 
 namespace {
 
-struct Example {
-  Scenario scenario;
-  LoadedEnvironment loaded;
-  PlanningProblem problem;
-};
+using Example = arena::test::LoadedExample;
 
 const Example& example() {
-  static const std::unique_ptr<Example> e = [] {
-    auto x = std::make_unique<Example>();
-    x->scenario = loadScenario(std::string(ARENA_SOURCE_DIR) + "/examples/powerline.yaml");
-    x->scenario.planner.generations = 300;
-    x->loaded = buildEnvironment(x->scenario);
-    x->problem = planningProblem(x->scenario, x->loaded.environment);
-    return x;
-  }();
+  static const std::unique_ptr<Example> e = arena::test::loadExample("examples/powerline.yaml", 300);
   return *e;
 }
 

@@ -9,6 +9,8 @@
 #include "arena/io/scenario_io.hpp"
 #include "arena/mission/mission.hpp"
 
+#include "support/example.hpp"
+
 using namespace arena;
 
 TEST(ResamplePath, EqualArcLengthWithInterpolatedSpeeds) {
@@ -29,21 +31,10 @@ TEST(ResamplePath, EqualArcLengthWithInterpolatedSpeeds) {
 
 namespace {
 
-struct Example {
-  Scenario scenario;
-  LoadedEnvironment loaded;
-  PlanningProblem problem;
-};
+using Example = arena::test::LoadedExample;
 
 const Example& example() {
-  static const std::unique_ptr<Example> e = [] {
-    auto x = std::make_unique<Example>();
-    x->scenario = loadScenario(std::string(ARENA_SOURCE_DIR) + "/examples/powerline.yaml");
-    x->scenario.planner.generations = 150;
-    x->loaded = buildEnvironment(x->scenario);
-    x->problem = planningProblem(x->scenario, x->loaded.environment);
-    return x;
-  }();
+  static const std::unique_ptr<Example> e = arena::test::loadExample("examples/powerline.yaml", 150);
   return *e;
 }
 
