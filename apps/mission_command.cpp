@@ -67,15 +67,7 @@ int runMission(MissionOptions o) {
   Scenario voted = scenario;
   if (!mission.replans.empty()) voted.risks = mission.replans.front().risks;
   voted.base_coefficients = settings.base_coefficients;
-  PlanRecord first;
-  first.scenario = &voted;
-  first.result = &mission.first_plan;
-  first.map_file = fs::absolute(scenario.map_file).lexically_normal().string();
-  first.map_resolution = loaded.map.resolution;
-  first.occupied_voxels = loaded.map.occupied.size();
-  first.bounds = loaded.environment->bounds();
-  first.map_load_ms = loaded.map_load_ms;
-  first.distance_field_ms = loaded.distance_field_ms;
+  PlanRecord first = planRecord(voted, loaded, mission.first_plan);
   first.selection = mission.first_selection;
   MissionRecord record;
   record.scenario = &scenario;

@@ -59,15 +59,7 @@ int runPlan(const PlanOptions& o) {
     throw InvalidInput(scenario.file + ": " + e.what());
   }
   const auto t_vote = std::chrono::steady_clock::now();
-  PlanRecord record;
-  record.scenario = &scenario;
-  record.result = &result;
-  record.map_file = fs::absolute(scenario.map_file).lexically_normal().string();
-  record.map_resolution = loaded.map.resolution;
-  record.occupied_voxels = loaded.map.occupied.size();
-  record.bounds = loaded.environment->bounds();
-  record.map_load_ms = loaded.map_load_ms;
-  record.distance_field_ms = loaded.distance_field_ms;
+  PlanRecord record = planRecord(scenario, loaded, result);
   if (!result.pareto.empty()) record.selection = selectTrajectory(result.pareto, scenario.risks, scenario.base_coefficients);
   record.vote_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_vote).count();
 

@@ -93,6 +93,19 @@ double number(const json& j, const char* key, const std::string& file, const std
 
 }  // namespace
 
+PlanRecord planRecord(const Scenario& scenario, const LoadedEnvironment& loaded, const PlanResult& result) {
+  PlanRecord record;
+  record.scenario = &scenario;
+  record.result = &result;
+  record.map_file = std::filesystem::absolute(scenario.map_file).lexically_normal().string();
+  record.map_resolution = loaded.map.resolution;
+  record.occupied_voxels = loaded.map.occupied.size();
+  record.bounds = loaded.environment->bounds();
+  record.map_load_ms = loaded.map_load_ms;
+  record.distance_field_ms = loaded.distance_field_ms;
+  return record;
+}
+
 std::string resultJson(const PlanRecord& rec) {
   const Scenario& s = *rec.scenario;
   const PlanResult& r = *rec.result;

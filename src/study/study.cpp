@@ -30,6 +30,18 @@ int digitsOf(int steps) { return steps <= 10 ? 1 : (steps <= 100 ? 2 : 3); }
 
 void requireRuns(int runs) { require(runs >= 1, "runs", runs, "must be at least 1"); }
 
+// The budget and the run's counts, for a plan (PlanResult) or a benchmark run (BenchmarkResult) alike.
+template <class Run>
+void recordRun(const PlannerSettings& s, const Run& r, StudyRecord& record) {
+  record.node_spacing = s.node_spacing;
+  record.generations = s.generations;
+  record.population = s.population;
+  record.generations_run = r.generations_run;
+  record.evaluations = r.evaluations;
+  record.rejected_by_dense_check = r.rejected_by_dense_check;
+  record.total_ms = r.timing.total_ms;
+}
+
 }  // namespace
 
 const char* toString(StudyKind kind) {
@@ -190,13 +202,7 @@ StudyRecord runTask(const StudyTask& task, const PlanningProblem& problem, const
     record.status = toString(r.status);
     record.reason = r.reason;
     if (r.best) record.front.push_back(frontMember(*r.best));
-    record.node_spacing = s.node_spacing;
-    record.generations = s.generations;
-    record.population = s.population;
-    record.generations_run = r.generations_run;
-    record.evaluations = r.evaluations;
-    record.rejected_by_dense_check = r.rejected_by_dense_check;
-    record.total_ms = r.timing.total_ms;
+    recordRun(s, r, record);
     return record;
   }
   PlannerSettings s = plan_settings;
@@ -205,13 +211,7 @@ StudyRecord runTask(const StudyTask& task, const PlanningProblem& problem, const
   record.status = toString(r.status);
   record.reason = r.reason;
   for (const auto& t : r.pareto) record.front.push_back(frontMember(t));
-  record.node_spacing = s.node_spacing;
-  record.generations = s.generations;
-  record.population = s.population;
-  record.generations_run = r.generations_run;
-  record.evaluations = r.evaluations;
-  record.rejected_by_dense_check = r.rejected_by_dense_check;
-  record.total_ms = r.timing.total_ms;
+  recordRun(s, r, record);
   if (task.kind == StudyKind::sensitivity) {
     record.coefficients = task.coefficients;
   } else {

@@ -25,6 +25,10 @@ struct PlanRecord {
   double vote_ms = 0;
 };
 
+/// The record of `result`, planned on `scenario` with `loaded`: the map (absolute path, resolution, voxels), the
+/// bounds and the load and field timings filled in; the selection and vote time are the caller's.
+PlanRecord planRecord(const Scenario& scenario, const LoadedEnvironment& loaded, const PlanResult& result);
+
 /// The result document as JSON text.
 std::string resultJson(const PlanRecord& record);
 
