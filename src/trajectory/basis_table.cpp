@@ -12,6 +12,10 @@
 
 namespace arena {
 
+namespace {
+constexpr int kEndSubdivision = 4;  // rows per end sample interval of BasisTable::uniform(with_knots)
+}  // namespace
+
 BasisTable::BasisTable(int control_points, int degree, std::vector<double> parameters)
     : BasisTable(clampedUniformKnots(control_points, degree), degree, std::move(parameters)) {}
 
@@ -73,7 +77,15 @@ std::shared_ptr<const BasisTable> BasisTable::uniform(int control_points, int de
   std::vector<double> extra;
   if (with_knots) {
     // (No midpoints: the acceleration search models |a|² between rows from its exact slopes and splits the
-    // intervals its rows do not resolve, so the midpoint rows it once needed only cost time.)
+    // intervals its rows do not resolve, so the midpoint rows it once needed only cost time.) The first and
+    // last sample intervals are tabulated 4 times finer: from a standing start |a| rises from 0 and can peak
+    // within a few thousandths of u (2.5 m/s² at u = 0.006 between rows at 0 and 0.02 on an env6 plan),
+    // faster than a cubic between those two rows follows; and optimised curves often turn sharply there.
+    for (int k = 1; k < kEndSubdivision; ++k) {
+      const double step = static_cast<double>(k) / (kEndSubdivision * (samples - 1));
+      extra.push_back(step);
+      extra.push_back(1.0 - step);
+    }
     const auto knots = clampedUniformKnots(control_points, degree);
     for (std::size_t i = degree + 1; i + degree + 1 < knots.size(); ++i) {
       if (knots[i] == knots[i - 1]) continue;

@@ -264,7 +264,7 @@ constexpr double kRefineFraction = 0.7;
 // Rows below this fraction of a_max at both ends of an interval skip the Hermite peak test (1): a peak
 // between them that reaches kRefineFraction a_max needs an overshoot the resolution test (3) flags.
 constexpr double kSlopeFraction = 0.5;
-constexpr int kPeakIterations = 5;
+constexpr int kPeakIterations = 12;
 constexpr int kDipSteps = 12;
 // A dip of |P'|² predicted below 1/kDipRatio of its rows' values is searched.
 constexpr double kDipRatio = 1.25;
@@ -308,6 +308,7 @@ struct HermiteExtrema {
   double max_value, min_value;  ///< max / min of the cubic over its interior stationary points and ends
   double t_min = -1.0;          ///< where the interior minimum is (-1 if none)
   double t_max = -1.0;          ///< where the interior maximum is (-1 if none)
+  int stationary = 0;           ///< stationary points inside (0, h), whatever their values
 };
 inline HermiteExtrema hermiteExtrema(double f0, double f1, double d0, double d1, double h) {
   HermiteExtrema e{std::max(f0, f1), std::min(f0, f1)};
@@ -315,6 +316,7 @@ inline HermiteExtrema hermiteExtrema(double f0, double f1, double d0, double d1,
   const double c2 = (3.0 * secant - 2.0 * d0 - d1) / h, c3 = (d0 + d1 - 2.0 * secant) / (h * h);
   const auto consider = [&](double t) {
     if (!(t > 0.0 && t < h)) return;
+    ++e.stationary;
     const double f = f0 + t * (d0 + t * (c2 + t * c3));
     if (f > e.max_value) {
       e.max_value = f;
@@ -339,27 +341,34 @@ inline HermiteExtrema hermiteExtrema(double f0, double f1, double d0, double d1,
   return e;
 }
 
-/// The peak of |a|² on [lo, hi] from its values and slopes at both ends: the cubic Hermite model's maximum is
-/// evaluated (value and slope), and the end on the far side of the peak (by the slope's sign) replaced by
-/// it, until the model predicts the value to 1e-4. Returns the largest value evaluated.
+/// The peak of |a|² on [lo, hi] from its values and slopes at both ends, a bracket kept by the slopes' signs:
+/// each step evaluates (value and slope) the cubic Hermite model's maximum, kept 5 % inside the bracket, or
+/// the bracket's middle when the last two steps did not halve it (a model that keeps proposing points near
+/// one end, as from a zero slope at a standing start, would otherwise creep), and replaces the end on the
+/// far side of the peak by it. It stops when the model predicts the value to 1e-4 and the slope there is
+/// flat (|s| h <= 1e-3 f), or after kPeakIterations steps. Returns the largest value evaluated.
 template <class F>
 double hermitePeakSearch(const F& value_and_slope, double lo, double flo, double slo, double hi, double fhi,
                          double shi) {
   double best = std::max(flo, fhi);
+  double width_before = 2.0 * (hi - lo), width_last = hi - lo;  // the bracket two steps and one step ago
   for (int it = 0; it < kPeakIterations; ++it) {
     const double h = hi - lo;
+    if (!(h > 0.0)) break;
     const HermiteExtrema e = hermiteExtrema(flo, fhi, slo, shi, h);
-    if (e.t_max < 0.0) break;
-    const double u = lo + std::clamp(e.t_max, 0.02 * h, 0.98 * h);
+    const bool bisect = h > 0.5 * width_before || e.t_max < 0.0;
+    const double u = bisect ? lo + 0.5 * h : lo + std::clamp(e.t_max, 0.05 * h, 0.95 * h);
     double f, s;
     value_and_slope(u, f, s);
     best = std::max(best, f);
-    if (std::abs(f - e.max_value) <= 1e-4 * std::max(f, e.max_value)) break;
+    if (!bisect && std::abs(f - e.max_value) <= 1e-4 * std::max(f, e.max_value) && std::abs(s) * h <= 1e-3 * f) break;
     if (s > 0.0) {
       lo = u, flo = f, slo = s;
     } else {
       hi = u, fhi = f, shi = s;
     }
+    width_before = width_last;
+    width_last = h;
   }
   return best;
 }
@@ -470,8 +479,8 @@ class AccelerationSearch {
     if (!(h > 0.0)) return;
     const double limit2 = kResolvedChange * kResolvedChange;
     const double h2 = h * h;
-    if (h2 * a.q.second2 > limit2 * a.q.sigma2 || h2 * b.q.second2 > limit2 * b.q.sigma2) {
-      // (3) Not resolved: split.
+    // (3) Not resolved: split. (1) also asks for a split where its cubic model cannot be trusted.
+    if (h2 * a.q.second2 > limit2 * a.q.sigma2 || h2 * b.q.second2 > limit2 * b.q.sigma2 || !peakBetween(a, b, h)) {
       if (depth >= kMaxSplits) {
         const double peak = goldenMaximum([&](double u) { return accelerationAt(u); }, a.u, b.u, kDipSteps);
         max_acc2_ = std::max(max_acc2_, peak * peak);
@@ -485,24 +494,30 @@ class AccelerationSearch {
       interval(middle, b, depth + 1);
       return;
     }
-    peakBetween(a, b, h);
     if (max_acc2_ <= a_max2_) dipBetween(a, b, h);
   }
 
   // (1) Peaks of |a|² between the ends, from the Hermite model with the slopes of both ends (computed only
-  // where the interval reaches kSlopeFraction a_max).
-  void peakBetween(SearchPoint& a, SearchPoint& b, double h) {
-    if (std::max(a.acc2, b.acc2) < slope_above2_) return;
+  // where the interval reaches kSlopeFraction a_max). Returns false, asking for a split, where the cubic has
+  // two interior stationary points (a maximum and a minimum, whatever their values): |a|² then rises and
+  // falls within the interval faster than a cubic follows (a curvature peak and a dip beside it), and the
+  // model's maximum can be far too low (2.38 m/s² read as 1.53 on an env2 plan, 2.45 hidden under a row
+  // reading 1.99 on env7).
+  bool peakBetween(SearchPoint& a, SearchPoint& b, double h) {
+    if (std::max(a.acc2, b.acc2) < slope_above2_) return true;
     const double s0 = slope(a), s1 = leftSlope(b);
-    if (s0 <= 0.0 && s1 >= 0.0) return;  // the cubic has no interior maximum
-    const double estimate = hermiteExtrema(a.acc2, b.acc2, s0, s1, h).max_value;
-    if (estimate <= std::max(a.acc2, b.acc2)) return;
+    if (s0 <= 0.0 && s1 >= 0.0) return true;  // the cubic has no interior maximum
+    const HermiteExtrema model = hermiteExtrema(a.acc2, b.acc2, s0, s1, h);
+    if (model.stationary == 2) return false;
+    const double estimate = model.max_value;
+    if (estimate <= std::max(a.acc2, b.acc2)) return true;
     if (estimate < refine_above2_) {
       max_acc2_ = std::max(max_acc2_, estimate);
-      return;
+      return true;
     }
     const auto value_and_slope = [&](double u, double& f, double& s) { evaluateAccelerationAndSlope(curve_, u, f, s); };
     max_acc2_ = std::max(max_acc2_, hermitePeakSearch(value_and_slope, a.u, a.acc2, s0, b.u, b.acc2, s1));
+    return true;
   }
 
   // (2) Dips of |P'|: the cubic Hermite model of |P'|² from its values and slopes (2 g) at both ends predicts

@@ -17,7 +17,8 @@ class BasisTable {
   /// `samples` parameters u_j = j / (samples - 1), plus (if `with_knots`) every distinct interior knot, and for
   /// degrees 1 and 2 a parameter just below each knot too (there P'' jumps, and with it the acceleration: the
   /// rows on both sides hold both one-sided values; from degree 3 only P''' jumps, which the acceleration
-  /// search takes from the left span itself), all in increasing order;
+  /// search takes from the left span itself), and 3 more rows evenly inside the first and the last sample
+  /// intervals (standing starts and stops), all in increasing order;
   /// sampleRow(j) is the row of u_j. Shared and cached (thread-safe).
   static std::shared_ptr<const BasisTable> uniform(int control_points, int degree, int samples, bool with_knots = false);
 
