@@ -272,8 +272,10 @@ constexpr double kDipRatio = 1.25;
 // end) is not resolved by its rows: the tangent can turn about, |P'| can collapse, and |a| can spike inside.
 // Such an interval is split (AccelerationSearch). Optimised curves often turn sharply just after a
 // slow start, where the first sample intervals are not resolved: splitting them costs a few evaluations
-// where the golden-section search used before cost fourteen.
-constexpr double kResolvedChange = 1.0;
+// where the golden-section search used before cost fourteen. 1.0 let a peak and a dip through within one
+// interval on a real-map plan (ratio 0.71 there, both end slopes positive, the cubic monotone); 0.5 costs
+// 4 % more instructions per evaluation in a plan.
+constexpr double kResolvedChange = 0.5;
 
 /// Golden-section search for the maximum of f on [lo, hi] (steps shrink the bracket by 0.618 each); returns
 /// the largest value seen.
@@ -511,11 +513,16 @@ class AccelerationSearch {
     if (model.stationary == 2) return false;
     const double estimate = model.max_value;
     if (estimate <= std::max(a.acc2, b.acc2)) return true;
-    if (estimate < refine_above2_) {
-      max_acc2_ = std::max(max_acc2_, estimate);
-      return true;
-    }
     const auto value_and_slope = [&](double u, double& f, double& s) { evaluateAccelerationAndSlope(curve_, u, f, s); };
+    if (estimate < refine_above2_) {
+      // A low prediction is checked once at the model's maximum: a narrow curvature peak can stand far above
+      // the cubic (2.34 m/s² where it predicted 1.49 on a real-map plan). Where the two disagree by more
+      // than 2 %, the peak is searched as a high prediction would be.
+      double f, slope_there;
+      value_and_slope(a.u + model.t_max, f, slope_there);
+      max_acc2_ = std::max(max_acc2_, std::max(estimate, f));
+      if (f <= 1.02 * estimate) return true;
+    }
     max_acc2_ = std::max(max_acc2_, hermitePeakSearch(value_and_slope, a.u, a.acc2, s0, b.u, b.acc2, s1));
     return true;
   }
