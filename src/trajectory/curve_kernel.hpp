@@ -230,16 +230,13 @@ class SpanPolynomials {
   unsigned char* ready_;
 };
 
-/// Path acceleration at any u; also g = P'·P'' (half the derivative of |P'|²) and σ² = |P'|² when asked.
-inline Vec3 evaluateAcceleration(SpanPolynomials& curve, double u, double* g = nullptr, double* sigma2 = nullptr) {
+/// Path acceleration at any u.
+inline Vec3 evaluateAcceleration(SpanPolynomials& curve, double u) {
   double A[4][5];
   curve.evaluate<3>(u, A);
   double C[4], D1[4], D2[4];
   rationalDerivatives(A[0], A[1], A[2], C, D1, D2);
-  const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]);
-  if (g) *g = dP.dot(ddP);
-  if (sigma2) *sigma2 = dP.squaredNorm();
-  return pathAcceleration(dP, ddP, C[3], D1[3]);
+  return pathAcceleration(Vec3(D1[0], D1[1], D1[2]), Vec3(D2[0], D2[1], D2[2]), C[3], D1[3]);
 }
 
 /// |a|² and d|a|²/du at any u (for the peak search between rows).
