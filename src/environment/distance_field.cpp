@@ -329,13 +329,9 @@ inline Cell locate(const Vec3& p, const Vec3& origin, double inv_h, const Index3
   return c;
 }
 
-}  // namespace
-
-double DistanceField::distance(const Vec3& p) const {
-  const Cell c = locate(p, region_.min, inv_h_, dims_);
-  const std::size_t nx = dims_.x();
-  const std::size_t nxy = nx * dims_.y();
-  const float* v = values_.data() + c.i[2] * nxy + c.i[1] * nx + c.i[0];
+// The trilinear interpolant of the 8 nodes around cell c.
+inline double trilinear(const float* values, std::size_t nx, std::size_t nxy, const Cell& c) {
+  const float* v = values + c.i[2] * nxy + c.i[1] * nx + c.i[0];
   const double tx = c.t[0];
   const double ty = c.t[1];
   const double tz = c.t[2];
@@ -346,6 +342,20 @@ double DistanceField::distance(const Vec3& p) const {
   const double c0 = c00 + ty * (c10 - c00);
   const double c1 = c01 + ty * (c11 - c01);
   return c0 + tz * (c1 - c0);
+}
+
+}  // namespace
+
+double DistanceField::distance(const Vec3& p) const {
+  const std::size_t nx = dims_.x();
+  return trilinear(values_.data(), nx, nx * dims_.y(), locate(p, region_.min, inv_h_, dims_));
+}
+
+void DistanceField::distances(const Vec3* points, int count, double* out) const {
+  const std::size_t nx = dims_.x();
+  const std::size_t nxy = nx * dims_.y();
+  const float* values = values_.data();
+  for (int k = 0; k < count; ++k) out[k] = trilinear(values, nx, nxy, locate(points[k], region_.min, inv_h_, dims_));
 }
 
 double DistanceField::distance(const Vec3& p, Vec3& gradient) const {

@@ -205,9 +205,10 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
   const auto& zones = env.zones();
   const auto& O = def_.objectives;
   double sdf_sum = 0, sdf_max = 0, zone_sum = 0, zone_max = 0, shallow = 0, deep = 0;
+  field.distances(s.positions, N, s.margins);  // the field values for now; the margins below
   for (int j = 0; j < N; ++j) {
     const Vec3& x = s.positions[j];
-    const double d = field.distance(x);
+    const double d = s.margins[j];
     const double f_sdf = sdfCost(d, O.sdf_radius_min, O.sdf_radius_max);
     sdf_sum += f_sdf;
     sdf_max = std::max(sdf_max, f_sdf);
@@ -228,7 +229,6 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
       zone_max = std::max(zone_max, f_ch);
     }
     shallow += std::max(0.0, r - d);
-    s.margins[j] = d;  // the field value for now; the margin below
   }
   // A sample whose field value is below the radius already makes the trajectory infeasible, and the
   // shallow sum measures it: the exact checks are needed only when every sample looks free.

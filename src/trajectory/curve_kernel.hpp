@@ -417,15 +417,49 @@ class AccelerationSearch {
     // stays within a few percent of the true one on curves far below a_max.
     slope_above2_ = std::min(slope_above2_, 0.36 * max_acc2_);
     SearchPoint left = rowPoint(0);
+    bool left_is_row = true;  // `left` holds row j (with its slope, if the interval before computed it)
     for (int j = 0; j + 1 < M && max_acc2_ <= a_max2_; ++j) {
+      if (quiet(j)) {
+        left_is_row = false;
+        continue;
+      }
+      if (!left_is_row) left = rowPoint(j);
       SearchPoint right = rowPoint(j + 1);
       interval(left, right, 0);
       left = right;  // keeps its slope if one was computed
+      left_is_row = true;
     }
     return max_acc2_;
   }
 
  private:
+  // Whether interval(row j, row j + 1) would do nothing: resolved at both ends (3), both rows below the
+  // slope threshold (1), and no dip of |P'|² possible (2). The same tests as interval(), peakBetween() and
+  // dipBetween() on the rows themselves, without building the SearchPoints: most intervals of a curve are
+  // quiet, and this keeps their cost to a few comparisons.
+  bool quiet(int j) const {
+    const RowQuantities& a = rows_.q[j];
+    const RowQuantities& b = rows_.q[j + 1];
+    const double h = rows_.u[j + 1] - rows_.u[j];
+    const double limit2 = kResolvedChange * kResolvedChange;
+    const double h2 = h * h;
+    if (!(h > 0.0)) return true;
+    if (h2 * a.second2 > limit2 * a.sigma2 || h2 * b.second2 > limit2 * b.sigma2) return false;
+    if (std::max(rows_.acc2[j], rows_.acc2[j + 1]) >= slope_above2_) return false;
+    return !dipPossible(a, b, h);
+  }
+
+  // The early exits of dipBetween(): false where |P'|² cannot dip below 1/kDipRatio of its smaller end value.
+  static bool dipPossible(const RowQuantities& a, const RowQuantities& b, double h) {
+    const double f0 = a.sigma2, f1 = b.sigma2, d0 = 2.0 * a.g, d1 = 2.0 * b.g;
+    if (d0 >= 0.0 && d1 <= 0.0) return false;  // |P'|² rises then falls (or is monotone): no interior minimum
+    const double secant = (f1 - f0) / h;
+    // The cubic departs from its chord by at most (h / 4) max(|d0 - secant|, |d1 - secant|): skip the
+    // intervals where it cannot dip below 1 / kDipRatio of the smaller end value.
+    return 0.25 * h * std::max(std::abs(d0 - secant), std::abs(d1 - secant)) >
+           (1.0 - 1.0 / kDipRatio) * std::min(f0, f1);
+  }
+
   SearchPoint rowPoint(int j) const {
     SearchPoint point;
     point.u = rows_.u[j];
@@ -528,14 +562,9 @@ class AccelerationSearch {
   // its minimum; where that minimum could make |a| (which scales as 1/|P'|²) exceed the threshold, the
   // interval is searched for the peak of |a|.
   void dipBetween(const SearchPoint& a, const SearchPoint& b, double h) {
+    if (!dipPossible(a.q, b.q, h)) return;
     const double f0 = a.q.sigma2, f1 = b.q.sigma2, d0 = 2.0 * a.q.g, d1 = 2.0 * b.q.g;
-    if (d0 >= 0.0 && d1 <= 0.0) return;  // |P'|² rises then falls (or is monotone): no interior minimum
-    const double secant = (f1 - f0) / h;
-    // The cubic departs from its chord by at most (h / 4) max(|d0 - secant|, |d1 - secant|): skip the
-    // intervals where it cannot dip below 1 / kDipRatio of the smaller end value.
     const double base_sigma2 = std::min(f0, f1);
-    if (0.25 * h * std::max(std::abs(d0 - secant), std::abs(d1 - secant)) <= (1.0 - 1.0 / kDipRatio) * base_sigma2)
-      return;
     const HermiteExtrema dip = hermiteExtrema(f0, f1, d0, d1, h);
     if (dip.t_min < 0.0) return;
     if (dip.min_value > 0.0) {

@@ -233,6 +233,25 @@ TEST(DistanceField, GradientIsTheTrilinearDerivative) {
   }
 }
 
+TEST(DistanceField, BatchLookupEqualsOneLookupPerPoint) {
+  const Scene s = randomScene(4242, 1.0);
+  const OccupancyGrid grid(s.map, s.region);
+  const DistanceField field(grid, s.region, 0.5, 3.0);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-6.0, 6.0);  // inside and outside the region
+  std::vector<Vec3> points;
+  for (int n = 0; n < 300; ++n) points.emplace_back(u(rng), u(rng), u(rng));
+  points.emplace_back(std::nan(""), 0.0, 0.0);
+  std::vector<double> batch(points.size(), -99.0);
+  field.distances(points.data(), static_cast<int>(points.size()), batch.data());
+  double spread = 0.0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    EXPECT_EQ(batch[k], field.distance(points[k])) << "point " << k;
+    spread = std::max(spread, std::abs(batch[k] - batch[0]));
+  }
+  EXPECT_GT(spread, 0.5);  // the points do see different values
+}
+
 TEST(DistanceField, OutsideTheRegionTheFieldIsProjectedOntoIt) {
   const Scene s = randomScene(11, 1.0);
   const OccupancyGrid grid(s.map, s.region);

@@ -22,6 +22,9 @@ class DistanceField {
   /// Trilinear, signed distance (m). Points outside the field's region get the value of the nearest node.
   double distance(const Vec3& p) const;
 
+  /// distance() at each of `count` points, into `out` (one call for a trajectory's samples).
+  void distances(const Vec3* points, int count, double* out) const;
+
   /// A rigorous lower bound of the exact distance from `p` to the occupied cubes, from the 8 surrounding
   /// node values (1-Lipschitz: d(p) >= d(node) - |p - node|).
   double lowerBound(const Vec3& p) const;
