@@ -51,13 +51,18 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
   const double err = field.resolution() * (std::sqrt(3.0) / 2.0);
   std::vector<Vec3> pos(rows);
   std::vector<double> speed(rows), trilinear(rows), margin(rows), acc2(rows);
-  std::vector<detail::RowQuantities> quantities(rows);
+  std::vector<double> sigma2(rows), g(rows), second2(rows);
+  std::vector<unsigned char> quiet(rows);
   TrajectoryMetrics m;
   m.within_bounds = true;
   for (int j = 0; j < rows; ++j) {
     Vec3 x, a;
     double v;
-    detail::evaluateTabulated(table, j, H.data(), x, v, a, &quantities[j]);
+    detail::RowQuantities q;
+    detail::evaluateTabulated(table, j, H.data(), x, v, a, &q);
+    sigma2[j] = q.sigma2;
+    g[j] = q.g;
+    second2[j] = q.second2;
     acc2[j] = a.squaredNorm();
     pos[j] = x;
     speed[j] = v;
@@ -69,7 +74,10 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
   accel_rows.count = rows;
   accel_rows.u = u.data();
   accel_rows.acc2 = acc2.data();
-  accel_rows.q = quantities.data();
+  accel_rows.sigma2 = sigma2.data();
+  accel_rows.g = g.data();
+  accel_rows.second2 = second2.data();
+  accel_rows.quiet = quiet.data();
   accel_rows.table = &table;
   std::vector<double> span_coefficients(detail::SpanPolynomials::coefficientCount(table));
   std::vector<unsigned char> span_ready(detail::SpanPolynomials::spanCount(table));

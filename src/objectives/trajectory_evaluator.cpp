@@ -27,7 +27,8 @@ struct Scratch {
   double speeds[kMaxSamples];
   double margins[kMaxSamples];
   double acceleration2[kMaxRows];  // per tabulated parameter: |a|² and what the peak search needs
-  detail::RowQuantities quantities[kMaxRows];
+  double sigma2[kMaxRows], g[kMaxRows], second2[kMaxRows];  // the row quantities (AccelerationRows)
+  unsigned char quiet[kMaxRows];
   double span_coefficients[6 * 5 * kMaxControlPoints];  // SpanPolynomials, degree <= 5
   unsigned char span_ready[kMaxControlPoints];
 };
@@ -62,13 +63,13 @@ inline __attribute__((always_inline)) double tabulate(const BasisTable& table, c
     const v4 C = X0 * inv_w;
     const v4 D1 = X1 * inv_w - dw * C;
     const v4 D2 = X2 * inv_w - (2.0 * dw) * D1 - ddw * C;
-    detail::RowQuantities& q = s.quantities[j];
-    q.sigma2 = D1[0] * D1[0] + D1[1] * D1[1] + D1[2] * D1[2];
-    q.g = D1[0] * D2[0] + D1[1] * D2[1] + D1[2] * D2[2];
-    q.second2 = D2[0] * D2[0] + D2[1] * D2[1] + D2[2] * D2[2];
+    const double sigma2 = D1[0] * D1[0] + D1[1] * D1[1] + D1[2] * D1[2];
+    s.sigma2[j] = sigma2;
+    s.g[j] = D1[0] * D2[0] + D1[1] * D2[1] + D1[2] * D2[2];
+    s.second2[j] = D2[0] * D2[0] + D2[1] * D2[1] + D2[2] * D2[2];
     const double cx = D1[1] * D2[2] - D1[2] * D2[1], cy = D1[2] * D2[0] - D1[0] * D2[2],
                  cz = D1[0] * D2[1] - D1[1] * D2[0];
-    const double acc2 = pathAccelerationSquaredNorm(q.sigma2, cx * cx + cy * cy + cz * cz, C[3], D1[3]);
+    const double acc2 = pathAccelerationSquaredNorm(sigma2, cx * cx + cy * cy + cz * cz, C[3], D1[3]);
     s.acceleration2[j] = acc2;
     max_acc2 = std::max(max_acc2, acc2);
     if (next_sample < N && table.sampleRow(next_sample) == j) {
@@ -179,7 +180,10 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
   rows.count = M;
   rows.u = table_->parameters().data();
   rows.acc2 = s.acceleration2;
-  rows.q = s.quantities;
+  rows.sigma2 = s.sigma2;
+  rows.g = s.g;
+  rows.second2 = s.second2;
+  rows.quiet = s.quiet;
   rows.table = table_.get();
   detail::SpanPolynomials curve(*table_, H, s.span_coefficients, s.span_ready);
   max_acc2 = std::max(max_acc2, detail::refineAccelerationMaximum(curve, rows, def_.limits.max_acceleration));

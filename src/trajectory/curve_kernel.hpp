@@ -246,14 +246,19 @@ inline void evaluateAccelerationAndSlope(SpanPolynomials& curve, double u, doubl
   accelerationAndSlope(A[0], A[1], A[2], A[3], acc2, slope);
 }
 
-/// Per tabulated row (increasing u): |a|² and the row quantities; `table` and `H` give d|a|²/du at a row
-/// when the search needs it.
+/// Per tabulated row (increasing u): |a|² and the row quantities, one array each (so that the pass over all
+/// intervals vectorises); `table` gives d|a|²/du at a row when the search needs it. `quiet` is the caller's
+/// scratch of count bytes.
 struct AccelerationRows {
   int count = 0;
   const double* u = nullptr;
   const double* acc2 = nullptr;
-  const RowQuantities* q = nullptr;
+  const double* sigma2 = nullptr;   // |P'|²
+  const double* g = nullptr;        // P'·P''
+  const double* second2 = nullptr;  // |P''|²
   const BasisTable* table = nullptr;
+  unsigned char* quiet = nullptr;
+  RowQuantities quantities(int j) const { return {g[j], sigma2[j], second2[j]}; }
 };
 
 // A local maximum of |a| above this fraction of a_max is located precisely.
@@ -372,6 +377,25 @@ double hermitePeakSearch(const F& value_and_slope, double lo, double flo, double
   return best;
 }
 
+/// The early exits of dipBetween(): false where |P'|² (values f0, f1, slopes d0, d1 at the ends) cannot dip
+/// below 1/kDipRatio of its smaller end value.
+inline bool dipPossible(double f0, double f1, double d0, double d1, double h) {
+  const bool monotone_or_peak = (d0 >= 0.0) & (d1 <= 0.0);  // no interior minimum
+  const double secant = (f1 - f0) / h;
+  // The cubic departs from its chord by at most (h / 4) max(|d0 - secant|, |d1 - secant|).
+  const bool deep_enough = 0.25 * h * std::max(std::abs(d0 - secant), std::abs(d1 - secant)) >
+                           (1.0 - 1.0 / kDipRatio) * std::min(f0, f1);
+  return !monotone_or_peak & deep_enough;
+}
+
+/// quiet[j] for every interval (row j, row j + 1): whether AccelerationSearch would do nothing there: resolved
+/// at both ends (3), both rows below `slope_above2` (1), and no dip of |P'|² possible (2). The same tests as
+/// AccelerationSearch::interval(), peakBetween() and dipBetween() (up to fused multiply-adds in the AVX2
+/// build, which can only move a threshold by an ulp), on the row arrays and without branches, so that the
+/// loop vectorises (curve_kernel.cpp): most intervals of a curve are quiet, and they then cost a few
+/// instructions each.
+void markQuietIntervals(const AccelerationRows& rows, double slope_above2);
+
 /// One end of an interval of the acceleration search: |a|², the row quantities, and d|a|²/du once known.
 struct SearchPoint {
   double u, acc2;
@@ -416,10 +440,11 @@ class AccelerationSearch {
     // Peaks are also modelled near the curve's own maximum (from 0.6 of it), so that the reported maximum
     // stays within a few percent of the true one on curves far below a_max.
     slope_above2_ = std::min(slope_above2_, 0.36 * max_acc2_);
+    markQuietIntervals(rows_, slope_above2_);
     SearchPoint left = rowPoint(0);
     bool left_is_row = true;  // `left` holds row j (with its slope, if the interval before computed it)
     for (int j = 0; j + 1 < M && max_acc2_ <= a_max2_; ++j) {
-      if (quiet(j)) {
+      if (rows_.quiet[j]) {
         left_is_row = false;
         continue;
       }
@@ -433,38 +458,11 @@ class AccelerationSearch {
   }
 
  private:
-  // Whether interval(row j, row j + 1) would do nothing: resolved at both ends (3), both rows below the
-  // slope threshold (1), and no dip of |P'|² possible (2). The same tests as interval(), peakBetween() and
-  // dipBetween() on the rows themselves, without building the SearchPoints: most intervals of a curve are
-  // quiet, and this keeps their cost to a few comparisons.
-  bool quiet(int j) const {
-    const RowQuantities& a = rows_.q[j];
-    const RowQuantities& b = rows_.q[j + 1];
-    const double h = rows_.u[j + 1] - rows_.u[j];
-    const double limit2 = kResolvedChange * kResolvedChange;
-    const double h2 = h * h;
-    if (!(h > 0.0)) return true;
-    if (h2 * a.second2 > limit2 * a.sigma2 || h2 * b.second2 > limit2 * b.sigma2) return false;
-    if (std::max(rows_.acc2[j], rows_.acc2[j + 1]) >= slope_above2_) return false;
-    return !dipPossible(a, b, h);
-  }
-
-  // The early exits of dipBetween(): false where |P'|² cannot dip below 1/kDipRatio of its smaller end value.
-  static bool dipPossible(const RowQuantities& a, const RowQuantities& b, double h) {
-    const double f0 = a.sigma2, f1 = b.sigma2, d0 = 2.0 * a.g, d1 = 2.0 * b.g;
-    if (d0 >= 0.0 && d1 <= 0.0) return false;  // |P'|² rises then falls (or is monotone): no interior minimum
-    const double secant = (f1 - f0) / h;
-    // The cubic departs from its chord by at most (h / 4) max(|d0 - secant|, |d1 - secant|): skip the
-    // intervals where it cannot dip below 1 / kDipRatio of the smaller end value.
-    return 0.25 * h * std::max(std::abs(d0 - secant), std::abs(d1 - secant)) >
-           (1.0 - 1.0 / kDipRatio) * std::min(f0, f1);
-  }
-
   SearchPoint rowPoint(int j) const {
     SearchPoint point;
     point.u = rows_.u[j];
     point.acc2 = rows_.acc2[j];
-    point.q = rows_.q[j];
+    point.q = rows_.quantities(j);
     point.row = j;
     point.at_knot = rows_.table->atInteriorKnot(j);
     return point;
@@ -562,8 +560,8 @@ class AccelerationSearch {
   // its minimum; where that minimum could make |a| (which scales as 1/|P'|²) exceed the threshold, the
   // interval is searched for the peak of |a|.
   void dipBetween(const SearchPoint& a, const SearchPoint& b, double h) {
-    if (!dipPossible(a.q, b.q, h)) return;
     const double f0 = a.q.sigma2, f1 = b.q.sigma2, d0 = 2.0 * a.q.g, d1 = 2.0 * b.q.g;
+    if (!dipPossible(f0, f1, d0, d1, h)) return;
     const double base_sigma2 = std::min(f0, f1);
     const HermiteExtrema dip = hermiteExtrema(f0, f1, d0, d1, h);
     if (dip.t_min < 0.0) return;

@@ -95,5 +95,48 @@ TEST(SpanPolynomials, PowerBasisIsTheBasisOnItsSpan) {
   }
 }
 
+TEST(AccelerationSearch, QuietIntervalsAreThoseTheSearchWouldLeaveAlone) {
+  // Six rows, h = 0.1 apart except a repeated parameter; each interval trips one test of the search or none.
+  // Row values: |a|², |P'|², P'·P'', |P''|² (kResolvedChange 0.5: unresolved where h² |P''|² > 0.25 |P'|²).
+  const std::vector<double> u = {0.0, 0.1, 0.2, 0.3, 0.4, 0.4, 0.5};
+  const std::vector<double> acc2 = {1.0, 1.0, 1.0, 5.0, 1.0, 1.0, 1.0};
+  std::vector<double> sigma2 = {4.0, 4.0, 4.0, 4.0, 4.0, 4.0, 4.0};
+  std::vector<double> g = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  std::vector<double> second2 = {1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
+  second2[1] = 101.0;  // h² |P''|² = 1.01 > 0.25 · 4: intervals 0 and 1 unresolved
+  // Interval 2 (rows 2, 3): row 3 at |a|² 5 >= the slope threshold 4 below; so is interval 3 (rows 3, 4).
+  // Interval 4 has h = 0: nothing to search. Interval 5 (rows 5, 6): |P'|² falls then rises, slopes
+  // 2 g = -40 and +40 over h = 0.1, so the cubic can dip (h / 4) · 40 = 1.0 below its chord, more than
+  // (1 - 1 / kDipRatio) · 4 = 0.8: a dip is possible.
+  g[5] = -20.0;
+  g[6] = 20.0;
+  std::vector<unsigned char> quiet(u.size(), 7);
+  detail::AccelerationRows rows;
+  rows.count = static_cast<int>(u.size());
+  rows.u = u.data();
+  rows.acc2 = acc2.data();
+  rows.sigma2 = sigma2.data();
+  rows.g = g.data();
+  rows.second2 = second2.data();
+  rows.quiet = quiet.data();
+  detail::markQuietIntervals(rows, /*slope_above2=*/4.0);
+  const std::vector<int> expected = {0, 0, 0, 0, 1, 0};
+  for (std::size_t j = 0; j < expected.size(); ++j) EXPECT_EQ(quiet[j], expected[j]) << "interval " << j;
+  EXPECT_EQ(quiet.back(), 7);  // no interval after the last row
+
+  // Calm everywhere: every interval is quiet. A monotone |P'|² (slopes of one sign, or rising then falling)
+  // is quiet however steep.
+  second2[1] = 1.0;
+  std::vector<double> calm_acc2(u.size(), 1.0);
+  rows.acc2 = calm_acc2.data();
+  g[5] = 20.0;
+  g[6] = -20.0;
+  detail::markQuietIntervals(rows, 4.0);
+  for (std::size_t j = 0; j + 1 < u.size(); ++j) EXPECT_EQ(quiet[j], 1) << "calm interval " << j;
+  // A threshold below every row: nothing is quiet but the empty interval.
+  detail::markQuietIntervals(rows, 0.5);
+  for (std::size_t j = 0; j + 1 < u.size(); ++j) EXPECT_EQ(quiet[j], j == 4 ? 1 : 0) << "high interval " << j;
+}
+
 }  // namespace
 }  // namespace arena
