@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -92,6 +93,41 @@ double tabulateAnyDegree(int p, const BasisTable& table, const double* H, int N,
     case 4: return tabulate<4>(table, H, N, s);
     default: return tabulate<5>(table, H, N, s);
   }
+}
+
+// Zone culling by chunks of samples (evaluate()).
+constexpr int kZoneChunk = 8;
+constexpr std::size_t kChunkCulledZones = 64;  // the bits of a mask
+
+// Box3::contains, in scalar comparisons (false for NaN coordinates, as there).
+inline bool holds(const Box3& b, const Vec3& p) {
+  return p.x() >= b.min.x() && p.x() <= b.max.x() && p.y() >= b.min.y() && p.y() <= b.max.y() &&
+         p.z() >= b.min.z() && p.z() <= b.max.z();
+}
+
+// Bit z set for each of the first 64 zones whose reach meets the bounding box of points[0, count); a box
+// with a NaN coordinate meets every reach.
+inline std::uint64_t zonesNear(const Box3* reach, std::size_t zone_count, const Vec3* points, int count) {
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) lo[a] = hi[a] = points[0][a];
+  bool finite = true;
+  for (int k = 0; k < count; ++k)
+    for (int a = 0; a < 3; ++a) {
+      const double v = points[k][a];
+      finite &= v == v;
+      lo[a] = std::min(lo[a], v);
+      hi[a] = std::max(hi[a], v);
+    }
+  const std::size_t culled = std::min(zone_count, kChunkCulledZones);
+  if (!finite) return culled == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << culled) - 1;
+  std::uint64_t mask = 0;
+  for (std::size_t z = 0; z < culled; ++z) {
+    const Box3& b = reach[z];
+    const bool meets = lo[0] <= b.max.x() && hi[0] >= b.min.x() && lo[1] <= b.max.y() && hi[1] >= b.min.y() &&
+                       lo[2] <= b.max.z() && hi[2] >= b.min.z();
+    mask |= static_cast<std::uint64_t>(meets) << z;
+  }
+  return mask;
 }
 
 void validatePoint(const Waypoint& w, const char* name, const Environment& env, const VehicleLimits& limits) {
@@ -210,25 +246,36 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
   const auto& O = def_.objectives;
   double sdf_sum = 0, sdf_max = 0, zone_sum = 0, zone_max = 0, shallow = 0, deep = 0;
   field.distances(s.positions, N, s.margins);  // the field values for now; the margins below
+  // Zones whose reach does not hold a sample are farther than zone_radius from it: cost 0, distance not
+  // needed (and the nearest zone only matters when it is within zone_radius). The reach is tested in two
+  // stages: each chunk of kZoneChunk consecutive samples keeps only the zones whose reach meets its bounding
+  // box (a trajectory passes near few of the zones), then each sample tests those. Zones past the 64th are
+  // not culled by chunk. Either stage skips only zones of cost 0, so the costs are those of every zone.
+  const std::size_t zone_count = zones.size();
+  const Box3* reach = zone_reach_.data();
+  std::uint64_t chunk_zones = 0;
   for (int j = 0; j < N; ++j) {
     const Vec3& x = s.positions[j];
     const double d = s.margins[j];
     const double f_sdf = sdfCost(d, O.sdf_radius_min, O.sdf_radius_max);
     sdf_sum += f_sdf;
     sdf_max = std::max(sdf_max, f_sdf);
-    if (!zones.empty()) {
-      double f_ch = 0.0;
-      // Zones whose reach does not hold x are farther than zone_radius: cost 0, distance not needed (and
-      // the nearest zone only matters when it is within zone_radius).
-      if (O.zone_aggregation == ZoneAggregation::nearest) {
-        double nearest = std::numeric_limits<double>::infinity();
-        for (std::size_t z = 0; z < zones.size(); ++z)
-          if (zone_reach_[z].contains(x)) nearest = std::min(nearest, zones[z].signedDistance(x));
-        f_ch = zoneCost(nearest, O.zone_radius);
-      } else {
-        for (std::size_t z = 0; z < zones.size(); ++z)
-          if (zone_reach_[z].contains(x)) f_ch += zoneCost(zones[z].signedDistance(x), O.zone_radius);
-      }
+    if (zone_count > 0) {
+      if (j % kZoneChunk == 0) chunk_zones = zonesNear(reach, zone_count, s.positions + j, std::min(kZoneChunk, N - j));
+      const bool nearest_only = O.zone_aggregation == ZoneAggregation::nearest;
+      double nearest = std::numeric_limits<double>::infinity(), f_ch = 0.0;
+      const auto consider = [&](std::size_t z) {
+        if (!holds(reach[z], x)) return;
+        const double distance = zones[z].signedDistance(x);
+        if (nearest_only) {
+          nearest = std::min(nearest, distance);
+        } else {
+          f_ch += zoneCost(distance, O.zone_radius);
+        }
+      };
+      for (std::uint64_t m = chunk_zones; m != 0; m &= m - 1) consider(static_cast<std::size_t>(__builtin_ctzll(m)));
+      for (std::size_t z = kChunkCulledZones; z < zone_count; ++z) consider(z);
+      if (nearest_only) f_ch = zoneCost(nearest, O.zone_radius);
       zone_sum += f_ch;
       zone_max = std::max(zone_max, f_ch);
     }

@@ -168,15 +168,24 @@ std::vector<double> randomDesign(const TrajectoryEvaluator& ev, std::mt19937_64&
 }
 
 TEST(Evaluator, ZoneCostMatchesEveryZoneAtEverySample) {
-  // The evaluator skips a zone whose reach (bounds + zone_radius) does not hold a sample; the safety must
-  // equal eq. safety_cost with every zone's exact distance at every sample, for both aggregations.
-  std::vector<OrientedBox> zones = {
+  // The evaluator skips a zone whose reach (bounds + zone_radius) misses a chunk of samples or a sample;
+  // the safety must equal eq. safety_cost with every zone's exact distance at every sample, for both
+  // aggregations, with 4 zones and with 90 (past the 64 a chunk's mask culls).
+  std::vector<OrientedBox> few = {
       OrientedBox::fromYawPitchRoll("a", Vec3(12, 9, 12), Vec3(6, 1, 1), 0.4, 0.2, 0.0),
       OrientedBox::fromYawPitchRoll("b", Vec3(25, 12, 14), Vec3(1, 5, 1), -0.7, 0.0, 0.3),
       OrientedBox::fromYawPitchRoll("c", Vec3(30, 7, 9), Vec3(2, 2, 2), 1.0, 0.5, 0.5),
       OrientedBox::fromYawPitchRoll("far", Vec3(5, 18, 3), Vec3(1, 1, 1), 0.0, 0.0, 0.0)};
-  const auto env = smallWorld(zones, /*wall=*/false);
+  std::vector<OrientedBox> many = few;
+  std::mt19937_64 zone_rng(11);
+  std::uniform_real_distribution<double> ux(3.0, 37.0), uy(6.0, 14.0), uz(8.0, 16.0), angle(-1.5, 1.5);
+  while (many.size() < 90) {
+    many.push_back(OrientedBox::fromYawPitchRoll("z" + std::to_string(many.size()), Vec3(ux(zone_rng), uy(zone_rng), uz(zone_rng)),
+                                                 Vec3(0.6, 0.3, 0.4), angle(zone_rng), angle(zone_rng), 0.0));
+  }
+  for (const auto& zones : {few, many})
   for (const auto aggregation : {ZoneAggregation::nearest, ZoneAggregation::sum}) {
+    const auto env = smallWorld(zones, /*wall=*/false);
     auto def = straightLine(env, 10.0, 12.0, 8);
     def.objectives.zone_aggregation = aggregation;
     def.objectives.sdf_weight = 0.0;  // F_safety = mean + max of F_ch
