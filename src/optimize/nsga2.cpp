@@ -529,6 +529,8 @@ class Nsga2Run {
     crowding_.assign(slots, 0.0);
     population_.assign(N_, 0);
     offspring_.assign(N_ + 1, 0);
+    copy_of_.assign(N_, -1);
+    to_evaluate_.assign(N_, 0);
     for (auto& shuffle : shuffle_) {
       shuffle.resize(N_);
       for (std::size_t k = 0; k < N_; ++k) shuffle[k] = static_cast<std::uint32_t>(k);
@@ -571,7 +573,7 @@ class Nsga2Run {
         break;
       }
       makeOffspring();
-      evaluateBatch(pool, offspring_.data());
+      evaluateBatch(pool, offspring_.data(), copy_of_.data());
       result.evaluations += N_;
       select();
       result.generations_run = generation;
@@ -585,6 +587,7 @@ class Nsga2Run {
     }
     result.population.assign(N_, Individual{std::vector<double>(n_), std::vector<double>(M_), 0.0});
     fill(result.population);
+    result.reused = reused_;
     return result;
   }
 
@@ -594,8 +597,24 @@ class Nsga2Run {
     return settings_.constraint_handling == ConstraintHandling::death_penalty ? nullptr : violation_.data();
   }
 
-  void evaluateBatch(EvaluationPool& pool, const std::uint32_t* slots) {
-    pool.evaluate(slots, N_);
+  /// Evaluates the N slots, except those `copy_of` marks (>= 0) as bitwise copies of an evaluated slot, which
+  /// take its values: the problem is a function of x, so this changes nothing but the time.
+  void evaluateBatch(EvaluationPool& pool, const std::uint32_t* slots, const std::int64_t* copy_of = nullptr) {
+    if (copy_of == nullptr) {
+      pool.evaluate(slots, N_);
+    } else {
+      std::size_t count = 0;
+      for (std::size_t k = 0; k < N_; ++k)
+        if (copy_of[k] < 0) to_evaluate_[count++] = slots[k];
+      pool.evaluate(to_evaluate_.data(), count);
+      for (std::size_t k = 0; k < N_; ++k) {
+        if (copy_of[k] < 0) continue;
+        const std::size_t from = static_cast<std::size_t>(copy_of[k]);
+        std::copy_n(&objectives_[from * M_], M_, &objectives_[slots[k] * M_]);
+        violation_[slots[k]] = violation_[from];
+      }
+      reused_ += N_ - count;
+    }
     for (std::size_t k = 0; k < N_; ++k) {
       const std::size_t slot = slots[k];
       const double* f = &objectives_[slot * M_];
@@ -631,9 +650,20 @@ class Nsga2Run {
         operators_.crossover(&x_[p1 * n_], &x_[p2 * n_], c1, c2, random_);
         operators_.mutate(c1, random_);
         operators_.mutate(c2, random_);
+        // About 3 % of the children are their parents unchanged (no crossover, no mutation): not evaluated again.
+        copy_of_[child] = copyOf(c1, p1, p2);
+        copy_of_[child + 1] = copyOf(c2, p1, p2);
         child += 2;
       }
     }
+  }
+
+  /// The parent slot whose x equals `child` bit for bit, or -1.
+  std::int64_t copyOf(const double* child, std::uint32_t p1, std::uint32_t p2) const {
+    const std::size_t bytes = n_ * sizeof(double);
+    if (std::memcmp(child, &x_[p1 * n_], bytes) == 0) return p1;
+    if (std::memcmp(child, &x_[p2 * n_], bytes) == 0) return p2;
+    return -1;
   }
 
   /// Environmental selection (Deb 2002, Sec. III-C): whole fronts of the 2N slots while they fit, then the
@@ -693,6 +723,9 @@ class Nsga2Run {
   std::vector<double> x_, objectives_, violation_, keys_, crowding_;
   std::vector<int> rank_;
   std::vector<std::uint32_t> population_, offspring_, selected_;
+  std::vector<std::int64_t> copy_of_;         ///< per offspring position: the parent slot it copies, or -1
+  std::vector<std::uint32_t> to_evaluate_;    ///< the offspring slots evaluated this generation
+  std::size_t reused_ = 0;                    ///< offspring that took an identical parent's values
   std::vector<std::uint32_t> shuffle_[2];  ///< two persistent permutations of population positions (pagmo)
   std::vector<unsigned char> in_population_;
   std::vector<Individual> observed_;

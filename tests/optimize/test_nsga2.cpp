@@ -260,6 +260,48 @@ TEST(Nsga2, WithoutCrossoverAndMutationOnlyInitialIndividualsSurvive) {
   EXPECT_EQ(best(result.population), best(initial));
 }
 
+TEST(Nsga2, ChildrenIdenticalToAParentAreNotEvaluatedAgain) {
+  // A problem that counts its evaluations and remembers each x's values: a reused child must carry exactly
+  // the values its x has, and the calls must be the evaluations minus the reused.
+  struct Counting : t::Tnk {
+    mutable std::atomic<std::size_t> calls{0};
+    double evaluate(const double* x, double* f) const override {
+      ++calls;
+      return t::Tnk::evaluate(x, f);
+    }
+  };
+  // Without crossover and mutation every child is a parent: only the first population is evaluated.
+  {
+    Counting problem;
+    Nsga2Settings frozen = small(20, 15, 3);
+    frozen.crossover_probability = 0.0;
+    frozen.mutation_probability = 0.0;
+    const auto result = runNsga2(problem, {}, frozen);
+    EXPECT_EQ(result.evaluations, 20u * 16u);
+    EXPECT_EQ(result.reused, 20u * 15u);
+    EXPECT_EQ(problem.calls.load(), 20u);
+  }
+  // The default operators on 2 variables: many children are copies (a pair is crossed with probability
+  // 0.95, then each variable with 1/2, and only where the parents differ; mutation at m = 0.01 is rare), but
+  // not most; each individual's values are its own x's.
+  for (const int threads : {1, 2}) {
+    Counting problem;
+    Nsga2Settings settings = small(20, 200, 5);
+    settings.threads = threads;
+    const auto result = runNsga2(problem, {}, settings);
+    EXPECT_EQ(problem.calls.load() + result.reused, result.evaluations) << threads;
+    EXPECT_GT(result.reused, 20u * 200u / 100u) << threads;
+    EXPECT_LT(result.reused, 20u * 200u / 2u) << threads;
+    for (const auto& individual : result.population) {
+      double f[2];
+      const double violation = t::Tnk().evaluate(individual.x.data(), f);
+      EXPECT_EQ(individual.objectives[0], f[0]);
+      EXPECT_EQ(individual.objectives[1], f[1]);
+      EXPECT_EQ(individual.violation, violation);
+    }
+  }
+}
+
 TEST(Nsga2, ProblemExceptionsPropagateAndNegativeViolationIsRejected) {
   struct Throwing : t::Zdt {
     Throwing() : t::Zdt(1, 4) {}

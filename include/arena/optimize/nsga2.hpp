@@ -48,7 +48,8 @@ using Nsga2Observer = std::function<bool(int generation, const std::vector<Indiv
 struct Nsga2Result {
   std::vector<Individual> population;  ///< the final population
   int generations_run = 0;
-  std::size_t evaluations = 0;
+  std::size_t evaluations = 0;  ///< fitness values assigned: N_pop per generation and for the first population
+  std::size_t reused = 0;       ///< of these, offspring identical to a parent, which took its values unevaluated
   bool deadline_reached = false;
   bool stopped_by_observer = false;
 };
