@@ -8,6 +8,7 @@
 #include <string>
 
 #include "arc_certification.hpp"
+#include "segment_costs.hpp"
 #include "../trajectory/curve_kernel.hpp"
 #include "arena/core/error.hpp"
 #include "arena/trajectory/basis.hpp"
@@ -27,6 +28,7 @@ struct Scratch {
   Vec3 positions[kMaxSamples];
   double speeds[kMaxSamples];
   double margins[kMaxSamples];
+  double durations[kMaxSamples], energies[kMaxSamples];  // per segment (quadricSegmentCosts)
   double acceleration2[kMaxRows];  // per tabulated parameter: |a|² and what the peak search needs
   double sigma2[kMaxRows], g[kMaxRows], second2[kMaxRows];  // the row quantities (AccelerationRows)
   unsigned char quiet[kMaxRows];
@@ -229,12 +231,20 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
 
   // Time (eq. time_cost) and energy (eq. energy_cost) over the N - 1 segments, with the one time rule.
   const double floor_speed = def_.limits.min_speed;
-  for (int i = 0; i + 1 < N; ++i) {
-    const Vec3 chord = s.positions[i + 1] - s.positions[i];
-    const double length = chord.norm();
-    const double dt = segmentDuration(length, s.speeds[i], s.speeds[i + 1], floor_speed);
-    out.time += dt;
-    out.energy += def_.energy.power(chord, length, 0.5 * (s.speeds[i] + s.speeds[i + 1])) * dt;
+  if (!def_.energy.speed_dependent) {
+    detail::quadricSegmentCosts(s.positions, s.speeds, N, floor_speed, def_.energy.quadric, s.durations, s.energies);
+    for (int i = 0; i + 1 < N; ++i) {
+      out.time += s.durations[i];
+      out.energy += s.energies[i];
+    }
+  } else {
+    for (int i = 0; i + 1 < N; ++i) {
+      const Vec3 chord = s.positions[i + 1] - s.positions[i];
+      const double length = chord.norm();
+      const double dt = segmentDuration(length, s.speeds[i], s.speeds[i + 1], floor_speed);
+      out.time += dt;
+      out.energy += def_.energy.power(chord, length, 0.5 * (s.speeds[i] + s.speeds[i + 1])) * dt;
+    }
   }
 
   // Safety (eq. safety_cost) and the collision constraint, from the distance field at the samples.

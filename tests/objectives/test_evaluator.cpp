@@ -11,6 +11,8 @@
 #include "arena/core/error.hpp"
 #include "arena/objectives/dense_check.hpp"
 #include "arena/objectives/trajectory_evaluator.hpp"
+#include "arena/trajectory/time_parametrisation.hpp"
+#include "../../src/objectives/segment_costs.hpp"
 
 namespace arena {
 namespace {
@@ -165,6 +167,36 @@ std::vector<double> randomDesign(const TrajectoryEvaluator& ev, std::mt19937_64&
     pts[i].weight = weight(rng);
   }
   return ev.layout().encode(pts);
+}
+
+TEST(Evaluator, SegmentCostsEqualTheScalarFunctionsBitForBit) {
+  // quadricSegmentCosts (vectorised where the CPU allows) against segmentDuration and QuadricPowerModel::power
+  // called chord by chord: equal to the last bit, including zero-length chords, speeds under the floor and
+  // 57 segments (not a multiple of the vector width).
+  const QuadricPowerModel model = QuadricPowerModel::fromAxisPowers({3102, 3000, 3150, 3050, 3475, 3080});
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> coordinate(-20.0, 20.0), speed(0.0, 4.0);
+  std::vector<Vec3> positions;
+  std::vector<double> speeds;
+  for (int k = 0; k < 58; ++k) {
+    positions.push_back(k % 9 == 4 ? positions.back() : Vec3(coordinate(rng), coordinate(rng), coordinate(rng)));
+    speeds.push_back(k % 7 == 3 ? 0.0 : speed(rng));
+  }
+  const int N = static_cast<int>(positions.size());
+  const double floor_speed = 0.3;
+  std::vector<double> durations(N, -1.0), energies(N, -1.0);
+  detail::quadricSegmentCosts(positions.data(), speeds.data(), N, floor_speed, model, durations.data(), energies.data());
+  int zero_length = 0;
+  for (int i = 0; i + 1 < N; ++i) {
+    const Vec3 chord = positions[i + 1] - positions[i];
+    const double length = chord.norm();
+    const double dt = segmentDuration(length, speeds[i], speeds[i + 1], floor_speed);
+    EXPECT_EQ(durations[i], dt) << "segment " << i;
+    EXPECT_EQ(energies[i], model.power(chord, length) * dt) << "segment " << i;
+    zero_length += length == 0.0;
+  }
+  EXPECT_GT(zero_length, 4);
+  EXPECT_EQ(durations[N - 1], -1.0);  // N - 1 segments only
 }
 
 TEST(Evaluator, ZoneCostMatchesEveryZoneAtEverySample) {
