@@ -101,34 +101,22 @@ double tabulateAnyDegree(int p, const BasisTable& table, const double* H, int N,
 constexpr int kZoneChunk = 8;
 constexpr std::size_t kChunkCulledZones = 64;  // the bits of a mask
 
-// Box3::contains, in scalar comparisons (false for NaN coordinates, as there).
-inline bool holds(const Box3& b, const Vec3& p) {
-  return p.x() >= b.min.x() && p.x() <= b.max.x() && p.y() >= b.min.y() && p.y() <= b.max.y() &&
-         p.z() >= b.min.z() && p.z() <= b.max.z();
-}
-
 // Bit z set for each of the first 64 zones whose reach meets the bounding box of points[0, count); a box
 // with a NaN coordinate meets every reach.
 inline std::uint64_t zonesNear(const Box3* reach, std::size_t zone_count, const Vec3* points, int count) {
-  double lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) lo[a] = hi[a] = points[0][a];
+  Box3 chunk{points[0], points[0]};
   bool finite = true;
   for (int k = 0; k < count; ++k)
     for (int a = 0; a < 3; ++a) {
       const double v = points[k][a];
       finite &= v == v;
-      lo[a] = std::min(lo[a], v);
-      hi[a] = std::max(hi[a], v);
+      chunk.min[a] = std::min(chunk.min[a], v);
+      chunk.max[a] = std::max(chunk.max[a], v);
     }
   const std::size_t culled = std::min(zone_count, kChunkCulledZones);
   if (!finite) return culled == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << culled) - 1;
   std::uint64_t mask = 0;
-  for (std::size_t z = 0; z < culled; ++z) {
-    const Box3& b = reach[z];
-    const bool meets = lo[0] <= b.max.x() && hi[0] >= b.min.x() && lo[1] <= b.max.y() && hi[1] >= b.min.y() &&
-                       lo[2] <= b.max.z() && hi[2] >= b.min.z();
-    mask |= static_cast<std::uint64_t>(meets) << z;
-  }
+  for (std::size_t z = 0; z < culled; ++z) mask |= static_cast<std::uint64_t>(chunk.intersects(reach[z])) << z;
   return mask;
 }
 
@@ -275,7 +263,7 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
       const bool nearest_only = O.zone_aggregation == ZoneAggregation::nearest;
       double nearest = std::numeric_limits<double>::infinity(), f_ch = 0.0;
       const auto consider = [&](std::size_t z) {
-        if (!holds(reach[z], x)) return;
+        if (!reach[z].contains(x)) return;
         const double distance = zones[z].signedDistance(x);
         if (nearest_only) {
           nearest = std::min(nearest, distance);

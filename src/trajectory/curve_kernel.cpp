@@ -15,11 +15,10 @@ void markQuietIntervals(const AccelerationRows& rows, double slope_above2) {
   const double* g = rows.g;
   const double* second2 = rows.second2;
   unsigned char* quiet = rows.quiet;
-  const double limit2 = kResolvedChange * kResolvedChange;
   for (int j = 0; j + 1 < M; ++j) {
     const double h = u[j + 1] - u[j];
     const double h2 = h * h;
-    const bool unresolved = (h2 * second2[j] > limit2 * sigma2[j]) | (h2 * second2[j + 1] > limit2 * sigma2[j + 1]);
+    const bool unresolved = unresolvedAt(h2, sigma2[j], second2[j]) | unresolvedAt(h2, sigma2[j + 1], second2[j + 1]);
     const bool high = std::max(acc2[j], acc2[j + 1]) >= slope_above2;
     const bool dip = dipPossible(sigma2[j], sigma2[j + 1], 2.0 * g[j], 2.0 * g[j + 1], h);
     quiet[j] = !(h > 0.0) | !(unresolved | high | dip);

@@ -377,6 +377,12 @@ double hermitePeakSearch(const F& value_and_slope, double lo, double flo, double
   return best;
 }
 
+/// Test (3) at one end of an interval of squared length h2: P' may change there by more than kResolvedChange of
+/// its length across the interval (h |P''| / |P'| > kResolvedChange).
+inline bool unresolvedAt(double h2, double sigma2, double second2) {
+  return h2 * second2 > (kResolvedChange * kResolvedChange) * sigma2;
+}
+
 /// The early exits of dipBetween(): false where |P'|² (values f0, f1, slopes d0, d1 at the ends) cannot dip
 /// below 1/kDipRatio of its smaller end value.
 inline bool dipPossible(double f0, double f1, double d0, double d1, double h) {
@@ -508,10 +514,9 @@ class AccelerationSearch {
   void interval(SearchPoint& a, SearchPoint& b, int depth) {
     const double h = b.u - a.u;
     if (!(h > 0.0)) return;
-    const double limit2 = kResolvedChange * kResolvedChange;
     const double h2 = h * h;
     // (3) Not resolved: split. (1) also asks for a split where its cubic model cannot be trusted.
-    if (h2 * a.q.second2 > limit2 * a.q.sigma2 || h2 * b.q.second2 > limit2 * b.q.sigma2 || !peakBetween(a, b, h)) {
+    if (unresolvedAt(h2, a.q.sigma2, a.q.second2) || unresolvedAt(h2, b.q.sigma2, b.q.second2) || !peakBetween(a, b, h)) {
       if (depth >= kMaxSplits) {
         const double peak = goldenMaximum([&](double u) { return accelerationAt(u); }, a.u, b.u, kDipSteps);
         max_acc2_ = std::max(max_acc2_, peak * peak);

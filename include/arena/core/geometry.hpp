@@ -16,8 +16,16 @@ struct Box3 {
   Vec3 min = Vec3::Zero();
   Vec3 max = Vec3::Zero();
 
+  /// Whether p lies in the closed box (false for a NaN coordinate). Scalar comparisons: this runs per sample
+  /// and per zone in the evaluator, where Eigen's array reductions cost several times more.
   bool contains(const Vec3& p) const {
-    return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();
+    return p.x() >= min.x() && p.x() <= max.x() && p.y() >= min.y() && p.y() <= max.y() && p.z() >= min.z() &&
+           p.z() <= max.z();
+  }
+  /// Whether the two closed boxes share a point.
+  bool intersects(const Box3& other) const {
+    return min.x() <= other.max.x() && max.x() >= other.min.x() && min.y() <= other.max.y() &&
+           max.y() >= other.min.y() && min.z() <= other.max.z() && max.z() >= other.min.z();
   }
   Vec3 size() const { return max - min; }
   /// The box grown by `margin` on every side.
