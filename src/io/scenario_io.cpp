@@ -285,6 +285,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
     if (p.position_sigma < 0) f.fail("planner.position_sigma", describe(p.position_sigma), "must be >= 0");
     p.speed_sigma = f.number("speed_sigma", -1.0);
     if (f.has("speed_sigma") && p.speed_sigma < 0) f.fail("planner.speed_sigma", describe(p.speed_sigma), "must be >= 0");
+    p.seed_speed_levels = f.integer("seed_speed_levels", p.seed_speed_levels);
+    if (p.seed_speed_levels < 0) f.fail("planner.seed_speed_levels", std::to_string(p.seed_speed_levels), "must be >= 0");
     if (f.has("weight_bounds")) {
       const YAML::Node wb = f.node("weight_bounds");
       if (!wb.IsSequence() || wb.size() != 2) f.fail("planner.weight_bounds", "'" + Fields::describeNode(wb) + "'", "expected [min, max]");

@@ -48,6 +48,7 @@ void validateSettings(const PlannerSettings& s) {
   require(s.position_sigma >= 0 && std::isfinite(s.position_sigma), "planner.position_sigma", s.position_sigma,
           "must be >= 0");
   require(std::isfinite(s.speed_sigma), "planner.speed_sigma", s.speed_sigma, "must be finite");
+  require(s.seed_speed_levels >= 0, "planner.seed_speed_levels", s.seed_speed_levels, "must be >= 0");
   require(s.seeding_time_limit > 0 && std::isfinite(s.seeding_time_limit), "planner.seeding_time_limit",
           s.seeding_time_limit, "must be positive");
   require(s.time_limit >= 0 && std::isfinite(s.time_limit), "planner.time_limit", s.time_limit, "must be >= 0");
@@ -101,8 +102,32 @@ std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& ev
   const auto& hi = evaluator.upperBounds();
   for (std::size_t k = 0; k < population.front().size(); ++k)
     population.front()[k] = std::clamp(population.front()[k], lo[k], hi[k]);
-  const double speed_sigma =
-      settings.speed_sigma >= 0 ? settings.speed_sigma : 0.5 * evaluator.definition().limits.max_speed;
+  const auto& limits = evaluator.definition().limits;
+  // The speed ladder (beyond the paper, docs/algorithms.md): the rope at cruise speeds up to v_max, so that
+  // the fast and the economical ends of the front start from the rope's short path instead of a perturbed
+  // one (the Gaussian individuals, σ = 15 m, start tens of metres longer). Each profile is capped by a ramp
+  // up from the start speed and down to the goal speed at a_max / 2 along the rope (v² = v_0² + a_max s),
+  // which binds only where v_max is reached within a node or two of the ends; a level that equals the first
+  // individual is skipped.
+  if (settings.seed_speed_levels > 0) {
+    std::vector<double> along(nodes.size(), 0.0);  // arc length of the rope at each node
+    for (std::size_t i = 1; i < nodes.size(); ++i) along[i] = along[i - 1] + (nodes[i] - nodes[i - 1]).norm();
+    const double length = along.back();
+    const double v0 = evaluator.definition().start.speed, v1 = evaluator.definition().goal.speed;
+    for (int level = 1; level <= settings.seed_speed_levels; ++level) {
+      if (static_cast<int>(population.size()) >= settings.population) break;
+      const double cruise = std::max(limits.min_speed, limits.max_speed * level / settings.seed_speed_levels);
+      std::vector<double> z = population.front();
+      for (int i = 1; i <= layout.interiorPoints(); ++i) {
+        const double ramp_up = std::sqrt(v0 * v0 + limits.max_acceleration * along[i]);
+        const double ramp_down = std::sqrt(v1 * v1 + limits.max_acceleration * (length - along[i]));
+        z[layout.interiorIndex(i) + 3] = std::min({cruise, ramp_up, ramp_down});
+      }
+      for (std::size_t k = 0; k < z.size(); ++k) z[k] = std::clamp(z[k], lo[k], hi[k]);
+      if (z != population.front()) population.push_back(std::move(z));
+    }
+  }
+  const double speed_sigma = settings.speed_sigma >= 0 ? settings.speed_sigma : 0.5 * limits.max_speed;
   std::mt19937_64 rng(settings.seed ^ 0x9E3779B97F4A7C15ull);
   std::normal_distribution<double> unit(0.0, 1.0);
   while (static_cast<int>(population.size()) < settings.population) {

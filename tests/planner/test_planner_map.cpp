@@ -4,6 +4,7 @@
 // acceleration by finite differences of the velocity over the time rule's timestamps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "arena/environment/octomap_io.hpp"
@@ -50,10 +51,16 @@ void expectDenselyValid(const Trajectory& t, const PlanningProblem& p, const std
     min_clearance = std::min(min_clearance, env.occupancy().distanceToOccupied(s.position, 10.0));
     max_speed = std::max(max_speed, s.speed);
     EXPECT_TRUE(env.bounds().contains(s.position)) << what;
+    // Where the speed is below the time rule's floor (min_speed, at a standing start or stop), the
+    // timestamps advance at the floor and no longer follow the speed profile, so a difference of the curve's
+    // velocities over them is not an acceleration (it reads floor dv/ds instead of v dv/ds: 2.5 m/s² on a
+    // curve whose speed rises from rest within 7 mm). The check starts where all three speeds reach it.
     if (j > 0 && j + 1 < dense.samples.size()) {
       const auto& a = dense.samples[j - 1];
       const auto& b = dense.samples[j + 1];
-      if (b.t - a.t > 1e-9) max_fd_accel = std::max(max_fd_accel, ((b.velocity - a.velocity) / (b.t - a.t)).norm());
+      const bool timed_by_speed = std::min({a.speed, s.speed, b.speed}) >= p.limits.min_speed;
+      if (timed_by_speed && b.t - a.t > 1e-9)
+        max_fd_accel = std::max(max_fd_accel, ((b.velocity - a.velocity) / (b.t - a.t)).norm());
     }
   }
   EXPECT_GE(min_clearance, env.robotRadius()) << what;

@@ -99,8 +99,8 @@ TEST(Benchmark, SafetyTiesAreBrokenByTime) {
   // On the real map many paths cost 0 safety; alone, the safety run returns a slow one; with the tie-break
   // (the default) the fastest of them it met.
   const auto& f = fixture();
-  const BenchmarkResult alone = runSingleObjective(f.problem, tiny(40), Objective::safety, 10, false);
-  const BenchmarkResult tied = runSingleObjective(f.problem, tiny(40), Objective::safety, 10, true);
+  const BenchmarkResult alone = runSingleObjective(f.problem, tiny(60), Objective::safety, 10, false);
+  const BenchmarkResult tied = runSingleObjective(f.problem, tiny(60), Objective::safety, 10, true);
   ASSERT_TRUE(alone.best && tied.best);
   EXPECT_DOUBLE_EQ(alone.best->evaluation.safety, 0.0);
   EXPECT_DOUBLE_EQ(tied.best->evaluation.safety, 0.0);

@@ -39,6 +39,10 @@ struct PlannerSettings {
   int samples = 50;              ///< N_nurbs
   double position_sigma = 15.0;  ///< σ of the Gaussian filter for positions (m); the paper prints σ² = 15 m
   double speed_sigma = -1.0;     ///< σ for speeds (m/s); < 0: v_max / 2 as the paper
+  /// Beyond the paper (the speed ladder): copies of the rope individual at cruise speeds v_max i / L (i = 1..L,
+  /// L = seed_speed_levels; capped near the ends by a ramp at a_max / 2; a copy equal to the first individual
+  /// skipped) follow it in the initial population, before the Gaussian ones. 0 = the paper's population.
+  int seed_speed_levels = 4;
   double min_weight = 0.5, max_weight = 2.0;
   double crossover_probability = 0.95, crossover_distribution = 10.0;
   double mutation_probability = 0.01, mutation_distribution = 50.0;
@@ -126,8 +130,9 @@ Nsga2Settings nsga2Settings(const PlannerSettings& settings);
 PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings, const PlanObserver& observer = {});
 
 /// The design vectors of the initial population: the rope nodes as control points (interior speeds
-/// `initial_speed`, weights 1), then N_pop - 1 copies with a component-wise Gaussian filter on positions
-/// (σ = position_sigma) and speeds (σ = speed_sigma), weights 1, clipped to the bounds.
+/// `initial_speed`, weights 1); then the same nodes at the speeds of the speed ladder (seed_speed_levels);
+/// then, up to N_pop, copies of the first with a component-wise Gaussian filter on positions
+/// (σ = position_sigma) and speeds (σ = speed_sigma), weights 1. All clipped to the bounds.
 std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& evaluator, const std::vector<Vec3>& nodes,
                                                    const PlannerSettings& settings, double initial_speed);
 
