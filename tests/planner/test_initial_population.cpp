@@ -43,6 +43,14 @@ Line line(int count, double spacing) {
   return {nodes, TrajectoryEvaluator(def)};
 }
 
+// The initial population of N_pop = `size` with a ladder of `levels`, the first individual at 1 m/s.
+std::vector<std::vector<double>> populationOf(const Line& l, int size, int levels) {
+  PlannerSettings settings;
+  settings.population = size;
+  settings.seed_speed_levels = levels;
+  return initialPopulation(l.evaluator, l.nodes, settings, 1.0);
+}
+
 double interiorSpeed(const TrajectoryEvaluator& ev, const std::vector<double>& z, int i) {
   return z[ev.layout().interiorIndex(i) + 3];
 }
@@ -50,10 +58,7 @@ double interiorSpeed(const TrajectoryEvaluator& ev, const std::vector<double>& z
 TEST(InitialPopulation, SpeedLadderFollowsTheRopeIndividualAtItsCruiseSpeeds) {
   // v_max 2, a_max 2.2 (the defaults); nodes 5 m apart, so that the ramp sqrt(a_max s) >= 3.3 m/s never binds.
   const Line l = line(8, 5.0);
-  PlannerSettings settings;
-  settings.population = 12;
-  settings.seed_speed_levels = 4;
-  const auto population = initialPopulation(l.evaluator, l.nodes, settings, 1.0);
+  const auto population = populationOf(l, 12, 4);
   ASSERT_EQ(population.size(), 12u);
   // The first individual at 1 m/s; the ladder's 0.5, 1.5 and 2 m/s (its 1 m/s level equals the first and is
   // skipped), all on the rope's nodes with weights 1.
@@ -77,13 +82,8 @@ TEST(InitialPopulation, SpeedLadderFollowsTheRopeIndividualAtItsCruiseSpeeds) {
 
 TEST(InitialPopulation, LadderOfZeroIsThePapersPopulation) {
   const Line l = line(8, 5.0);
-  PlannerSettings paper;
-  paper.population = 12;
-  paper.seed_speed_levels = 0;
-  PlannerSettings ladder = paper;
-  ladder.seed_speed_levels = 4;
-  const auto a = initialPopulation(l.evaluator, l.nodes, paper, 1.0);
-  const auto b = initialPopulation(l.evaluator, l.nodes, ladder, 1.0);
+  const auto a = populationOf(l, 12, 0);
+  const auto b = populationOf(l, 12, 4);
   ASSERT_EQ(a.size(), 12u);
   // The Gaussian draws come in the same order: the ladder's three individuals push the last three out.
   EXPECT_EQ(a[0], b[0]);
@@ -94,10 +94,7 @@ TEST(InitialPopulation, LadderRampsUpFromTheStartAndDownToTheGoalAtHalfTheAccele
   // Nodes 0.5 m apart over 10 m: the 2 m/s level is capped by v = sqrt(v0² + a_max s) near both ends
   // (v0 = 0, a_max = 2.2: 1.049 m/s at the first interior node, 2 m/s from s = 4/2.2 = 1.82 m on).
   const Line l = line(21, 0.5);
-  PlannerSettings settings;
-  settings.population = 8;
-  settings.seed_speed_levels = 1;
-  const auto population = initialPopulation(l.evaluator, l.nodes, settings, 1.0);
+  const auto population = populationOf(l, 8, 1);
   const auto& z = population[1];
   const int last = l.evaluator.layout().interiorPoints();  // 19, node 19 is 0.5 m before the goal
   EXPECT_NEAR(interiorSpeed(l.evaluator, z, 1), std::sqrt(2.2 * 0.5), 1e-12);
@@ -111,10 +108,7 @@ TEST(InitialPopulation, LadderRampsUpFromTheStartAndDownToTheGoalAtHalfTheAccele
 
 TEST(InitialPopulation, LadderFitsInASmallPopulation) {
   const Line l = line(8, 5.0);
-  PlannerSettings settings;
-  settings.population = 2;
-  settings.seed_speed_levels = 4;
-  const auto population = initialPopulation(l.evaluator, l.nodes, settings, 1.0);
+  const auto population = populationOf(l, 2, 4);
   ASSERT_EQ(population.size(), 2u);
   EXPECT_DOUBLE_EQ(interiorSpeed(l.evaluator, population[1], 1), 0.5);
 }
