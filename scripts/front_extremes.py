@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
-"""Plan one scenario over seeds 1..N and report the fronts' fastest and most economical members.
+"""Plan one scenario over seeds 1..N and report the fronts' fastest, most economical and safest members.
 
 usage: scripts/front_extremes.py ARENA SCENARIO.yaml TAG N [planner_key=value ...]
 
 Each planner_key=value overrides the scenario's `planner` block (e.g. seed_speed_levels=0). The plans run two at
 a time into $FRONT_EXTREMES_DIR/TAG (default /tmp/front-extremes/TAG). Prints, over the N fronts, the best and the
-median of the smallest F_Time and of the smallest F_Energy, and the median optimisation time.
+median of the smallest F_Time and of the smallest F_Energy, the median of the smallest F_Safety and how many
+fronts reach F_Safety = 0, and the median optimisation time.
 """
 import json, os, statistics, subprocess, sys
 from concurrent.futures import ThreadPoolExecutor
@@ -38,7 +39,7 @@ def plan(seed):
         return None
     objectives = [p['objectives'] for p in result['pareto']]
     return (min(o['time'] for o in objectives), min(o['energy'] for o in objectives),
-            result['timing_ms']['optimisation'])
+            result['timing_ms']['optimisation'], min(o['safety'] for o in objectives))
 
 
 with ThreadPoolExecutor(2) as pool:
@@ -48,4 +49,5 @@ if not fronts:
 times, energies = sorted(f[0] for f in fronts), sorted(f[1] for f in fronts)
 print(f'{tag}: {len(fronts)}/{count} fronts; fastest member: best {times[0]:.2f} s, median {statistics.median(times):.2f} s; '
       f'most economical: best {energies[0]:.0f} J, median {statistics.median(energies):.0f} J; '
+      f'safest: median {statistics.median(f[3] for f in fronts):.3f}, {sum(f[3] == 0 for f in fronts)} at 0; '
       f'optimisation {statistics.median(f[2] for f in fronts):.0f} ms (median)')
