@@ -1,11 +1,13 @@
 // End to end on the real LiDAR map (map_test_3): the authors' query and five more. Every returned trajectory
 // is re-checked here independently of the planner's own dense check: positions from the NURBS alone at
 // 5000 parameters against the raw voxels (exact distance to the occupied cubes), speed from the curve, and
-// acceleration by finite differences of the velocity over the time rule's timestamps.
+// acceleration by finite differences over the time rule's timestamps, of the curve's velocity and of the
+// positions alone.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "arena/environment/octomap_io.hpp"
 #include "arena/optimize/nsga2.hpp"
@@ -63,9 +65,20 @@ void expectDenselyValid(const Trajectory& t, const PlanningProblem& p, const std
         max_fd_accel = std::max(max_fd_accel, ((b.velocity - a.velocity) / (b.t - a.t)).norm());
     }
   }
+  // The motion the timestamps describe, from the positions alone (at max(v, v_floor) along the path): its
+  // velocity and acceleration by central differences, at every sample, the floor's included.
+  const auto& S = dense.samples;
+  std::vector<Vec3> position_velocity(S.size(), Vec3::Zero());
+  for (std::size_t j = 1; j + 1 < S.size(); ++j)
+    position_velocity[j] = (S[j + 1].position - S[j - 1].position) / (S[j + 1].t - S[j - 1].t);
+  double max_position_fd_accel = 0;
+  for (std::size_t j = 2; j + 2 < S.size(); ++j)
+    max_position_fd_accel = std::max(
+        max_position_fd_accel, ((position_velocity[j + 1] - position_velocity[j - 1]) / (S[j + 1].t - S[j - 1].t)).norm());
   EXPECT_GE(min_clearance, env.robotRadius()) << what;
   EXPECT_LE(max_speed, p.limits.max_speed * (1 + 1e-9)) << what;
   EXPECT_LE(max_fd_accel, p.limits.max_acceleration * 1.05) << what;
+  EXPECT_LE(max_position_fd_accel, p.limits.max_acceleration * 1.05) << what;
 }
 
 struct Query {
