@@ -14,13 +14,22 @@ namespace arena::detail {
 
 constexpr double kArcToChord = 1.05;
 constexpr int kMaxBisections = 14;
+/// From this bisection depth on, a midpoint's margin must cover half its arc (below: only its sign matters).
+/// Asking it of every midpoint calls the exact clearance for most points within a metre of a voxel, which
+/// cost 30-50 % more optimisation time on the real map and env2; two bisections in, only the arcs that hug a
+/// voxel are left.
+constexpr int kExactFromDepth = 2;
 /// Violation charged for an arc that could not be certified at the finest bisection (no collision found,
 /// but no proof either): small, so such a trajectory is infeasible but close to the feasible ones.
 constexpr double kUncertifiedViolation = 1e-3;
 
 /// Returns 0 when the arc (ua, pa, ca) .. (ub, pb, cb) is certified free, else the worst collision depth
-/// found (r - e > 0) or kUncertifiedViolation. `point(u)` evaluates the curve, `margin(p)` returns the
-/// clearance minus the robot radius (exact where it matters).
+/// found (r - e > 0) or kUncertifiedViolation. `point(u)` evaluates the curve; `margin(p, need)` returns a lower
+/// bound of the clearance minus the robot radius, exact wherever the cheap bound is below `need`. A midpoint
+/// from depth kExactFromDepth on asks for half the arc's estimated length: with less, a half arc can only be
+/// certified by bisecting it further. Without `need`, a point whose cheap bound was barely positive (the field's lower bound can sit a
+/// few centimetres under the exact clearance) left balls of micrometres, and a free arc 13 mm from a voxel went
+/// uncertified at the finest bisection.
 template <class PointFn, class MarginFn>
 double certifyArc(const PointFn& point, const MarginFn& margin, double ua, const Vec3& pa, double ca, double ub,
                   const Vec3& pb, double cb, int depth = 0) {
@@ -29,7 +38,7 @@ double certifyArc(const PointFn& point, const MarginFn& margin, double ua, const
   if (depth >= kMaxBisections) return kUncertifiedViolation;
   const double um = 0.5 * (ua + ub);
   const Vec3 pm = point(um);
-  const double cm = margin(pm);
+  const double cm = margin(pm, depth >= kExactFromDepth ? 0.5 * kArcToChord * chord : 0.0);
   if (cm < 0.0) return -cm;
   const double left = certifyArc(point, margin, ua, pa, ca, um, pm, cm, depth + 1);
   if (left > 0.0) return left;

@@ -121,10 +121,9 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
   bool free = true;
   for (int j = 0; j < samples && free; ++j) free = margin[j] >= 0.0;
   const auto point = [&](double u) { return detail::evaluatePosition(curve, u); };
-  const auto margin_at = [&](const Vec3& x) {
-    double c = field.lowerBound(x) - r;
-    if (c < 0.0) c = env.exactClearance(x, r + field.resolution()) - r;
-    return c;
+  const auto margin_at = [&](const Vec3& x, double need) {
+    const double c = field.lowerBound(x) - r;
+    return c < need ? std::max(c, env.exactClearance(x, r + field.resolution()) - r) : c;
   };
   for (int j = 0; j + 1 < samples && free; ++j)
     free = detail::certifyArc(point, margin_at, table.parameter(j), pos[j], margin[j], table.parameter(j + 1),
