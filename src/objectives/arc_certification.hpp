@@ -24,12 +24,12 @@ constexpr int kExactFromDepth = 2;
 constexpr double kUncertifiedViolation = 1e-3;
 
 /// Returns 0 when the arc (ua, pa, ca) .. (ub, pb, cb) is certified free, else the worst collision depth
-/// found (r - e > 0) or kUncertifiedViolation. `point(u)` evaluates the curve; `margin(p, need)` returns a lower
-/// bound of the clearance minus the robot radius, exact wherever the cheap bound is below `need`. A midpoint
-/// from depth kExactFromDepth on asks for half the arc's estimated length: with less, a half arc can only be
-/// certified by bisecting it further. Without `need`, a point whose cheap bound was barely positive (the field's lower bound can sit a
-/// few centimetres under the exact clearance) left balls of micrometres, and a free arc 13 mm from a voxel went
-/// uncertified at the finest bisection.
+/// found (r - e > 0) or kUncertifiedViolation. `point(u)` evaluates the curve; `margin(p, need)` returns a
+/// lower bound of the clearance minus the robot radius, exact wherever the cheap bound is below `need` (and
+/// always where it is negative). A midpoint from depth kExactFromDepth on asks for half the arc's estimated
+/// length: with less, a half arc can only be certified by bisecting it further. Without `need`, a point whose
+/// cheap bound was barely positive (the field's lower bound can sit centimetres under the exact clearance) left
+/// balls of micrometres, and a free arc 13 mm from a voxel went uncertified at the finest bisection.
 template <class PointFn, class MarginFn>
 double certifyArc(const PointFn& point, const MarginFn& margin, double ua, const Vec3& pa, double ca, double ub,
                   const Vec3& pb, double cb, int depth = 0) {

@@ -26,8 +26,9 @@ struct ModelArc {
     return exact && cheap_margin < need ? exact_margin : cheap_margin;
   }
   double certify(double ca, double cb) const {
-    return detail::certifyArc([&](double u) { return point(u); }, [&](const Vec3& x, double need) { return margin(x, need); },
-                              0.0, point(0.0), ca, 1.0, point(1.0), cb);
+    const auto at = [&](double u) { return point(u); };
+    const auto margin_of = [&](const Vec3& x, double need) { return margin(x, need); };
+    return detail::certifyArc(at, margin_of, 0.0, point(0.0), ca, 1.0, point(1.0), cb);
   }
 };
 

@@ -76,7 +76,8 @@ TEST(InitialPopulation, SpeedLadderFollowsTheRopeIndividualAtItsCruiseSpeeds) {
   }
   // Then the Gaussian individuals: positions moved off the rope.
   double moved = 0.0;
-  for (int i = 1; i <= layout.interiorPoints(); ++i) moved += std::abs(population[4][layout.interiorIndex(i) + 1] - 10.0);
+  for (int i = 1; i <= layout.interiorPoints(); ++i)
+    moved += std::abs(population[4][layout.interiorIndex(i) + 1] - 10.0);
   EXPECT_GT(moved, 1.0);
 }
 
