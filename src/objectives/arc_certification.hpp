@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "arena/core/geometry.hpp"
+#include "arena/environment/environment.hpp"
 
 namespace arena::detail {
 
@@ -30,6 +31,16 @@ constexpr double kUncertifiedViolation = 1e-3;
 /// length: with less, a half arc can only be certified by bisecting it further. Without `need`, a point whose
 /// cheap bound was barely positive (the field's lower bound can sit centimetres under the exact clearance) left
 /// balls of micrometres, and a free arc 13 mm from a voxel went uncertified at the finest bisection.
+/// The margin certifyArc asks for at x: the distance field's lower bound of the clearance minus the robot
+/// radius, or the exact clearance (capped at r + the field's resolution) minus r wherever that bound is below
+/// `need` (always where it is negative).
+inline double clearanceMargin(const Environment& env, const Vec3& x, double need) {
+  const DistanceField& field = env.field();
+  const double r = env.robotRadius();
+  const double c = field.lowerBound(x) - r;
+  return c < need ? std::max(c, env.exactClearance(x, r + field.resolution()) - r) : c;
+}
+
 template <class PointFn, class MarginFn>
 double certifyArc(const PointFn& point, const MarginFn& margin, double ua, const Vec3& pa, double ca, double ub,
                   const Vec3& pb, double cb, int depth = 0) {

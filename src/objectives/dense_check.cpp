@@ -112,19 +112,12 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
     if (trilinear[j] - err >= m.min_clearance_m) break;
     m.min_clearance_m = std::min(m.min_clearance_m, env.exactClearance(pos[j], m.min_clearance_m));
   }
-  for (int j = 0; j < samples; ++j) {
-    double c = field.lowerBound(pos[j]) - r;
-    if (c < 0.0) c = env.exactClearance(pos[j], r + field.resolution()) - r;
-    margin[j] = c;
-  }
+  for (int j = 0; j < samples; ++j) margin[j] = detail::clearanceMargin(env, pos[j], 0.0);
 
   bool free = true;
   for (int j = 0; j < samples && free; ++j) free = margin[j] >= 0.0;
   const auto point = [&](double u) { return detail::evaluatePosition(curve, u); };
-  const auto margin_at = [&](const Vec3& x, double need) {
-    const double c = field.lowerBound(x) - r;
-    return c < need ? std::max(c, env.exactClearance(x, r + field.resolution()) - r) : c;
-  };
+  const auto margin_at = [&](const Vec3& x, double need) { return detail::clearanceMargin(env, x, need); };
   for (int j = 0; j + 1 < samples && free; ++j)
     free = detail::certifyArc(point, margin_at, table.parameter(j), pos[j], margin[j], table.parameter(j + 1),
                               pos[j + 1], margin[j + 1]) == 0.0;

@@ -301,10 +301,7 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
   // Arcs between samples: certified by the clearance balls, bisected with exact checks where needed.
   if (deep == 0.0 && shallow == 0.0) {
     const auto point = [&](double u) { return detail::evaluatePosition(curve, u); };
-    const auto margin = [&](const Vec3& x, double need) {
-      const double c = field.lowerBound(x) - r;
-      return c < need ? std::max(c, env.exactClearance(x, r + field.resolution()) - r) : c;
-    };
+    const auto margin = [&](const Vec3& x, double need) { return detail::clearanceMargin(env, x, need); };
     for (int i = 0; i + 1 < N; ++i) {
       deep += detail::certifyArc(point, margin, table_->parameter(table_->sampleRow(i)), s.positions[i],
                                  s.margins[i], table_->parameter(table_->sampleRow(i + 1)), s.positions[i + 1],

@@ -100,8 +100,10 @@ std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& ev
   population.push_back(layout.encode(points));
   const auto& lo = evaluator.lowerBounds();
   const auto& hi = evaluator.upperBounds();
-  for (std::size_t k = 0; k < population.front().size(); ++k)
-    population.front()[k] = std::clamp(population.front()[k], lo[k], hi[k]);
+  const auto clip = [&](std::vector<double>& z) {
+    for (std::size_t k = 0; k < z.size(); ++k) z[k] = std::clamp(z[k], lo[k], hi[k]);
+  };
+  clip(population.front());
   const auto& limits = evaluator.definition().limits;
   // The speed ladder (beyond the paper, docs/algorithms.md): the rope at cruise speeds up to v_max, so that
   // the fast and the economical ends of the front start from the rope's short path instead of a perturbed
@@ -123,7 +125,7 @@ std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& ev
         const double ramp_down = std::sqrt(v1 * v1 + limits.max_acceleration * (length - along[i]));
         z[layout.interiorIndex(i) + 3] = std::min({cruise, ramp_up, ramp_down});
       }
-      for (std::size_t k = 0; k < z.size(); ++k) z[k] = std::clamp(z[k], lo[k], hi[k]);
+      clip(z);
       if (z != population.front()) population.push_back(std::move(z));
     }
   }
@@ -138,7 +140,7 @@ std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& ev
       z[b + 3] += speed_sigma * unit(rng);
       // weights stay 1 (paper Sec. IV-B-1)
     }
-    for (std::size_t k = 0; k < z.size(); ++k) z[k] = std::clamp(z[k], lo[k], hi[k]);
+    clip(z);
     population.push_back(std::move(z));
   }
   return population;
