@@ -10,6 +10,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nodejs chromium
+  python3 python3-yaml  # scripts/front_extremes.py (the speed-ladder figures of docs/algorithms.md)
 )
 # The report page (web/): Debian's npm, unless an npm is already there (a NodeSource nodejs bundles its own
 # and conflicts with Debian's npm package).
