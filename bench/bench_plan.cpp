@@ -1,6 +1,7 @@
 // The full plan with the paper's defaults on the example (map_test_3, the authors' query), excluding map
 // load and distance-field build: seeding, optimisation and the dense check reported separately.
-//   build-release/bench/bench_plan [--threads N] [--runs R] [--generations G] [SCENARIO.yaml]
+//   build-release/bench/bench_plan [--threads N] [--runs R] [--generations G] [--seed-speed-levels L] [SCENARIO.yaml]
+// (--seed-speed-levels 0: the paper's initial population, for A/B runs against the speed ladder)
 // (default: examples/powerline.yaml, the README's main job)
 // Prints one line per run and the medians.
 #include <algorithm>
@@ -21,7 +22,7 @@ static double median(std::vector<double> v) {
 }
 
 int main(int argc, char** argv) {
-  int threads = 1, runs = 7, generations = -1;
+  int threads = 1, runs = 7, generations = -1, seed_speed_levels = -1;
   std::string path = std::string(ARENA_SOURCE_DIR) + "/examples/powerline.yaml";
   for (int i = 1; i < argc; ++i) {
     if (argv[i][0] != '-') {
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
       if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
       if (!std::strcmp(argv[i], "--runs")) runs = std::atoi(argv[i + 1]);
       if (!std::strcmp(argv[i], "--generations")) generations = std::atoi(argv[i + 1]);
+      if (!std::strcmp(argv[i], "--seed-speed-levels")) seed_speed_levels = std::atoi(argv[i + 1]);
       ++i;
     }
   }
@@ -48,6 +50,7 @@ int main(int argc, char** argv) {
     s.seed = 1 + r;
     s.threads = threads;
     if (generations > 0) s.generations = generations;
+    if (seed_speed_levels >= 0) s.seed_speed_levels = seed_speed_levels;
     const std::clock_t cpu0 = std::clock();
     const PlanResult result = plan(problem, s);
     cpu.push_back(1000.0 * (std::clock() - cpu0) / CLOCKS_PER_SEC);
