@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The tables of docs/RESULTS.md, section "The paper's experiments (issue 7)", from a study results folder.
+"""The tables (not the prose figures) of docs/RESULTS.md, section "The paper's experiments (issue 7)", from a study results folder.
 
 usage: scripts/study_tables.py RESULTS_DIR [all]
 
