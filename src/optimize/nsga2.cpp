@@ -475,6 +475,7 @@ void validate(const MultiObjectiveProblem& problem, const std::vector<std::vecto
           s.mutation_distribution, "must be in [1, 100]");
   require(s.threads >= 1 && s.threads <= 256, "threads", s.threads, "must be in [1, 256]");
   require(s.observer_every >= 1, "observer_every", s.observer_every, "must be >= 1");
+  require(s.immigration_generation >= 0, "immigration_generation", s.immigration_generation, "must be >= 0");
   require(s.time_limit_s >= 0.0, "time_limit_s", s.time_limit_s, "must be >= 0 (0: no limit)");
   require(s.constraint_handling == ConstraintHandling::constrained_domination ||
               s.constraint_handling == ConstraintHandling::death_penalty,
@@ -573,6 +574,7 @@ class Nsga2Run {
         break;
       }
       makeOffspring();
+      if (generation == settings_.immigration_generation && settings_.immigration) immigrate();
       evaluateBatch(pool, offspring_.data(), copy_of_.data());
       result.evaluations += N_;
       select();
@@ -655,6 +657,20 @@ class Nsga2Run {
         copy_of_[child + 1] = copyOf(c2, p1, p2);
         child += 2;
       }
+    }
+  }
+
+  /// Nsga2Settings::immigration: its design vectors overwrite the first offspring (evaluated like them).
+  void immigrate() {
+    std::vector<Individual> population(N_, Individual{std::vector<double>(n_), std::vector<double>(M_), 0.0});
+    fill(population);
+    const std::vector<std::vector<double>> immigrants = settings_.immigration(population);
+    for (std::size_t k = 0; k < immigrants.size() && k < N_; ++k) {
+      require(immigrants[k].size() == n_, "immigrant[" + std::to_string(k) + "] size", immigrants[k].size(),
+              "must equal the problem dimension " + std::to_string(n_));
+      double* x = &x_[offspring_[k] * n_];
+      for (std::size_t i = 0; i < n_; ++i) x[i] = std::min(std::max(immigrants[k][i], lower_[i]), upper_[i]);
+      copy_of_[k] = -1;
     }
   }
 

@@ -192,6 +192,52 @@ TEST(Nsga2, ObserverSeesEveryGenerationAndCanStop) {
   expectInvalid(zdt, sparse, "observer_every");
 }
 
+TEST(Nsga2, ImmigrantsReplaceOffspringOnceAndCompeteInTheSelection) {
+  // ZDT1 (n = 5) without crossover or mutation: offspring are copies of parents, so nothing new appears except
+  // the immigrants. Immigrants at generation 4: the front's two ends (x1 = 0 and x1 = 1, the rest 0; g = 1),
+  // which no point dominates and which selection keeps (infinite crowding). The first is given as x1 = -1 and
+  // must arrive clipped to the bounds.
+  const t::Zdt zdt(1, 5);
+  Nsga2Settings settings = small(12, 8);
+  settings.crossover_probability = 0.0;
+  settings.mutation_probability = 0.0;
+  settings.immigration_generation = 4;
+  int calls = 0;
+  settings.immigration = [&](const std::vector<Individual>& population) {
+    ++calls;
+    EXPECT_EQ(population.size(), 12u);
+    for (const auto& individual : population) EXPECT_EQ(individual.x.size(), 5u);
+    return std::vector<std::vector<double>>{{-1, 0, 0, 0, 0}, {1, 0, 0, 0, 0}};
+  };
+  const std::vector<double> left{0, 0, 0, 0, 0}, right{1, 0, 0, 0, 0};
+  std::vector<int> with_both;
+  runNsga2(zdt, {}, settings, [&](int generation, const std::vector<Individual>& population) {
+    const auto has = [&](const std::vector<double>& x) {
+      return std::any_of(population.begin(), population.end(), [&](const Individual& i) { return i.x == x; });
+    };
+    if (has(left) && has(right)) with_both.push_back(generation);
+    for (const auto& individual : population)
+      if (individual.x == left) {
+        EXPECT_DOUBLE_EQ(individual.objectives[0], 0.0);
+        EXPECT_DOUBLE_EQ(individual.objectives[1], 1.0);
+      }
+    return true;
+  });
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(with_both, (std::vector<int>{4, 5, 6, 7, 8}));
+
+  // Past the last generation, or without a function: never called; a negative generation is refused.
+  calls = 0;
+  settings.immigration_generation = 9;
+  runNsga2(zdt, {}, settings);
+  EXPECT_EQ(calls, 0);
+  settings.immigration_generation = -1;
+  expectInvalid(zdt, settings, "immigration_generation");
+  settings.immigration_generation = 2;
+  settings.immigration = [](const std::vector<Individual>&) { return std::vector<std::vector<double>>{{0.5}}; };
+  expectInvalid(zdt, settings, "immigrant[0] size");
+}
+
 TEST(Nsga2, GenerationsAllocateNothing) {
   // Every buffer is allocated before the first generation: between the observer's calls for generations 2
   // and 60 the allocation count does not move (one thread and a pool of three).

@@ -18,6 +18,13 @@ enum class ConstraintHandling {
   death_penalty,           ///< the authors' code: every objective of an infeasible individual = largest double
 };
 
+struct Individual {
+  std::vector<double> x;
+  std::vector<double> objectives;
+  double violation = 0.0;
+  bool feasible() const { return violation <= 0.0; }
+};
+
 struct Nsga2Settings {
   int generations = 1000;               ///< N_gen
   int population = 40;                  ///< N_pop: a multiple of 4 and >= 5 (so >= 8), as pagmo's nsga2
@@ -32,13 +39,12 @@ struct Nsga2Settings {
   /// The observer is called after every `observer_every`-th generation and after the last one (copying the
   /// population for it adds about 2 % to the bookkeeping of 40 x 62).
   int observer_every = 1;
-};
-
-struct Individual {
-  std::vector<double> x;
-  std::vector<double> objectives;
-  double violation = 0.0;
-  bool feasible() const { return violation <= 0.0; }
+  /// Immigration (beyond Deb et al. 2002): with immigration_generation = g >= 1 and an `immigration` function,
+  /// the function is called once, before generation g's offspring are evaluated, with the population; the
+  /// design vectors it returns (clipped to the bounds, at most N_pop) replace the first of those offspring and
+  /// then compete in the usual selection. 0 (the default) or no function: none.
+  int immigration_generation = 0;
+  std::function<std::vector<std::vector<double>>(const std::vector<Individual>& population)> immigration;
 };
 
 /// Called after each generation (see Nsga2Settings::observer_every) with (generation, population); return false
