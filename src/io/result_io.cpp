@@ -30,6 +30,7 @@ json parameters(const Scenario& s) {
         {"population", p.population}, {"samples", p.samples}, {"position_sigma", p.position_sigma},
         {"speed_sigma", p.speed_sigma >= 0 ? p.speed_sigma : 0.5 * s.limits.max_speed},
         {"seed_speed_levels", p.seed_speed_levels},
+        {"seed_speed_generation", p.seed_speed_generation},
         {"weight_bounds", {p.min_weight, p.max_weight}}, {"crossover_probability", p.crossover_probability},
         {"crossover_distribution", p.crossover_distribution}, {"mutation_probability", p.mutation_probability},
         {"mutation_distribution", p.mutation_distribution}, {"optimizer", p.optimizer},

@@ -287,6 +287,9 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
     if (f.has("speed_sigma") && p.speed_sigma < 0) f.fail("planner.speed_sigma", describe(p.speed_sigma), "must be >= 0");
     p.seed_speed_levels = f.integer("seed_speed_levels", p.seed_speed_levels);
     if (p.seed_speed_levels < 0) f.fail("planner.seed_speed_levels", std::to_string(p.seed_speed_levels), "must be >= 0");
+    p.seed_speed_generation = f.integer("seed_speed_generation", p.seed_speed_generation);
+    if (p.seed_speed_generation < 0)
+      f.fail("planner.seed_speed_generation", std::to_string(p.seed_speed_generation), "must be >= 0");
     if (f.has("weight_bounds")) {
       const YAML::Node wb = f.node("weight_bounds");
       if (!wb.IsSequence() || wb.size() != 2) f.fail("planner.weight_bounds", "'" + Fields::describeNode(wb) + "'", "expected [min, max]");

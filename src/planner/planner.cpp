@@ -49,6 +49,7 @@ void validateSettings(const PlannerSettings& s) {
           "must be >= 0");
   require(std::isfinite(s.speed_sigma), "planner.speed_sigma", s.speed_sigma, "must be finite");
   require(s.seed_speed_levels >= 0, "planner.seed_speed_levels", s.seed_speed_levels, "must be >= 0");
+  require(s.seed_speed_generation >= 0, "planner.seed_speed_generation", s.seed_speed_generation, "must be >= 0");
   require(s.seeding_time_limit > 0 && std::isfinite(s.seeding_time_limit), "planner.seeding_time_limit",
           s.seeding_time_limit, "must be positive");
   require(s.time_limit >= 0 && std::isfinite(s.time_limit), "planner.time_limit", s.time_limit, "must be >= 0");
@@ -75,6 +76,13 @@ constexpr double kAccelerationTolerance = 0.01;
 bool passesDenseCheck(const TrajectoryMetrics& m, const VehicleLimits& limits) {
   return m.collision_free && m.within_bounds && m.max_speed_mps <= limits.max_speed * (1 + 1e-9) &&
          m.max_accel_mps2 <= limits.max_acceleration * (1 + kAccelerationTolerance);
+}
+
+/// Where the speed ladder goes by the settings: into the initial population when it enters at generation 0 or
+/// when there are no generations; otherwise it immigrates at generation min(seed_speed_generation, generations)
+/// if the rope individual is feasible (initialPopulation, setSpeedLadderImmigration).
+bool ladderInInitialPopulation(const PlannerSettings& settings) {
+  return settings.seed_speed_generation == 0 || settings.generations == 0;
 }
 
 }  // namespace
@@ -105,28 +113,11 @@ std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& ev
   };
   clip(population.front());
   const auto& limits = evaluator.definition().limits;
-  // The speed ladder (beyond the paper, docs/algorithms.md): the rope at cruise speeds up to v_max, so that
-  // the fast and the economical ends of the front start from the rope's short path instead of a perturbed
-  // one (the Gaussian individuals, σ = 15 m, start tens of metres longer). Each profile is capped by a ramp
-  // up from the start speed and down to the goal speed at a_max / 2 along the rope (v² = v_0² + a_max s),
-  // which binds only where v_max is reached within a node or two of the ends; a level that equals the first
-  // individual is skipped.
-  if (settings.seed_speed_levels > 0) {
-    std::vector<double> along(nodes.size(), 0.0);  // arc length of the rope at each node
-    for (std::size_t i = 1; i < nodes.size(); ++i) along[i] = along[i - 1] + (nodes[i] - nodes[i - 1]).norm();
-    const double length = along.back();
-    const double v0 = evaluator.definition().start.speed, v1 = evaluator.definition().goal.speed;
-    for (int level = 1; level <= settings.seed_speed_levels; ++level) {
+  if (settings.seed_speed_levels > 0 &&
+      (ladderInInitialPopulation(settings) || !evaluator.evaluate(population.front()).feasible())) {
+    for (auto& z : speedLadder(evaluator, population.front(), settings)) {
       if (static_cast<int>(population.size()) >= settings.population) break;
-      const double cruise = std::max(limits.min_speed, limits.max_speed * level / settings.seed_speed_levels);
-      std::vector<double> z = population.front();
-      for (int i = 1; i <= layout.interiorPoints(); ++i) {
-        const double ramp_up = std::sqrt(v0 * v0 + limits.max_acceleration * along[i]);
-        const double ramp_down = std::sqrt(v1 * v1 + limits.max_acceleration * (length - along[i]));
-        z[layout.interiorIndex(i) + 3] = std::min({cruise, ramp_up, ramp_down});
-      }
-      clip(z);
-      if (z != population.front()) population.push_back(std::move(z));
+      population.push_back(std::move(z));
     }
   }
   const double speed_sigma = settings.speed_sigma >= 0 ? settings.speed_sigma : 0.5 * limits.max_speed;
@@ -144,6 +135,66 @@ std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& ev
     population.push_back(std::move(z));
   }
   return population;
+}
+
+// The speed ladder (beyond the paper, docs/algorithms.md): z's path at cruise speeds up to v_max, so that the
+// fast and the economical ends of the front start from a short path instead of a perturbed one (the
+// Gaussian individuals, σ = 15 m, start tens of metres longer than the rope). Each profile is capped by a
+// ramp up from the start speed and down to the goal speed at a_max / 2 along the control polygon
+// (v² = v_0² + a_max s), which binds only where v_max is reached within a node or two of the ends.
+std::vector<std::vector<double>> speedLadder(const TrajectoryEvaluator& evaluator, const std::vector<double>& z,
+                                             const PlannerSettings& settings) {
+  const auto& layout = evaluator.layout();
+  const auto& def = evaluator.definition();
+  require(z.size() == layout.dimension(), "design vector size", z.size(),
+          "must equal the problem dimension " + std::to_string(layout.dimension()));
+  const std::vector<ControlPoint> points = layout.decode(z.data(), def.start, def.goal);
+  std::vector<double> along(points.size(), 0.0);  // arc length of the control polygon at each point
+  for (std::size_t i = 1; i < points.size(); ++i)
+    along[i] = along[i - 1] + (points[i].position - points[i - 1].position).norm();
+  const double length = along.back();
+  const double v0 = def.start.speed, v1 = def.goal.speed;
+  const auto& lo = evaluator.lowerBounds();
+  const auto& hi = evaluator.upperBounds();
+  std::vector<std::vector<double>> ladder;
+  for (int level = 1; level <= settings.seed_speed_levels; ++level) {
+    const double cruise = std::max(def.limits.min_speed, def.limits.max_speed * level / settings.seed_speed_levels);
+    std::vector<double> copy = z;
+    for (int i = 1; i <= layout.interiorPoints(); ++i) {
+      const double ramp_up = std::sqrt(v0 * v0 + def.limits.max_acceleration * along[i]);
+      const double ramp_down = std::sqrt(v1 * v1 + def.limits.max_acceleration * (length - along[i]));
+      copy[layout.interiorIndex(i) + 3] = std::min({cruise, ramp_up, ramp_down});
+    }
+    for (std::size_t k = 0; k < copy.size(); ++k) copy[k] = std::clamp(copy[k], lo[k], hi[k]);
+    if (copy != z) ladder.push_back(std::move(copy));
+  }
+  return ladder;
+}
+
+void setSpeedLadderImmigration(Nsga2Settings& ns, const TrajectoryEvaluator& evaluator, std::vector<double> fallback,
+                               const PlannerSettings& settings) {
+  if (settings.seed_speed_levels == 0 || ladderInInitialPopulation(settings) || !evaluator.evaluate(fallback).feasible())
+    return;
+  ns.immigration_generation = std::min(settings.seed_speed_generation, settings.generations);
+  ns.immigration = [&evaluator, fallback = std::move(fallback), settings](const std::vector<Individual>& population) {
+    const auto polygonLength = [&](const std::vector<double>& z) {
+      const auto points = evaluator.controlPoints(z.data());
+      double length = 0.0;
+      for (std::size_t i = 1; i < points.size(); ++i) length += (points[i].position - points[i - 1].position).norm();
+      return length;
+    };
+    const std::vector<double>* base = &fallback;
+    double shortest = std::numeric_limits<double>::infinity();
+    for (const auto& individual : population) {
+      if (!individual.feasible()) continue;
+      const double length = polygonLength(individual.x);
+      if (length < shortest) {
+        shortest = length;
+        base = &individual.x;
+      }
+    }
+    return speedLadder(evaluator, *base, settings);
+  };
 }
 
 std::vector<ControlPoint> resamplePath(const std::vector<ControlPoint>& path, int count) {
@@ -261,11 +312,14 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   auto clip = [&](std::vector<double>& z) {
     for (std::size_t k = 0; k < z.size(); ++k) z[k] = std::clamp(z[k], lower[k], upper[k]);
   };
-  // The first individual must be feasible when possible: try the rope at decreasing speeds.
+  // The first individual must be feasible when possible: try the rope at decreasing speeds. pagmo's
+  // algorithms have no immigration: the speed ladder goes into their initial population.
+  PlannerSettings seeding = settings;
+  if (settings.optimizer != "nsga2") seeding.seed_speed_generation = 0;
   std::vector<std::vector<double>> initial;
   for (double fraction : {0.5, 0.25, 0.1}) {
     const double speed = std::max(problem.limits.min_speed, fraction * problem.limits.max_speed);
-    initial = initialPopulation(evaluator, nodes, settings, speed);
+    initial = initialPopulation(evaluator, nodes, seeding, speed);
     for (auto& z : initial) clip(z);
     if (evaluator.evaluate(initial.front()).feasible()) break;
   }
@@ -287,6 +341,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   if (settings.optimizer == "nsga2") {
     Nsga2Settings ns = nsga2Settings(settings);
     ns.time_limit_s = remaining;
+    setSpeedLadderImmigration(ns, evaluator, initial.front(), settings);
     Nsga2Observer watch;
     const int report_every = std::max(1, settings.generations / 20);
     const int stall_every = settings.stall_generations;

@@ -1,8 +1,12 @@
 // The initial population (paper Sec. IV-B-1): the rope individual, the speed ladder (beyond the paper), and
-// the component-wise Gaussian filter, checked value by value.
+// the component-wise Gaussian filter, checked value by value; the ladder of any individual and its late entry
+// as immigrants.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 #include <memory>
 #include <vector>
 
@@ -13,11 +17,12 @@
 namespace arena {
 namespace {
 
-// A 60 x 20 x 20 m world, one far voxel so that the map is not empty.
-std::shared_ptr<const Environment> emptyWorld() {
+// A 60 x 20 x 20 m world, one far voxel so that the map is not empty, and a voxel across the line below if asked.
+std::shared_ptr<const Environment> emptyWorld(bool blocked = false) {
   VoxelMap map;
   map.resolution = 1.0;
   map.occupied.push_back(Index3(59, 19, 0));
+  if (blocked) map.occupied.push_back(Index3(19, 9, 9));  // the cube [19, 20] x [9, 10] x [9, 10]
   EnvironmentSettings s;
   s.bounds = {Vec3(0, 0, 0), Vec3(60, 20, 20)};
   s.robot_radius = 0.5;
@@ -31,11 +36,11 @@ struct Line {
   std::vector<Vec3> nodes;
   TrajectoryEvaluator evaluator;
 };
-Line line(int count, double spacing) {
+Line line(int count, double spacing, bool blocked = false) {
   std::vector<Vec3> nodes;
   for (int i = 0; i < count; ++i) nodes.emplace_back(2.0 + spacing * i, 10.0, 10.0);
   TrajectoryProblemDefinition def;
-  def.environment = emptyWorld();
+  def.environment = emptyWorld(blocked);
   def.start = {nodes.front(), 0.0};
   def.goal = {nodes.back(), 0.0};
   def.interior_points = count - 2;
@@ -43,11 +48,13 @@ Line line(int count, double spacing) {
   return {nodes, TrajectoryEvaluator(def)};
 }
 
-// The initial population of N_pop = `size` with a ladder of `levels`, the first individual at 1 m/s.
+// The initial population of N_pop = `size` with a ladder of `levels` in it (seed_speed_generation 0), the first
+// individual at 1 m/s.
 std::vector<std::vector<double>> populationOf(const Line& l, int size, int levels) {
   PlannerSettings settings;
   settings.population = size;
   settings.seed_speed_levels = levels;
+  settings.seed_speed_generation = 0;
   return initialPopulation(l.evaluator, l.nodes, settings, 1.0);
 }
 
@@ -114,15 +121,122 @@ TEST(InitialPopulation, LadderFitsInASmallPopulation) {
   EXPECT_DOUBLE_EQ(interiorSpeed(l.evaluator, population[1], 1), 0.5);
 }
 
-TEST(InitialPopulation, NegativeLadderIsRefusedByThePlanner) {
-  PlanningProblem problem;
+void expectRefused(const PlannerSettings& settings, const std::string& field) {
+  try {
+    plan(PlanningProblem{}, settings);
+    ADD_FAILURE() << "expected InvalidInput for " << field;
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+  }
+}
+
+TEST(InitialPopulation, BadLadderSettingsAreRefusedByThePlanner) {
   PlannerSettings settings;
   settings.seed_speed_levels = -1;
-  try {
-    plan(problem, settings);
-    FAIL() << "expected InvalidInput";
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("planner.seed_speed_levels"), std::string::npos) << e.what();
+  expectRefused(settings, "planner.seed_speed_levels");
+  settings = PlannerSettings{};
+  settings.seed_speed_generation = -1;
+  expectRefused(settings, "planner.seed_speed_generation");
+}
+
+TEST(InitialPopulation, LateLadderLeavesThePapersPopulation) {
+  const Line l = line(8, 5.0);
+  PlannerSettings late;
+  late.population = 12;
+  late.seed_speed_generation = 10;
+  EXPECT_EQ(initialPopulation(l.evaluator, l.nodes, late, 1.0), populationOf(l, 12, 0));
+  // Without generations it can only be in the initial population.
+  late.generations = 0;
+  EXPECT_EQ(initialPopulation(l.evaluator, l.nodes, late, 1.0), populationOf(l, 12, 4));
+}
+
+TEST(InitialPopulation, LadderOfAnInfeasibleRopeIsInTheInitialPopulation) {
+  // The line crosses a voxel: the rope individual (and every copy of its path) collides.
+  const Line l = line(8, 5.0, /*blocked=*/true);
+  const auto paper = populationOf(l, 12, 0);
+  ASSERT_FALSE(l.evaluator.evaluate(paper.front()).feasible());
+  PlannerSettings late;
+  late.population = 12;
+  late.seed_speed_generation = 10;
+  EXPECT_EQ(initialPopulation(l.evaluator, l.nodes, late, 1.0), populationOf(l, 12, 4));
+  Nsga2Settings ns;
+  setSpeedLadderImmigration(ns, l.evaluator, paper.front(), late);
+  EXPECT_EQ(ns.immigration_generation, 0);
+  EXPECT_FALSE(static_cast<bool>(ns.immigration));
+}
+
+// The control points' positions and weights of z at the ladder's cruise speeds: the ramp follows z's control
+// polygon, whatever z is.
+TEST(SpeedLadder, KeepsAnIndividualsPathAndWeightsAndRampsAlongItsPolygon) {
+  const Line l = line(8, 5.0);
+  const auto& layout = l.evaluator.layout();
+  std::vector<double> z = populationOf(l, 12, 0)[6];  // a Gaussian individual
+  for (int i = 1; i <= layout.interiorPoints(); ++i) z[layout.interiorIndex(i) + 4] = 1.25;
+  PlannerSettings settings;
+  settings.seed_speed_levels = 4;
+  const auto ladder = speedLadder(l.evaluator, z, settings);
+  ASSERT_EQ(ladder.size(), 4u);  // z's speeds are random: no level equals it
+  const auto points = l.evaluator.controlPoints(z.data());
+  std::vector<double> along(points.size(), 0.0);
+  for (std::size_t i = 1; i < points.size(); ++i) along[i] = along[i - 1] + (points[i].position - points[i - 1].position).norm();
+  for (int level = 1; level <= 4; ++level) {
+    const auto& copy = ladder[static_cast<std::size_t>(level - 1)];
+    for (int i = 1; i <= layout.interiorPoints(); ++i) {
+      const std::size_t b = layout.interiorIndex(i);
+      for (int a = 0; a < 3; ++a) EXPECT_DOUBLE_EQ(copy[b + a], z[b + a]);
+      EXPECT_DOUBLE_EQ(copy[b + 4], 1.25);
+      // v_max 2, a_max 2.2, start and goal at rest.
+      const double expected = std::min({2.0 * level / 4, std::sqrt(2.2 * along[i]), std::sqrt(2.2 * (along.back() - along[i]))});
+      EXPECT_NEAR(copy[b + 3], expected, 1e-12) << "level " << level << " node " << i;
+    }
+    EXPECT_DOUBLE_EQ(copy[layout.startWeightIndex()], z[layout.startWeightIndex()]);
+  }
+}
+
+TEST(SpeedLadder, ImmigratesOnTheShortestFeasibleMemberOrOnTheRope) {
+  const Line l = line(8, 5.0);
+  const auto& layout = l.evaluator.layout();
+  const auto paper = populationOf(l, 12, 0);
+  const std::vector<double>& rope = paper[0];
+  PlannerSettings settings;
+  settings.seed_speed_generation = 7;
+  Nsga2Settings ns;
+  setSpeedLadderImmigration(ns, l.evaluator, rope, settings);
+  EXPECT_EQ(ns.immigration_generation, 7);
+  ASSERT_TRUE(static_cast<bool>(ns.immigration));
+  // The rope's straight path, infeasible; a Gaussian individual, feasible and long; the rope with one node
+  // 1 m off the line, feasible and the shortest feasible.
+  std::vector<double> bent = rope;
+  bent[layout.interiorIndex(3) + 1] += 1.0;
+  std::vector<Individual> population = {{rope, {0, 0, 0}, 1.0}, {paper[5], {0, 0, 0}, 0.0}, {bent, {0, 0, 0}, 0.0}};
+  const auto positionsOf = [&](const std::vector<double>& z) {
+    std::vector<double> p;
+    for (int i = 1; i <= layout.interiorPoints(); ++i)
+      for (int a = 0; a < 3; ++a) p.push_back(z[layout.interiorIndex(i) + a]);
+    return p;
+  };
+  auto immigrants = ns.immigration(population);
+  ASSERT_EQ(immigrants.size(), 3u);  // 0.5, 1.5, 2 m/s: the 1 m/s level equals bent's speeds
+  for (const auto& z : immigrants) EXPECT_EQ(positionsOf(z), positionsOf(bent));
+  // None feasible: the ladder of the rope.
+  for (auto& individual : population) individual.violation = 1.0;
+  immigrants = ns.immigration(population);
+  ASSERT_EQ(immigrants.size(), 3u);
+  for (const auto& z : immigrants) EXPECT_EQ(positionsOf(z), positionsOf(rope));
+  // A short run: at its last generation.
+  settings.generations = 5;
+  Nsga2Settings short_run;
+  setSpeedLadderImmigration(short_run, l.evaluator, rope, settings);
+  EXPECT_EQ(short_run.immigration_generation, 5);
+  // No ladder, or the ladder in the initial population: no immigration.
+  settings.generations = 1000;
+  for (auto [levels, generation] : {std::pair{0, 7}, std::pair{4, 0}}) {
+    Nsga2Settings none;
+    settings.seed_speed_levels = levels;
+    settings.seed_speed_generation = generation;
+    setSpeedLadderImmigration(none, l.evaluator, rope, settings);
+    EXPECT_EQ(none.immigration_generation, 0);
+    EXPECT_FALSE(static_cast<bool>(none.immigration));
   }
 }
 

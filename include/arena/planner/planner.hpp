@@ -43,6 +43,13 @@ struct PlannerSettings {
   /// L = seed_speed_levels; capped near the ends by a ramp at a_max / 2; a copy equal to the first individual
   /// skipped) follow it in the initial population, before the Gaussian ones. 0 = the paper's population.
   int seed_speed_levels = 4;
+  /// When the speed ladder enters (beyond the paper): 0 puts it in the initial population, after the rope
+  /// individual. g >= 1 does so too when the rope individual is infeasible. When it is feasible, g >= 1 keeps
+  /// the initial population the paper's and, before generation min(g, N_gen)'s offspring are evaluated,
+  /// replaces the first of them by the ladder on the population's feasible member with the shortest control
+  /// polygon (arena's engine; pagmo's algorithms get the ladder in the initial population). The feasible
+  /// copies of one path would otherwise crowd out the detours of the front's safe end (docs/algorithms.md).
+  int seed_speed_generation = 10;
   double min_weight = 0.5, max_weight = 2.0;
   double crossover_probability = 0.95, crossover_distribution = 10.0;
   double mutation_probability = 0.01, mutation_distribution = 50.0;
@@ -130,11 +137,25 @@ Nsga2Settings nsga2Settings(const PlannerSettings& settings);
 PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings, const PlanObserver& observer = {});
 
 /// The design vectors of the initial population: the rope nodes as control points (interior speeds
-/// `initial_speed`, weights 1); then the same nodes at the speeds of the speed ladder (seed_speed_levels);
+/// `initial_speed`, weights 1); then its speed ladder (speedLadder) if seed_speed_generation or generations is 0 or
+/// if the first individual is infeasible;
 /// then, up to N_pop, copies of the first with a component-wise Gaussian filter on positions
 /// (σ = position_sigma) and speeds (σ = speed_sigma), weights 1. All clipped to the bounds.
 std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& evaluator, const std::vector<Vec3>& nodes,
                                                    const PlannerSettings& settings, double initial_speed);
+
+/// The speed ladder of design vector z (seed_speed_levels = L): copies of z at cruise speeds v_max i / L
+/// (i = 1..L, at least min_speed) on its control points' positions and weights, each capped near the ends by a
+/// ramp at a_max / 2 along the control polygon (v_k <= sqrt(v_0² + a_max s_k), likewise down to the goal speed).
+/// Copies equal to z are left out; all are clipped to the evaluator's bounds.
+std::vector<std::vector<double>> speedLadder(const TrajectoryEvaluator& evaluator, const std::vector<double>& z,
+                                             const PlannerSettings& settings);
+
+/// Sets ns's immigration to the speed ladder at generation min(seed_speed_generation, generations) (nothing when
+/// seed_speed_levels, seed_speed_generation or generations is 0, or when `fallback` is infeasible): the ladder of the population's feasible member with the shortest control polygon,
+/// or of `fallback` (the rope individual) when none is feasible.
+void setSpeedLadderImmigration(Nsga2Settings& ns, const TrajectoryEvaluator& evaluator, std::vector<double> fallback,
+                               const PlannerSettings& settings);
 
 /// A guide path resampled at `count` >= 2 points of equal arc length (ends included), speeds interpolated
 /// linearly along it, weights 1. Throws InvalidInput on an empty path.
