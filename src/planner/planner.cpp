@@ -317,9 +317,11 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   PlannerSettings seeding = settings;
   if (settings.optimizer != "nsga2") seeding.seed_speed_generation = 0;
   std::vector<std::vector<double>> initial;
+  std::vector<double> rope_individual;  // as initialPopulation judged its feasibility (where the ladder goes)
   for (double fraction : {0.5, 0.25, 0.1}) {
     const double speed = std::max(problem.limits.min_speed, fraction * problem.limits.max_speed);
     initial = initialPopulation(evaluator, nodes, seeding, speed);
+    rope_individual = initial.front();
     for (auto& z : initial) clip(z);
     if (evaluator.evaluate(initial.front()).feasible()) break;
   }
@@ -341,7 +343,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   if (settings.optimizer == "nsga2") {
     Nsga2Settings ns = nsga2Settings(settings);
     ns.time_limit_s = remaining;
-    setSpeedLadderImmigration(ns, evaluator, initial.front(), settings);
+    setSpeedLadderImmigration(ns, evaluator, rope_individual, settings);
     Nsga2Observer watch;
     const int report_every = std::max(1, settings.generations / 20);
     const int stall_every = settings.stall_generations;

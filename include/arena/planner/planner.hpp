@@ -151,9 +151,10 @@ std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& ev
 std::vector<std::vector<double>> speedLadder(const TrajectoryEvaluator& evaluator, const std::vector<double>& z,
                                              const PlannerSettings& settings);
 
-/// Sets ns's immigration to the speed ladder at generation min(seed_speed_generation, generations) (nothing when
-/// seed_speed_levels, seed_speed_generation or generations is 0, or when `fallback` is infeasible): the ladder of the population's feasible member with the shortest control polygon,
-/// or of `fallback` (the rope individual) when none is feasible.
+/// Sets ns's immigration to the speed ladder at generation min(seed_speed_generation, generations), nothing when
+/// seed_speed_levels, seed_speed_generation or generations is 0 or when `fallback` (the rope individual, as
+/// initialPopulation made it) is infeasible. The ladder is that of the population's feasible member with the
+/// shortest control polygon, or of `fallback` when none is feasible.
 void setSpeedLadderImmigration(Nsga2Settings& ns, const TrajectoryEvaluator& evaluator, std::vector<double> fallback,
                                const PlannerSettings& settings);
 
