@@ -69,6 +69,10 @@ TEST(PlanCommand, BadInputIsOneLineNamingTheField) {
   write(dir / "zone.yaml", scenario() + "zones:\n  - {label: \"cable-box\", center: [95.367, 15.637, 6.376], half_extents: [2, 2, 2]}\n");
   expectOneLineError(run("plan " + (dir / "zone.yaml").string() + " --out " + out.string()), "inside zone 'cable-box'", out);
 
+  write(dir / "ladder.yaml", scenario(", seed_speed_generation: -1"));
+  expectOneLineError(run("plan " + (dir / "ladder.yaml").string() + " --out " + out.string()),
+                     "planner.seed_speed_generation = -1", out);
+
   std::string no_map = scenario();
   no_map.replace(no_map.find("map_test_3.bt"), 13, "no_such_map.bt");
   write(dir / "nomap.yaml", no_map);
@@ -87,6 +91,11 @@ TEST(PlanCommand, PlansAndVotes) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header, "t,x,y,z,vx,vy,vz,ax,ay,az,speed");
+  // Every hyperparameter is in the result, the ladder's included.
+  std::stringstream result;
+  result << std::ifstream(dir / "out" / "result.json").rdbuf();
+  EXPECT_NE(result.str().find("\"seed_speed_levels\": 4"), std::string::npos);
+  EXPECT_NE(result.str().find("\"seed_speed_generation\": 10"), std::string::npos);
   const CommandRun voted = run("vote " + (dir / "out" / "result.json").string() + " --risks battery=1");
   EXPECT_EQ(voted.code, 0) << voted.out;
   EXPECT_EQ(voted.out.rfind("selected ", 0), 0u) << voted.out;
