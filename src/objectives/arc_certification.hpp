@@ -24,13 +24,6 @@ constexpr int kExactFromDepth = 2;
 /// but no proof either): small, so such a trajectory is infeasible but close to the feasible ones.
 constexpr double kUncertifiedViolation = 1e-3;
 
-/// Returns 0 when the arc (ua, pa, ca) .. (ub, pb, cb) is certified free, else the worst collision depth
-/// found (r - e > 0) or kUncertifiedViolation. `point(u)` evaluates the curve; `margin(p, need)` returns a
-/// lower bound of the clearance minus the robot radius, exact wherever the cheap bound is below `need` (and
-/// always where it is negative). A midpoint from depth kExactFromDepth on asks for half the arc's estimated
-/// length: with less, a half arc can only be certified by bisecting it further. Without `need`, a point whose
-/// cheap bound was barely positive (the field's lower bound can sit centimetres under the exact clearance) left
-/// balls of micrometres, and a free arc 13 mm from a voxel went uncertified at the finest bisection.
 /// The margin certifyArc asks for at x: the distance field's lower bound of the clearance minus the robot
 /// radius, or the exact clearance (capped at r + the field's resolution) minus r wherever that bound is below
 /// `need` (always where it is negative).
@@ -41,6 +34,13 @@ inline double clearanceMargin(const Environment& env, const Vec3& x, double need
   return c < need ? std::max(c, env.exactClearance(x, r + field.resolution()) - r) : c;
 }
 
+/// Returns 0 when the arc (ua, pa, ca) .. (ub, pb, cb) is certified free, else the worst collision depth
+/// found (r - e > 0) or kUncertifiedViolation. `point(u)` evaluates the curve; `margin(p, need)` returns a
+/// lower bound of the clearance minus the robot radius, exact wherever the cheap bound is below `need` (and
+/// always where it is negative). A midpoint from depth kExactFromDepth on asks for half the arc's estimated
+/// length: with less, a half arc can only be certified by bisecting it further. Without `need`, a point whose
+/// cheap bound was barely positive (the field's lower bound can sit centimetres under the exact clearance) left
+/// balls of micrometres, and a free arc 13 mm from a voxel went uncertified at the finest bisection.
 template <class PointFn, class MarginFn>
 double certifyArc(const PointFn& point, const MarginFn& margin, double ua, const Vec3& pa, double ca, double ub,
                   const Vec3& pb, double cb, int depth = 0) {

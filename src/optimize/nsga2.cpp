@@ -550,10 +550,11 @@ class Nsga2Run {
     // Generation 0: `initial` clipped to the bounds, the rest uniform in the bounds, in slots 0..N-1.
     for (std::size_t k = 0; k < N_; ++k) {
       double* x = &x_[k * n_];
-      for (std::size_t i = 0; i < n_; ++i) {
-        x[i] = k < initial.size() ? std::min(std::max(initial[k][i], lower_[i]), upper_[i])
-                                  : lower_[i] + random_.uniform() * (upper_[i] - lower_[i]);
-        x[i] = std::min(x[i], upper_[i]);
+      if (k < initial.size()) {
+        copyClipped(initial[k], x);
+      } else {
+        for (std::size_t i = 0; i < n_; ++i)
+          x[i] = std::min(lower_[i] + random_.uniform() * (upper_[i] - lower_[i]), upper_[i]);
       }
       population_[k] = static_cast<std::uint32_t>(k);
       offspring_[k] = static_cast<std::uint32_t>(N_ + k);
@@ -668,10 +669,14 @@ class Nsga2Run {
     for (std::size_t k = 0; k < immigrants.size() && k < N_; ++k) {
       require(immigrants[k].size() == n_, "immigrant[" + std::to_string(k) + "] size", immigrants[k].size(),
               "must equal the problem dimension " + std::to_string(n_));
-      double* x = &x_[offspring_[k] * n_];
-      for (std::size_t i = 0; i < n_; ++i) x[i] = std::min(std::max(immigrants[k][i], lower_[i]), upper_[i]);
+      copyClipped(immigrants[k], &x_[offspring_[k] * n_]);
       copy_of_[k] = -1;
     }
+  }
+
+  /// `from` clipped to the bounds, into x.
+  void copyClipped(const std::vector<double>& from, double* x) const {
+    for (std::size_t i = 0; i < n_; ++i) x[i] = std::min(std::max(from[i], lower_[i]), upper_[i]);
   }
 
   /// The parent slot whose x equals `child` bit for bit, or -1.

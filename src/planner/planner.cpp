@@ -78,11 +78,13 @@ bool passesDenseCheck(const TrajectoryMetrics& m, const VehicleLimits& limits) {
          m.max_accel_mps2 <= limits.max_acceleration * (1 + kAccelerationTolerance);
 }
 
-/// Where the speed ladder goes by the settings: into the initial population when it enters at generation 0 or
-/// when there are no generations; otherwise it immigrates at generation min(seed_speed_generation, generations)
-/// if the rope individual is feasible (initialPopulation, setSpeedLadderImmigration).
-bool ladderInInitialPopulation(const PlannerSettings& settings) {
-  return settings.seed_speed_generation == 0 || settings.generations == 0;
+/// Whether the speed ladder immigrates (at generation min(seed_speed_generation, generations)) rather than
+/// going into the initial population: only with generations to enter, g >= 1 and a feasible rope individual.
+/// The one rule initialPopulation and setSpeedLadderImmigration share, so that the ladder enters exactly once.
+bool ladderImmigrates(const TrajectoryEvaluator& evaluator, const std::vector<double>& rope_individual,
+                      const PlannerSettings& settings) {
+  return settings.seed_speed_levels > 0 && settings.seed_speed_generation > 0 && settings.generations > 0 &&
+         evaluator.evaluate(rope_individual).feasible();
 }
 
 }  // namespace
@@ -113,8 +115,7 @@ std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& ev
   };
   clip(population.front());
   const auto& limits = evaluator.definition().limits;
-  if (settings.seed_speed_levels > 0 &&
-      (ladderInInitialPopulation(settings) || !evaluator.evaluate(population.front()).feasible())) {
+  if (settings.seed_speed_levels > 0 && !ladderImmigrates(evaluator, population.front(), settings)) {
     for (auto& z : speedLadder(evaluator, population.front(), settings)) {
       if (static_cast<int>(population.size()) >= settings.population) break;
       population.push_back(std::move(z));
@@ -173,8 +174,7 @@ std::vector<std::vector<double>> speedLadder(const TrajectoryEvaluator& evaluato
 
 void setSpeedLadderImmigration(Nsga2Settings& ns, const TrajectoryEvaluator& evaluator, std::vector<double> fallback,
                                const PlannerSettings& settings) {
-  if (settings.seed_speed_levels == 0 || ladderInInitialPopulation(settings) || !evaluator.evaluate(fallback).feasible())
-    return;
+  if (!ladderImmigrates(evaluator, fallback, settings)) return;
   ns.immigration_generation = std::min(settings.seed_speed_generation, settings.generations);
   ns.immigration = [&evaluator, fallback = std::move(fallback), settings](const std::vector<Individual>& population) {
     const auto polygonLength = [&](const std::vector<double>& z) {
