@@ -65,6 +65,58 @@ std::int64_t findLastSet(const std::vector<std::uint64_t>& bits, std::int64_t fi
   }
 }
 
+/// Squared distance from the point x to the closed box [lo, hi].
+inline double pointBoxDistance2(const Vec3& x, const Vec3& lo, const Vec3& hi) {
+  double s = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double d = std::max({lo[a] - x[a], 0.0, x[a] - hi[a]});
+    s += d * d;
+  }
+  return s;
+}
+
+/// Exact squared distance from the segment a + t d, t in [0, 1], to the closed box [lo, hi]. The squared
+/// distance is convex in t and, between the parameters where the segment crosses one of the box's six
+/// planes, a quadratic (each axis is either inside its slab, contributing 0, or on one side of it): its
+/// minimum is the smallest of the pieces' minima, each at the quadratic's stationary point clamped to its
+/// piece.
+double segmentBoxDistance2(const Vec3& a, const Vec3& d, const Vec3& lo, const Vec3& hi) {
+  double t[8];
+  int count = 0;
+  t[count++] = 0.0;
+  for (int ax = 0; ax < 3; ++ax) {
+    if (d[ax] == 0.0) continue;
+    for (double plane : {lo[ax], hi[ax]}) {
+      const double s = (plane - a[ax]) / d[ax];
+      if (s > 0.0 && s < 1.0) t[count++] = s;
+    }
+  }
+  t[count++] = 1.0;
+  std::sort(t, t + count);
+  double best = pointBoxDistance2(a, lo, hi);
+  for (int i = 0; i + 1 < count; ++i) {
+    const double s0 = t[i], s1 = t[i + 1];
+    const Vec3 mid = a + (0.5 * (s0 + s1)) * d;
+    // The piece's quadratic: sum over the axes outside their slab of (offset + t d)^2.
+    double num = 0.0, den = 0.0;
+    for (int ax = 0; ax < 3; ++ax) {
+      double offset;
+      if (mid[ax] < lo[ax]) {
+        offset = a[ax] - lo[ax];
+      } else if (mid[ax] > hi[ax]) {
+        offset = a[ax] - hi[ax];
+      } else {
+        continue;
+      }
+      num -= offset * d[ax];
+      den += d[ax] * d[ax];
+    }
+    const double s = den > 0.0 ? std::min(std::max(num / den, s0), s1) : s0;
+    best = std::min(best, pointBoxDistance2(a + s * d, lo, hi));
+  }
+  return std::min(best, pointBoxDistance2(a + d, lo, hi));
+}
+
 }  // namespace
 
 OccupancyGrid::OccupancyGrid(const VoxelMap& map, const Box3& region, UnknownSpace unknown)
@@ -192,6 +244,68 @@ double OccupancyGrid::distanceToOccupied(const Vec3& p, double cap) const {
     const double dz = axisDistance(k, p.z(), r);
     if (dz * dz >= best2) break;
     scanPlane(k, dz * dz);
+  }
+  return std::min(std::sqrt(best2), cap);
+}
+
+double OccupancyGrid::segmentDistanceToOccupied(const Vec3& a, const Vec3& b, double cap) const {
+  if (!(cap > 0.0)) return cap;
+  if (!a.allFinite() || !b.allFinite()) return 0.0;
+  const double r = voxel_size_;
+  const double inv_r = 1.0 / r;
+  const Vec3 d = b - a;
+  // Voxels whose cube may come closer than `cap` to the segment's bounding box, clipped to the grid.
+  int lo[3], hi[3];
+  for (int ax = 0; ax < 3; ++ax) {
+    const double gmin = min_index_[ax];
+    const double gmax = min_index_[ax] + dims_[ax] - 1;
+    const double l = std::max(std::ceil((std::min(a[ax], b[ax]) - cap) * inv_r) - 1.0, gmin);
+    const double h = std::min(std::floor((std::max(a[ax], b[ax]) + cap) * inv_r), gmax);
+    if (!(l <= h)) return cap;
+    lo[ax] = static_cast<int>(l);
+    hi[ax] = static_cast<int>(h);
+  }
+  // Each row (j, k) of voxels along x: the parameters where the segment is within the best distance of the
+  // row's y and z slabs form an interval; only the row's voxels within that distance of the segment's x over
+  // it can come closer, and those are found by bit scans.
+  double best2 = cap * cap;
+  const auto slabInterval = [&](int ax, int index, double reach, double& t0, double& t1) {
+    // t with index r - reach <= a + t d <= (index + 1) r + reach, intersected with [t0, t1].
+    const double low = index * r - reach, high = (index + 1) * r + reach;
+    if (d[ax] == 0.0) {
+      if (a[ax] < low || a[ax] > high) t1 = -1.0;
+      return;
+    }
+    double s0 = (low - a[ax]) / d[ax], s1 = (high - a[ax]) / d[ax];
+    if (s0 > s1) std::swap(s0, s1);
+    t0 = std::max(t0, s0);
+    t1 = std::min(t1, s1);
+  };
+  for (int k = lo[2]; k <= hi[2]; ++k) {
+    for (int j = lo[1]; j <= hi[1]; ++j) {
+      const double reach = std::sqrt(best2);
+      double t0 = 0.0, t1 = 1.0;
+      slabInterval(2, k, reach, t0, t1);
+      slabInterval(1, j, reach, t0, t1);
+      if (!(t0 <= t1)) continue;
+      const double x0 = std::min(a.x() + t0 * d.x(), a.x() + t1 * d.x());
+      const double x1 = std::max(a.x() + t0 * d.x(), a.x() + t1 * d.x());
+      const double first_x = std::max(std::ceil((x0 - reach) * inv_r) - 1.0, static_cast<double>(lo[0]));
+      const double last_x = std::min(std::floor((x1 + reach) * inv_r), static_cast<double>(hi[0]));
+      if (!(first_x <= last_x)) continue;
+      const int first = static_cast<int>(first_x), last = static_cast<int>(last_x);
+      const std::int64_t row =
+          ((static_cast<std::int64_t>(k - min_index_.z()) * dims_.y()) + (j - min_index_.y())) * dims_.x() -
+          min_index_.x();
+      for (std::int64_t bit = findFirstSet(bits_, row + first, row + last); bit >= 0;
+           bit = findFirstSet(bits_, bit + 1, row + last)) {
+        const int i = static_cast<int>(bit - row);
+        const Vec3 cube_lo(i * r, j * r, k * r);
+        const Vec3 cube_hi = cube_lo + Vec3::Constant(r);
+        best2 = std::min(best2, segmentBoxDistance2(a, d, cube_lo, cube_hi));
+        if (best2 == 0.0) return 0.0;
+      }
+    }
   }
   return std::min(std::sqrt(best2), cap);
 }

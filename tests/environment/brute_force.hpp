@@ -55,4 +55,31 @@ inline double bruteDistance(const Vec3& p, const std::vector<Index3>& voxels, do
   return best;
 }
 
+/// Distance from the segment [a, b] to the closed cube of voxel v, by ternary search on the parameter: the
+/// distance to a convex set is convex along a segment, so the search converges to the minimum.
+inline double segmentCubeDistance(const Vec3& a, const Vec3& b, const Index3& v, double r) {
+  double lo = 0.0, hi = 1.0;
+  const auto f = [&](double t) { return cubeDistance(a + t * (b - a), v, r); };
+  for (int it = 0; it < 100; ++it) {  // (2/3)^100 ~ 2e-18
+    const double m1 = lo + (hi - lo) / 3.0, m2 = hi - (hi - lo) / 3.0;
+    if (f(m1) <= f(m2)) {
+      hi = m2;
+    } else {
+      lo = m1;
+    }
+  }
+  return std::min({f(0.0), f(1.0), f(0.5 * (lo + hi))});
+}
+
+/// Distance from the segment [a, b] to the union of the occupied cubes inside [box_lo, box_hi].
+inline double bruteSegmentDistance(const Vec3& a, const Vec3& b, const std::vector<Index3>& voxels, double r,
+                                   const Index3& box_lo, const Index3& box_hi) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Index3& v : voxels) {
+    if ((v.array() < box_lo.array()).any() || (v.array() > box_hi.array()).any()) continue;
+    best = std::min(best, segmentCubeDistance(a, b, v, r));
+  }
+  return best;
+}
+
 }  // namespace arena::testing

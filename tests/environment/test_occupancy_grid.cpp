@@ -1,4 +1,5 @@
-// The exact collision oracle: OccupancyGrid::distanceToOccupied against brute force, and the grid's layout.
+// The exact collision oracle: OccupancyGrid::distanceToOccupied and segmentDistanceToOccupied against brute
+// force, and the grid's layout.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -69,6 +70,60 @@ TEST(OccupancyGrid, DistanceMatchesBruteForceOnRandomMaps) {
         const double expected = std::min(exact, cap);
         ASSERT_NEAR(grid.distanceToOccupied(p, cap), expected, 1e-12)
             << "trial " << trial << " p " << p.transpose() << " cap " << cap;
+      }
+    }
+  }
+}
+
+TEST(OccupancyGrid, HandWorkedSegmentDistancesToOneCube) {
+  // The cube [0, 0.5]^3.
+  const OccupancyGrid g(singleVoxel(0.5), Box3{Vec3(-3, -3, -3), Vec3(3, 3, 3)});
+  // Parallel to the face x = 0.5 at 1 m, past it: the face's distance, though both ends are farther.
+  EXPECT_DOUBLE_EQ(g.segmentDistanceToOccupied(Vec3(1.5, -1, 0.25), Vec3(1.5, 1, 0.25), 5.0), 1.0);
+  EXPECT_GT(g.distanceToOccupied(Vec3(1.5, -1, 0.25), 5.0), 1.4);
+  // Along z past the edge x = y = 0.5 at (1, 1): sqrt(0.5).
+  EXPECT_DOUBLE_EQ(g.segmentDistanceToOccupied(Vec3(1, 1, -2), Vec3(1, 1, 2), 5.0), std::sqrt(0.5));
+  // Obliquely past the corner (0.5, 0.5, 0.5): the line (1, 0, 0) + t (-1, 1, 0) + (0, 0, 1) at t = 0.5 is
+  // (0.5, 0.5, 1), 0.5 above the corner.
+  EXPECT_DOUBLE_EQ(g.segmentDistanceToOccupied(Vec3(1, 0, 1), Vec3(0, 1, 1), 5.0), 0.5);
+  // Through the cube, and from inside it: 0.
+  EXPECT_DOUBLE_EQ(g.segmentDistanceToOccupied(Vec3(-1, -1, -1), Vec3(1, 1, 1), 5.0), 0.0);
+  EXPECT_DOUBLE_EQ(g.segmentDistanceToOccupied(Vec3(0.25, 0.25, 0.25), Vec3(2, 2, 2), 5.0), 0.0);
+  // Nearest at an end: the corner's distance from (1, 2, 3).
+  EXPECT_DOUBLE_EQ(g.segmentDistanceToOccupied(Vec3(1, 2, 3), Vec3(2, 3, 4), 5.0), std::sqrt(0.25 + 2.25 + 6.25));
+  // A point segment is the point's distance; a cap caps.
+  EXPECT_DOUBLE_EQ(g.segmentDistanceToOccupied(Vec3(1.5, 1.5, 0.25), Vec3(1.5, 1.5, 0.25), 5.0), std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(g.segmentDistanceToOccupied(Vec3(1.5, -1, 0.25), Vec3(1.5, 1, 0.25), 0.75), 0.75);
+  EXPECT_DOUBLE_EQ(g.segmentDistanceToOccupied(Vec3(1.5, -1, 0.25), Vec3(1.5, 1, 0.25), 0.0), 0.0);
+  // Non-finite ends: contact, as for points.
+  EXPECT_DOUBLE_EQ(g.segmentDistanceToOccupied(Vec3(NAN, 0, 0), Vec3(1, 1, 1), 1.0), 0.0);
+  EXPECT_DOUBLE_EQ(g.segmentDistanceToOccupied(Vec3(0, 0, 0), Vec3(INFINITY, 1, 1), 1.0), 0.0);
+  // Far from the grid: nothing within the cap.
+  EXPECT_DOUBLE_EQ(g.segmentDistanceToOccupied(Vec3(1e300, 0, 0), Vec3(2e300, 0, 0), 1.0), 1.0);
+}
+
+TEST(OccupancyGrid, SegmentDistanceMatchesBruteForceOnRandomMaps) {
+  std::mt19937_64 rng(20261213);
+  for (int trial = 0; trial < 9; ++trial) {
+    const double r = trial % 3 == 0 ? 1.0 : (trial % 3 == 1 ? 0.5 : 0.3);
+    const VoxelMap map = testing::randomMap(2000 + trial, r, -6, 6, 25);
+    const Box3 region{Vec3::Constant(-4.0 * r), Vec3::Constant(4.0 * r + 0.1)};
+    const OccupancyGrid grid(map, region);
+    const Index3 lo = grid.minIndex();
+    const Index3 hi = lo + grid.dims() - Index3::Ones();
+    std::uniform_real_distribution<double> coord(-7.0 * r, 7.0 * r);
+    std::normal_distribution<double> offset(0.0, r);
+    for (int n = 0; n < 150; ++n) {
+      const Vec3 a(coord(rng), coord(rng), coord(rng));
+      // Long and short segments, and some along an axis (the slab tests' division by zero).
+      Vec3 b = n % 3 == 0 ? Vec3(coord(rng), coord(rng), coord(rng))
+                          : Vec3(a + Vec3(offset(rng), offset(rng), offset(rng)));
+      if (n % 5 == 0) b.tail<2>() = a.tail<2>();
+      const double exact = testing::bruteSegmentDistance(a, b, map.occupied, r, lo, hi);
+      for (double cap : {0.3, 1.0, 2.5, 100.0}) {
+        const double expected = std::min(exact, cap);
+        ASSERT_NEAR(grid.segmentDistanceToOccupied(a, b, cap), expected, 1e-9)
+            << "trial " << trial << " a " << a.transpose() << " b " << b.transpose() << " cap " << cap;
       }
     }
   }

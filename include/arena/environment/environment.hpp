@@ -37,6 +37,11 @@ class Environment {
   /// Exact distance from p to the nearest occupied cube, capped at `cap`.
   double exactClearance(const Vec3& p, double cap) const { return occupancy_.distanceToOccupied(p, cap); }
 
+  /// Exact distance from the segment [a, b] to the nearest occupied cube, capped at `cap`.
+  double exactSegmentClearance(const Vec3& a, const Vec3& b, double cap) const {
+    return occupancy_.segmentDistanceToOccupied(a, b, cap);
+  }
+
   /// Exact: p is inside the bounds and no occupied cube is closer than the robot radius.
   bool pointFree(const Vec3& p) const;
 

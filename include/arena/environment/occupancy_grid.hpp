@@ -33,6 +33,12 @@ class OccupancyGrid {
   /// no occupied voxel is closer than `cap`.
   double distanceToOccupied(const Vec3& p, double cap) const;
 
+  /// Exact Euclidean distance from the straight segment [a, b] to the nearest occupied voxel cube (0 where
+  /// the segment meets one), or `cap` when no occupied voxel is closer than `cap`. Unlike sphere tracing,
+  /// its cost does not grow as the segment grazes a voxel: it visits the occupied voxels within `cap` of
+  /// the segment once each.
+  double segmentDistanceToOccupied(const Vec3& a, const Vec3& b, double cap) const;
+
   /// True iff no occupied voxel cube comes strictly closer than `radius` to `p`.
   bool sphereFree(const Vec3& p, double radius) const { return distanceToOccupied(p, radius) >= radius; }
 
