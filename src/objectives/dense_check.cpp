@@ -116,10 +116,11 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
 
   bool free = true;
   for (int j = 0; j < samples && free; ++j) free = margin[j] >= 0.0;
-  const auto point = [&](double u) { return detail::evaluatePosition(curve, u); };
+  // With the deviation bound: the dense check is the planner's proof of the front (arc_certification.hpp).
+  const detail::CurveArcs arcs(env, curve, /*bounded=*/true);
   const auto margin_at = [&](const Vec3& x, double need) { return detail::clearanceMargin(env, x, need); };
   for (int j = 0; j + 1 < samples && free; ++j)
-    free = detail::certifyArc(point, margin_at, table.parameter(j), pos[j], margin[j], table.parameter(j + 1),
+    free = detail::certifyArc(arcs, margin_at, table.parameter(j), pos[j], margin[j], table.parameter(j + 1),
                               pos[j + 1], margin[j + 1]) == 0.0;
   m.collision_free = free;
   return m;

@@ -298,12 +298,13 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
   }
   out.safety = sdf_weight_ * (sdf_sum / N + sdf_max) + zone_weight_ * (zone_sum / N + zone_max);
 
-  // Arcs between samples: certified by the clearance balls, bisected with exact checks where needed.
+  // Arcs between samples: certified by the clearance balls (or, where they graze a voxel, by the capsule
+  // around their chord), bisected with exact checks where needed.
   if (deep == 0.0 && shallow == 0.0) {
-    const auto point = [&](double u) { return detail::evaluatePosition(curve, u); };
+    const detail::CurveArcs arcs(env, curve, /*bounded=*/false);
     const auto margin = [&](const Vec3& x, double need) { return detail::clearanceMargin(env, x, need); };
     for (int i = 0; i + 1 < N; ++i) {
-      deep += detail::certifyArc(point, margin, table_->parameter(table_->sampleRow(i)), s.positions[i],
+      deep += detail::certifyArc(arcs, margin, table_->parameter(table_->sampleRow(i)), s.positions[i],
                                  s.margins[i], table_->parameter(table_->sampleRow(i + 1)), s.positions[i + 1],
                                  s.margins[i + 1]);
     }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "arena/core/geometry.hpp"
@@ -166,7 +167,100 @@ class SpanPolynomials {
     }
   }
 
+  /// An upper bound of the distance from every point of the curve's (x, y, z) on [ua, ub] to the segment
+  /// [pa, pb] (the caller passes the arc's ends): the largest distance from the segment of the control points
+  /// of the arc's rational Bézier pieces, one per knot span it meets. With positive weights an arc lies in
+  /// its control points' convex hull, and the segment's ρ-neighbourhood is convex. +infinity where a piece's
+  /// weight is not positive. The bound shrinks as (ub - ua)² under bisection, as the arc's deviation does.
+  double chordDeviationBound(double ua, double ub, const Vec3& pa, const Vec3& pb) {
+    switch (table_.degree()) {
+      case 1: return chordDeviationBoundOfDegree<1>(ua, ub, pa, pb);
+      case 2: return chordDeviationBoundOfDegree<2>(ua, ub, pa, pb);
+      case 3: return chordDeviationBoundOfDegree<3>(ua, ub, pa, pb);
+      case 4: return chordDeviationBoundOfDegree<4>(ua, ub, pa, pb);
+      case 5: return chordDeviationBoundOfDegree<5>(ua, ub, pa, pb);
+      case 6: return chordDeviationBoundOfDegree<6>(ua, ub, pa, pb);
+      default: return chordDeviationBoundOfDegree<7>(ua, ub, pa, pb);
+    }
+  }
+
  private:
+  template <int P>
+  double chordDeviationBoundOfDegree(double ua, double ub, const Vec3& pa, const Vec3& pb) {
+    const double* U = table_.knots().data();
+    const int last = table_.controlPointCount() - 1;
+    const Vec3 chord = pb - pa;
+    const double chord2 = chord.squaredNorm();
+    const double inv_chord2 = chord2 > 0.0 ? 1.0 / chord2 : 0.0;
+    double worst2 = 0.0;
+    for (int span = findSpan(last, P, ua, U); span <= last && U[span] < ub; ++span) {
+      if (U[span + 1] <= U[span]) continue;  // an empty span (repeated knot)
+      const double* c = coefficients<P>(span);
+      const double length = U[span + 1] - U[span];
+      const double t0 = (std::max(ua, U[span]) - U[span]) / length, t1 = (std::min(ub, U[span + 1]) - U[span]) / length;
+      const double h = t1 - t0;
+      // (w x, w y, w z, w) of the piece in the power form of s in [0, 1], t = t0 + h s: the Taylor shift to t0
+      // by repeated synthetic division, then the scaling by h^k.
+      double d[P + 1][4];
+#pragma GCC unroll 8
+      for (int e = 0; e <= P; ++e) {
+        d[e][0] = c[e * 5];
+        d[e][1] = c[e * 5 + 1];
+        d[e][2] = c[e * 5 + 2];
+        d[e][3] = c[e * 5 + 4];
+      }
+      if (t0 != 0.0) {
+#pragma GCC unroll 8
+        for (int k = 0; k < P; ++k)
+#pragma GCC unroll 8
+          for (int e = P - 1; e >= k; --e)
+#pragma GCC unroll 4
+            for (int m = 0; m < 4; ++m) d[e][m] += t0 * d[e + 1][m];
+      }
+      double hk = h;
+#pragma GCC unroll 8
+      for (int k = 1; k <= P; ++k, hk *= h)
+#pragma GCC unroll 4
+        for (int m = 0; m < 4; ++m) d[k][m] *= hk;
+      // The interior Bézier control points (power to Bernstein): b_i = sum_{k <= i} C(i, k) / C(P, k) d_k. The
+      // end points are the arc's ends.
+#pragma GCC unroll 8
+      for (int i = 1; i < P; ++i) {
+        double b[4] = {0.0, 0.0, 0.0, 0.0};
+#pragma GCC unroll 8
+        for (int k = 0; k <= i; ++k) {
+          const double f = binomialRatio(P, i, k);
+#pragma GCC unroll 4
+          for (int m = 0; m < 4; ++m) b[m] += f * d[k][m];
+        }
+        if (!(b[3] > 0.0)) return std::numeric_limits<double>::infinity();
+        const Vec3 x = Vec3(b[0], b[1], b[2]) / b[3] - pa;
+        const double t = std::min(std::max(x.dot(chord) * inv_chord2, 0.0), 1.0);
+        worst2 = std::max(worst2, (x - t * chord).squaredNorm());
+      }
+      // A piece that starts or ends inside the arc (at a knot) has that end on the curve, not on the chord.
+      if (U[span] > ua || U[span + 1] < ub) {
+        for (int end = 0; end < 2; ++end) {
+          double b[4] = {0.0, 0.0, 0.0, 0.0};
+          for (int k = 0; k <= P; ++k)
+            for (int m = 0; m < 4; ++m) b[m] += (end == 0 ? (k == 0 ? 1.0 : 0.0) : 1.0) * d[k][m];
+          if (!(b[3] > 0.0)) return std::numeric_limits<double>::infinity();
+          const Vec3 x = Vec3(b[0], b[1], b[2]) / b[3] - pa;
+          const double t = std::min(std::max(x.dot(chord) * inv_chord2, 0.0), 1.0);
+          worst2 = std::max(worst2, (x - t * chord).squaredNorm());
+        }
+      }
+    }
+    return std::sqrt(worst2);
+  }
+
+  // C(i, k) / C(p, k), folded at compile time in the unrolled loops above.
+  static constexpr double binomialRatio(int p, int i, int k) {
+    double ratio = 1.0;  // prod_{j < k} (i - j) / (p - j)
+    for (int j = 0; j < k; ++j) ratio = ratio * (i - j) / (p - j);
+    return ratio;
+  }
+
   template <int P, int ORDERS>
   void evaluateDegree(double u, double A[4][5]) {
     const double* U = table_.knots().data();
