@@ -13,6 +13,9 @@ namespace {
 
 /// Clearances within this of the robot radius count as collisions; sphere tracing never steps less than this.
 constexpr double kContactTolerance = 1e-4;
+/// Sphere-tracing steps below this fraction of the lookahead are replaced by an exact check of the next
+/// lookahead (Environment::segmentFree).
+constexpr double kGrazingFraction = 0.25;
 
 void validateSettings(const EnvironmentSettings& s) {
   require(std::isfinite(s.robot_radius) && s.robot_radius > 0.0, "robot_radius", s.robot_radius, "must be positive");
@@ -67,7 +70,11 @@ bool Environment::segmentFree(const Vec3& a, const Vec3& b) const {
   // Sphere tracing: at p with clearance c > radius, every point within c - radius of p keeps a clearance of at
   // least radius (the distance is 1-Lipschitz), so the trace may jump that far; no part of [a, b] is skipped.
   // The field's lower bound (rigorous) gives long jumps for free; the exact clearance decides near obstacles.
+  // Where the segment grazes an obstacle the jumps shrink to the gap (a rope pulled tight around a corner
+  // grazes it: one env7 seeding spent 1.6 s there); then the next `lookahead` of the segment is checked at once
+  // by its exact distance to the voxels.
   const double lookahead = std::max(radius, occupancy_.voxelSize());
+  const double need = radius + kContactTolerance;
   double s = 0.0;  // arc length from a
   while (true) {
     const Vec3 p = length > 0.0 ? Vec3(a + delta * (s / length)) : a;
@@ -76,8 +83,13 @@ bool Environment::segmentFree(const Vec3& a, const Vec3& b) const {
     if (step < kContactTolerance) {
       const double cap = radius + std::min(lookahead, remaining) + 2.0 * kContactTolerance;
       const double clearance = occupancy_.distanceToOccupied(p, cap);
-      if (clearance < radius + kContactTolerance) return false;
+      if (clearance < need) return false;
       step = clearance - radius;
+      if (step < kGrazingFraction * lookahead && step < remaining) {
+        step = std::min(lookahead, remaining);
+        const Vec3 q = a + delta * ((s + step) / length);
+        if (occupancy_.segmentDistanceToOccupied(p, q, need) < need) return false;
+      }
     }
     if (step >= remaining) return true;
     s += step;

@@ -126,6 +126,12 @@ TEST(Environment, SegmentFreeAgreesWithADenseCheck) {
   EXPECT_FALSE(walled.segmentFree(Vec3(2, 0, 0), Vec3(-2, 0, 0)));  // through it
   EXPECT_FALSE(walled.segmentFree(Vec3(2, 0, 0), Vec3(5, 0, 0)));   // leaves the bounds
   EXPECT_TRUE(walled.segmentFree(Vec3(2, 1, 1), Vec3(2, 1, 1)));    // a point
+  // Grazing for long: 2e-4 above the tolerance for 8.5 m (sphere tracing alone would take 40,000 steps; the
+  // exact checks of the next lookahead take a few), and a shallow approach that dips 1 mm into the radius only
+  // at its far end, past several of those checks.
+  EXPECT_TRUE(walled.segmentFree(Vec3(1.1 + 3e-4, -3, -3), Vec3(1.1 + 3e-4, 3, 3)));
+  EXPECT_FALSE(walled.segmentFree(Vec3(1.1 + 1e-3, -3, -3), Vec3(1.1 - 1e-3, 3, 3)));
+  EXPECT_TRUE(walled.segmentFree(Vec3(1.1 + 1e-3, -3, -3), Vec3(1.1 + 2e-4, 3, 3)));
 }
 
 TEST(Environment, FieldLowerBoundNeverExceedsTheExactClearance) {
