@@ -361,14 +361,23 @@ std::string buildReportHtml(const std::string& result_path, const ReportOptions&
   for (const Index3& v : shown)
     for (int a = 0; a < 3; ++a) indices.push_back(v[a] - origin[a]);
 
-  // Clearance of every trajectory at the profile samples: exact distance to the nearest occupied voxel.
+  // Clearance of every trajectory at the profile samples: exact distance to the nearest occupied voxel. The
+  // distance is 1-Lipschitz, so a sample's clearance is at most the previous one's plus the step between them:
+  // that caps the query (its cost grows as the cap squared) without changing its value.
   const OccupancyGrid grid(map, region);
   const double min_speed = doc["parameters"]["limits"]["min_speed"].get<double>();
   json clearance = json::array();
   for (const Trajectory& t : result.trajectories) {
     json values = json::array();
-    for (const TrajectorySample& s : t.sample(options.profile_samples, min_speed).samples)
-      values.push_back(rounded(grid.distanceToOccupied(s.position, cap), 1e-4));
+    double previous = cap;
+    Vec3 previous_position = Vec3::Zero();
+    for (const TrajectorySample& s : t.sample(options.profile_samples, min_speed).samples) {
+      const double bound = previous < cap ? previous + (s.position - previous_position).norm() + 1e-9 : cap;
+      const double d = grid.distanceToOccupied(s.position, std::min(cap, bound));
+      values.push_back(rounded(d, 1e-4));
+      previous = d;
+      previous_position = s.position;
+    }
     clearance.push_back(std::move(values));
   }
 

@@ -131,7 +131,7 @@ TEST_F(Report, EmbedsTheResultVoxelsAndClearances) {
     double lowest = cap;
     for (std::size_t j = 0; j < values.size(); ++j) {
       lowest = std::min(lowest, values[j]);
-      if (j % 40 != 0) continue;
+      if (j % 4 != 0) continue;  // every 4th: the caps chain from sample to sample
       double exact = cap;
       for (const Index3& o : map.occupied) {
         const Vec3 lo = o.cast<double>() * map.resolution, hi = lo.array() + map.resolution;
