@@ -53,19 +53,30 @@ TEST(OccupancyGrid, HandWorkedDistancesToOneCube) {
   EXPECT_DOUBLE_EQ(g.distanceToOccupied(Vec3(NAN, 0, 0), 1.0), 0.0);  // no clearance for a non-finite point
 }
 
+// Trial t's random map (voxels of 1, 0.5 or 0.3 m), its grid over part of it, and the grid's index box.
+struct RandomGrid {
+  double r;
+  VoxelMap map;
+  OccupancyGrid grid;
+  Index3 lo, hi;
+  RandomGrid(std::uint64_t seed, int trial)
+      : r(trial % 3 == 0 ? 1.0 : (trial % 3 == 1 ? 0.5 : 0.3)),
+        map(testing::randomMap(seed, r, -6, 6, 25)),
+        grid(map, Box3{Vec3::Constant(-4.0 * r), Vec3::Constant(4.0 * r + 0.1)}),
+        lo(grid.minIndex()),
+        hi(lo + grid.dims() - Index3::Ones()) {}
+};
+
 TEST(OccupancyGrid, DistanceMatchesBruteForceOnRandomMaps) {
   std::mt19937_64 rng(20240611);
   for (int trial = 0; trial < 12; ++trial) {
-    const double r = trial % 3 == 0 ? 1.0 : (trial % 3 == 1 ? 0.5 : 0.3);
-    const VoxelMap map = testing::randomMap(1000 + trial, r, -6, 6, 25);
-    const Box3 region{Vec3::Constant(-4.0 * r), Vec3::Constant(4.0 * r + 0.1)};
-    const OccupancyGrid grid(map, region);
-    const Index3 lo = grid.minIndex();
-    const Index3 hi = lo + grid.dims() - Index3::Ones();
+    const RandomGrid random(1000 + trial, trial);
+    const double r = random.r;
+    const OccupancyGrid& grid = random.grid;
     std::uniform_real_distribution<double> coord(-7.0 * r, 7.0 * r);
     for (int n = 0; n < 400; ++n) {
       const Vec3 p(coord(rng), coord(rng), coord(rng));
-      const double exact = testing::bruteDistance(p, map.occupied, r, lo, hi);
+      const double exact = testing::bruteDistance(p, random.map.occupied, r, random.lo, random.hi);
       for (double cap : {0.3, 1.0, 2.5, 100.0}) {
         const double expected = std::min(exact, cap);
         ASSERT_NEAR(grid.distanceToOccupied(p, cap), expected, 1e-12)
@@ -105,12 +116,9 @@ TEST(OccupancyGrid, HandWorkedSegmentDistancesToOneCube) {
 TEST(OccupancyGrid, SegmentDistanceMatchesBruteForceOnRandomMaps) {
   std::mt19937_64 rng(20261213);
   for (int trial = 0; trial < 9; ++trial) {
-    const double r = trial % 3 == 0 ? 1.0 : (trial % 3 == 1 ? 0.5 : 0.3);
-    const VoxelMap map = testing::randomMap(2000 + trial, r, -6, 6, 25);
-    const Box3 region{Vec3::Constant(-4.0 * r), Vec3::Constant(4.0 * r + 0.1)};
-    const OccupancyGrid grid(map, region);
-    const Index3 lo = grid.minIndex();
-    const Index3 hi = lo + grid.dims() - Index3::Ones();
+    const RandomGrid random(2000 + trial, trial);
+    const double r = random.r;
+    const OccupancyGrid& grid = random.grid;
     std::uniform_real_distribution<double> coord(-7.0 * r, 7.0 * r);
     std::normal_distribution<double> offset(0.0, r);
     for (int n = 0; n < 150; ++n) {
@@ -119,7 +127,7 @@ TEST(OccupancyGrid, SegmentDistanceMatchesBruteForceOnRandomMaps) {
       Vec3 b = n % 3 == 0 ? Vec3(coord(rng), coord(rng), coord(rng))
                           : Vec3(a + Vec3(offset(rng), offset(rng), offset(rng)));
       if (n % 5 == 0) b.tail<2>() = a.tail<2>();
-      const double exact = testing::bruteSegmentDistance(a, b, map.occupied, r, lo, hi);
+      const double exact = testing::bruteSegmentDistance(a, b, random.map.occupied, r, random.lo, random.hi);
       for (double cap : {0.3, 1.0, 2.5, 100.0}) {
         const double expected = std::min(exact, cap);
         ASSERT_NEAR(grid.segmentDistanceToOccupied(a, b, cap), expected, 1e-9)
