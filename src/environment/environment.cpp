@@ -71,7 +71,7 @@ bool Environment::segmentFree(const Vec3& a, const Vec3& b) const {
   // least radius (the distance is 1-Lipschitz), so the trace may jump that far; no part of [a, b] is skipped.
   // The field's lower bound (rigorous) gives long jumps for free; the exact clearance decides near obstacles.
   // Where the segment grazes an obstacle the jumps shrink to the gap (a rope pulled tight around a corner
-  // grazes it: one env7 seeding spent 1.6 s there); then the next `lookahead` of the segment is checked at once
+  // grazes it: one env7 seeding spent 1.6-2.0 s there); then the next `lookahead` of the segment is checked at once
   // by its exact distance to the voxels.
   const double lookahead = std::max(radius, occupancy_.voxelSize());
   const double need = radius + kContactTolerance;
