@@ -164,6 +164,16 @@ OccupancyGrid::OccupancyGrid(const VoxelMap& map, const Box3& region, UnknownSpa
     if (b >= 0) bits_[b >> 6] |= std::uint64_t{1} << (b & 63);
   }
   for (std::uint64_t w : bits_) occupied_count_ += static_cast<std::size_t>(__builtin_popcountll(w));
+  row_occupied_.assign((static_cast<std::size_t>(dims_.y()) * dims_.z() + 63) / 64, 0);
+  plane_occupied_.assign(dims_.z(), 0);
+  for (int k = 0; k < dims_.z(); ++k)
+    for (int j = 0; j < dims_.y(); ++j) {
+      const std::size_t row = static_cast<std::size_t>(k) * dims_.y() + j;
+      const std::int64_t first = static_cast<std::int64_t>(row) * dims_.x();
+      if (findFirstSet(bits_, first, first + dims_.x() - 1) < 0) continue;
+      row_occupied_[row >> 6] |= std::uint64_t{1} << (row & 63);
+      plane_occupied_[k] = 1;
+    }
 }
 
 bool OccupancyGrid::occupied(const Index3& voxel) const {
@@ -201,6 +211,7 @@ double OccupancyGrid::distanceToOccupied(const Vec3& p, double cap) const {
   double best2 = cap * cap;
   const double x = p.x();
   const auto scanRow = [&](int j, int k, double dyz2) {
+    if (!rowOccupied(j, k)) return;
     const std::int64_t row =
         ((static_cast<std::int64_t>(k - min_index_.z()) * dims_.y()) + (j - min_index_.y())) * dims_.x() -
         min_index_.x();
@@ -222,6 +233,7 @@ double OccupancyGrid::distanceToOccupied(const Vec3& p, double cap) const {
     if (dx >= 0.0) best2 = std::min(best2, dyz2 + dx * dx);
   };
   const auto scanPlane = [&](int k, double dz2) {
+    if (!plane_occupied_[k - min_index_.z()]) return;
     for (int j = c[1]; j <= hi[1]; ++j) {
       const double dy = axisDistance(j, p.y(), r);
       const double dyz2 = dz2 + dy * dy;
@@ -282,7 +294,9 @@ double OccupancyGrid::segmentDistanceToOccupied(const Vec3& a, const Vec3& b, do
     t1 = std::min(t1, s1);
   };
   for (int k = lo[2]; k <= hi[2]; ++k) {
+    if (!plane_occupied_[k - min_index_.z()]) continue;
     for (int j = lo[1]; j <= hi[1]; ++j) {
+      if (!rowOccupied(j, k)) continue;
       const double reach = std::sqrt(best2);
       double t0 = 0.0, t1 = 1.0;
       slabInterval(2, k, reach, t0, t1);

@@ -47,6 +47,14 @@ class OccupancyGrid {
   Index3 min_index_;
   Index3 dims_;
   std::vector<std::uint64_t> bits_;
+  // Per row (j, k) along x and per plane k: whether it holds an occupied voxel, so that the distance queries
+  // skip empty rows and planes (most of them, away from the obstacles) at one test each.
+  std::vector<std::uint64_t> row_occupied_;  // bit (k - min z) dims.y + (j - min y)
+  std::vector<unsigned char> plane_occupied_;
+  bool rowOccupied(int j, int k) const {
+    const std::size_t b = static_cast<std::size_t>(k - min_index_.z()) * dims_.y() + (j - min_index_.y());
+    return (row_occupied_[b >> 6] >> (b & 63)) & 1U;
+  }
   std::size_t occupied_count_ = 0;
 };
 
