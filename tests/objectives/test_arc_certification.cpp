@@ -4,7 +4,9 @@
 // against brute force).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -103,20 +105,26 @@ TEST(ArcCertification, ARealFrontMemberThirteenMillimetresFromAVoxelPassesTheDen
   }
 }
 
-// A curve's span polynomials, with their storage.
+// A curve's span polynomials, with their storage, and the same curve as a NurbsCurve (A4.1, independent of
+// the span polynomials) for the dense samples, where its weights are positive (NurbsCurve requires it).
 struct Curve {
   std::shared_ptr<const BasisTable> table;
   std::vector<double> H, coefficients;
   std::vector<unsigned char> ready;
   std::unique_ptr<detail::SpanPolynomials> polynomials;
+  std::optional<Trajectory> reference;
   Curve(int degree, const std::vector<ControlPoint>& points)
-      : table(BasisTable::uniform(static_cast<int>(points.size()), degree, 2)), H(5 * points.size()) {
+      : table(BasisTable::uniform(static_cast<int>(points.size()), degree, 2)),
+        H(5 * points.size()) {
+    if (std::all_of(points.begin(), points.end(), [](const ControlPoint& c) { return c.weight > 0.0; }))
+      reference = Trajectory::fromControlPoints(degree, points);
     for (std::size_t i = 0; i < points.size(); ++i) detail::toHomogeneous(points[i], &H[5 * i]);
     coefficients.resize(detail::SpanPolynomials::coefficientCount(*table));
     ready.resize(detail::SpanPolynomials::spanCount(*table));
     polynomials = std::make_unique<detail::SpanPolynomials>(*table, H.data(), coefficients.data(), ready.data());
   }
   Vec3 at(double u) const { return detail::evaluatePosition(*polynomials, u); }
+  Vec3 exact(double u) const { return reference.value().curve().point(u).head<3>(); }
   double deviationBound(double ua, double ub) const {
     return polynomials->chordDeviationBound(ua, ub, at(ua), at(ub));
   }
@@ -150,7 +158,7 @@ TEST(ChordDeviationBound, HoldsEveryDenseSampleOfRandomRationalArcsAndShrinksAsT
     double deviation = 0.0;
     for (int k = 0; k <= 2000; ++k) {
       const double u = ua + (ub - ua) * k / 2000.0;
-      deviation = std::max(deviation, distanceToSegment(curve.at(u), pa, pb));
+      deviation = std::max(deviation, distanceToSegment(curve.exact(u), pa, pb));
     }
     EXPECT_LE(deviation, bound + 1e-9) << "trial " << trial << " degree " << degree << " [" << ua << ", " << ub << "]";
     // Not vacuous: within a span the hull of a short arc hugs it (the bound of halves a quarter of the whole).
@@ -255,7 +263,7 @@ TEST(ArcCertification, NeverCertifiesAnArcThatDenseSamplesFindInCollision) {
       if (ca < 0.0 || cb < 0.0) continue;
       const double violation = detail::certifyArc(arcs, margin, 0.0, a, ca, 1.0, b, cb);
       double closest = std::numeric_limits<double>::infinity();
-      for (int k = 0; k <= 4000; ++k) closest = std::min(closest, env.exactClearance(curve.at(k / 4000.0), 10.0));
+      for (int k = 0; k <= 4000; ++k) closest = std::min(closest, env.exactClearance(curve.exact(k / 4000.0), 10.0));
       if (violation == 0.0) {
         ++certified;
         EXPECT_GE(closest, settings.robot_radius - 1e-12) << "trial " << trial << " curve " << n;
