@@ -200,7 +200,7 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
     std::cerr << "arena: " << toString(kind) << " study of " << scenario.name << ": " << todo.size() << " runs to do ("
               << tasks.size() - todo.size() << " already in " << runs_path.string() << "), " << threads
               << " threads; loading the map and building the distance field\n";
-  const LoadedEnvironment loaded = buildEnvironment(scenario);
+  const LoadedEnvironment loaded = buildEnvironment(scenario, threads);
   const PlanningProblem problem = planningProblem(scenario, loaded.environment);
 
   std::ofstream lines(runs_path, std::ios::app);

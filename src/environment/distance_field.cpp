@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <sstream>
 
 #include "arena/core/error.hpp"
+#include "arena/core/parallel.hpp"
 
 #ifdef __linux__
 #include <sys/mman.h>
@@ -104,20 +108,41 @@ void transformLine(const double* f, int n, double cap, double* out, Scratch& s) 
 }
 
 /// The squared EDT of `data` (values 0 at sites, `cap` elsewhere, in node steps squared), in place, one pass per
-/// axis. Lines without any site or without any non-zero value are left as they are (the transform is the identity
-/// on them).
-void squaredTransform(std::vector<float>& data, const Index3& dims, double cap) {
+/// axis, each pass's independent lines spread over `threads` threads (by plane). Lines without any site or
+/// without any non-zero value are left as they are (the transform is the identity on them).
+void squaredTransform(std::vector<float>& data, const Index3& dims, double cap, int threads) {
   const int nx = dims.x();
   const int ny = dims.y();
   const int nz = dims.z();
   const int longest = std::max({nx, ny, nz});
-  Scratch s(longest);
   constexpr int kBlock = 16;  // consecutive x columns transformed together for cache-friendly strided passes
-  std::vector<double> in(static_cast<std::size_t>(kBlock) * longest);
-  std::vector<double> out(static_cast<std::size_t>(kBlock) * longest);
+  // One set of buffers per thread at most: a plane's lines use one set.
+  struct Buffers {
+    Scratch s;
+    std::vector<double> in, out;
+    explicit Buffers(int n) : s(n), in(static_cast<std::size_t>(kBlock) * n), out(static_cast<std::size_t>(kBlock) * n) {}
+  };
+  std::mutex pool_lock;
+  std::vector<std::unique_ptr<Buffers>> pool;
+  const auto forEachPlane = [&](int count, const std::function<void(int, Buffers&)>& body) {
+    parallelFor(static_cast<std::size_t>(count), threads, [&](std::size_t i) {
+      std::unique_ptr<Buffers> b;
+      {
+        std::lock_guard<std::mutex> guard(pool_lock);
+        if (!pool.empty()) {
+          b = std::move(pool.back());
+          pool.pop_back();
+        }
+      }
+      if (!b) b = std::make_unique<Buffers>(longest);
+      body(static_cast<int>(i), *b);
+      std::lock_guard<std::mutex> guard(pool_lock);
+      pool.push_back(std::move(b));
+    });
+  };
 
-  // Pass along x: contiguous rows.
-  for (int zz = 0; zz < nz; ++zz) {
+  // Pass along x: contiguous rows, plane by plane.
+  forEachPlane(nz, [&](int zz, Buffers& b) {
     for (int yy = 0; yy < ny; ++yy) {
       float* row = data.data() + (static_cast<std::size_t>(zz) * ny + yy) * nx;
       bool has_site = false;
@@ -127,15 +152,17 @@ void squaredTransform(std::vector<float>& data, const Index3& dims, double cap) 
         has_other |= row[x] > 0.0f;
       }
       if (!has_site || !has_other) continue;
-      for (int x = 0; x < nx; ++x) in[x] = row[x];
-      transformLine(in.data(), nx, cap, out.data(), s);
-      for (int x = 0; x < nx; ++x) row[x] = static_cast<float>(out[x]);
+      for (int x = 0; x < nx; ++x) b.in[x] = row[x];
+      transformLine(b.in.data(), nx, cap, b.out.data(), b.s);
+      for (int x = 0; x < nx; ++x) row[x] = static_cast<float>(b.out[x]);
     }
-  }
+  });
 
   // Passes along y and z: lines of `n` samples `stride` apart, gathered kBlock columns at a time.
   const auto stridedPass = [&](int n, std::size_t stride, int outer, std::size_t outer_stride) {
-    for (int o = 0; o < outer; ++o) {
+    forEachPlane(outer, [&](int o, Buffers& buffers) {
+      double* in = buffers.in.data();
+      double* out = buffers.out.data();
       for (int x0 = 0; x0 < nx; x0 += kBlock) {
         const int width = std::min(kBlock, nx - x0);
         float* base = data.data() + o * outer_stride + x0;
@@ -145,16 +172,16 @@ void squaredTransform(std::vector<float>& data, const Index3& dims, double cap) 
           for (int b = 0; b < width; ++b) in[static_cast<std::size_t>(b) * n + t] = src[b];
         }
         for (int b = 0; b < width; ++b) {
-          const double* line = in.data() + static_cast<std::size_t>(b) * n;
+          const double* line = in + static_cast<std::size_t>(b) * n;
           bool has_site = false;
           bool has_other = false;
           for (int t = 0; t < n; ++t) {
             has_site |= line[t] < cap;
             has_other |= line[t] > 0.0;
           }
-          double* result = out.data() + static_cast<std::size_t>(b) * n;
+          double* result = out + static_cast<std::size_t>(b) * n;
           if (has_site && has_other) {
-            transformLine(line, n, cap, result, s);
+            transformLine(line, n, cap, result, buffers.s);
             any = true;
           } else {
             std::copy(line, line + n, result);
@@ -166,7 +193,7 @@ void squaredTransform(std::vector<float>& data, const Index3& dims, double cap) 
           for (int b = 0; b < width; ++b) dst[b] = static_cast<float>(out[static_cast<std::size_t>(b) * n + t]);
         }
       }
-    }
+    });
   };
   const std::size_t plane = static_cast<std::size_t>(nx) * ny;
   stridedPass(ny, nx, nz, plane);  // along y, for each z plane
@@ -176,7 +203,7 @@ void squaredTransform(std::vector<float>& data, const Index3& dims, double cap) 
 }  // namespace
 
 DistanceField::DistanceField(const OccupancyGrid& occupancy, const Box3& region, double resolution,
-                             double max_distance)
+                             double max_distance, int threads)
     : max_distance_(max_distance) {
   const double voxel = occupancy.voxelSize();
   require(std::isfinite(max_distance) && max_distance > 0.0, "max_distance", max_distance,
@@ -189,6 +216,7 @@ DistanceField::DistanceField(const OccupancyGrid& occupancy, const Box3& region,
   const int k = static_cast<int>(k_real);
   h_ = voxel / k;  // exactly a divisor of the voxel, so that voxel corners are nodes
   inv_h_ = 1.0 / h_;
+  require(threads >= 1, "threads", threads, "must be at least 1");
   require(max_distance * inv_h_ <= kMaxStepsToMaxDistance, "max_distance", max_distance,
           "must be at most 4000 field nodes (resolution " + describe(h_) + " m)");
   if (!region.min.allFinite() || !region.max.allFinite() || !region.valid()) {
@@ -282,14 +310,14 @@ DistanceField::DistanceField(const OccupancyGrid& occupancy, const Box3& region,
   if (!interior.empty()) {
     std::fill(values_.begin(), values_.end(), 0.0f);
     for (std::uint32_t i : interior) values_[i] = capf;
-    squaredTransform(values_, dims_, cap);
+    squaredTransform(values_, dims_, cap, threads);
     depth.reserve(interior.size());
     for (std::uint32_t i : interior) depth.push_back(values_[i]);
     markOccupied();
   }
 
   // Outside: the transform from every occupied node, then metres, clamped at max_distance, rounded down.
-  squaredTransform(values_, dims_, cap);
+  squaredTransform(values_, dims_, cap, threads);
   // Squared distances are integers in [0, cap]: one table turns them into metres.
   const float top = floatBelow(max_distance);
   std::vector<float> metres(static_cast<std::size_t>(cap) + 1);

@@ -23,6 +23,7 @@ void validateSettings(const EnvironmentSettings& s) {
           "must be positive");
   require(std::isfinite(s.field_max_distance) && s.field_max_distance > 0.0, "field_max_distance",
           s.field_max_distance, "must be positive");
+  require(s.threads >= 1, "threads", s.threads, "must be at least 1");
   if (!s.bounds.min.allFinite() || !s.bounds.max.allFinite() || !s.bounds.valid()) {
     throw InvalidInput("bounds = " + toString(s.bounds) + ": must be finite with min < max on every axis");
   }
@@ -54,7 +55,8 @@ const EnvironmentSettings& checked(const VoxelMap& map, const EnvironmentSetting
 Environment::Environment(const VoxelMap& map, const EnvironmentSettings& settings, std::vector<OrientedBox> zones)
     : settings_(checked(map, settings, zones)),
       occupancy_(map, gridRegion(settings_), settings_.unknown_space),
-      field_(occupancy_, gridRegion(settings_), settings_.field_resolution, settings_.field_max_distance),
+      field_(occupancy_, gridRegion(settings_), settings_.field_resolution, settings_.field_max_distance,
+             settings_.threads),
       zones_(std::move(zones)) {}
 
 bool Environment::pointFree(const Vec3& p) const {

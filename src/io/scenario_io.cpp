@@ -368,7 +368,7 @@ Scenario loadScenario(const std::string& path) {
   return parseScenario(buffer.str(), path);
 }
 
-LoadedEnvironment buildEnvironment(const Scenario& s) {
+LoadedEnvironment buildEnvironment(const Scenario& s, int threads) {
   using Clock = std::chrono::steady_clock;
   LoadedEnvironment out;
   const auto t0 = Clock::now();
@@ -384,6 +384,7 @@ LoadedEnvironment buildEnvironment(const Scenario& s) {
   es.field_resolution = s.field_resolution;
   es.field_max_distance = s.field_max_distance;
   es.unknown_space = s.unknown_space;
+  es.threads = std::max(1, threads > 0 ? threads : s.planner.threads);
   try {
     out.environment = std::make_shared<const Environment>(out.map, es, s.zones);
   } catch (const InvalidInput& e) {

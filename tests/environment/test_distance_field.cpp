@@ -262,6 +262,30 @@ TEST(DistanceField, OutsideTheRegionTheFieldIsProjectedOntoIt) {
   EXPECT_EQ(g.x(), 0.0);
 }
 
+TEST(DistanceField, ThreadsBuildTheSameField) {
+  // Every node bit-identical for 1, 2 and 3 threads (the lines of each pass are independent), on maps with
+  // interior nodes (the signed pass) and at two lattice refinements.
+  for (int trial = 0; trial < 4; ++trial) {
+    const double r = trial % 2 == 0 ? 1.0 : 0.5;
+    const int k = 1 + trial % 2;
+    const Scene s = randomScene(9100 + trial, r);
+    const OccupancyGrid grid(s.map, s.region);
+    const DistanceField one(grid, s.region, r / k, 2.5 * r, 1);
+    for (int threads : {2, 3}) {
+      const DistanceField many(grid, s.region, r / k, 2.5 * r, threads);
+      ASSERT_EQ(many.dims(), one.dims());
+      int negative = 0;
+      for (int l = 0; l < one.dims().z(); ++l)
+        for (int j = 0; j < one.dims().y(); ++j)
+          for (int i = 0; i < one.dims().x(); ++i) {
+            ASSERT_EQ(many.node(i, j, l), one.node(i, j, l)) << "trial " << trial << " threads " << threads;
+            negative += one.node(i, j, l) < 0.0f;
+          }
+      EXPECT_GT(negative, 0) << "trial " << trial;  // the signed pass ran
+    }
+  }
+}
+
 TEST(DistanceField, RejectsBadSettings) {
   VoxelMap map;
   map.resolution = 1.0;
@@ -283,6 +307,12 @@ TEST(DistanceField, RejectsBadSettings) {
   EXPECT_NE(message(0.5, 0.0, region).find("max_distance = 0"), std::string::npos);
   EXPECT_NE(message(0.5, NAN, region).find("max_distance = nan"), std::string::npos);
   EXPECT_NE(message(0.5, 2.0, Box3{Vec3(0, 0, 0), Vec3(0, 1, 1)}).find("field region"), std::string::npos);
+  try {
+    DistanceField(grid, region, 0.5, 2.0, 0);
+    ADD_FAILURE() << "no exception for 0 threads";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("threads = 0"), std::string::npos) << e.what();
+  }
   // 1/3 of a voxel within 1e-9 is accepted and snapped to exactly voxel / 3.
   const DistanceField third(grid, region, 1.0 / 3.0 + 5e-10, 1.0);
   EXPECT_DOUBLE_EQ(third.resolution(), 1.0 / 3.0);

@@ -15,9 +15,11 @@ namespace arena {
 /// the nearest node outside the occupied set. Between nodes the field is trilinear.
 class DistanceField {
  public:
-  /// Builds the field over `region` (grown to whole cells). Throws InvalidInput unless `resolution` is
-  /// voxel_size / k for an integer k >= 1 (to 1e-9), or if `max_distance` <= 0.
-  DistanceField(const OccupancyGrid& occupancy, const Box3& region, double resolution, double max_distance);
+  /// Builds the field over `region` (grown to whole cells), the transform's lines on `threads` threads (the
+  /// field is the same for any count). Throws InvalidInput unless `resolution` is voxel_size / k for an integer
+  /// k >= 1 (to 1e-9), or if `max_distance` <= 0.
+  DistanceField(const OccupancyGrid& occupancy, const Box3& region, double resolution, double max_distance,
+                int threads = 1);
 
   /// Trilinear, signed distance (m). Points outside the field's region get the value of the nearest node.
   double distance(const Vec3& p) const;

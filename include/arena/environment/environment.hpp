@@ -17,6 +17,7 @@ struct EnvironmentSettings {
   double field_resolution = 0.5;     ///< m; voxel_size / k
   double field_max_distance = 6.0;   ///< m; the field is exact up to this distance (>= r_sdf_max)
   UnknownSpace unknown_space = UnknownSpace::free;
+  int threads = 1;                   ///< threads building the distance field (the same field for any count)
 };
 
 /// Immutable after construction and safe to share between threads (std::shared_ptr<const Environment>).

@@ -46,8 +46,9 @@ struct LoadedEnvironment {
   double map_load_ms = 0, distance_field_ms = 0;
 };
 
-/// Loads the scenario's map and builds its environment. Errors name the scenario file.
-LoadedEnvironment buildEnvironment(const Scenario& scenario);
+/// Loads the scenario's map and builds its environment, the distance field on `threads` threads (0: the
+/// scenario's planner.threads). Errors name the scenario file.
+LoadedEnvironment buildEnvironment(const Scenario& scenario, int threads = 0);
 
 /// The planning problem of a scenario in a built environment.
 PlanningProblem planningProblem(const Scenario& scenario, std::shared_ptr<const Environment> environment);
