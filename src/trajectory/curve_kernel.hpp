@@ -193,6 +193,14 @@ class SpanPolynomials {
     const double chord2 = chord.squaredNorm();
     const double inv_chord2 = chord2 > 0.0 ? 1.0 / chord2 : 0.0;
     double worst2 = 0.0;
+    // One control point (w x, w y, w z, w) of a piece: false if its weight is not positive.
+    const auto consider = [&](const double* b) {
+      if (!(b[3] > 0.0)) return false;
+      const Vec3 x = Vec3(b[0], b[1], b[2]) / b[3] - pa;
+      const double t = std::min(std::max(x.dot(chord) * inv_chord2, 0.0), 1.0);
+      worst2 = std::max(worst2, (x - t * chord).squaredNorm());
+      return true;
+    };
     for (int span = findSpan(last, P, ua, U); span <= last && U[span] < ub; ++span) {
       if (U[span + 1] <= U[span]) continue;  // an empty span (repeated knot)
       const double* c = coefficients<P>(span);
@@ -233,22 +241,15 @@ class SpanPolynomials {
 #pragma GCC unroll 4
           for (int m = 0; m < 4; ++m) b[m] += f * d[k][m];
         }
-        if (!(b[3] > 0.0)) return std::numeric_limits<double>::infinity();
-        const Vec3 x = Vec3(b[0], b[1], b[2]) / b[3] - pa;
-        const double t = std::min(std::max(x.dot(chord) * inv_chord2, 0.0), 1.0);
-        worst2 = std::max(worst2, (x - t * chord).squaredNorm());
+        if (!consider(b)) return std::numeric_limits<double>::infinity();
       }
-      // A piece that starts or ends inside the arc (at a knot) has that end on the curve, not on the chord.
+      // A piece that starts or ends inside the arc (at a knot) has that end on the curve, not on the chord: its
+      // first control point is d_0, its last the sum of the d_k.
       if (U[span] > ua || U[span + 1] < ub) {
-        for (int end = 0; end < 2; ++end) {
-          double b[4] = {0.0, 0.0, 0.0, 0.0};
-          for (int k = 0; k <= P; ++k)
-            for (int m = 0; m < 4; ++m) b[m] += (end == 0 ? (k == 0 ? 1.0 : 0.0) : 1.0) * d[k][m];
-          if (!(b[3] > 0.0)) return std::numeric_limits<double>::infinity();
-          const Vec3 x = Vec3(b[0], b[1], b[2]) / b[3] - pa;
-          const double t = std::min(std::max(x.dot(chord) * inv_chord2, 0.0), 1.0);
-          worst2 = std::max(worst2, (x - t * chord).squaredNorm());
-        }
+        double last_point[4] = {0.0, 0.0, 0.0, 0.0};
+        for (int k = 0; k <= P; ++k)
+          for (int m = 0; m < 4; ++m) last_point[m] += d[k][m];
+        if (!consider(d[0]) || !consider(last_point)) return std::numeric_limits<double>::infinity();
       }
     }
     return std::sqrt(worst2);
