@@ -13,11 +13,11 @@
 // by its capsule: it is free when the chord's exact distance to the voxels is at least r + ρ. The capsule is
 // tried from kCapsuleFromDepth on.
 //
-// The optimiser's evaluations skip the deviation bound in the ball test (CurveArcs, bounded = false): it
+// The optimiser's evaluations skip the deviation bound in the ball test (CurveArcs<false>): it
 // would cost them 80 % more instructions per plan. They take 2ρ = (kArcToChord - 1) L, which holds for the
 // short, gently curved arcs between samples but is not a proof (it fails on long, curved arcs: see
 // ArcCertification.NeverCertifiesAnArcThatDenseSamplesFindInCollision). The front the planner returns is
-// verified by the dense check with the bound (bounded = true), which rejects a member the estimate let
+// verified by the dense check with the bound (CurveArcs<true>), which rejects a member the estimate let
 // through. The capsule always uses the bound.
 
 #include <algorithm>
@@ -49,14 +49,20 @@ constexpr double kDeviationRounding = 1e-9;
 constexpr double kUncertifiedViolation = 1e-3;
 
 /// The arcs of one curve, for certifyArc: its points, the bound of an arc's deviation from its chord, and the
-/// capsule test. With `bounded` the ball test uses the bound (a proof); without, the estimate kArcToChord.
+/// capsule test. With `Bounded` the ball test uses the bound (a proof); without, the estimate kArcToChord (a
+/// template parameter, so that the optimiser's evaluations test nothing for it).
+template <bool Bounded>
 class CurveArcs {
  public:
-  CurveArcs(const Environment& env, SpanPolynomials& curve, bool bounded) : env_(env), curve_(curve), bounded_(bounded) {}
+  CurveArcs(const Environment& env, SpanPolynomials& curve) : env_(env), curve_(curve) {}
   Vec3 point(double u) const { return evaluatePosition(curve_, u); }
   /// ρ for the ball test (certifyArc's c_a + c_b >= L + 2ρ).
   double ballDeviation(double ua, const Vec3& pa, double ub, const Vec3& pb, double chord) const {
-    return bounded_ ? deviation(ua, pa, ub, pb) : 0.5 * (kArcToChord - 1.0) * chord;
+    if constexpr (Bounded) {
+      return deviation(ua, pa, ub, pb);
+    } else {
+      return 0.5 * (kArcToChord - 1.0) * chord;
+    }
   }
   /// True when the capsule proves the arc free: the chord's exact distance to the voxels is at least r + ρ.
   bool capsuleFree(double ua, const Vec3& pa, double ub, const Vec3& pb) const {
@@ -70,7 +76,6 @@ class CurveArcs {
   }
   const Environment& env_;
   SpanPolynomials& curve_;
-  bool bounded_;
 };
 
 /// The margin certifyArc asks for at x: the distance field's lower bound of the clearance minus the robot

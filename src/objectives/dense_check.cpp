@@ -117,7 +117,7 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
   bool free = true;
   for (int j = 0; j < samples && free; ++j) free = margin[j] >= 0.0;
   // With the deviation bound: the dense check is the planner's proof of the front (arc_certification.hpp).
-  const detail::CurveArcs arcs(env, curve, /*bounded=*/true);
+  const detail::CurveArcs</*Bounded=*/true> arcs(env, curve);
   const auto margin_at = [&](const Vec3& x, double need) { return detail::clearanceMargin(env, x, need); };
   for (int j = 0; j + 1 < samples && free; ++j)
     free = detail::certifyArc(arcs, margin_at, table.parameter(j), pos[j], margin[j], table.parameter(j + 1),

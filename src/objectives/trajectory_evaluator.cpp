@@ -301,7 +301,7 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
   // Arcs between samples: certified by the clearance balls (or, where they graze a voxel, by the capsule
   // around their chord), bisected with exact checks where needed.
   if (deep == 0.0 && shallow == 0.0) {
-    const detail::CurveArcs arcs(env, curve, /*bounded=*/false);
+    const detail::CurveArcs</*Bounded=*/false> arcs(env, curve);
     const auto margin = [&](const Vec3& x, double need) { return detail::clearanceMargin(env, x, need); };
     for (int i = 0; i + 1 < N; ++i) {
       deep += detail::certifyArc(arcs, margin, table_->parameter(table_->sampleRow(i)), s.positions[i],

@@ -202,14 +202,14 @@ struct Wall {
       ++queries;
       return detail::clearanceMargin(*env, x, need);
     };
-    const detail::CurveArcs arcs(*env, *curve.polynomials, /*bounded=*/true);
+    const detail::CurveArcs<true> arcs(*env, *curve.polynomials);
     const Vec3 a = curve.at(0.0), b = curve.at(1.0);
     const double ca = margin(a, 0.0), cb = margin(b, 0.0);
     if (with_capsule) return detail::certifyArc(arcs, margin, 0.0, a, ca, 1.0, b, cb);
     return detail::certifyArc(WithoutCapsule{arcs}, margin, 0.0, a, ca, 1.0, b, cb);
   }
   struct WithoutCapsule {
-    const detail::CurveArcs& arcs;
+    const detail::CurveArcs<true>& arcs;
     Vec3 point(double u) const { return arcs.point(u); }
     double ballDeviation(double ua, const Vec3& pa, double ub, const Vec3& pb, double chord) const {
       return arcs.ballDeviation(ua, pa, ub, pb, chord);
@@ -257,7 +257,7 @@ TEST(ArcCertification, NeverCertifiesAnArcThatDenseSamplesFindInCollision) {
     for (int n = 0; n < 40; ++n) {
       const Curve curve(3, randomPoints(rng, 4, 3.5));
       const auto margin = [&](const Vec3& x, double need) { return detail::clearanceMargin(env, x, need); };
-      const detail::CurveArcs arcs(env, *curve.polynomials, /*bounded=*/true);
+      const detail::CurveArcs<true> arcs(env, *curve.polynomials);
       const Vec3 a = curve.at(0.0), b = curve.at(1.0);
       const double ca = margin(a, 0.0), cb = margin(b, 0.0);
       if (ca < 0.0 || cb < 0.0) continue;
