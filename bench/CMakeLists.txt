@@ -15,3 +15,9 @@ if(TARGET bench_environment)
   find_package(dynamicEDT3D REQUIRED)
   target_link_libraries(bench_environment PRIVATE ${DYNAMICEDT3D_LIBRARIES} ${OCTOMAP_LIBRARIES})
 endif()
+
+# Not a benchmark: random queries on the examples, re-checked from their result JSON by an independent checker.
+add_executable(soak_random_queries soak_random_queries.cpp)
+target_compile_options(soak_random_queries PRIVATE -Wall -Wextra)
+target_link_libraries(soak_random_queries PRIVATE arena nlohmann_json::nlohmann_json)
+target_compile_definitions(soak_random_queries PRIVATE ARENA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

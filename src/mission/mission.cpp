@@ -18,7 +18,7 @@ constexpr int kGuideSamples = 200;    // rows of a warm-start guide path
 class TimedTrajectory {
  public:
   TimedTrajectory(const Trajectory& trajectory, double speed_floor, const EnergyModel& energy)
-      : trajectory_(trajectory) {
+      : trajectory_(trajectory), speed_floor_(speed_floor) {
     const SampledTrajectory s = trajectory.sample(kTimingSamples, speed_floor);
     t_.reserve(s.samples.size());
     for (std::size_t j = 0; j < s.samples.size(); ++j) {
@@ -40,7 +40,7 @@ class TimedTrajectory {
   /// The state at local time tau (clamped to the trajectory), t = tau.
   TrajectorySample at(double tau) const {
     const auto [j, f] = locate(tau);
-    TrajectorySample s = trajectory_.state(u_[j] + f * (u_[j + 1] - u_[j]));
+    TrajectorySample s = trajectory_.state(u_[j] + f * (u_[j + 1] - u_[j]), speed_floor_);
     s.t = std::clamp(tau, 0.0, duration());
     return s;
   }
@@ -59,6 +59,7 @@ class TimedTrajectory {
     return {j, span > 0 ? std::clamp((tau - t_[j]) / span, 0.0, 1.0) : 0.0};
   }
   Trajectory trajectory_;
+  double speed_floor_;
   std::vector<double> t_, u_, energy_;
 };
 

@@ -59,7 +59,7 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
     Vec3 x, a;
     double v;
     detail::RowQuantities q;
-    detail::evaluateTabulated(table, j, H.data(), x, v, a, &q);
+    detail::evaluateTabulated(table, j, H.data(), limits.min_speed, x, v, a, &q);
     sigma2[j] = q.sigma2;
     g[j] = q.g;
     second2[j] = q.second2;
@@ -79,6 +79,7 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
   accel_rows.second2 = second2.data();
   accel_rows.quiet = quiet.data();
   accel_rows.table = &table;
+  accel_rows.speed_floor = limits.min_speed;
   std::vector<double> span_coefficients(detail::SpanPolynomials::coefficientCount(table));
   std::vector<unsigned char> span_ready(detail::SpanPolynomials::spanCount(table));
   detail::SpanPolynomials curve(table, H.data(), span_coefficients.data(), span_ready.data());

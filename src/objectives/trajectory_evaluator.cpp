@@ -38,7 +38,7 @@ struct Scratch {
 
 // The curve at every tabulated row, with the degree known at compile time so that the small products unroll.
 template <int P>
-inline __attribute__((always_inline)) double tabulate(const BasisTable& table, const double* H, int N, Scratch& s) {
+inline __attribute__((always_inline)) double tabulate(const BasisTable& table, const double* H, int N, double speed_floor, Scratch& s) {
   const int M = table.size();
   double max_acc2 = 0.0;
   for (int j = 0, next_sample = 0; j < M; ++j) {
@@ -72,7 +72,7 @@ inline __attribute__((always_inline)) double tabulate(const BasisTable& table, c
     s.second2[j] = D2[0] * D2[0] + D2[1] * D2[1] + D2[2] * D2[2];
     const double cx = D1[1] * D2[2] - D1[2] * D2[1], cy = D1[2] * D2[0] - D1[0] * D2[2],
                  cz = D1[0] * D2[1] - D1[1] * D2[0];
-    const double acc2 = pathAccelerationSquaredNorm(sigma2, cx * cx + cy * cy + cz * cz, C[3], D1[3]);
+    const double acc2 = pathAccelerationSquaredNorm(sigma2, cx * cx + cy * cy + cz * cz, C[3], D1[3], speed_floor);
     s.acceleration2[j] = acc2;
     max_acc2 = std::max(max_acc2, acc2);
     if (next_sample < N && table.sampleRow(next_sample) == j) {
@@ -88,12 +88,12 @@ inline __attribute__((always_inline)) double tabulate(const BasisTable& table, c
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
 __attribute__((target_clones("arch=x86-64-v3", "default")))
 #endif
-double tabulateAnyDegree(int p, const BasisTable& table, const double* H, int N, Scratch& s) {
+double tabulateAnyDegree(int p, const BasisTable& table, const double* H, int N, double speed_floor, Scratch& s) {
   switch (p) {
-    case 2: return tabulate<2>(table, H, N, s);
-    case 3: return tabulate<3>(table, H, N, s);
-    case 4: return tabulate<4>(table, H, N, s);
-    default: return tabulate<5>(table, H, N, s);
+    case 2: return tabulate<2>(table, H, N, speed_floor, s);
+    case 3: return tabulate<3>(table, H, N, speed_floor, s);
+    case 4: return tabulate<4>(table, H, N, speed_floor, s);
+    default: return tabulate<5>(table, H, N, speed_floor, s);
   }
 }
 
@@ -200,7 +200,7 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
   // Curve, speed and acceleration at every tabulated parameter: the N samples and the interior knots, in
   // increasing order.
   TrajectoryEvaluation out;
-  double max_acc2 = tabulateAnyDegree(p, *table_, H, N, s);
+  double max_acc2 = tabulateAnyDegree(p, *table_, H, N, def_.limits.min_speed, s);
   // Where the rows can miss the maximum (peaks between rows, near-cusps): see refineAccelerationMaximum.
   detail::AccelerationRows rows;
   rows.count = M;
@@ -211,6 +211,7 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
   rows.second2 = s.second2;
   rows.quiet = s.quiet;
   rows.table = table_.get();
+  rows.speed_floor = def_.limits.min_speed;
   detail::SpanPolynomials curve(*table_, H, s.span_coefficients, s.span_ready);
   max_acc2 = std::max(max_acc2, detail::refineAccelerationMaximum(curve, rows, def_.limits.max_acceleration));
   out.max_acceleration = std::sqrt(max_acc2);

@@ -49,28 +49,29 @@ inline void setRowQuantities(const Vec3& dP, const Vec3& ddP, RowQuantities& q) 
 }
 
 /// |a|² and d|a|²/du from the homogeneous sums A^(0..3) (pathAccelerationSlope).
-inline void accelerationAndSlope(const double* A0, const double* A1, const double* A2, const double* A3, double& acc2,
-                                 double& slope) {
+inline void accelerationAndSlope(const double* A0, const double* A1, const double* A2, const double* A3,
+                                 double speed_floor, double& acc2, double& slope) {
   double C[4], D1[4], D2[4], D3[4];
   rationalDerivatives(A0, A1, A2, C, D1, D2);
   rationalThirdDerivative(A0, A1, A2, A3, C, D1, D2, D3);
   const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]), dddP(D3[0], D3[1], D3[2]);
-  acc2 = pathAcceleration(dP, ddP, C[3], D1[3]).squaredNorm();
-  slope = pathAccelerationSlope(dP, ddP, dddP, C[3], D1[3], D2[3]);
+  acc2 = pathAcceleration(dP, ddP, C[3], D1[3], speed_floor).squaredNorm();
+  slope = pathAccelerationSlope(dP, ddP, dddP, C[3], D1[3], D2[3], speed_floor);
 }
 
 /// d|a|²/du alone from the homogeneous sums A^(0..3) (the rows already hold |a|²).
-inline double slopeFromSums(const double* A0, const double* A1, const double* A2, const double* A3) {
+inline double slopeFromSums(const double* A0, const double* A1, const double* A2, const double* A3,
+                            double speed_floor) {
   double C[4], D1[4], D2[4], D3[4];
   rationalDerivatives(A0, A1, A2, C, D1, D2);
   rationalThirdDerivative(A0, A1, A2, A3, C, D1, D2, D3);
   const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]), dddP(D3[0], D3[1], D3[2]);
-  return pathAccelerationSlope(dP, ddP, dddP, C[3], D1[3], D2[3]);
+  return pathAccelerationSlope(dP, ddP, dddP, C[3], D1[3], D2[3], speed_floor);
 }
 
 /// d|a|²/du at tabulated row j (degree P).
 template <int P>
-inline double rowSlopeOfDegree(const BasisTable& table, int j, const double* H) {
+inline double rowSlopeOfDegree(const BasisTable& table, int j, const double* H, double speed_floor) {
   const double* N = table.values(j);
   const double* h = H + 5 * table.firstIndex(j);
   // (x, y, z, v) in a vector of four, the weight apart, as in the evaluator's rows.
@@ -93,25 +94,26 @@ inline double rowSlopeOfDegree(const BasisTable& table, int j, const double* H) 
     for (int c = 0; c < 4; ++c) A[d][c] = X[d][c];
     A[d][4] = W[d];
   }
-  return slopeFromSums(A[0], A[1], A[2], A[3]);
+  return slopeFromSums(A[0], A[1], A[2], A[3], speed_floor);
 }
 
 /// d|a|²/du at tabulated row j.
-inline double rowSlope(const BasisTable& table, int j, const double* H) {
+inline double rowSlope(const BasisTable& table, int j, const double* H, double speed_floor) {
   switch (table.degree()) {  // BasisTable allows degrees 1 to 7
-    case 1: return rowSlopeOfDegree<1>(table, j, H);
-    case 2: return rowSlopeOfDegree<2>(table, j, H);
-    case 3: return rowSlopeOfDegree<3>(table, j, H);
-    case 4: return rowSlopeOfDegree<4>(table, j, H);
-    case 5: return rowSlopeOfDegree<5>(table, j, H);
-    case 6: return rowSlopeOfDegree<6>(table, j, H);
-    default: return rowSlopeOfDegree<7>(table, j, H);
+    case 1: return rowSlopeOfDegree<1>(table, j, H, speed_floor);
+    case 2: return rowSlopeOfDegree<2>(table, j, H, speed_floor);
+    case 3: return rowSlopeOfDegree<3>(table, j, H, speed_floor);
+    case 4: return rowSlopeOfDegree<4>(table, j, H, speed_floor);
+    case 5: return rowSlopeOfDegree<5>(table, j, H, speed_floor);
+    case 6: return rowSlopeOfDegree<6>(table, j, H, speed_floor);
+    default: return rowSlopeOfDegree<7>(table, j, H, speed_floor);
   }
 }
 
 /// Position, speed and path acceleration at tabulated parameter j (A4.2 for the rational derivatives), and
 /// the row quantities when asked.
-inline void evaluateTabulated(const BasisTable& table, int j, const double* H, Vec3& position, double& speed,
+inline void evaluateTabulated(const BasisTable& table, int j, const double* H, double speed_floor, Vec3& position,
+                              double& speed,
                               Vec3& acceleration, RowQuantities* q = nullptr) {
   const int stride = table.degree() + 1;
   const double* N0 = table.values(j);
@@ -131,7 +133,7 @@ inline void evaluateTabulated(const BasisTable& table, int j, const double* H, V
   position = Vec3(C[0], C[1], C[2]);
   speed = C[3];
   const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]);
-  acceleration = pathAcceleration(dP, ddP, C[3], D1[3]);
+  acceleration = pathAcceleration(dP, ddP, C[3], D1[3], speed_floor);
   if (q) setRowQuantities(dP, ddP, *q);
 }
 
@@ -326,19 +328,20 @@ class SpanPolynomials {
 };
 
 /// Path acceleration at any u.
-inline Vec3 evaluateAcceleration(SpanPolynomials& curve, double u) {
+inline Vec3 evaluateAcceleration(SpanPolynomials& curve, double u, double speed_floor) {
   double A[4][5];
   curve.evaluate<3>(u, A);
   double C[4], D1[4], D2[4];
   rationalDerivatives(A[0], A[1], A[2], C, D1, D2);
-  return pathAcceleration(Vec3(D1[0], D1[1], D1[2]), Vec3(D2[0], D2[1], D2[2]), C[3], D1[3]);
+  return pathAcceleration(Vec3(D1[0], D1[1], D1[2]), Vec3(D2[0], D2[1], D2[2]), C[3], D1[3], speed_floor);
 }
 
 /// |a|² and d|a|²/du at any u (for the peak search between rows).
-inline void evaluateAccelerationAndSlope(SpanPolynomials& curve, double u, double& acc2, double& slope) {
+inline void evaluateAccelerationAndSlope(SpanPolynomials& curve, double u, double speed_floor, double& acc2,
+                                         double& slope) {
   double A[4][5];
   curve.evaluate<4>(u, A);
-  accelerationAndSlope(A[0], A[1], A[2], A[3], acc2, slope);
+  accelerationAndSlope(A[0], A[1], A[2], A[3], speed_floor, acc2, slope);
 }
 
 /// Per tabulated row (increasing u): |a|² and the row quantities, one array each (so that the pass over all
@@ -353,6 +356,7 @@ struct AccelerationRows {
   const double* second2 = nullptr;  // |P''|²
   const BasisTable* table = nullptr;
   unsigned char* quiet = nullptr;
+  double speed_floor = 0.0;  // v_floor of the acceleration (pathAcceleration); the rows' acc2 must use it too
   RowQuantities quantities(int j) const { return {g[j], sigma2[j], second2[j]}; }
 };
 
@@ -578,15 +582,15 @@ class AccelerationSearch {
     SearchPoint point;
     point.u = u;
     setRowQuantities(dP, ddP, point.q);
-    point.acc2 = pathAccelerationSquaredNorm(point.q.sigma2, dP.cross(ddP).squaredNorm(), C[3], D1[3]);
-    point.slope = pathAccelerationSlope(dP, ddP, dddP, C[3], D1[3], D2[3]);
+    point.acc2 = pathAccelerationSquaredNorm(point.q.sigma2, dP.cross(ddP).squaredNorm(), C[3], D1[3], rows_.speed_floor);
+    point.slope = pathAccelerationSlope(dP, ddP, dddP, C[3], D1[3], D2[3], rows_.speed_floor);
     point.has_slope = true;
     return point;
   }
 
   double slope(SearchPoint& point) const {
     if (!point.has_slope) {
-      point.slope = rowSlope(*rows_.table, point.row, curve_.homogeneous());
+      point.slope = rowSlope(*rows_.table, point.row, curve_.homogeneous(), rows_.speed_floor);
       point.has_slope = true;
     }
     return point.slope;
@@ -598,13 +602,14 @@ class AccelerationSearch {
     if (!point.at_knot || rows_.table->degree() <= 2) return slope(point);
     if (!point.has_left_slope) {
       double acc2;
-      evaluateAccelerationAndSlope(curve_, std::nextafter(point.u, 0.0) - 1e-12, acc2, point.left_slope);
+      evaluateAccelerationAndSlope(curve_, std::nextafter(point.u, 0.0) - 1e-12, rows_.speed_floor, acc2,
+                                   point.left_slope);
       point.has_left_slope = true;
     }
     return point.left_slope;
   }
 
-  double accelerationAt(double u) { return evaluateAcceleration(curve_, u).norm(); }
+  double accelerationAt(double u) { return evaluateAcceleration(curve_, u, rows_.speed_floor).norm(); }
 
   void interval(SearchPoint& a, SearchPoint& b, int depth) {
     const double h = b.u - a.u;
@@ -642,7 +647,9 @@ class AccelerationSearch {
     if (model.stationary == 2) return false;
     const double estimate = model.max_value;
     if (estimate <= std::max(a.acc2, b.acc2)) return true;
-    const auto value_and_slope = [&](double u, double& f, double& s) { evaluateAccelerationAndSlope(curve_, u, f, s); };
+    const auto value_and_slope = [&](double u, double& f, double& s) {
+      evaluateAccelerationAndSlope(curve_, u, rows_.speed_floor, f, s);
+    };
     if (estimate < refine_above2_) {
       // A low prediction is checked once at the model's maximum: a narrow curvature peak can stand far above
       // the cubic (2.34 m/s² where it predicted 1.49 on a real-map plan). Where the two disagree by more

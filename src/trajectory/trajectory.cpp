@@ -40,7 +40,7 @@ std::vector<ControlPoint> Trajectory::controlPoints() const {
   return out;
 }
 
-TrajectorySample Trajectory::state(double u) const {
+TrajectorySample Trajectory::state(double u, double speed_floor) const {
   const Eigen::MatrixXd d = curve_.derivatives(u, 2);
   TrajectorySample s;
   s.u = u;
@@ -50,7 +50,7 @@ TrajectorySample Trajectory::state(double u) const {
   const Vec3 ddP = d.row(2).head<3>().transpose();
   const double norm = dP.norm();
   s.velocity = norm > 0.0 ? Vec3(dP * (s.speed / norm)) : Vec3::Zero();
-  s.acceleration = pathAcceleration(dP, ddP, s.speed, d(1, 3));
+  s.acceleration = pathAcceleration(dP, ddP, s.speed, d(1, 3), speed_floor);
   return s;
 }
 
@@ -62,7 +62,7 @@ SampledTrajectory Trajectory::sample(int count, double speed_floor) const {
   const double u0 = curve_.firstParameter(), u1 = curve_.lastParameter();
   for (int j = 0; j < count; ++j) {
     const double u = (j + 1 == count) ? u1 : u0 + (u1 - u0) * j / (count - 1);
-    out.samples[j] = state(u);
+    out.samples[j] = state(u, speed_floor);
     if (j > 0) {
       const auto& a = out.samples[j - 1];
       auto& b = out.samples[j];

@@ -89,6 +89,32 @@ TEST(Evaluator, ZeroEndSpeedsStayFinite) {
   EXPECT_TRUE(std::isfinite(e.energy));
 }
 
+TEST(Evaluator, SharpTurnAtAStandingStartIsLimitedAtTheSpeedFloor) {
+  // A standing start whose first control point is 5 cm away at a sharp angle to the rest of the path, as an
+  // optimiser found on env6: d1 = P1 - P0 = (0.03, 0.04, 0), d2 = P2 - P1 = (4.97, -0.04, 0). With the clamped
+  // uniform knots of 8 points (degree 3, interior knots 0.2 apart), P'(0) = 15 d1 and P''(0) = 30 (2.5 d2 - 5 d1),
+  // so the curvature at the start is |d1 x d2| / (3 |d1|^3) = 0.2 / 3.75e-4 = 533.3 /m. The curve's own speed
+  // reads 0 there (v = 0), but the time rule moves at v_floor = 0.1 m/s: v_floor^2 kappa = 5.33 m/s^2 > a_max.
+  auto def = straightLine(smallWorld({}, /*wall=*/false), 10.0, 10.0, 6);
+  def.start.speed = 0.0;
+  const TrajectoryEvaluator ev(def);
+  auto pts = ev.controlPoints(collinearDesign(ev, 1.0).data());
+  pts[1].position = pts[0].position + Vec3(0.03, 0.04, 0.0);
+  pts[1].speed = 0.1;  // the lower bound of interior speeds
+  pts[2].position = pts[0].position + Vec3(5.0, 0.0, 0.0);
+  const auto z = ev.layout().encode(pts);
+  const double floor = def.limits.min_speed, by_hand = floor * floor * 0.2 / 3.75e-4;
+  ASSERT_EQ(floor, 0.1);
+  const Trajectory t = ev.trajectory(z.data());
+  EXPECT_NEAR(t.state(0.0, floor).acceleration.norm(), by_hand, 1e-9 * by_hand);
+  EXPECT_NEAR(t.state(0.0).acceleration.norm(), 0.0, 1e-12);  // the curve's own reading
+  const auto e = ev.evaluate(z);
+  EXPECT_GE(e.max_acceleration, by_hand * (1 - 1e-9));
+  EXPECT_GT(e.acceleration_violation, 0.0);
+  const auto dense = denseCheck(t, *def.environment, def.energy, def.limits, 2000);
+  EXPECT_GE(dense.max_accel_mps2, by_hand * (1 - 1e-9));
+}
+
 TEST(Evaluator, SafetyByHandNearAZone) {
   // One zone: a box around y in [4, 6] along the whole corridor; the line at y = 2, z = 16 passes 1 m from it
   // (F_ch = 1 - 1/2 = 0.5 at every sample), and far from obstacles (F_sdf = 0). k_a = k_b = 0.5:
@@ -300,12 +326,13 @@ TEST(Evaluator, AccelerationAgreesWithADenseCheckWithin5Percent) {
 }
 
 // The acceleration maximum against a brute-force scan (20 000 parameters, then a fine search around the
-// largest), on curves built to hide peaks between the rows: near-cusps, heavy weights, zero end speeds.
-double bruteForceMaxAcceleration(const Trajectory& t) {
+// largest), on curves built to hide peaks between the rows: near-cusps, heavy weights, zero end speeds; with
+// the time rule's speed floor, as the limit applies.
+double bruteForceMaxAcceleration(const Trajectory& t, double speed_floor) {
   constexpr int kScan = 20000;
   double best = 0.0, best_u = 0.0;
   for (int k = 0; k <= kScan; ++k) {
-    const double u = static_cast<double>(k) / kScan, a = t.state(u).acceleration.norm();
+    const double u = static_cast<double>(k) / kScan, a = t.state(u, speed_floor).acceleration.norm();
     if (a > best) {
       best = a;
       best_u = u;
@@ -313,7 +340,7 @@ double bruteForceMaxAcceleration(const Trajectory& t) {
   }
   for (int k = -200; k <= 200; ++k) {
     const double u = std::clamp(best_u + k * (1.0 / (kScan * 100.0)), 0.0, 1.0);
-    best = std::max(best, t.state(u).acceleration.norm());
+    best = std::max(best, t.state(u, speed_floor).acceleration.norm());
   }
   return best;
 }
@@ -323,7 +350,7 @@ double bruteForceMaxAcceleration(const Trajectory& t) {
 void expectAccelerationFound(const TrajectoryEvaluator& ev, const std::vector<double>& z, const Environment& env,
                              const std::string& what, int* within = nullptr) {
   const Trajectory t = ev.trajectory(z.data());
-  const double truth = bruteForceMaxAcceleration(t);
+  const double truth = bruteForceMaxAcceleration(t, ev.definition().limits.min_speed);
   const double a_max = ev.definition().limits.max_acceleration;
   const auto e = ev.evaluate(z);
   const auto dense = denseCheck(t, env, ev.definition().energy, ev.definition().limits, 2000);

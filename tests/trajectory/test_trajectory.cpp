@@ -75,23 +75,41 @@ TEST(Kinematics, AccelerationMatchesFiniteDifferencesOfVelocityInTime) {
 
 TEST(Kinematics, AccelerationSlopeMatchesFiniteDifferences) {
   // P(u) and v(u) polynomials, whose derivatives are exact: d|a|²/du against central differences of
-  // |pathAcceleration|².
+  // |pathAcceleration|², with no speed floor, and with a floor above the speed (the normal part at v_floor).
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> c(-3.0, 3.0);
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < 400; ++trial) {
     const Vec3 p1(c(rng), c(rng), c(rng)), p2(c(rng), c(rng), c(rng)), p3(c(rng), c(rng), c(rng));
     const double v0 = 1.0 + std::abs(c(rng)), v1 = c(rng), v2 = c(rng);
+    const double u = 0.1 + 0.8 * ((trial % 200) / 200.0), h = 1e-6;
+    const double v = v0 + v1 * u + v2 * u * u;
+    const double floor = trial < 200 ? 0.0 : std::abs(v) + 2.0;  // far enough above v(u ± h)
     // P = p1 u + p2 u² + p3 u³, v = v0 + v1 u + v2 u².
-    const auto acc2 = [&](double u) {
-      const Vec3 dP = p1 + 2 * u * p2 + 3 * u * u * p3, ddP = 2 * p2 + 6 * u * p3;
-      return pathAcceleration(dP, ddP, v0 + v1 * u + v2 * u * u, v1 + 2 * v2 * u).squaredNorm();
+    const auto acc2 = [&](double w) {
+      const Vec3 dP = p1 + 2 * w * p2 + 3 * w * w * p3, ddP = 2 * p2 + 6 * w * p3;
+      return pathAcceleration(dP, ddP, v0 + v1 * w + v2 * w * w, v1 + 2 * v2 * w, floor).squaredNorm();
     };
-    const double u = 0.1 + 0.8 * (trial / 200.0), h = 1e-6;
     const Vec3 dP = p1 + 2 * u * p2 + 3 * u * u * p3, ddP = 2 * p2 + 6 * u * p3, dddP = 6 * p3;
-    const double slope = pathAccelerationSlope(dP, ddP, dddP, v0 + v1 * u + v2 * u * u, v1 + 2 * v2 * u, 2 * v2);
+    const double slope = pathAccelerationSlope(dP, ddP, dddP, v, v1 + 2 * v2 * u, 2 * v2, floor);
     const double fd = (acc2(u + h) - acc2(u - h)) / (2 * h);
     EXPECT_NEAR(slope, fd, 1e-5 * (1.0 + std::abs(fd))) << "trial " << trial;
+    EXPECT_NEAR(pathAccelerationSquaredNorm(dP.squaredNorm(), dP.cross(ddP).squaredNorm(), v, v1 + 2 * v2 * u, floor),
+                acc2(u), 1e-9 * (1.0 + acc2(u)))
+        << "trial " << trial;
   }
+}
+
+TEST(Kinematics, BelowTheSpeedFloorTheNormalPartIsTheFloors) {
+  // P' = (1, 0, 0), P'' = (0, 2, 0): unit parametric speed, curvature 2. At v = 0.05, v' = 1 (dv/ds = 1) and a
+  // floor of 0.1: tangential v dv/ds = 0.05, normal v_floor² κ = 0.02 (the curve's own reading: v² κ = 0.005).
+  const Vec3 dP(1, 0, 0), ddP(0, 2, 0);
+  const Vec3 floored = pathAcceleration(dP, ddP, 0.05, 1.0, 0.1);
+  EXPECT_NEAR(floored.x(), 0.05, 1e-15);
+  EXPECT_NEAR(floored.y(), 0.02, 1e-15);
+  EXPECT_NEAR(pathAcceleration(dP, ddP, 0.05, 1.0, 0.0).y(), 0.005, 1e-15);
+  EXPECT_NEAR(pathAccelerationSquaredNorm(1.0, 4.0, 0.05, 1.0, 0.1), 0.05 * 0.05 + 0.02 * 0.02, 1e-15);
+  // Above the floor the floor does nothing.
+  EXPECT_EQ(pathAcceleration(dP, ddP, 0.5, 1.0, 0.1), pathAcceleration(dP, ddP, 0.5, 1.0, 0.0));
 }
 
 TEST(Kinematics, VelocityIsSpeedAlongTheTangent) {

@@ -15,6 +15,8 @@
 
 #include <algorithm>
 
+#include <Eigen/Geometry>  // cross products
+
 #include "arena/core/geometry.hpp"
 
 namespace arena {
@@ -24,38 +26,54 @@ inline double segmentDuration(double length, double speed_a, double speed_b, dou
   return length / std::max(0.5 * (speed_a + speed_b), speed_floor);
 }
 
-/// Acceleration of a vehicle that follows the path P(u) with speed v(u) along it (v a function of the
-/// position on the path): a = v dv/ds T + v² κ N, with dv/ds = v'(u) / |P'(u)|. `dP`, `ddP` are P'(u) and
-/// P''(u); `v`, `dv` are v(u) and v'(u). Zero where |P'| = 0 (no direction defined).
-inline Vec3 pathAcceleration(const Vec3& dP, const Vec3& ddP, double v, double dv) {
+/// The acceleration that the limit a_max applies to, for a vehicle that follows the path P(u) with speed
+/// v(u) along it (v a function of the position on the path): a = v dv/ds T + V² κ N, with dv/ds = v'(u) / |P'(u)|
+/// and V = max(v, v_floor). Where v >= v_floor (everywhere but the first and last millimetres of a standing
+/// start or stop) V = v and this is the vehicle's acceleration. Below the floor the time rule moves at v_floor
+/// (segmentDuration), a motion of acceleration v_floor² κ N, while the curve's speed reads v dv/ds T + v² κ N:
+/// a keeps the tangential part of the one and the normal part of the other, so that |a| bounds both, and it
+/// is continuous where v crosses v_floor. Pass speed_floor = 0 for the curve's own reading. `dP`, `ddP` are
+/// P'(u) and P''(u); `v`, `dv` are v(u) and v'(u). Zero where |P'| = 0 (no direction defined).
+inline Vec3 pathAcceleration(const Vec3& dP, const Vec3& ddP, double v, double dv, double speed_floor) {
   const double sigma2 = dP.squaredNorm();
   if (!(sigma2 > 0.0)) return Vec3::Zero();
-  const double inv_sigma2 = 1.0 / sigma2;
-  // Tangential part v dv/ds T = v v' P' / σ²; normal part v² (P'' - (P''·P') P'/σ²) / σ².
+  const double inv_sigma2 = 1.0 / sigma2, V = std::max(v, speed_floor);
+  // Tangential part v dv/ds T = v v' P' / σ²; normal part V² (P'' - (P''·P') P'/σ²) / σ².
   const double along = ddP.dot(dP) * inv_sigma2;
-  return (v * dv * inv_sigma2) * dP + (v * v * inv_sigma2) * (ddP - along * dP);
+  return (v * dv * inv_sigma2) * dP + (V * V * inv_sigma2) * (ddP - along * dP);
 }
 
 /// |a|² of pathAcceleration from σ² = |P'|², c² = |P' × P''|² and v, v': the tangential part v v' P'/σ² and
-/// the normal part (v²/σ²)(P'' - (P'·P''/σ²) P') are orthogonal, and the normal one has length
-/// (v²/σ²) |P' × P''| / σ, so |a|² = v² v'²/σ² + v⁴ c²/σ⁶ (the cross product keeps it exact on straight
+/// the normal part (V²/σ²)(P'' - (P'·P''/σ²) P') are orthogonal, and the normal one has length
+/// (V²/σ²) |P' × P''| / σ, so |a|² = v² v'²/σ² + V⁴ c²/σ⁶ (the cross product keeps it exact on straight
 /// paths, where |P''|² - (P'·P'')²/σ² would cancel). Zero where σ² = 0, as pathAcceleration.
-inline double pathAccelerationSquaredNorm(double sigma2, double cross2, double v, double dv) {
+inline double pathAccelerationSquaredNorm(double sigma2, double cross2, double v, double dv, double speed_floor) {
   if (!(sigma2 > 0.0)) return 0.0;
-  const double inv_sigma2 = 1.0 / sigma2;
-  const double beta = v * v * inv_sigma2;
+  const double inv_sigma2 = 1.0 / sigma2, V = std::max(v, speed_floor);
+  const double beta = V * V * inv_sigma2;
   return (v * v * dv * dv + beta * beta * cross2) * inv_sigma2;
 }
 
-/// d|a|²/du for the acceleration of pathAcceleration, from P', P'', P''' and v, v', v''. With σ² = |P'|² and
-/// g = P'·P'', a = α P' + β P'' where β = v²/σ² and α = v v'/σ² - v² g/σ⁴, so
-/// a' = α' P' + (α + β') P'' + β P''' and d|a|²/du = 2 a·a'.
+/// d|a|²/du for pathAccelerationSquaredNorm, from P', P'', P''' and v, v', v''. Above the floor, with
+/// σ² = |P'|² and g = P'·P'', a = α P' + β P'' where β = v²/σ² and α = v v'/σ² - v² g/σ⁴, so
+/// a' = α' P' + (α + β') P'' + β P''' and d|a|²/du = 2 a·a'. Below it, with c = P' × P'' (so (σ²)' = 2 g and
+/// (|c|²)' = 2 c·(P' × P''')) and V = v_floor constant:
+///   d|a|²/du = (v² v'²/σ²)' + (V⁴ |c|²/σ⁶)' = 2 v v' (v'² + v v'')/σ² - 2 g v² v'²/σ⁴ + V⁴ ((|c|²)'/σ⁶ - 6 g |c|²/σ⁸).
+/// (From above where v = v_floor exactly: |a|² has a kink there.)
 inline double pathAccelerationSlope(const Vec3& dP, const Vec3& ddP, const Vec3& dddP, double v, double dv,
-                                    double ddv) {
+                                    double ddv, double speed_floor) {
   const double sigma2 = dP.squaredNorm();
   if (!(sigma2 > 0.0)) return 0.0;
   const double s2 = 1.0 / sigma2, s4 = s2 * s2;
-  const double g = dP.dot(ddP), dg = ddP.squaredNorm() + dP.dot(dddP);
+  const double g = dP.dot(ddP);
+  if (v < speed_floor) {
+    const Vec3 c = dP.cross(ddP);
+    const double c2 = c.squaredNorm(), dc2 = 2.0 * c.dot(dP.cross(dddP));
+    const double V4 = speed_floor * speed_floor * speed_floor * speed_floor;
+    const double tangential = 2.0 * v * dv * (dv * dv + v * ddv) * s2 - 2.0 * g * v * v * dv * dv * s4;
+    return tangential + V4 * (dc2 - 6.0 * g * c2 * s2) * s4 * s2;
+  }
+  const double dg = ddP.squaredNorm() + dP.dot(dddP);
   const double alpha = v * dv * s2 - v * v * g * s4, beta = v * v * s2;
   const double dbeta = 2.0 * v * dv * s2 - 2.0 * v * v * g * s4;
   const double dalpha = (dv * dv + v * ddv) * s2 - 2.0 * v * dv * g * s4 - (2.0 * v * dv * g + v * v * dg) * s4 +

@@ -22,7 +22,7 @@ struct TrajectorySample {
   Vec3 position = Vec3::Zero();
   double speed = 0.0;                     ///< the curve's 4th coordinate, m/s
   Vec3 velocity = Vec3::Zero();           ///< speed times the unit tangent
-  Vec3 acceleration = Vec3::Zero();       ///< v dv/ds T + v² κ N
+  Vec3 acceleration = Vec3::Zero();       ///< v dv/ds T + V² κ N, V = max(v, speed floor) (pathAcceleration)
 };
 
 struct SampledTrajectory {
@@ -44,10 +44,13 @@ class Trajectory {
   int degree() const { return curve_.degree(); }
   std::vector<ControlPoint> controlPoints() const;
 
-  /// Position, speed, velocity and acceleration at u (t left at 0: time needs the samples before u).
-  TrajectorySample state(double u) const;
+  /// Position, speed, velocity and acceleration at u (t left at 0: time needs the samples before u). The
+  /// acceleration is pathAcceleration's with `speed_floor` (0: the curve's own reading; the time rule's v_floor:
+  /// the one a_max limits).
+  TrajectorySample state(double u, double speed_floor = 0.0) const;
 
-  /// `count` >= 2 samples at u_j = j / (count - 1), timed by segmentDuration with `speed_floor`.
+  /// `count` >= 2 samples at u_j = j / (count - 1), timed by segmentDuration with `speed_floor`, their
+  /// accelerations with the same floor.
   SampledTrajectory sample(int count, double speed_floor) const;
 
  private:
