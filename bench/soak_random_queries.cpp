@@ -2,10 +2,12 @@
 // a checker that shares no code with the planner: its own NURBS evaluation (Cox-de Boor), the raw voxels of
 // the map, the time rule of docs/algorithms.md and finite differences for the acceleration; the front's
 // non-dominance and distinctness; the coefficients and the vote recomputed from the paper's equations.
-//   build/bench/soak_random_queries [--queries K] [--seed S] [--samples D] [--keep DIR] [SCENARIO.yaml ...]
-// (default: examples/powerline.yaml and examples/env1..7, 8 queries each, D = 20000). A query is a start and a
-// goal drawn uniformly in the planning bounds, at least 1 m clear of the voxels (beyond the robot radius),
-// outside every zone's reach and at least 40 % of the bounds' diagonal apart; every 4th has random end speeds.
+//   build/bench/soak_random_queries [--queries K] [--seed S] [--samples D] [--clearance C] [--random-speeds]
+//                                   [--keep DIR] [SCENARIO.yaml ...]
+// (default: examples/powerline.yaml and examples/env1..7, 8 queries each, D = 20000, C = 1 m). A query is a
+// start and a goal drawn uniformly in the planning bounds, at least C clear of the voxels beyond the robot
+// radius, outside every zone's reach and at least 40 % of the bounds' diagonal apart; every 4th (every one with
+// --random-speeds) has random end speeds.
 // Risks are random. Prints one line per plan and a summary per scenario; exits 1 if any check failed.
 // With --keep, the result JSON of every plan that failed a check is written there.
 #include <nlohmann/json.hpp>
@@ -274,9 +276,10 @@ PlanCheck checkResult(const json& doc, const VoxelGrid& voxels, int count) {
 
 // ---- The queries and the plans. ----
 
-bool goodEndpoint(const arena::Environment& env, const arena::Vec3& x, double zone_radius) {
+bool goodEndpoint(const arena::Environment& env, const arena::Vec3& x, double clearance, double zone_radius) {
   if (!env.bounds().contains(x)) return false;
-  if (env.exactClearance(x, env.robotRadius() + 1.0) < env.robotRadius() + 1.0) return false;
+  const double need = env.robotRadius() + clearance;
+  if (env.exactClearance(x, need) < need) return false;
   for (const auto& z : env.zones())
     if (z.signedDistance(x) <= zone_radius) return false;
   return true;
@@ -292,6 +295,8 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   int queries = 8, samples = 20000;
+  double clearance = 1.0;
+  bool random_speeds = false;
   unsigned long long seed = 1;
   std::string keep;
   std::vector<std::string> paths;
@@ -303,6 +308,10 @@ int main(int argc, char** argv) {
       seed = std::strtoull(argv[++i], nullptr, 10);
     } else if (!std::strcmp(argv[i], "--samples") && value) {
       samples = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--clearance") && value) {
+      clearance = std::atof(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--random-speeds")) {
+      random_speeds = true;
     } else if (!std::strcmp(argv[i], "--keep") && value) {
       keep = argv[++i];
     } else if (argv[i][0] != '-') {
@@ -312,8 +321,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (queries < 1 || samples < 1000) {
-    std::fprintf(stderr, "soak_random_queries: --queries must be >= 1 and --samples >= 1000\n");
+  if (queries < 1 || samples < 1000 || !(clearance > 0.0)) {
+    std::fprintf(stderr, "soak_random_queries: --queries must be >= 1, --samples >= 1000, --clearance > 0\n");
     return 2;
   }
   if (paths.empty()) {
@@ -333,7 +342,7 @@ int main(int argc, char** argv) {
       arena::Vec3 x;
       do {
         for (int a = 0; a < 3; ++a) x[a] = b.min[a] + unit(rng) * (b.max[a] - b.min[a]);
-      } while (!goodEndpoint(env, x, base.objectives.zone_radius));
+      } while (!goodEndpoint(env, x, clearance, base.objectives.zone_radius));
       return x;
     };
     const double diagonal = (b.max - b.min).norm();
@@ -347,8 +356,9 @@ int main(int argc, char** argv) {
         start = draw();
         goal = draw();
       } while ((goal - start).norm() < 0.4 * diagonal);
-      s.start = {start, q % 4 == 3 ? unit(rng) * s.limits.max_speed : 0.0};
-      s.goal = {goal, q % 4 == 3 ? unit(rng) * s.limits.max_speed : 0.0};
+      const bool speeds = random_speeds || q % 4 == 3;
+      s.start = {start, speeds ? unit(rng) * s.limits.max_speed : 0.0};
+      s.goal = {goal, speeds ? unit(rng) * s.limits.max_speed : 0.0};
       s.risks = {unit(rng), unit(rng), unit(rng), unit(rng)};
       s.planner.seed = seed + q;
       s.planner.threads = 1;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "arena/core/error.hpp"
 
@@ -96,6 +98,57 @@ bool Environment::segmentFree(const Vec3& a, const Vec3& b) const {
     if (step >= remaining) return true;
     s += step;
   }
+}
+
+bool Environment::mayConnect(const Vec3& a, const Vec3& b) const {
+  const double h = field_.resolution();
+  const Index3 dims = field_.dims();
+  const Vec3 origin = field_.region().min;
+  const auto cellOf = [&](const Vec3& p) {
+    Index3 c;
+    for (int k = 0; k < 3; ++k)
+      c[k] = std::clamp(static_cast<int>(std::lround((p[k] - origin[k]) / h)), 0, dims[k] - 1);
+    return c;
+  };
+  // The node range whose cubes meet the bounds.
+  const Box3& B = settings_.bounds;
+  Index3 lo, hi;
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = std::clamp(static_cast<int>(std::ceil((B.min[k] - origin[k]) / h - 0.5)), 0, dims[k] - 1);
+    hi[k] = std::clamp(static_cast<int>(std::floor((B.max[k] - origin[k]) / h + 0.5)), 0, dims[k] - 1);
+  }
+  // A cube may hold a free point when d(n) + (√3/2) h reaches the radius (less a margin for the field's float
+  // values).
+  const double need = settings_.robot_radius - 0.5 * std::sqrt(3.0) * h - 1e-5;
+  const std::size_t nx = dims.x(), ny = dims.y(), count = nx * ny * static_cast<std::size_t>(dims.z());
+  if (count > std::numeric_limits<std::uint32_t>::max()) return true;
+  const auto index = [&](const Index3& c) { return (static_cast<std::size_t>(c.z()) * ny + c.y()) * nx + c.x(); };
+  // open[i]: node i's cube meets the bounds, may hold a free point and has not been reached yet.
+  std::vector<unsigned char> open(count, 0);
+  for (int z = lo.z(); z <= hi.z(); ++z)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int x = lo.x(); x <= hi.x(); ++x) open[index(Index3(x, y, z))] = field_.node(x, y, z) >= need;
+  const std::size_t from = index(cellOf(a)), to = index(cellOf(b));
+  if (!open[from] || !open[to]) return true;  // an end is not free: nothing to prove here
+  // Breadth-first over linear node indices (4 bytes each in the queue).
+  std::vector<std::uint32_t> queue{static_cast<std::uint32_t>(from)};
+  open[from] = 0;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::size_t i = queue[head];
+    if (i == to) return true;
+    const Index3 c(static_cast<int>(i % nx), static_cast<int>((i / nx) % ny), static_cast<int>(i / (nx * ny)));
+    const Index3 n0 = (c - Index3(1, 1, 1)).cwiseMax(lo), n1 = (c + Index3(1, 1, 1)).cwiseMin(hi);
+    for (int z = n0.z(); z <= n1.z(); ++z)
+      for (int y = n0.y(); y <= n1.y(); ++y) {
+        const std::size_t row = (static_cast<std::size_t>(z) * ny + y) * nx;
+        for (int x = n0.x(); x <= n1.x(); ++x) {
+          if (!open[row + x]) continue;
+          open[row + x] = 0;
+          queue.push_back(static_cast<std::uint32_t>(row + x));
+        }
+      }
+  }
+  return false;
 }
 
 double Environment::nearestZoneDistance(const Vec3& p, int* zone_index) const {

@@ -223,6 +223,10 @@ RopePath planRopePath(const Environment& env, const Vec3& start, const Vec3& goa
     if (result.nodes.empty()) {
       std::ostringstream out;
       out << "RRT-Connect found no path within " << settings.time_limit_s << " s (OMPL status: " << status_name << ")";
+      // Tell an unreachable goal from a search that ran out of time.
+      if (!env.mayConnect(start, goal))
+        out << "; none exists: every path from the start to the goal comes closer than the robot radius "
+            << describe(env.robotRadius()) << " m to an occupied voxel or leaves the bounds";
       result.reason = out.str();
       result.status = SeedStatus::no_path;
       result.planning_time_s = secondsSince(t0);

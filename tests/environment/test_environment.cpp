@@ -134,6 +134,64 @@ TEST(Environment, SegmentFreeAgreesWithADenseCheck) {
   EXPECT_TRUE(walled.segmentFree(Vec3(1.1 + 1e-3, -3, -3), Vec3(1.1 + 2e-4, 3, 3)));
 }
 
+TEST(Environment, MayConnectProvesASealedGoalUnreachable) {
+  // A hollow cube of 1 m voxels, [8, 13]^3 with walls one voxel thick, in a 20 m world (radius 0.3, field
+  // 0.5 m): its inside [9, 12]^3 is free, sealed from the outside.
+  EnvironmentSettings s;
+  s.bounds = {Vec3(0, 0, 0), Vec3(20, 20, 20)};
+  s.robot_radius = 0.3;
+  s.field_resolution = 0.5;
+  s.field_max_distance = 2.0;
+  const auto shell = [](bool with_hole, int hole_width) {
+    VoxelMap map;
+    for (int x = 8; x <= 12; ++x)
+      for (int y = 8; y <= 12; ++y)
+        for (int z = 8; z <= 12; ++z) {
+          const bool wall = x == 8 || x == 12 || y == 8 || y == 12 || z == 8 || z == 12;
+          // A square hole in the wall x = 12, hole_width voxels wide, centred on y = z = 10.5.
+          const bool hole = with_hole && x == 12 && std::abs(y - 10) <= (hole_width - 1) / 2 &&
+                            std::abs(z - 10) <= (hole_width - 1) / 2;
+          if (wall && !hole) map.occupied.push_back(Index3(x, y, z));
+        }
+    return map;
+  };
+  const Vec3 outside(2, 2, 2), inside(10.5, 10.5, 10.5), inside_too(9.5, 11.5, 9.5);
+  const Environment sealed(shell(false, 0), s);
+  EXPECT_FALSE(sealed.mayConnect(outside, inside));
+  EXPECT_FALSE(sealed.mayConnect(inside, outside));
+  EXPECT_TRUE(sealed.mayConnect(inside, inside_too));
+  EXPECT_TRUE(sealed.mayConnect(outside, Vec3(18, 18, 2)));
+  // A hole of 3 voxels (3 m): a path of radius 0.3 passes, and the flood finds it.
+  const Environment open(shell(true, 3), s);
+  ASSERT_TRUE(open.segmentFree(Vec3(10.5, 10.5, 10.5), Vec3(16, 10.5, 10.5)));
+  EXPECT_TRUE(open.mayConnect(outside, inside));
+  // The bounds count: a goal in a pocket that only a path leaving the bounds could reach.
+  EnvironmentSettings low = s;
+  low.bounds = {Vec3(0, 0, 0), Vec3(20, 20, 10)};  // the box's inside [9, 12] is cut at z = 10
+  const Environment capped(shell(false, 0), low);
+  EXPECT_FALSE(capped.mayConnect(outside, Vec3(10.5, 10.5, 9.5)));
+}
+
+TEST(Environment, MayConnectNeverDeniesAFreeSegment) {
+  // Soundness on random maps: two points joined by a free straight segment are never called disconnected.
+  const VoxelMap map = testing::randomMap(31, 0.5, -8, 8, 60);
+  const EnvironmentSettings s = smallSettings();
+  const Environment env(map, s);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> coord(-4.0, 4.0), length(0.0, 4.0);
+  int checked = 0;
+  for (int n = 0; n < 2000 && checked < 100; ++n) {
+    const Vec3 a(coord(rng), coord(rng), coord(rng));
+    const Vec3 b = (a + length(rng) * Vec3(coord(rng), coord(rng), coord(rng)).normalized())
+                       .cwiseMax(s.bounds.min)
+                       .cwiseMin(s.bounds.max);
+    if (!env.segmentFree(a, b)) continue;
+    ++checked;
+    EXPECT_TRUE(env.mayConnect(a, b)) << a.transpose() << " -> " << b.transpose();
+  }
+  EXPECT_GT(checked, 50);
+}
+
 TEST(Environment, FieldLowerBoundNeverExceedsTheExactClearance) {
   const VoxelMap map = testing::randomMap(5150, 0.5, -8, 8, 30);
   EnvironmentSettings s = smallSettings();

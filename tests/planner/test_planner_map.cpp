@@ -189,7 +189,7 @@ TEST(PlannerOnMap, UnreachableGoalIsNoPath) {
   EnvironmentSettings es;
   es.bounds = {Vec3(0, 0, 0), Vec3(20, 20, 20)};
   es.robot_radius = 0.3;
-  es.field_resolution = 1.0;
+  es.field_resolution = 0.5;  // fine enough for the proof that no path exists (Environment::mayConnect)
   PlanningProblem p;
   p.environment = std::make_shared<const Environment>(map, es);
   p.start = {Vec3(2, 2, 2), 0.0};
@@ -199,7 +199,7 @@ TEST(PlannerOnMap, UnreachableGoalIsNoPath) {
   s.seeding_time_limit = 0.2;
   const PlanResult r = plan(p, s);
   EXPECT_EQ(r.status, PlanStatus::no_path);
-  EXPECT_FALSE(r.reason.empty());
+  EXPECT_NE(r.reason.find("none exists"), std::string::npos) << r.reason;  // proved, not only timed out
   EXPECT_TRUE(r.pareto.empty());
 }
 

@@ -49,6 +49,15 @@ class Environment {
   /// Exact for the whole straight segment [a, b] (sphere tracing on exact clearances; no unchecked gap).
   bool segmentFree(const Vec3& a, const Vec3& b) const;
 
+  /// False only if no path joins a and b whose every point is inside the bounds with a clearance of at least
+  /// the robot radius: a proof on the distance field's lattice, for telling an unreachable goal from a search
+  /// that ran out of time. Each node n stands for the cube of edge h around it, where no point is clearer
+  /// than d(n) + (√3/2) h (d(n) is exact and the distance is 1-Lipschitz); the cubes that could hold a free
+  /// point and meet the bounds are flooded from a's, 26-connected (a path passes from a cube to the next
+  /// through a face, an edge or a corner). True when b's cube is reached. Linear in the lattice's nodes. It can
+  /// only prove what the lattice resolves: a wall thinner than about two field cells may look passable.
+  bool mayConnect(const Vec3& a, const Vec3& b) const;
+
   /// Signed distance to the nearest zone (+infinity without zones) and the index of that zone.
   double nearestZoneDistance(const Vec3& p, int* zone_index = nullptr) const;
 
