@@ -3,11 +3,13 @@
 // the map, the time rule of docs/algorithms.md and finite differences for the acceleration; the front's
 // non-dominance and distinctness; the coefficients and the vote recomputed from the paper's equations.
 //   build/bench/soak_random_queries [--queries K] [--seed S] [--samples D] [--clearance C] [--random-speeds]
+//                                   [--degree P] [--nurbs-samples N] [--node-spacing M] [--generations G]
 //                                   [--keep DIR] [SCENARIO.yaml ...]
 // (default: examples/powerline.yaml and examples/env1..7, 8 queries each, D = 20000, C = 1 m). A query is a
 // start and a goal drawn uniformly in the planning bounds, at least C clear of the voxels beyond the robot
 // radius, outside every zone's reach and at least 40 % of the bounds' diagonal apart; every 4th (every one with
-// --random-speeds) has random end speeds.
+// --random-speeds) has random end speeds. --degree, --nurbs-samples, --node-spacing and --generations override
+// the scenarios' planner settings (p, N_nurbs, δ_rope, N_gen).
 // Risks are random. Prints one line per plan and a summary per scenario; exits 1 if any check failed.
 // With --keep, the result JSON of every plan that failed a check is written there.
 #include <nlohmann/json.hpp>
@@ -297,6 +299,8 @@ int main(int argc, char** argv) {
   int queries = 8, samples = 20000;
   double clearance = 1.0;
   bool random_speeds = false;
+  int degree = 0, nurbs_samples = 0, generations = 0;
+  double node_spacing = 0.0;
   unsigned long long seed = 1;
   std::string keep;
   std::vector<std::string> paths;
@@ -310,6 +314,14 @@ int main(int argc, char** argv) {
       samples = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--clearance") && value) {
       clearance = std::atof(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--degree") && value) {
+      degree = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--nurbs-samples") && value) {
+      nurbs_samples = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--node-spacing") && value) {
+      node_spacing = std::atof(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--generations") && value) {
+      generations = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--random-speeds")) {
       random_speeds = true;
     } else if (!std::strcmp(argv[i], "--keep") && value) {
@@ -361,6 +373,10 @@ int main(int argc, char** argv) {
       s.goal = {goal, speeds ? unit(rng) * s.limits.max_speed : 0.0};
       s.risks = {unit(rng), unit(rng), unit(rng), unit(rng)};
       s.planner.seed = seed + q;
+      if (degree > 0) s.planner.degree = degree;
+      if (nurbs_samples > 0) s.planner.samples = nurbs_samples;
+      if (node_spacing > 0) s.planner.node_spacing = node_spacing;
+      if (generations > 0) s.planner.generations = generations;
       s.planner.threads = 1;
       const arena::PlanResult result = arena::plan(arena::planningProblem(s, loaded.environment), s.planner);
       arena::PlanRecord record = arena::planRecord(s, loaded, result);
