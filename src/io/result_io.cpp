@@ -21,7 +21,7 @@ json risks(const MissionRisks& r) {
   return {{"wind", r.wind}, {"communication", r.communication}, {"localization", r.localization}, {"battery", r.battery}};
 }
 
-json parameters(const Scenario& s) {
+json parameters(const Scenario& s, double field_resolution) {
   const PlannerSettings& p = s.planner;
   const ObjectiveSettings& o = s.objectives;
   return {
@@ -45,7 +45,7 @@ json parameters(const Scenario& s) {
       {"limits",
        {{"max_speed", s.limits.max_speed}, {"max_acceleration", s.limits.max_acceleration},
         {"min_speed", s.limits.min_speed}}},
-      {"distance_field", {{"resolution", s.field_resolution}, {"max_distance", s.field_max_distance}}},
+      {"distance_field", {{"resolution", field_resolution}, {"max_distance", s.field_max_distance}}},
       {"map", {{"unknown_space", s.unknown_space == UnknownSpace::free ? "free" : "occupied"}}},
   };
 }
@@ -101,6 +101,7 @@ PlanRecord planRecord(const Scenario& scenario, const LoadedEnvironment& loaded,
   record.result = &result;
   record.map_file = std::filesystem::absolute(scenario.map_file).lexically_normal().string();
   record.map_resolution = loaded.map.resolution;
+  record.field_resolution = loaded.environment->settings().field_resolution;
   record.occupied_voxels = loaded.map.occupied.size();
   record.bounds = loaded.environment->bounds();
   record.map_load_ms = loaded.map_load_ms;
@@ -119,7 +120,7 @@ std::string resultJson(const PlanRecord& rec) {
   doc["scenario"] = {{"file", std::filesystem::absolute(s.file).lexically_normal().string()}, {"name", s.name}};
   doc["map"] = {{"file", rec.map_file}, {"resolution", rec.map_resolution}, {"occupied_voxels", rec.occupied_voxels}};
   doc["seed"] = s.planner.seed;
-  doc["parameters"] = parameters(s);
+  doc["parameters"] = parameters(s, rec.field_resolution);
   doc["bounds"] = {{"min", vec(rec.bounds.min)}, {"max", vec(rec.bounds.max)}};
   doc["robot_radius"] = s.robot_radius;
   const auto& c = s.vehicle.power_model.coefficients();

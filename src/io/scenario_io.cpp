@@ -1,7 +1,9 @@
 #include "arena/io/scenario_io.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -368,6 +370,11 @@ Scenario loadScenario(const std::string& path) {
   return parseScenario(buffer.str(), path);
 }
 
+double defaultFieldResolution(double voxel_size) {
+  require(std::isfinite(voxel_size) && voxel_size > 0, "map resolution", voxel_size, "must be positive");
+  return voxel_size / std::max(1.0, std::ceil(voxel_size / 0.5 - 1e-9));
+}
+
 LoadedEnvironment buildEnvironment(const Scenario& s, int threads) {
   using Clock = std::chrono::steady_clock;
   LoadedEnvironment out;
@@ -381,7 +388,23 @@ LoadedEnvironment buildEnvironment(const Scenario& s, int threads) {
   EnvironmentSettings es;
   es.bounds = s.bounds ? *s.bounds : out.map.occupiedExtent();
   es.robot_radius = s.robot_radius;
-  es.field_resolution = s.field_resolution;
+  const double voxel = out.map.resolution;
+  if (s.field_resolution > 0) {
+    const double k = std::round(voxel / s.field_resolution);
+    if (!(k >= 1.0 && k <= 1024.0 && std::abs(voxel / k - s.field_resolution) <= 1e-9)) {
+      // Short numbers: an Octomap stores 0.3 m as 0.29999999999999999.
+      const auto brief = [](double v) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.6g", v);
+        return std::string(text);
+      };
+      throw InvalidInput(s.file + ": distance_field.resolution = " + brief(s.field_resolution) +
+                         ": must be the map's voxel size " + brief(voxel) + " m divided by an integer from 1 to 1024 (" +
+                         brief(voxel) + ", " + brief(voxel / 2) + ", " + brief(voxel / 3) + ", ...); leave it out for " +
+                         brief(defaultFieldResolution(voxel)));
+    }
+  }
+  es.field_resolution = s.field_resolution > 0 ? s.field_resolution : defaultFieldResolution(voxel);
   es.field_max_distance = s.field_max_distance;
   es.unknown_space = s.unknown_space;
   es.threads = std::max(1, threads > 0 ? threads : s.planner.threads);

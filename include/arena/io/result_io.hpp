@@ -18,6 +18,7 @@ struct PlanRecord {
   const PlanResult* result = nullptr;
   std::string map_file;          ///< absolute
   double map_resolution = 0;
+  double field_resolution = 0;   ///< the distance field's, as built (the scenario's or the map's default)
   std::size_t occupied_voxels = 0;
   Box3 bounds;
   double map_load_ms = 0, distance_field_ms = 0;

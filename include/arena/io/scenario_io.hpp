@@ -20,7 +20,7 @@ struct Scenario {
   UnknownSpace unknown_space = UnknownSpace::free;
   std::optional<Box3> bounds;  ///< empty: the map's occupied extent
   double robot_radius = 0.5;
-  double field_resolution = 0.5;
+  double field_resolution = 0.0;     ///< <= 0: from the map (defaultFieldResolution), when it is loaded
   double field_max_distance = -1.0;  ///< < 0: sdf_radius_max + 1
   VehicleProfile vehicle;
   VehicleLimits limits;
@@ -39,6 +39,10 @@ Scenario loadScenario(const std::string& path);
 /// The same from YAML text; `path` names the source and resolves relative paths.
 Scenario parseScenario(const std::string& yaml_text, const std::string& path);
 
+/// The distance field's resolution when the scenario gives none: the largest voxel_size / k (k = 1, 2, ...) not
+/// above 0.5 m (the paper's maps have 0.5 m voxels; a 1 m map gets 0.5 m, a 0.2 m map 0.2 m).
+double defaultFieldResolution(double voxel_size);
+
 /// The map, the environment (occupancy, distance field, zones) and how long each took.
 struct LoadedEnvironment {
   VoxelMap map;
@@ -47,7 +51,8 @@ struct LoadedEnvironment {
 };
 
 /// Loads the scenario's map and builds its environment, the distance field on `threads` threads (0: the
-/// scenario's planner.threads). Errors name the scenario file.
+/// scenario's planner.threads) at the scenario's resolution or defaultFieldResolution (the environment's
+/// settings hold the one used). Errors name the scenario file.
 LoadedEnvironment buildEnvironment(const Scenario& scenario, int threads = 0);
 
 /// The planning problem of a scenario in a built environment.
