@@ -339,7 +339,8 @@ int main(int argc, char** argv) {
   }
   if (paths.empty()) {
     paths.push_back(std::string(ARENA_SOURCE_DIR) + "/examples/powerline.yaml");
-    for (int e = 1; e <= 7; ++e) paths.push_back(std::string(ARENA_SOURCE_DIR) + "/examples/env" + std::to_string(e) + "/scenario.yaml");
+    for (int e = 1; e <= 7; ++e)
+      paths.push_back(std::string(ARENA_SOURCE_DIR) + "/examples/env" + std::to_string(e) + "/scenario.yaml");
   }
   int failed_plans = 0;
   for (const auto& path : paths) {
@@ -380,7 +381,8 @@ int main(int argc, char** argv) {
       s.planner.threads = 1;
       const arena::PlanResult result = arena::plan(arena::planningProblem(s, loaded.environment), s.planner);
       arena::PlanRecord record = arena::planRecord(s, loaded, result);
-      if (!result.pareto.empty()) record.selection = arena::selectTrajectory(result.pareto, s.risks, s.base_coefficients);
+      if (!result.pareto.empty())
+        record.selection = arena::selectTrajectory(result.pareto, s.risks, s.base_coefficients);
       const std::string text = arena::resultJson(record);
       const PlanCheck c = checkResult(json::parse(text), voxels, samples);
       plan_ms.push_back(result.timing.total_ms);

@@ -38,7 +38,8 @@ struct Scratch {
 
 // The curve at every tabulated row, with the degree known at compile time so that the small products unroll.
 template <int P>
-inline __attribute__((always_inline)) double tabulate(const BasisTable& table, const double* H, int N, double speed_floor, Scratch& s) {
+inline __attribute__((always_inline)) double tabulate(const BasisTable& table, const double* H, int N,
+                                                      double speed_floor, Scratch& s) {
   const int M = table.size();
   double max_acc2 = 0.0;
   for (int j = 0, next_sample = 0; j < M; ++j) {

@@ -110,11 +110,10 @@ inline double rowSlope(const BasisTable& table, int j, const double* H, double s
   }
 }
 
-/// Position, speed and path acceleration at tabulated parameter j (A4.2 for the rational derivatives), and
-/// the row quantities when asked.
+/// Position, speed and path acceleration (with the speed floor, pathAcceleration) at tabulated parameter j (A4.2
+/// for the rational derivatives), and the row quantities when asked.
 inline void evaluateTabulated(const BasisTable& table, int j, const double* H, double speed_floor, Vec3& position,
-                              double& speed,
-                              Vec3& acceleration, RowQuantities* q = nullptr) {
+                              double& speed, Vec3& acceleration, RowQuantities* q = nullptr) {
   const int stride = table.degree() + 1;
   const double* N0 = table.values(j);
   const double* N1 = N0 + stride;
@@ -582,7 +581,8 @@ class AccelerationSearch {
     SearchPoint point;
     point.u = u;
     setRowQuantities(dP, ddP, point.q);
-    point.acc2 = pathAccelerationSquaredNorm(point.q.sigma2, dP.cross(ddP).squaredNorm(), C[3], D1[3], rows_.speed_floor);
+    point.acc2 =
+        pathAccelerationSquaredNorm(point.q.sigma2, dP.cross(ddP).squaredNorm(), C[3], D1[3], rows_.speed_floor);
     point.slope = pathAccelerationSlope(dP, ddP, dddP, C[3], D1[3], D2[3], rows_.speed_floor);
     point.has_slope = true;
     return point;
