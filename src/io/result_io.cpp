@@ -227,6 +227,64 @@ SavedFront readSavedFront(const std::string& path) {
   return f;
 }
 
+SavedResult readSavedResult(const std::string& path) {
+  SavedResult out;
+  out.front = readSavedFront(path);
+  const json doc = readJson(path);
+  const json& map = field(doc, "map", path, "");
+  const json& map_file = field(map, "file", path, "map.");
+  if (!map_file.is_string()) throw InvalidInput(path + ": map.file = " + map_file.dump() + ": expected a string");
+  out.map_file = map_file.get<std::string>();
+  out.robot_radius = number(doc, "robot_radius", path, "");
+  const json& bounds = field(doc, "bounds", path, "");
+  for (const char* end : {"min", "max"}) {
+    const json& v = field(bounds, end, path, "bounds.");
+    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+      throw InvalidInput(path + ": bounds." + end + " = " + v.dump() + ": expected [x, y, z]");
+    Vec3& corner = std::string(end) == "min" ? out.bounds.min : out.bounds.max;
+    corner = Vec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+  }
+  const json& limits = field(field(doc, "parameters", path, ""), "limits", path, "parameters.");
+  out.max_speed = number(limits, "max_speed", path, "parameters.limits.");
+  out.max_acceleration = number(limits, "max_acceleration", path, "parameters.limits.");
+  out.min_speed = number(limits, "min_speed", path, "parameters.limits.");
+  const json& k = field(doc, "coefficients", path, "");
+  out.coefficients = {number(k, "time", path, "coefficients."), number(k, "safety", path, "coefficients."),
+                      number(k, "energy", path, "coefficients.")};
+  const json& pareto = doc["pareto"];  // readSavedFront checked it
+  for (std::size_t i = 0; i < pareto.size(); ++i) {
+    const std::string where = "pareto[" + std::to_string(i) + "].nurbs.";
+    const json& n = field(pareto[i], "nurbs", path, "pareto[" + std::to_string(i) + "].");
+    SavedNurbs nurbs;
+    nurbs.degree = static_cast<int>(number(n, "degree", path, where));
+    const json& knots = field(n, "knots", path, where);
+    const json& points = field(n, "control_points", path, where);
+    if (!knots.is_array()) throw InvalidInput(path + ": " + where + "knots: expected an array");
+    if (!points.is_array()) throw InvalidInput(path + ": " + where + "control_points: expected an array");
+    for (std::size_t j = 0; j < knots.size(); ++j) {
+      if (!knots[j].is_number())
+        throw InvalidInput(path + ": " + where + "knots[" + std::to_string(j) + "] = " + knots[j].dump() +
+                           ": expected a number");
+      nurbs.knots.push_back(knots[j].get<double>());
+    }
+    for (std::size_t j = 0; j < points.size(); ++j) {
+      const json& row = points[j];
+      std::array<double, 5> q{};
+      bool ok = row.is_array() && row.size() == 5;
+      for (std::size_t c = 0; ok && c < 5; ++c) {
+        ok = row[c].is_number();
+        if (ok) q[c] = row[c].get<double>();
+      }
+      if (!ok)
+        throw InvalidInput(path + ": " + where + "control_points[" + std::to_string(j) + "] = " + row.dump() +
+                           ": expected [x, y, z, v, w]");
+      nurbs.control_points.push_back(q);
+    }
+    out.nurbs.push_back(std::move(nurbs));
+  }
+  return out;
+}
+
 std::string revoteResultJson(const std::string& path, const MissionRisks& r, const Selection& selection) {
   json doc = readJson(path);
   doc["risks"] = risks(r);

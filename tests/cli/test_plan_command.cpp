@@ -103,6 +103,18 @@ TEST(PlanCommand, PlansAndVotes) {
   const CommandRun bad_risk = run("vote " + (dir / "out" / "result.json").string() + " --risks gps=1");
   EXPECT_EQ(bad_risk.code, 2);
   EXPECT_NE(bad_risk.out.find("gps"), std::string::npos);
+  // The independent check passes the result (exit 0) and refuses one whose vote was edited (exit 1).
+  const CommandRun checked = run("check " + (dir / "out" / "result.json").string() + " --samples 2000");
+  EXPECT_EQ(checked.code, 0) << checked.out;
+  EXPECT_NE(checked.out.find("all checks passed"), std::string::npos) << checked.out;
+  std::string edited = result.str();
+  const std::size_t at = edited.find("\"selected\": ");
+  ASSERT_NE(at, std::string::npos);
+  edited.replace(at, std::string("\"selected\": ").size(), "\"selected\": 1");  // "selected": 1<digit>: another index
+  write(dir / "edited.json", edited);
+  const CommandRun refused = run("check " + (dir / "edited.json").string() + " --samples 2000");
+  EXPECT_EQ(refused.code, 1) << refused.out;
+  EXPECT_NE(refused.out.find("FAILED selected"), std::string::npos) << refused.out;
 }
 
 }  // namespace

@@ -52,6 +52,27 @@ struct SavedFront {
 /// Reads a result file; errors name the file and the missing or bad field.
 SavedFront readSavedFront(const std::string& path);
 
+/// One trajectory of a saved front as its NURBS block describes it (docs/result-schema.md).
+struct SavedNurbs {
+  int degree = 0;
+  std::vector<double> knots;
+  std::vector<std::array<double, 5>> control_points;  ///< x, y, z, v, w
+};
+
+/// What `arena check` needs from a saved result: the front (readSavedFront) and what its trajectories must obey.
+struct SavedResult {
+  SavedFront front;
+  std::string map_file;            ///< `map.file`, as written (absolute)
+  double robot_radius = 0;
+  Box3 bounds;
+  double max_speed = 0, max_acceleration = 0, min_speed = 0;  ///< `parameters.limits`
+  VotingCoefficients coefficients;                            ///< as written
+  std::vector<SavedNurbs> nurbs;                              ///< per pareto entry
+};
+
+/// Reads a result file for checking; errors name the file and the missing or bad field.
+SavedResult readSavedResult(const std::string& path);
+
 /// The result file with `risks`, `coefficients`, `selected` and the per-trajectory `vote_score` replaced.
 std::string revoteResultJson(const std::string& path, const MissionRisks& risks, const Selection& selection);
 

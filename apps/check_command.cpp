@@ -1,0 +1,66 @@
+// `arena check`: re-check a result file independently of the planner (include/arena/check/result_check.hpp).
+//   arena check RESULT.json [--map FILE] [--samples D]
+// Exit 0 when every check passes, 1 when one fails, 2 on bad input.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "arena/check/result_check.hpp"
+#include "arena/core/error.hpp"
+#include "arena/environment/octomap_io.hpp"
+#include "arena/io/result_io.hpp"
+#include "command_registry.hpp"
+
+namespace {
+
+struct CheckArgs {
+  std::string result, map;
+  int samples = 20000;
+};
+
+int runCheck(const CheckArgs& a) {
+  const arena::SavedResult result = arena::readSavedResult(a.result);
+  const std::string map_file = a.map.empty() ? result.map_file : a.map;
+  arena::VoxelMap map;
+  try {
+    map = arena::loadOctomap(map_file);
+  } catch (const arena::InvalidInput& e) {
+    throw arena::InvalidInput(a.result + ": map.file: " + e.what());
+  }
+  const arena::ResultCheck check = arena::checkResult(result, map, a.samples);
+  std::printf("%s: %zu trajectories at %d parameters each, against %zu voxels of %s\n", a.result.c_str(),
+              check.trajectories.size(), a.samples, map.occupied.size(), map_file.c_str());
+  for (std::size_t i = 0; i < check.trajectories.size(); ++i) {
+    const auto& t = check.trajectories[i];
+    if (!t.well_formed) {
+      std::printf("  pareto[%zu]: malformed\n", i);
+      continue;
+    }
+    std::printf("  pareto[%zu]: clearance %s%.3f m (radius %.3g), speed %.4f and acceleration %.4f of the limits, "
+                "%.2f s\n",
+                i, t.min_clearance_m >= result.robot_radius + 1.0 ? ">= " : "", t.min_clearance_m, result.robot_radius,
+                t.max_speed_mps / result.max_speed, t.max_accel_mps2 / result.max_acceleration, t.duration_s);
+  }
+  std::printf("  selected %d, the vote gives %d\n", result.front.selected, check.expected_selection);
+  for (const auto& f : check.failures) std::printf("FAILED %s\n", f.c_str());
+  std::printf("%s\n", check.passed() ? "all checks passed" : "some checks failed");
+  return check.passed() ? 0 : 1;
+}
+
+const arena::cli::RegisterCommand registered("check", [](CLI::App& app) {
+  auto args = std::make_shared<CheckArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "check", "Re-check a result file from its NURBS alone: clearance to the raw voxels, bounds, speed, "
+               "acceleration, non-dominance, the vote");
+  cmd->add_option("result", args->result, "result file written by `arena plan` (docs/result-schema.md)")->required();
+  cmd->add_option("--map", args->map, "Octomap to check against (default: the result's map.file)");
+  cmd->add_option("--samples", args->samples, "parameters per trajectory")
+      ->capture_default_str()
+      ->check(CLI::Range(1000, 10000000));
+  cmd->callback([args] {
+    const int code = runCheck(*args);
+    if (code != 0) throw arena::cli::CommandFailure{code, ""};
+  });
+});
+
+}  // namespace

@@ -1,0 +1,207 @@
+#include "arena/check/result_check.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "arena/core/error.hpp"
+
+namespace arena {
+namespace {
+
+/// Occupied voxels as a bit grid over their extent (the closed cubes [i r, (i + 1) r]^3 of the VoxelMap).
+class VoxelGrid {
+ public:
+  VoxelGrid(const std::vector<Index3>& occupied, double resolution)
+      : resolution_(resolution), empty_(occupied.empty()) {
+    lo_ = hi_ = empty_ ? Index3(0, 0, 0) : occupied.front();
+    for (const auto& v : occupied) {
+      lo_ = lo_.cwiseMin(v);
+      hi_ = hi_.cwiseMax(v);
+    }
+    size_ = hi_ - lo_ + Index3(1, 1, 1);
+    bits_.assign(static_cast<std::size_t>(size_.x()) * size_.y() * size_.z(), false);
+    for (const auto& v : occupied) bits_[index(v)] = true;
+  }
+
+  /// The distance from x to the nearest occupied cube, if below `cap` (else cap).
+  double distance(const std::array<double, 4>& x, double cap) const {
+    if (empty_) return cap;
+    int from[3], to[3];
+    for (int a = 0; a < 3; ++a) {
+      from[a] = std::max(static_cast<int>(std::floor((x[a] - cap) / resolution_)), lo_[a]);
+      to[a] = std::min(static_cast<int>(std::floor((x[a] + cap) / resolution_)), hi_[a]);
+    }
+    double best2 = cap * cap;
+    for (int i = from[0]; i <= to[0]; ++i)
+      for (int j = from[1]; j <= to[1]; ++j)
+        for (int k = from[2]; k <= to[2]; ++k) {
+          if (!bits_[index(Index3(i, j, k))]) continue;
+          const int c[3] = {i, j, k};
+          double d2 = 0.0;
+          for (int a = 0; a < 3; ++a) {
+            const double lo = c[a] * resolution_, hi = lo + resolution_;
+            const double e = x[a] < lo ? lo - x[a] : (x[a] > hi ? x[a] - hi : 0.0);
+            d2 += e * e;
+          }
+          best2 = std::min(best2, d2);
+        }
+    return std::sqrt(best2);
+  }
+
+ private:
+  std::size_t index(const Index3& v) const {
+    const Index3 d = v - lo_;
+    return (static_cast<std::size_t>(d.z()) * size_.y() + d.y()) * size_.x() + d.x();
+  }
+  double resolution_;
+  bool empty_;
+  Index3 lo_, hi_, size_;
+  std::vector<bool> bits_;
+};
+
+/// (x, y, z, v) of the rational B-spline at u: sum N_i,p(u) w_i Q_i / sum N_i,p(u) w_i, with the basis by the
+/// Cox-de Boor recursion on u's knot span (right-continuous; the end of the range belongs to the last span).
+std::array<double, 4> nurbsAt(const SavedNurbs& c, double u) {
+  const int n = static_cast<int>(c.control_points.size()) - 1, p = c.degree;
+  const std::vector<double>& U = c.knots;
+  int s = p;
+  while (s < n && U[s + 1] <= u) ++s;
+  std::vector<double> N(p + 1, 0.0), next(p + 1);
+  N[0] = 1.0;
+  for (int d = 1; d <= p; ++d) {
+    for (int r = 0; r <= d; ++r) {
+      const int i = s - d + r;  // N_{i,d} from N_{i,d-1} (at r - 1) and N_{i+1,d-1} (at r)
+      double value = 0.0;
+      if (r >= 1 && U[i + d] > U[i]) value += (u - U[i]) / (U[i + d] - U[i]) * N[r - 1];
+      if (r <= d - 1 && U[i + d + 1] > U[i + 1]) value += (U[i + d + 1] - u) / (U[i + d + 1] - U[i + 1]) * N[r];
+      next[r] = value;
+    }
+    std::copy(next.begin(), next.begin() + d + 1, N.begin());
+  }
+  double sum[5] = {0, 0, 0, 0, 0};
+  for (int r = 0; r <= p; ++r) {
+    const auto& q = c.control_points[s - p + r];
+    for (int k = 0; k < 4; ++k) sum[k] += N[r] * q[4] * q[k];
+    sum[4] += N[r] * q[4];
+  }
+  return {sum[0] / sum[4], sum[1] / sum[4], sum[2] / sum[4], sum[3] / sum[4]};
+}
+
+TrajectoryCheck checkTrajectory(const SavedNurbs& c, const SavedResult& r, const VoxelGrid& voxels, int count) {
+  TrajectoryCheck t;
+  const int n = static_cast<int>(c.control_points.size());
+  t.well_formed = c.degree >= 1 && n > c.degree && static_cast<int>(c.knots.size()) == n + c.degree + 1 &&
+                  std::is_sorted(c.knots.begin(), c.knots.end()) && c.knots[n] > c.knots[c.degree];
+  for (const auto& q : c.control_points) t.well_formed = t.well_formed && q[4] > 0.0;
+  if (!t.well_formed) return t;
+  const double u0 = c.knots[c.degree], u1 = c.knots[n];
+  std::vector<std::array<double, 4>> S(count);
+  for (int j = 0; j < count; ++j) S[j] = nurbsAt(c, j + 1 == count ? u1 : u0 + (u1 - u0) * j / (count - 1));
+  // The time rule: dt_i = d_i / max((v_i + v_{i+1}) / 2, v_floor).
+  std::vector<double> time(count, 0.0);
+  t.min_clearance_m = r.robot_radius + 1.0;
+  t.within_bounds = true;
+  for (int j = 0; j < count; ++j) {
+    t.min_clearance_m = std::min(t.min_clearance_m, voxels.distance(S[j], r.robot_radius + 1.0));
+    t.max_speed_mps = std::max(t.max_speed_mps, S[j][3]);
+    for (int a = 0; a < 3; ++a)
+      t.within_bounds = t.within_bounds && S[j][a] >= r.bounds.min[a] - 1e-9 && S[j][a] <= r.bounds.max[a] + 1e-9;
+    if (j > 0) {
+      const double d = std::hypot(S[j][0] - S[j - 1][0], S[j][1] - S[j - 1][1], S[j][2] - S[j - 1][2]);
+      time[j] = time[j - 1] + d / std::max(0.5 * (S[j][3] + S[j - 1][3]), r.min_speed);
+    }
+  }
+  t.duration_s = time.back();
+  // The acceleration of the motion the timestamps describe: second differences of the positions on the
+  // non-uniform time grid.
+  for (int j = 1; j + 1 < count; ++j) {
+    const double h0 = time[j] - time[j - 1], h1 = time[j + 1] - time[j];
+    if (!(h0 > 0 && h1 > 0)) continue;
+    double a2 = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double acc = 2.0 * ((S[j + 1][a] - S[j][a]) / h1 - (S[j][a] - S[j - 1][a]) / h0) / (h0 + h1);
+      a2 += acc * acc;
+    }
+    t.max_accel_mps2 = std::max(t.max_accel_mps2, std::sqrt(a2));
+  }
+  return t;
+}
+
+std::string format(const char* pattern, double a, double b = 0.0) {
+  char text[200];
+  std::snprintf(text, sizeof text, pattern, a, b);
+  return text;
+}
+
+}  // namespace
+
+ResultCheck checkResult(const SavedResult& r, const VoxelMap& map, int samples) {
+  require(samples >= 1000, "samples", samples, "must be at least 1000");
+  ResultCheck out;
+  const VoxelGrid voxels(map.occupied, map.resolution);
+  const auto& f = r.front.objectives;
+  for (std::size_t i = 0; i < r.nurbs.size(); ++i) {
+    const std::string name = "pareto[" + std::to_string(i) + "]: ";
+    const TrajectoryCheck t = checkTrajectory(r.nurbs[i], r, voxels, samples);
+    out.trajectories.push_back(t);
+    if (!t.well_formed) {
+      out.failures.push_back(name + "malformed nurbs (degree, knots or a weight that is not positive)");
+      continue;
+    }
+    if (!t.within_bounds) out.failures.push_back(name + "leaves the bounds");
+    if (t.min_clearance_m < r.robot_radius)
+      out.failures.push_back(name +
+                             format("clearance %.4g m < robot radius %.4g m", t.min_clearance_m, r.robot_radius));
+    if (t.max_speed_mps > r.max_speed * (1 + 1e-9))
+      out.failures.push_back(name + format("speed %.6g m/s > max_speed %.6g m/s", t.max_speed_mps, r.max_speed));
+    if (t.max_accel_mps2 > r.max_acceleration * (1 + kCheckAccelerationTolerance))
+      out.failures.push_back(name + format("acceleration %.4g m/s^2 > max_acceleration %.4g m/s^2 + 5 %%",
+                                           t.max_accel_mps2, r.max_acceleration));
+  }
+  for (std::size_t i = 0; i < f.size(); ++i)
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      if (i == k) continue;
+      const bool weakly = f[k][0] <= f[i][0] && f[k][1] <= f[i][1] && f[k][2] <= f[i][2];
+      if (weakly && f[k] != f[i])
+        out.failures.push_back("pareto[" + std::to_string(k) + "] dominates pareto[" + std::to_string(i) + "]");
+      if (f[k] == f[i] && k < i)
+        out.failures.push_back("pareto[" + std::to_string(k) + "] and pareto[" + std::to_string(i) +
+                               "] have equal objectives");
+    }
+  // The paper's eq. coefficient_adjustment_functions, then eq. voting_equation: rank 1 + the number of members
+  // strictly better, the smallest weighted sum wins, the first of equal sums.
+  const MissionRisks& q = r.front.risks;
+  const VotingCoefficients& base = r.front.base_coefficients;
+  const double s = q.wind / 2 + q.communication / 4 + q.localization / 4 - q.battery;
+  const double kS = base.safety * (1 + s), kT = base.time * (1 - s);
+  const double kE = base.energy * (1 + q.wind / 2 + q.battery / 2);
+  const double k[3] = {kT / (kS + kT + kE), kS / (kS + kT + kE), kE / (kS + kT + kE)};
+  const double written[3] = {r.coefficients.time, r.coefficients.safety, r.coefficients.energy};
+  for (int o = 0; o < 3; ++o)
+    if (!(std::abs(written[o] - k[o]) <= 1e-12)) {
+      out.failures.push_back(format("coefficients differ from eq. coefficient_adjustment_functions (by %.3g)",
+                                    written[o] - k[o]));
+      break;
+    }
+  double best_score = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    double score = 0;
+    for (int o = 0; o < 3; ++o) {
+      int rank = 1;
+      for (const auto& g : f) rank += g[o] < f[i][o];
+      score += k[o] * rank;
+    }
+    if (i == 0 || score < best_score) {
+      out.expected_selection = static_cast<int>(i);
+      best_score = score;
+    }
+  }
+  if (r.front.selected != out.expected_selection)
+    out.failures.push_back("selected " + std::to_string(r.front.selected) + ", the vote gives " +
+                           std::to_string(out.expected_selection));
+  return out;
+}
+
+}  // namespace arena

@@ -1,0 +1,119 @@
+// The independent check of a saved result: a plan's result passes it, and each kind of bad result, written by
+// editing a good one, fails it with a line naming the entry and the check.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+
+#include "arena/check/result_check.hpp"
+#include "arena/core/error.hpp"
+#include "arena/io/result_io.hpp"
+#include "arena/io/scenario_io.hpp"
+
+namespace arena {
+namespace {
+
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+struct Planned {
+  VoxelMap map;
+  json doc;
+};
+
+// examples/env1 with a short budget: a front of a few trajectories in a second.
+const Planned& planned() {
+  static const Planned p = [] {
+    Scenario s = loadScenario(std::string(ARENA_SOURCE_DIR) + "/examples/env1/scenario.yaml");
+    s.planner.generations = 60;
+    const LoadedEnvironment loaded = buildEnvironment(s, 2);
+    const PlanResult result = plan(planningProblem(s, loaded.environment), s.planner);
+    PlanRecord record = planRecord(s, loaded, result);
+    record.selection = selectTrajectory(result.pareto, s.risks, s.base_coefficients);
+    return Planned{loaded.map, json::parse(resultJson(record))};
+  }();
+  return p;
+}
+
+ResultCheck checkEdited(const std::string& name, const std::function<void(json&)>& edit) {
+  json doc = planned().doc;
+  edit(doc);
+  const fs::path dir = fs::path(ARENA_BINARY_DIR) / "tests" / "check_work";
+  fs::create_directories(dir);
+  const fs::path file = dir / (name + ".json");
+  std::ofstream(file) << doc.dump(1);
+  return checkResult(readSavedResult(file.string()), planned().map, 2000);
+}
+
+bool mentions(const ResultCheck& c, const std::string& needle) {
+  for (const auto& f : c.failures)
+    if (f.find(needle) != std::string::npos) return true;
+  return false;
+}
+
+TEST(ResultCheck, APlansResultPasses) {
+  ASSERT_GE(planned().doc["pareto"].size(), 3u);
+  const ResultCheck c = checkEdited("good", [](json&) {});
+  EXPECT_TRUE(c.passed()) << (c.failures.empty() ? "" : c.failures.front());
+  EXPECT_EQ(c.expected_selection, planned().doc["selected"].get<int>());
+  ASSERT_EQ(c.trajectories.size(), planned().doc["pareto"].size());
+  for (std::size_t i = 0; i < c.trajectories.size(); ++i) {
+    const auto& t = c.trajectories[i];
+    const json& m = planned().doc["pareto"][i]["metrics"];
+    EXPECT_NEAR(t.duration_s, m["duration_s"].get<double>(), 0.01 * t.duration_s);
+    EXPECT_LE(t.max_speed_mps, m["max_speed_mps"].get<double>() * (1 + 1e-6));
+  }
+}
+
+TEST(ResultCheck, EachKindOfBadResultFailsNamingTheCheck) {
+  const auto interior = [](json& doc, const std::function<void(json&)>& edit) {
+    json& points = doc["pareto"][1]["nurbs"]["control_points"];
+    for (std::size_t j = 1; j + 1 < points.size(); ++j) edit(points[j]);
+  };
+  // Every interior control point on the centre of an occupied voxel: the middle of the curve sits there.
+  const Vec3 voxel = planned().map.voxelCenter(planned().map.occupied.front());
+  EXPECT_TRUE(mentions(checkEdited("collision", [&](json& d) {
+    interior(d, [&](json& q) { q[0] = voxel.x(), q[1] = voxel.y(), q[2] = voxel.z(); });
+  }), "pareto[1]: clearance"));
+  EXPECT_TRUE(mentions(checkEdited("speed", [&](json& d) { interior(d, [](json& q) { q[3] = 2.5; }); }),
+                       "pareto[1]: speed"));
+  // A zigzag of 6 m across the path at every control point: v² κ far above a_max.
+  EXPECT_TRUE(mentions(checkEdited("acceleration", [&](json& d) {
+    int side = 1;
+    interior(d, [&](json& q) { q[2] = q[2].get<double>() + 3.0 * (side = -side); });
+  }), "pareto[1]: acceleration"));
+  EXPECT_TRUE(mentions(checkEdited("bounds", [&](json& d) { interior(d, [](json& q) { q[2] = 500.0; }); }),
+                       "pareto[1]: leaves the bounds"));
+  EXPECT_TRUE(mentions(checkEdited("weight", [&](json& d) { interior(d, [](json& q) { q[4] = -1.0; }); }),
+                       "pareto[1]: malformed"));
+  EXPECT_TRUE(mentions(checkEdited("knots", [&](json& d) { d["pareto"][1]["nurbs"]["knots"].erase(0); }),
+                       "pareto[1]: malformed"));
+  EXPECT_TRUE(mentions(checkEdited("dominated", [&](json& d) {
+    json& o = d["pareto"][1]["objectives"];
+    for (const char* k : {"time", "safety", "energy"}) o[k] = d["pareto"][0]["objectives"][k].get<double>() + 1.0;
+  }), "pareto[0] dominates pareto[1]"));
+  EXPECT_TRUE(mentions(
+      checkEdited("duplicate", [&](json& d) { d["pareto"][1]["objectives"] = d["pareto"][0]["objectives"]; }),
+      "pareto[0] and pareto[1] have equal objectives"));
+  EXPECT_TRUE(mentions(checkEdited("selected", [&](json& d) {
+    d["selected"] = (d["selected"].get<int>() + 1) % static_cast<int>(d["pareto"].size());
+  }), "the vote gives"));
+  EXPECT_TRUE(mentions(checkEdited("coefficients", [&](json& d) { d["coefficients"]["time"] = 0.9; }),
+                       "coefficients differ"));
+}
+
+TEST(ResultCheck, AMissingFieldNamesIt) {
+  try {
+    checkEdited("no-limits", [](json& d) { d["parameters"].erase("limits"); });
+    FAIL() << "no error";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("parameters.limits: missing"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace arena
