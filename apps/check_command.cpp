@@ -25,7 +25,7 @@ int runCheck(const CheckArgs& a) {
   try {
     map = arena::loadOctomap(map_file);
   } catch (const arena::InvalidInput& e) {
-    throw arena::InvalidInput(a.result + ": map.file: " + e.what());
+    throw arena::InvalidInput(a.map.empty() ? a.result + ": map.file: " + e.what() : "--map: " + std::string(e.what()));
   }
   const arena::ResultCheck check = arena::checkResult(result, map, a.samples);
   std::printf("%s: %zu trajectories at %d parameters each, against %zu voxels of %s\n", a.result.c_str(),
