@@ -202,6 +202,11 @@ void squaredTransform(std::vector<float>& data, const Index3& dims, double cap, 
 
 }  // namespace
 
+int voxelFraction(double voxel_size, double resolution) {
+  const double k = std::round(voxel_size / resolution);
+  return k >= 1.0 && k <= 1024.0 && std::abs(voxel_size / k - resolution) <= 1e-9 ? static_cast<int>(k) : 0;
+}
+
 DistanceField::DistanceField(const OccupancyGrid& occupancy, const Box3& region, double resolution,
                              double max_distance, int threads)
     : max_distance_(max_distance) {
@@ -210,10 +215,9 @@ DistanceField::DistanceField(const OccupancyGrid& occupancy, const Box3& region,
           "must be a positive number of metres");
   require(std::isfinite(resolution) && resolution > 0.0, "resolution", resolution,
           "must be a positive number of metres");
-  const double k_real = std::round(voxel / resolution);
-  require(k_real >= 1.0 && k_real <= 1024.0 && std::abs(voxel / k_real - resolution) <= 1e-9, "resolution",
-          resolution, "must be the voxel size " + describe(voxel) + " divided by an integer from 1 to 1024");
-  const int k = static_cast<int>(k_real);
+  const int k = voxelFraction(voxel, resolution);
+  require(k > 0, "resolution", resolution,
+          "must be the voxel size " + describe(voxel) + " divided by an integer from 1 to 1024");
   h_ = voxel / k;  // exactly a divisor of the voxel, so that voxel corners are nodes
   inv_h_ = 1.0 / h_;
   require(threads >= 1, "threads", threads, "must be at least 1");

@@ -45,9 +45,7 @@ const EnvironmentSettings& checked(const VoxelMap& map, const EnvironmentSetting
           map.source.empty() ? std::string("map resolution") : "map '" + map.source + "' resolution", map.resolution,
           "must be positive");
   for (std::size_t i = 0; i < zones.size(); ++i) zones[i].validate("zones[" + std::to_string(i) + "]");
-  const double k = std::round(map.resolution / s.field_resolution);
-  require(k >= 1.0 && k <= 1024.0 && std::abs(map.resolution / k - s.field_resolution) <= 1e-9, "field_resolution",
-          s.field_resolution,
+  require(voxelFraction(map.resolution, s.field_resolution) > 0, "field_resolution", s.field_resolution,
           "must be the map resolution " + describe(map.resolution) + " divided by an integer from 1 to 1024");
   return s;
 }

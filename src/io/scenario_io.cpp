@@ -390,8 +390,7 @@ LoadedEnvironment buildEnvironment(const Scenario& s, int threads) {
   es.robot_radius = s.robot_radius;
   const double voxel = out.map.resolution;
   if (s.field_resolution > 0) {
-    const double k = std::round(voxel / s.field_resolution);
-    if (!(k >= 1.0 && k <= 1024.0 && std::abs(voxel / k - s.field_resolution) <= 1e-9)) {
+    if (voxelFraction(voxel, s.field_resolution) == 0) {
       // Short numbers: an Octomap stores 0.3 m as 0.29999999999999999.
       const auto brief = [](double v) {
         char text[32];

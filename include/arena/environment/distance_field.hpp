@@ -8,6 +8,10 @@
 
 namespace arena {
 
+/// k when `resolution` is `voxel_size` / k for an integer k from 1 to 1024 (to 1e-9), else 0: the resolutions a
+/// DistanceField accepts, whose nodes include every voxel corner.
+int voxelFraction(double voxel_size, double resolution);
+
 /// Distances sampled on a node lattice of spacing h = voxel_size / k (k a positive integer), whose nodes
 /// include every voxel corner. Because the nearest point of a closed voxel cube to a lattice node is itself a
 /// lattice node, the node values are the exact Euclidean distances to the union of occupied cubes, up to
