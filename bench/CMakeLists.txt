@@ -19,7 +19,7 @@ endif()
 # Not a benchmark: random queries on the examples, re-checked from their result JSON by an independent checker.
 add_executable(soak_random_queries soak_random_queries.cpp)
 target_compile_options(soak_random_queries PRIVATE -Wall -Wextra)
-target_link_libraries(soak_random_queries PRIVATE arena nlohmann_json::nlohmann_json)
+target_link_libraries(soak_random_queries PRIVATE arena)
 target_compile_definitions(soak_random_queries PRIVATE ARENA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # One random query per example in the Release suite, so that every change is re-checked independently.
 add_test(NAME soak_random_queries COMMAND soak_random_queries --queries 1 --samples 5000)

@@ -14,8 +14,6 @@
 // the scenarios' planner settings (p, N_nurbs, δ_rope, N_gen), --optimizer the engine (nsga2, pagmo-nsga2, ...).
 // Risks are random. Prints one line per plan and a summary per scenario; exits 1 if any check failed.
 // With --keep, the result JSON of every plan that failed a check is written there.
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -35,8 +33,6 @@
 #include "arena/io/scenario_io.hpp"
 #include "arena/planner/planner.hpp"
 
-using json = nlohmann::json;
-
 namespace {
 
 /// What one plan's check gives, summed over its front (arena::checkResult on the result file).
@@ -46,12 +42,13 @@ struct PlanCheck {
   int members = 0;
 };
 
-PlanCheck checkPlan(const std::string& result_file, const arena::VoxelMap& map, int samples) {
+/// `result` is the plan written to `result_file`; its dense-check metrics are compared with the check's.
+PlanCheck checkPlan(const std::string& result_file, const arena::PlanResult& result, const arena::VoxelMap& map,
+                    int samples) {
   const arena::SavedResult saved = arena::readSavedResult(result_file);
   const arena::ResultCheck check = arena::checkResult(saved, map, samples);
   PlanCheck pc;
   pc.failures.assign(check.failures.begin(), check.failures.begin() + std::min<std::size_t>(check.failures.size(), 6));
-  const json doc = json::parse(std::ifstream(result_file));
   for (std::size_t i = 0; i < check.trajectories.size(); ++i) {
     const arena::TrajectoryCheck& t = check.trajectories[i];
     ++pc.members;
@@ -59,7 +56,7 @@ PlanCheck checkPlan(const std::string& result_file, const arena::VoxelMap& map, 
     pc.worst_clearance_margin = std::min(pc.worst_clearance_margin, t.min_clearance_m - saved.robot_radius);
     pc.worst_speed_ratio = std::max(pc.worst_speed_ratio, t.max_speed_mps / saved.max_speed);
     pc.worst_accel_ratio = std::max(pc.worst_accel_ratio, t.max_accel_mps2 / saved.max_acceleration);
-    const double duration = doc["pareto"][i]["metrics"]["duration_s"];
+    const double duration = result.pareto[i].metrics.duration_s;
     pc.worst_duration_error = std::max(pc.worst_duration_error, std::abs(duration - t.duration_s) / t.duration_s);
   }
   return pc;
@@ -179,7 +176,7 @@ int main(int argc, char** argv) {
         record.selection = arena::selectTrajectory(result.pareto, s.risks, s.base_coefficients);
       const std::string text = arena::resultJson(record);
       arena::writeFileAtomically(result_file, text);
-      const PlanCheck c = checkPlan(result_file, loaded.map, samples);
+      const PlanCheck c = checkPlan(result_file, result, loaded.map, samples);
       plan_ms.push_back(result.timing.total_ms);
       const std::string status = arena::toString(result.status);
       (status == "ok" ? ok : status == "no_path" ? no_path : other)++;

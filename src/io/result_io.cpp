@@ -202,8 +202,10 @@ std::string trajectoryCsv(const SampledTrajectory& samples) {
   return out.str();
 }
 
-SavedFront readSavedFront(const std::string& path) {
-  const json doc = readJson(path);
+namespace {
+
+// The front of a parsed result document read from `path` (readSavedFront, readSavedResult).
+SavedFront savedFront(const json& doc, const std::string& path) {
   SavedFront f;
   f.file = path;
   const json& version = field(doc, "schema_version", path, "");
@@ -227,10 +229,14 @@ SavedFront readSavedFront(const std::string& path) {
   return f;
 }
 
+}  // namespace
+
+SavedFront readSavedFront(const std::string& path) { return savedFront(readJson(path), path); }
+
 SavedResult readSavedResult(const std::string& path) {
-  SavedResult out;
-  out.front = readSavedFront(path);
   const json doc = readJson(path);
+  SavedResult out;
+  out.front = savedFront(doc, path);
   const json& map = field(doc, "map", path, "");
   const json& map_file = field(map, "file", path, "map.");
   if (!map_file.is_string()) throw InvalidInput(path + ": map.file = " + map_file.dump() + ": expected a string");
@@ -251,7 +257,7 @@ SavedResult readSavedResult(const std::string& path) {
   const json& k = field(doc, "coefficients", path, "");
   out.coefficients = {number(k, "time", path, "coefficients."), number(k, "safety", path, "coefficients."),
                       number(k, "energy", path, "coefficients.")};
-  const json& pareto = doc["pareto"];  // readSavedFront checked it
+  const json& pareto = doc["pareto"];  // savedFront checked it
   for (std::size_t i = 0; i < pareto.size(); ++i) {
     const std::string where = "pareto[" + std::to_string(i) + "].nurbs.";
     const json& n = field(pareto[i], "nurbs", path, "pareto[" + std::to_string(i) + "].");
