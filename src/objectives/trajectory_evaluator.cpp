@@ -182,7 +182,7 @@ Trajectory TrajectoryEvaluator::trajectory(const double* z) const {
   return Trajectory::fromControlPoints(def_.degree, controlPoints(z));
 }
 
-TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
+TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z, EvaluationDepth depth) const {
   const int p = def_.degree;
   const int n = layout_.controlPointCount();
   const int N = def_.samples;
@@ -218,6 +218,11 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z) const {
   out.max_acceleration = std::sqrt(max_acc2);
   out.acceleration_violation =
       std::max(0.0, out.max_acceleration - def_.limits.max_acceleration) / def_.limits.max_acceleration;
+  if (depth == EvaluationDepth::until_infeasible && out.acceleration_violation > 0.0) {
+    out.time = out.safety = out.energy = std::numeric_limits<double>::infinity();
+    out.complete = false;
+    return out;
+  }
 
   // Time (eq. time_cost) and energy (eq. energy_cost) over the N - 1 segments, with the one time rule.
   const double floor_speed = def_.limits.min_speed;

@@ -360,9 +360,11 @@ class EvaluationPool {
   /// Evaluates slots[0..count) and rethrows the first exception a problem evaluation threw. The workers spin
   /// briefly for the next batch before sleeping on a condition variable, so that a generation's bookkeeping
   /// (tens of microseconds) does not cost a sleep and a wake-up per worker.
-  void evaluate(const std::uint32_t* slots, std::size_t count) {
+  /// `until_infeasible`: through MultiObjectiveProblem::evaluateUntilInfeasible.
+  void evaluate(const std::uint32_t* slots, std::size_t count, bool until_infeasible = false) {
     slots_ = slots;
     count_ = count;
+    until_infeasible_ = until_infeasible;
     next_.store(0, std::memory_order_relaxed);
     error_ = nullptr;
     if (!workers_.empty()) {
@@ -407,7 +409,9 @@ class EvaluationPool {
       if (k >= count_) return;
       const std::size_t slot = slots_[k];
       try {
-        violation_[slot] = problem_.evaluate(x_ + slot * dimension_, objectives_ + slot * objectives_count_);
+        double* x = x_ + slot * dimension_;
+        double* f = objectives_ + slot * objectives_count_;
+        violation_[slot] = until_infeasible_ ? problem_.evaluateUntilInfeasible(x, f) : problem_.evaluate(x, f);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex_);
         if (!error_) error_ = std::current_exception();
@@ -446,6 +450,7 @@ class EvaluationPool {
 
   const std::uint32_t* slots_ = nullptr;
   std::size_t count_ = 0;
+  bool until_infeasible_ = false;
   std::atomic<std::size_t> next_{0};
   std::exception_ptr error_;
   std::mutex error_mutex_;
@@ -576,7 +581,7 @@ class Nsga2Run {
       }
       makeOffspring();
       if (generation == settings_.immigration_generation && settings_.immigration) immigrate();
-      evaluateBatch(pool, offspring_.data(), copy_of_.data());
+      evaluateBatch(pool, offspring_.data(), copy_of_.data(), settings_.screen_offspring && populationFeasible());
       result.evaluations += N_;
       select();
       result.generations_run = generation;
@@ -600,16 +605,26 @@ class Nsga2Run {
     return settings_.constraint_handling == ConstraintHandling::death_penalty ? nullptr : violation_.data();
   }
 
+  /// Whether every member of the population is feasible. Then the N of them dominate every infeasible child
+  /// (constrained domination; under the death penalty, its keys), so selection never reaches an infeasible
+  /// child and its values need not be complete (Nsga2Settings::screen_offspring).
+  bool populationFeasible() const {
+    for (std::size_t k = 0; k < N_; ++k)
+      if (!(violation_[population_[k]] <= 0.0)) return false;
+    return true;
+  }
+
   /// Evaluates the N slots, except those `copy_of` marks (>= 0) as bitwise copies of an evaluated slot, which
   /// take its values: the problem is a function of x, so this changes nothing but the time.
-  void evaluateBatch(EvaluationPool& pool, const std::uint32_t* slots, const std::int64_t* copy_of = nullptr) {
+  void evaluateBatch(EvaluationPool& pool, const std::uint32_t* slots, const std::int64_t* copy_of = nullptr,
+                     bool until_infeasible = false) {
     if (copy_of == nullptr) {
       pool.evaluate(slots, N_);
     } else {
       std::size_t count = 0;
       for (std::size_t k = 0; k < N_; ++k)
         if (copy_of[k] < 0) to_evaluate_[count++] = slots[k];
-      pool.evaluate(to_evaluate_.data(), count);
+      pool.evaluate(to_evaluate_.data(), count, until_infeasible);
       for (std::size_t k = 0; k < N_; ++k) {
         if (copy_of[k] < 0) continue;
         const std::size_t from = static_cast<std::size_t>(copy_of[k]);

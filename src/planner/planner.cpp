@@ -29,14 +29,20 @@ class TrajectoryProblem final : public MultiObjectiveProblem {
   const std::vector<double>& lowerBounds() const override { return lower_; }
   const std::vector<double>& upperBounds() const override { return upper_; }
   double evaluate(const double* x, double* objectives) const override {
-    const TrajectoryEvaluation e = evaluator_.evaluate(x);
+    return write(evaluator_.evaluate(x), objectives);
+  }
+  double evaluateUntilInfeasible(const double* x, double* objectives) const override {
+    return write(evaluator_.evaluate(x, EvaluationDepth::until_infeasible), objectives);
+  }
+
+ private:
+  static double write(const TrajectoryEvaluation& e, double* objectives) {
     objectives[0] = e.time;
     objectives[1] = e.safety;
     objectives[2] = e.energy;
     return e.violation();
   }
 
- private:
   const TrajectoryEvaluator& evaluator_;
   std::vector<double> lower_, upper_;
 };

@@ -27,12 +27,18 @@ class SingleObjectiveProblem final : public MultiObjectiveProblem {
   const std::vector<double>& lowerBounds() const override { return evaluator_.lowerBounds(); }
   const std::vector<double>& upperBounds() const override { return evaluator_.upperBounds(); }
   double evaluate(const double* x, double* objectives) const override {
-    const TrajectoryEvaluation e = evaluator_.evaluate(x);
+    return write(evaluator_.evaluate(x), objectives);
+  }
+  double evaluateUntilInfeasible(const double* x, double* objectives) const override {
+    return write(evaluator_.evaluate(x, EvaluationDepth::until_infeasible), objectives);
+  }
+
+ private:
+  double write(const TrajectoryEvaluation& e, double* objectives) const {
     objectives[0] = objectiveValue(e, objective_) + (tie_break_ ? kTieBreakPerSecond * e.time : 0.0);
     return e.violation();
   }
 
- private:
   const TrajectoryEvaluator& evaluator_;
   Objective objective_;
   bool tie_break_;

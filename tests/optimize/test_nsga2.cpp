@@ -348,6 +348,59 @@ TEST(Nsga2, ChildrenIdenticalToAParentAreNotEvaluatedAgain) {
   }
 }
 
+TEST(Nsga2, ScreenedOffspringLeaveTheRunUnchanged) {
+  // evaluateUntilInfeasible answers an infeasible point with values that would win every comparison if
+  // they were used (the smallest positive violation, hugely negative objectives). The engine asks for it only
+  // once the whole population is feasible, when no infeasible child can survive: the runs are then the
+  // same bit for bit with and without screening, from feasible starts (TNK) and from an all-infeasible one
+  // (banded ZDT1), under both constraint handlings.
+  struct Screened : arena::MultiObjectiveProblem {
+    explicit Screened(const arena::MultiObjectiveProblem& inner) : inner_(inner) {}
+    std::size_t dimension() const override { return inner_.dimension(); }
+    std::size_t objectiveCount() const override { return inner_.objectiveCount(); }
+    const std::vector<double>& lowerBounds() const override { return inner_.lowerBounds(); }
+    const std::vector<double>& upperBounds() const override { return inner_.upperBounds(); }
+    double evaluate(const double* x, double* f) const override { return inner_.evaluate(x, f); }
+    double evaluateUntilInfeasible(const double* x, double* f) const override {
+      const double violation = inner_.evaluate(x, f);
+      if (violation <= 0.0) return violation;
+      ++screened;
+      for (std::size_t m = 0; m < objectiveCount(); ++m) f[m] = -1e300;
+      return std::numeric_limits<double>::denorm_min();
+    }
+    const arena::MultiObjectiveProblem& inner_;
+    mutable std::atomic<std::size_t> screened{0};
+  };
+  const t::Tnk tnk;
+  const t::BandedZdt1 banded;
+  for (const arena::MultiObjectiveProblem* inner : {static_cast<const arena::MultiObjectiveProblem*>(&tnk),
+                                                    static_cast<const arena::MultiObjectiveProblem*>(&banded)}) {
+    for (const auto handling : {ConstraintHandling::constrained_domination, ConstraintHandling::death_penalty}) {
+      for (const int threads : {1, 2}) {
+        Screened problem(*inner);
+        Nsga2Settings settings = small(40, 200, 9);
+        settings.constraint_handling = handling;
+        settings.threads = threads;
+        const auto screened = runNsga2(problem, {}, settings);
+        settings.screen_offspring = false;
+        const std::size_t before = problem.screened.load();
+        const auto plain = runNsga2(problem, {}, settings);
+        EXPECT_EQ(problem.screened.load(), before);  // false: never asked
+        ASSERT_EQ(screened.population.size(), plain.population.size());
+        for (std::size_t k = 0; k < plain.population.size(); ++k) {
+          EXPECT_EQ(screened.population[k].x, plain.population[k].x) << k;
+          EXPECT_EQ(screened.population[k].objectives, plain.population[k].objectives) << k;
+          EXPECT_EQ(screened.population[k].violation, plain.population[k].violation) << k;
+        }
+        // Screening happened where the population became feasible (both problems, constrained domination).
+        if (handling == ConstraintHandling::constrained_domination) {
+          EXPECT_GT(before, 10u);
+        }
+      }
+    }
+  }
+}
+
 TEST(Nsga2, ProblemExceptionsPropagateAndNegativeViolationIsRejected) {
   struct Throwing : t::Zdt {
     Throwing() : t::Zdt(1, 4) {}

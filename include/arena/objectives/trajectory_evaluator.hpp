@@ -25,6 +25,12 @@ struct TrajectoryProblemDefinition {
   double min_weight = 0.5, max_weight = 2.0;  ///< bounds of the NURBS weights
 };
 
+/// How far evaluate() goes for an infeasible trajectory.
+enum class EvaluationDepth {
+  complete,          ///< every objective and both violations, always
+  until_infeasible,  ///< stops once a violation is certain (see TrajectoryEvaluation::complete)
+};
+
 /// Objectives (minimised) and constraint values of one trajectory.
 struct TrajectoryEvaluation {
   double time = 0.0;     ///< F_Time (s), eq. time_cost with arena's time rule
@@ -33,6 +39,9 @@ struct TrajectoryEvaluation {
   double max_acceleration = 0.0;        ///< m/s², at the samples and the interior knots
   double acceleration_violation = 0.0;  ///< max(0, max_acceleration - a_max) / a_max
   double collision_violation = 0.0;     ///< 0 iff certified collision-free (see evaluate)
+  /// False when EvaluationDepth::until_infeasible stopped early at an acceleration violation: the objectives
+  /// are then +infinity, the collision violation is not computed (0), and violation() is positive.
+  bool complete = true;
   double violation() const { return acceleration_violation + collision_violation; }
   bool feasible() const { return violation() <= 0.0; }
 };
@@ -54,7 +63,10 @@ class TrajectoryEvaluator {
   /// around it, and the arc between two samples is free when the two balls cover its length; otherwise the
   /// arc is bisected with exact checks. collision_violation = Σ max(0, r - d_field) over the samples
   /// (a smooth measure for the search) + the depth of every exact collision found.
-  TrajectoryEvaluation evaluate(const double* z) const;
+  /// With EvaluationDepth::until_infeasible a trajectory above a_max skips the objectives and the collision
+  /// certification (about a quarter of NSGA-II's children late in a plan); a feasible one gets the complete
+  /// evaluation either way.
+  TrajectoryEvaluation evaluate(const double* z, EvaluationDepth depth = EvaluationDepth::complete) const;
   TrajectoryEvaluation evaluate(const std::vector<double>& z) const { return evaluate(z.data()); }
 
   std::vector<ControlPoint> controlPoints(const double* z) const;

@@ -36,6 +36,10 @@ struct Nsga2Settings {
   int threads = 1;                      ///< > 1: batch evaluation of each generation's offspring in parallel
   ConstraintHandling constraint_handling = ConstraintHandling::constrained_domination;
   double time_limit_s = 0.0;            ///< > 0: anytime deadline, checked between generations
+  /// Once the whole population is feasible, children are evaluated with
+  /// MultiObjectiveProblem::evaluateUntilInfeasible: no infeasible child can then survive selection, so the
+  /// run is the same bit for bit, only faster where the problem stops early. false: always evaluate().
+  bool screen_offspring = true;
   /// The observer is called after every `observer_every`-th generation and after the last one (copying the
   /// population for it adds about 2 % to the bookkeeping of 40 x 62).
   int observer_every = 1;
