@@ -1,7 +1,7 @@
 // `arena study`: the paper's experiments (Sec. V) with one command each; docs/studies.md.
 //   arena study benchmark SCENARIO.yaml   [--runs R] [--budget paper|scenario] ...
 //   arena study sensitivity SCENARIO.yaml [--runs 3] [--step 0.1] [--benchmarks RUNS.jsonl] ...
-//   arena study risks SCENARIO.yaml       [--runs 1] [--step 0.1] [--risks wind,localization,...] ...
+//   arena study risks SCENARIO.yaml       [--runs 1] [--step 0.1] [--risks wind,localization,...] [--shared-fronts] ...
 //   arena study merge RUNS.jsonl... --out DIR [--benchmarks RUNS.jsonl]
 //   arena study quality RESULT.json --benchmarks RUNS.jsonl [--out quality.json]
 // Common: --threads N (parallel runs), --shard i/n (this shard's runs only, no analysis), --resume, --out DIR.
@@ -46,6 +46,7 @@ struct StudyOptions {
   std::string shard;
   bool resume = false;
   std::string benchmarks;
+  bool shared_fronts = false;
   bool quiet = false;
 };
 
@@ -159,13 +160,15 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
       break;
     }
     case StudyKind::sensitivity: tasks = sensitivityTasks(o.runs > 0 ? o.runs : 3, o.step, study_seed); break;
-    case StudyKind::risks: tasks = riskTasks(o.runs > 0 ? o.runs : 1, o.step, splitList(o.risks), study_seed); break;
+    case StudyKind::risks:
+      tasks = riskTasks(o.runs > 0 ? o.runs : 1, o.step, splitList(o.risks), study_seed, o.shared_fronts);
+      break;
   }
   const bool sharded = !o.shard.empty();
   std::string runs_name = "runs.jsonl";
   if (sharded) {
     const auto [index, count] = parseShard(o.shard);
-    tasks = shardTasks(tasks, index, count);
+    tasks = shardTasks(tasks, index, count, o.shared_fronts);
     runs_name = "runs-shard-" + std::to_string(index) + "-of-" + std::to_string(count) + ".jsonl";
   }
   const fs::path out = o.out.empty() ? fs::path("study-" + std::string(toString(kind))) : fs::path(o.out);
@@ -206,11 +209,21 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
   std::ofstream lines(runs_path, std::ios::app);
   if (!lines) throw InvalidInput("--out = " + out.string() + ": cannot append to " + runs_path.string());
   std::size_t finished = 0;
-  runTasks(
-      todo, threads,
-      [&](const StudyTask& task) {
+  // Tasks of one seed (the levels of a shared front) plan once; otherwise every group holds one task.
+  std::vector<std::vector<StudyTask>> groups;
+  if (o.shared_fronts) {
+    groups = groupBySeed(todo);
+  } else {
+    for (const auto& t : todo) groups.push_back({t});
+  }
+  runTaskGroups(
+      groups, threads,
+      [&](const std::vector<StudyTask>& group) {
         try {
-          return runTask(task, problem, plan_settings, benchmark_settings, scenario.base_coefficients, scenario.name);
+          if (group.size() > 1)
+            return runSharedFront(group, problem, plan_settings, scenario.base_coefficients, scenario.name);
+          return std::vector<StudyRecord>{
+              runTask(group.front(), problem, plan_settings, benchmark_settings, scenario.base_coefficients, scenario.name)};
         } catch (const InvalidInput& e) {
           throw InvalidInput(scenario.file + ": " + e.what());
         }
@@ -343,6 +356,8 @@ const arena::cli::RegisterCommand study_command("study", [](CLI::App& app) {
   r->add_option("--runs", risk->runs, "Plans per risk level (default 1)")->check(CLI::PositiveNumber);
   r->add_option("--step", risk->step, "Risk step (default 0.1)");
   r->add_option("--risks", risk->risks, "Risks to sweep (default wind,communication,localization,battery)");
+  r->add_flag("--shared-fronts", risk->shared_fronts,
+              "--runs plans in all, each voted at every level (the vote's effect alone); default: new plans per level");
   r->callback([risk] { runStudy(StudyKind::risks, *risk); });
 
   auto merge = std::make_shared<MergeOptions>();

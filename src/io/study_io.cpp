@@ -310,6 +310,7 @@ std::string risksJson(const RiskSummary& s) {
   json out;
   out["scenario"] = s.scenario;
   out["runs"] = s.runs;
+  out["fronts"] = s.fronts;
   out["runs_without_front"] = s.runs_without_front;
   out["run_ms"] = statsJson(s.run_ms);
   json curves = json::array();
@@ -381,8 +382,9 @@ std::string sensitivityMarkdown(const SensitivitySummary& s) {
 
 std::string risksMarkdown(const RiskSummary& s) {
   std::ostringstream md;
-  md << "Risk sweeps (" << s.scenario << "): " << s.curves.size() << " risks, " << s.runs << " plans ("
-     << s.runs_without_front << " without a front), " << fmt(s.run_ms.median / 1000.0, 2) << " s per plan (median).\n\n";
+  md << "Risk sweeps (" << s.scenario << "): " << s.curves.size() << " risks, " << s.runs << " votes on " << s.fronts
+     << (s.fronts == s.runs ? " plans (" : " shared fronts (") << s.runs_without_front << " votes without a front), "
+     << fmt(s.run_ms.median / 1000.0, 2) << " s per plan (median).\n\n";
   md << "| metric of the selected trajectory | selected span | benchmark range | coverage | span ratio |\n"
         "|---|---|---|---|---|\n";
   const char* names[3] = {"mean obstacle distance (m)", "duration (s)", "energy (J)"};

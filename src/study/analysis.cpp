@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 #include "arena/core/error.hpp"
 #include "arena/optimize/pagmo_bridge.hpp"
@@ -269,11 +270,13 @@ RiskSummary summariseRisks(const std::vector<StudyRecord>& records, const std::o
   std::vector<std::string> order;
   std::array<std::vector<double>, 3> all;
   std::vector<double> ms;
+  std::set<std::uint64_t> planned;  // seeds: with shared fronts one plan has a record per level
   for (const auto& r : records) {
     if (r.task.kind != StudyKind::risks) continue;
     requireOneScenario(out.scenario, r);
     ++out.runs;
-    ms.push_back(r.total_ms);
+    const bool new_plan = planned.insert(r.task.seed).second;
+    if (new_plan) ms.push_back(r.total_ms);
     if (!sweep.count(r.task.risk)) order.push_back(r.task.risk);
     auto& at = sweep[r.task.risk][r.task.level];
     if (!hasFront(r) || r.selected < 0 || r.selected >= static_cast<int>(r.front.size())) {
@@ -285,8 +288,9 @@ RiskSummary summariseRisks(const std::vector<StudyRecord>& records, const std::o
       at[k].push_back(metricValue(chosen, static_cast<Metric>(k)));
       all[k].push_back(metricValue(chosen, static_cast<Metric>(k)));
     }
-    if (out.benchmarks) out.qualities.push_back(frontQuality(r.front, *out.benchmarks));
+    if (out.benchmarks && new_plan) out.qualities.push_back(frontQuality(r.front, *out.benchmarks));
   }
+  out.fronts = static_cast<int>(planned.size());
   for (const auto& risk : order) {
     RiskCurve c;
     c.risk = risk;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <set>
 
@@ -136,7 +137,7 @@ std::vector<StudyTask> sensitivityTasks(int runs, double step, std::uint64_t stu
 }
 
 std::vector<StudyTask> riskTasks(int runs, double step, const std::vector<std::string>& risks,
-                                 std::uint64_t study_seed) {
+                                 std::uint64_t study_seed, bool shared_fronts) {
   requireRuns(runs);
   const int n = stepsOf(step);
   const int digits = digitsOf(n);
@@ -153,18 +154,36 @@ std::vector<StudyTask> riskTasks(int runs, double step, const std::vector<std::s
         t.run = r;
         t.risk = risk;
         t.level = static_cast<double>(i) / n;
-        t.key = risk + "=" + fixed(t.level, digits) + "/run=" + std::to_string(r);
-        t.seed = runSeed(study_seed, t.key);
+        const std::string run = (shared_fronts ? "front=" : "run=") + std::to_string(r);
+        t.key = risk + "=" + fixed(t.level, digits) + "/" + run;
+        t.seed = runSeed(study_seed, shared_fronts ? run : t.key);
         tasks.push_back(t);
       }
   }
   return tasks;
 }
 
-std::vector<StudyTask> shardTasks(const std::vector<StudyTask>& tasks, int index, int count) {
+std::vector<std::vector<StudyTask>> groupBySeed(const std::vector<StudyTask>& tasks) {
+  std::vector<std::vector<StudyTask>> groups;
+  std::map<std::uint64_t, std::size_t> group_of;
+  for (const auto& t : tasks) {
+    const auto [it, fresh] = group_of.emplace(t.seed, groups.size());
+    if (fresh) groups.emplace_back();
+    groups[it->second].push_back(t);
+  }
+  return groups;
+}
+
+std::vector<StudyTask> shardTasks(const std::vector<StudyTask>& tasks, int index, int count, bool whole_groups) {
   require(count >= 1, "--shard count", count, "must be at least 1");
   require(index >= 0 && index < count, "--shard index", index, "must be in [0, " + std::to_string(count) + ")");
   std::vector<StudyTask> mine;
+  if (whole_groups) {
+    const auto groups = groupBySeed(tasks);
+    for (std::size_t g = static_cast<std::size_t>(index); g < groups.size(); g += static_cast<std::size_t>(count))
+      mine.insert(mine.end(), groups[g].begin(), groups[g].end());
+    return mine;
+  }
   for (std::size_t i = static_cast<std::size_t>(index); i < tasks.size(); i += static_cast<std::size_t>(count))
     mine.push_back(tasks[i]);
   return mine;
@@ -205,34 +224,61 @@ StudyRecord runTask(const StudyTask& task, const PlanningProblem& problem, const
     recordRun(s, r, record);
     return record;
   }
+  return runSharedFront({task}, problem, plan_settings, base, scenario_name).front();
+}
+
+std::vector<StudyRecord> runSharedFront(const std::vector<StudyTask>& tasks, const PlanningProblem& problem,
+                                        const PlannerSettings& plan_settings, const VotingCoefficients& base,
+                                        const std::string& scenario_name) {
+  require(!tasks.empty(), "tasks", "none", "a shared front needs at least one task");
+  for (const auto& t : tasks) {
+    require(t.kind != StudyKind::benchmark, "task " + t.key, toString(t.kind), "benchmarks share no front");
+    require(t.seed == tasks.front().seed, "task " + t.key + " seed", t.seed,
+            "differs from the group's " + std::to_string(tasks.front().seed));
+  }
   PlannerSettings s = plan_settings;
-  s.seed = task.seed;
+  s.seed = tasks.front().seed;
   const PlanResult r = plan(problem, s);
-  record.status = toString(r.status);
-  record.reason = r.reason;
-  for (const auto& t : r.pareto) record.front.push_back(frontMember(t));
-  recordRun(s, r, record);
-  if (task.kind == StudyKind::sensitivity) {
-    record.coefficients = task.coefficients;
-  } else {
-    record.coefficients = coefficientsFromRisks(parseRisks(task.risk + "=" + describe(task.level)), base);
+  StudyRecord planned;
+  planned.scenario = scenario_name;
+  planned.status = toString(r.status);
+  planned.reason = r.reason;
+  for (const auto& t : r.pareto) planned.front.push_back(frontMember(t));
+  recordRun(s, r, planned);
+  std::vector<std::array<double, 3>> objectives;
+  for (const auto& m : planned.front) objectives.push_back({m.time, m.safety, m.energy});
+  std::vector<StudyRecord> records;
+  for (const auto& task : tasks) {
+    StudyRecord record = planned;
+    record.task = task;
+    if (task.kind == StudyKind::sensitivity) {
+      record.coefficients = task.coefficients;
+    } else {
+      record.coefficients = coefficientsFromRisks(parseRisks(task.risk + "=" + describe(task.level)), base);
+    }
+    if (!objectives.empty()) record.selected = static_cast<int>(vote(objectives, record.coefficients));
+    records.push_back(std::move(record));
   }
-  if (!r.pareto.empty()) {
-    std::vector<std::array<double, 3>> objectives;
-    for (const auto& m : record.front) objectives.push_back({m.time, m.safety, m.energy});
-    record.selected = static_cast<int>(vote(objectives, record.coefficients));
-  }
-  return record;
+  return records;
 }
 
 void runTasks(const std::vector<StudyTask>& tasks, int threads, const std::function<StudyRecord(const StudyTask&)>& run,
               const std::function<void(const StudyRecord&)>& done) {
+  std::vector<std::vector<StudyTask>> groups;
+  for (const auto& t : tasks) groups.push_back({t});
+  runTaskGroups(groups, threads, [&](const std::vector<StudyTask>& group) { return std::vector<StudyRecord>{run(group.front())}; },
+                done);
+}
+
+void runTaskGroups(const std::vector<std::vector<StudyTask>>& groups, int threads,
+                   const std::function<std::vector<StudyRecord>(const std::vector<StudyTask>&)>& run,
+                   const std::function<void(const StudyRecord&)>& done) {
   require(threads >= 1, "--threads", threads, "must be at least 1");
   std::mutex lock;
-  parallelFor(tasks.size(), threads, [&](std::size_t i) {
-    StudyRecord record = run(tasks[i]);
+  parallelFor(groups.size(), threads, [&](std::size_t i) {
+    const std::vector<StudyRecord> records = run(groups[i]);
     std::lock_guard<std::mutex> guard(lock);
-    done(record);
+    for (const auto& record : records) done(record);
   });
 }
 

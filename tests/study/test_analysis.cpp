@@ -208,6 +208,37 @@ TEST(Risks, CurvesAndCoverage) {
   EXPECT_NEAR(s.span_ratio_percent[static_cast<int>(Metric::duration)], 100.0 * 50 / 101, 1e-9);
 }
 
+TEST(Risks, SharedFrontsCountEachPlanOnce) {
+  // Two fronts (seeds 7 and 8), each voted at wind = 0, 0.5, 1: six votes on two plans. The selections span
+  // both fronts; the plan times and the front indicators count once per plan.
+  std::vector<StudyRecord> records;
+  for (int front = 0; front < 2; ++front)
+    for (int i = 0; i <= 2; ++i) {
+      StudyRecord r;
+      r.scenario = "s";
+      r.task.kind = StudyKind::risks;
+      r.task.risk = "wind";
+      r.task.level = i / 2.0;
+      r.task.run = front;
+      r.task.key = "wind=" + std::to_string(i) + "/front=" + std::to_string(front);
+      r.task.seed = 7 + static_cast<std::uint64_t>(front);
+      r.status = "ok";
+      r.total_ms = 100.0 + 100.0 * front;
+      r.front = {member(1, 1, 1, 150, 6000, 3), member(2, 0.5, 2, 160 + 10.0 * front, 7000, 4)};
+      r.selected = i == 0 ? 0 : 1;
+      records.push_back(r);
+    }
+  const RiskSummary s = summariseRisks(records, threeBenchmarks());
+  EXPECT_EQ(s.runs, 6);
+  EXPECT_EQ(s.fronts, 2);
+  EXPECT_EQ(s.qualities.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.run_ms.median, 150.0);  // (100 + 200) / 2, not weighted by the three votes
+  // Durations selected: 150 (level 0, both fronts), 160 and 170: the span 150..170.
+  EXPECT_DOUBLE_EQ(s.selected_span[static_cast<int>(Metric::duration)].lo, 150.0);
+  EXPECT_DOUBLE_EQ(s.selected_span[static_cast<int>(Metric::duration)].hi, 170.0);
+  EXPECT_DOUBLE_EQ(s.curves[0].mean[static_cast<int>(Metric::duration)][2], 165.0);
+}
+
 TEST(Summaries, RefuseMixedScenarios) {
   auto a = benchmarkRecord(Objective::time, 0, member(1, 1, 1));
   auto b = benchmarkRecord(Objective::time, 1, member(1, 1, 1));

@@ -9,6 +9,7 @@
 #include "arena/io/scenario_io.hpp"
 #include "arena/study/analysis.hpp"
 #include "arena/study/benchmark.hpp"
+#include "arena/study/study.hpp"
 
 namespace {
 
@@ -137,6 +138,33 @@ TEST(StudyTask, OneRunOfEachKind) {
   EXPECT_NEAR(r.coefficients.safety, 0.0, 1e-12);
   EXPECT_NEAR(r.coefficients.time, 2.0 / 3.5, 1e-12);
   EXPECT_NEAR(r.coefficients.energy, 1.5 / 3.5, 1e-12);
+
+  // The same front voted at three levels: one plan, the front of runTask with that seed, each level's vote.
+  std::vector<StudyTask> levels = riskTasks(1, 0.5, {"battery", "wind"}, 3, true);
+  ASSERT_EQ(levels.size(), 6u);
+  const std::vector<StudyRecord> shared = runSharedFront(levels, f.problem, s, VotingCoefficients{}, "map");
+  ASSERT_EQ(shared.size(), levels.size());
+  StudyTask alone = risk;
+  alone.seed = levels[0].seed;
+  const StudyRecord reference = runTask(alone, f.problem, s, s, VotingCoefficients{}, "map");
+  ASSERT_GT(reference.front.size(), 2u);
+  for (std::size_t i = 0; i < shared.size(); ++i) {
+    const StudyRecord& v = shared[i];
+    EXPECT_EQ(v.task.key, levels[i].key);
+    ASSERT_EQ(v.front.size(), reference.front.size());
+    for (std::size_t m = 0; m < v.front.size(); ++m) EXPECT_EQ(v.front[m].time, reference.front[m].time);
+    const VotingCoefficients k =
+        coefficientsFromRisks(parseRisks(levels[i].risk + "=" + describe(levels[i].level)), VotingCoefficients{});
+    EXPECT_DOUBLE_EQ(v.coefficients.safety, k.safety);
+    std::vector<std::array<double, 3>> objectives;
+    for (const auto& m : v.front) objectives.push_back({m.time, m.safety, m.energy});
+    EXPECT_EQ(v.selected, static_cast<int>(vote(objectives, k))) << v.task.key;
+  }
+  // battery = 1 (index 2) picks from time and energy only; wind = 1 (index 5) weighs safety most.
+  EXPECT_LE(shared[5].front[shared[5].selected].safety, shared[2].front[shared[2].selected].safety);
+  levels[1].seed += 1;
+  EXPECT_THROW(runSharedFront(levels, f.problem, s, VotingCoefficients{}, "map"), InvalidInput);
+  EXPECT_THROW(runSharedFront({}, f.problem, s, VotingCoefficients{}, "map"), InvalidInput);
 }
 
 }  // namespace

@@ -79,6 +79,52 @@ TEST(StudyCli, ShardsMergeToTheUnshardedStudy) {
   fs::remove(log);
 }
 
+TEST(StudyCli, SharedFrontsPlanEachFrontOnceAndShardWhole) {
+  if (std::string(ARENA_CLI).empty()) GTEST_SKIP() << "built without the arena CLI";
+  const std::string dir = arena::test::scratchPath("study_cli_shared");
+  fs::remove_all(dir);
+  const std::string log = dir + ".log";
+  const std::string risks = "risks '" + kScenario + "' --runs 2 --step 0.5 --risks wind,battery --shared-fronts --threads 2" + kTiny;
+  ASSERT_EQ(run(risks + "--out '" + dir + "/all'", log), 0) << readAll(log);
+  const auto all = readRecords(dir + "/all/runs.jsonl");
+  ASSERT_EQ(all.size(), 12u);  // 2 fronts x 2 risks x 3 levels
+  std::set<std::uint64_t> seeds;
+  for (const auto& r : all) {
+    seeds.insert(r.task.seed);
+    EXPECT_NE(r.task.key.find("/front="), std::string::npos) << r.task.key;
+    // Every vote of a front carries the same front.
+    for (const auto& other : all)
+      if (other.task.seed == r.task.seed) {
+        ASSERT_EQ(other.front.size(), r.front.size());
+        for (std::size_t k = 0; k < r.front.size(); ++k) EXPECT_EQ(other.front[k].time, r.front[k].time);
+      }
+  }
+  EXPECT_EQ(seeds.size(), 2u);
+  EXPECT_NE(readAll(dir + "/all/risks.md").find("12 votes on 2 shared fronts"), std::string::npos)
+      << readAll(dir + "/all/risks.md");
+  // Two shards hold one front each, and merge to the same records.
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_EQ(run(risks + "--shard " + std::to_string(i) + "/2 --out '" + dir + "/shards'", log), 0) << readAll(log);
+    const auto shard = readRecords(dir + "/shards/runs-shard-" + std::to_string(i) + "-of-2.jsonl");
+    ASSERT_EQ(shard.size(), 6u);
+    for (const auto& r : shard) EXPECT_EQ(r.task.run, i) << r.task.key;
+  }
+  ASSERT_EQ(run("merge '" + dir + "/shards/runs-shard-0-of-2.jsonl' '" + dir + "/shards/runs-shard-1-of-2.jsonl' --out '" +
+                    dir + "/merged'",
+                log),
+            0)
+      << readAll(log);
+  const auto merged = readRecords(dir + "/merged/runs.jsonl");
+  const auto sorted = mergeRecords(all);
+  ASSERT_EQ(merged.size(), sorted.size());
+  for (std::size_t i = 0; i < merged.size(); ++i) {
+    EXPECT_EQ(merged[i].task.key, sorted[i].task.key);
+    EXPECT_EQ(merged[i].selected, sorted[i].selected);
+  }
+  fs::remove_all(dir);
+  fs::remove(log);
+}
+
 TEST(StudyCli, BadOptionsAreOneLineErrors) {
   if (std::string(ARENA_CLI).empty()) GTEST_SKIP() << "built without the arena CLI";
   const std::string dir = arena::test::scratchPath("study_cli_errors");

@@ -66,6 +66,20 @@ TEST(Tasks, BenchmarksAndRisks) {
   EXPECT_EQ(r[0].key, "wind=0.0/run=0");
   EXPECT_DOUBLE_EQ(r[21].level, 1.0);
   EXPECT_EQ(r[22].risk, "battery");
+  // Shared fronts: the same tasks, keyed by front; the levels of one front share its seed.
+  const auto shared = riskTasks(2, 0.1, {"wind", "battery"}, 1, true);
+  ASSERT_EQ(shared.size(), r.size());
+  EXPECT_EQ(shared[1].key, "wind=0.0/front=1");
+  EXPECT_EQ(shared[1].run, 1);
+  for (const auto& t : shared) EXPECT_EQ(t.seed, shared[static_cast<std::size_t>(t.run)].seed) << t.key;
+  EXPECT_NE(shared[0].seed, shared[1].seed);
+  EXPECT_EQ(shared[0].seed, runSeed(1, "front=0"));
+  EXPECT_NE(r[0].seed, r[2].seed);  // without: a seed per run
+  const auto groups = groupBySeed(shared);
+  ASSERT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups[0].size(), 22u);
+  EXPECT_EQ(groups[1].front().key, "wind=0.0/front=1");
+  EXPECT_EQ(groupBySeed(r).size(), r.size());
   EXPECT_THROW(riskTasks(1, 0.1, {"rain"}, 1), arena::InvalidInput);
   EXPECT_THROW(riskTasks(1, 0.1, {"wind", "wind"}, 1), arena::InvalidInput);
   EXPECT_THROW(sensitivityTasks(1, 0.3, 1), arena::InvalidInput);  // 1/0.3 is not an integer
@@ -82,6 +96,13 @@ TEST(Shards, PartitionTheTasks) {
   for (const auto& t : tasks) EXPECT_EQ(seen.count(t.key), 1u);
   EXPECT_EQ(shardTasks(tasks, 0, 1).size(), tasks.size());
   EXPECT_THROW(shardTasks(tasks, 7, 7), arena::InvalidInput);
+  // Shared fronts are sharded whole: five fronts over two shards, each front's 22 tasks in one shard.
+  const auto shared = riskTasks(5, 0.1, {"wind", "battery"}, 1, true);
+  const auto first = shardTasks(shared, 0, 2, true), second = shardTasks(shared, 1, 2, true);
+  EXPECT_EQ(first.size(), 3u * 22u);
+  EXPECT_EQ(second.size(), 2u * 22u);
+  for (const auto& t : first) EXPECT_EQ(t.run % 2, 0) << t.key;
+  for (const auto& t : second) EXPECT_EQ(t.run % 2, 1) << t.key;
 }
 
 TEST(Shards, ParseIOfN) {

@@ -123,13 +123,14 @@ struct RiskCurve {
 struct RiskSummary {
   std::string scenario;
   std::vector<RiskCurve> curves;
-  int runs = 0, runs_without_front = 0;
+  int runs = 0, runs_without_front = 0;     ///< records (votes), and those without a front
+  int fronts = 0;                           ///< distinct plans (seeds): `runs` unless the fronts are shared
   std::array<Interval, 3> selected_span;    ///< per Metric, over every selected trajectory of every run
   std::optional<Benchmarks> benchmarks;
   std::array<double, 3> coverage_percent{}, span_ratio_percent{};  ///< per Metric (NaN without benchmarks)
-  std::vector<FrontQuality> qualities;
+  std::vector<FrontQuality> qualities;      ///< per distinct plan with a front
   QualitySummary quality;
-  Stats run_ms;
+  Stats run_ms;                             ///< per distinct plan
 };
 RiskSummary summariseRisks(const std::vector<StudyRecord>& records, const std::optional<Benchmarks>& benchmarks);
 

@@ -71,12 +71,19 @@ std::vector<StudyTask> benchmarkTasks(int runs, std::uint64_t study_seed,
 std::string budgetTag(const PlannerSettings& settings);
 /// The simplex k_T + k_S + k_E = 1 with `step` (1/step must be an integer up to 100), `runs` plans per point.
 std::vector<StudyTask> sensitivityTasks(int runs, double step, std::uint64_t study_seed);
-/// Each named risk from 0 to 1 with `step`, the others 0, `runs` plans per level.
+/// Each named risk from 0 to 1 with `step`, the others 0, `runs` plans per level: keys "<risk>=<level>/run=<r>",
+/// each with its own seed. With `shared_fronts`, `runs` plans in all, each voted at every level of every risk
+/// (the vote's effect alone, as a drone re-votes on its front when the risks change): keys
+/// "<risk>=<level>/front=<r>", whose seed derives from "front=<r>" alone, so the tasks of one front share it.
 std::vector<StudyTask> riskTasks(int runs, double step, const std::vector<std::string>& risks,
-                                 std::uint64_t study_seed);
+                                 std::uint64_t study_seed, bool shared_fronts = false);
+/// The tasks grouped by seed, in the order of each group's first task: tasks with one seed plan one front.
+std::vector<std::vector<StudyTask>> groupBySeed(const std::vector<StudyTask>& tasks);
 
-/// The tasks of shard `index` of `count` (every count-th task from `index`); throws unless 0 <= index < count.
-std::vector<StudyTask> shardTasks(const std::vector<StudyTask>& tasks, int index, int count);
+/// The tasks of shard `index` of `count` (every count-th task from `index`; with `whole_groups`, every
+/// count-th group of groupBySeed, so that a shared front is planned in one shard); throws unless
+/// 0 <= index < count.
+std::vector<StudyTask> shardTasks(const std::vector<StudyTask>& tasks, int index, int count, bool whole_groups = false);
 /// Parses "i/n" (0-based i < n). Throws InvalidInput naming --shard.
 std::pair<int, int> parseShard(const std::string& text);
 
@@ -86,11 +93,21 @@ std::pair<int, int> parseShard(const std::string& text);
 StudyRecord runTask(const StudyTask& task, const PlanningProblem& problem, const PlannerSettings& plan_settings,
                     const PlannerSettings& benchmark_settings, const VotingCoefficients& base,
                     const std::string& scenario_name);
+/// Runs sensitivity or risk tasks that share one seed (groupBySeed) with a single plan: one record per task,
+/// each the same front voted with the task's coefficients. Throws InvalidInput for an empty group, mixed
+/// seeds or benchmark tasks.
+std::vector<StudyRecord> runSharedFront(const std::vector<StudyTask>& tasks, const PlanningProblem& problem,
+                                        const PlannerSettings& plan_settings, const VotingCoefficients& base,
+                                        const std::string& scenario_name);
 
 /// Runs the tasks on `threads` worker threads (each plan single-threaded; `done` is called under a lock,
 /// in completion order). An exception in a task stops the others from starting and is rethrown.
 void runTasks(const std::vector<StudyTask>& tasks, int threads,
               const std::function<StudyRecord(const StudyTask&)>& run,
               const std::function<void(const StudyRecord&)>& done);
+/// The same for groups of tasks run together (runSharedFront): `done` is called for each record of a group.
+void runTaskGroups(const std::vector<std::vector<StudyTask>>& groups, int threads,
+                   const std::function<std::vector<StudyRecord>(const std::vector<StudyTask>&)>& run,
+                   const std::function<void(const StudyRecord&)>& done);
 
 }  // namespace arena::study
