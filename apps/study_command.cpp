@@ -1,7 +1,7 @@
 // `arena study`: the paper's experiments (Sec. V) with one command each; docs/studies.md.
 //   arena study benchmark SCENARIO.yaml   [--runs R] [--budget paper|scenario] ...
 //   arena study sensitivity SCENARIO.yaml [--runs 3] [--step 0.1] [--benchmarks RUNS.jsonl] ...
-//   arena study risks SCENARIO.yaml       [--runs 1] [--step 0.1] [--risks wind,localization,...] [--shared-fronts] ...
+//   arena study risks SCENARIO.yaml       [--runs 1] [--step 0.1] [--risks wind,...] [--shared-fronts] [--base ...] ...
 //   arena study merge RUNS.jsonl... --out DIR [--benchmarks RUNS.jsonl]
 //   arena study quality RESULT.json --benchmarks RUNS.jsonl [--out quality.json]
 // Common: --threads N (parallel runs), --shard i/n (this shard's runs only, no analysis), --resume, --out DIR.
@@ -47,6 +47,7 @@ struct StudyOptions {
   bool resume = false;
   std::string benchmarks;
   bool shared_fronts = false;
+  std::string base;  // risks: base coefficients instead of the scenario's
   bool quiet = false;
 };
 
@@ -150,6 +151,8 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
   if (o.population > 0) benchmark_settings.population = o.population;
   if (o.node_spacing > 0) benchmark_settings.node_spacing = o.node_spacing;
   benchmark_settings.threads = 1;
+  const VotingCoefficients base =
+      o.base.empty() ? scenario.base_coefficients : parseCoefficients(o.base, scenario.base_coefficients);
 
   std::vector<StudyTask> tasks;
   switch (kind) {
@@ -221,9 +224,9 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
       [&](const std::vector<StudyTask>& group) {
         try {
           if (group.size() > 1)
-            return runSharedFront(group, problem, plan_settings, scenario.base_coefficients, scenario.name);
+            return runSharedFront(group, problem, plan_settings, base, scenario.name);
           return std::vector<StudyRecord>{
-              runTask(group.front(), problem, plan_settings, benchmark_settings, scenario.base_coefficients, scenario.name)};
+              runTask(group.front(), problem, plan_settings, benchmark_settings, base, scenario.name)};
         } catch (const InvalidInput& e) {
           throw InvalidInput(scenario.file + ": " + e.what());
         }
@@ -356,6 +359,8 @@ const arena::cli::RegisterCommand study_command("study", [](CLI::App& app) {
   r->add_option("--runs", risk->runs, "Plans per risk level (default 1)")->check(CLI::PositiveNumber);
   r->add_option("--step", risk->step, "Risk step (default 0.1)");
   r->add_option("--risks", risk->risks, "Risks to sweep (default wind,communication,localization,battery)");
+  r->add_option("--base", risk->base,
+                "Base coefficients k_T0, k_S0, k_E0 of the sweep, e.g. time=0.25,safety=0.5,energy=0.25 (default: the scenario's)");
   r->add_flag("--shared-fronts", risk->shared_fronts,
               "--runs plans in all, each voted at every level (the vote's effect alone); default: new plans per level");
   r->callback([risk] { runStudy(StudyKind::risks, *risk); });

@@ -100,6 +100,20 @@ TEST(StudyCli, SharedFrontsPlanEachFrontOnceAndShardWhole) {
       }
   }
   EXPECT_EQ(seeds.size(), 2u);
+  // At level 0 the vote uses the base coefficients: the scenario's 1/3 each, or --base.
+  for (const auto& r : all) {
+    if (r.task.level == 0.0) {
+      EXPECT_NEAR(r.coefficients.safety, 1.0 / 3.0, 1e-12) << r.task.key;
+    }
+  }
+  ASSERT_EQ(run(risks + "--base time=0.25,safety=0.5,energy=0.25 --out '" + dir + "/base'", log), 0) << readAll(log);
+  const auto based = readRecords(dir + "/base/runs.jsonl");
+  ASSERT_EQ(based.size(), all.size());
+  for (const auto& r : based)
+    if (r.task.level == 0.0) {
+      EXPECT_NEAR(r.coefficients.time, 0.25, 1e-12) << r.task.key;
+      EXPECT_NEAR(r.coefficients.safety, 0.5, 1e-12) << r.task.key;
+    }
   EXPECT_NE(readAll(dir + "/all/risks.md").find("12 votes on 2 shared fronts"), std::string::npos)
       << readAll(dir + "/all/risks.md");
   // Two shards hold one front each, and merge to the same records.
@@ -135,6 +149,7 @@ TEST(StudyCli, BadOptionsAreOneLineErrors) {
   for (const Case& c : {Case{"sensitivity '" + kScenario + "' --shard 2/2 --out '" + dir + "'", "--shard = '2/2'"},
                         Case{"sensitivity '" + kScenario + "' --step 0.3 --out '" + dir + "'", "step = 0.29999"},
                         Case{"risks '" + kScenario + "' --risks wind,rain --out '" + dir + "'", "rain"},
+                        Case{"risks '" + kScenario + "' --base safety=lots --out '" + dir + "'", "--base entry = 'safety=lots'"},
                         Case{"benchmark '" + kScenario + "' --objectives speed --out '" + dir + "'", "--objectives = 'speed'"},
                         Case{"benchmark '" + kScenario + "' --budget huge --out '" + dir + "'", "--budget = 'huge'"}}) {
     EXPECT_EQ(run(c.args, log), 2) << c.args << "\n" << readAll(log);
