@@ -12,12 +12,16 @@
 #   risks/            independent plans, PLANS_PER_LEVEL (default 3) per level of each risk (44 levels)
 #   risks-shared/     SHARED_FRONTS (default 44 x PLANS_PER_LEVEL, the same number of plans) fronts, each voted
 #                     at all 44 levels (--shared-fronts)
+#   risks-base/, risks-shared-base/   the same two sweeps (the same plans) voted with the base coefficients
+#                     BASE (default time=0.25,safety=0.5,energy=0.25) instead of the scenario's
+#   sensitivity/      the sensitivity study, 3 plans per simplex point (66 points)
 set -euo pipefail
-[ $# -ge 3 ] || { sed -n 2,16p "$0" >&2; exit 2; }
+[ $# -ge 3 ] || { sed -n 2,19p "$0" >&2; exit 2; }
 B=$1; OUT=$2; shift 2
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 RUNS=${RUNS:-10}; D5_RUNS=${D5_RUNS:-3}; PLANS_PER_LEVEL=${PLANS_PER_LEVEL:-3}
 SHARED_FRONTS=${SHARED_FRONTS:-$((44 * PLANS_PER_LEVEL))}
+BASE=${BASE:-time=0.25,safety=0.5,energy=0.25}
 timed() { /usr/bin/time -f "$1 %U user %S sys %e wall" -a -o "$R/time.txt" nice -n 10 "${@:2}"; }
 for name in "$@"; do
   if [ "$name" = powerline ]; then S=$ROOT/examples/powerline.yaml; else S=$ROOT/examples/$name/scenario.yaml; fi
@@ -33,5 +37,11 @@ for name in "$@"; do
     --benchmarks "$R/bench/runs.jsonl" --resume -q
   timed risks-shared "$B" study risks "$S" --runs "$SHARED_FRONTS" --shared-fronts --threads 1 \
     --out "$R/risks-shared" --benchmarks "$R/bench/runs.jsonl" --resume -q
+  timed risks-base "$B" study risks "$S" --runs "$PLANS_PER_LEVEL" --threads 1 --base "$BASE" \
+    --out "$R/risks-base" --benchmarks "$R/bench/runs.jsonl" --resume -q
+  timed risks-shared-base "$B" study risks "$S" --runs "$SHARED_FRONTS" --shared-fronts --threads 1 --base "$BASE" \
+    --out "$R/risks-shared-base" --benchmarks "$R/bench/runs.jsonl" --resume -q
+  timed sensitivity "$B" study sensitivity "$S" --runs 3 --threads 1 --out "$R/sensitivity" \
+    --benchmarks "$R/bench/runs.jsonl" --resume -q
   echo "$(date -u +%H:%M:%S) $name done" >> "$OUT/timeline.txt"
 done
