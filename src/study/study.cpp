@@ -211,10 +211,10 @@ std::pair<int, int> parseShard(const std::string& text) {
 StudyRecord runTask(const StudyTask& task, const PlanningProblem& problem, const PlannerSettings& plan_settings,
                     const PlannerSettings& benchmark_settings, const VotingCoefficients& base,
                     const std::string& scenario_name) {
-  StudyRecord record;
-  record.task = task;
-  record.scenario = scenario_name;
   if (task.kind == StudyKind::benchmark) {
+    StudyRecord record;
+    record.task = task;
+    record.scenario = scenario_name;
     PlannerSettings s = benchmark_settings;
     s.seed = task.seed;
     const BenchmarkResult r = runSingleObjective(problem, s, task.objective);
@@ -266,8 +266,8 @@ void runTasks(const std::vector<StudyTask>& tasks, int threads, const std::funct
               const std::function<void(const StudyRecord&)>& done) {
   std::vector<std::vector<StudyTask>> groups;
   for (const auto& t : tasks) groups.push_back({t});
-  runTaskGroups(groups, threads, [&](const std::vector<StudyTask>& group) { return std::vector<StudyRecord>{run(group.front())}; },
-                done);
+  const auto one = [&](const std::vector<StudyTask>& group) { return std::vector<StudyRecord>{run(group.front())}; };
+  runTaskGroups(groups, threads, one, done);
 }
 
 void runTaskGroups(const std::vector<std::vector<StudyTask>>& groups, int threads,
