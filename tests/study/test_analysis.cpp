@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "arena/core/error.hpp"
 #include "arena/study/analysis.hpp"
@@ -181,16 +182,23 @@ TEST(Sensitivity, MeansPerPointAndOutliers) {
   EXPECT_EQ(s.qualities.size(), 22u);
 }
 
+/// A risk-sweep record of scenario "s" (status ok) for `risk` at `level`, planned with `seed`.
+StudyRecord riskRecord(const std::string& risk, double level, const std::string& key, std::uint64_t seed) {
+  StudyRecord r;
+  r.scenario = "s";
+  r.task.kind = StudyKind::risks;
+  r.task.risk = risk;
+  r.task.level = level;
+  r.task.key = key;
+  r.task.seed = seed;
+  r.status = "ok";
+  return r;
+}
+
 TEST(Risks, CurvesAndCoverage) {
   std::vector<StudyRecord> records;
   for (int i = 0; i <= 10; ++i) {
-    StudyRecord r;
-    r.scenario = "s";
-    r.task.kind = StudyKind::risks;
-    r.task.risk = "battery";
-    r.task.level = i / 10.0;
-    r.task.key = "battery=" + std::to_string(i) + "/run=0";
-    r.status = "ok";
+    StudyRecord r = riskRecord("battery", i / 10.0, "battery=" + std::to_string(i) + "/run=0", 100 + i);
     // duration from 180 (level 0) down to 130 (level 1); clearance 4 .. 3; energy constant.
     r.front = {member(1, 1, 1, 180 - 5.0 * i, 6000, 4 - 0.1 * i)};
     r.selected = 0;
@@ -198,6 +206,7 @@ TEST(Risks, CurvesAndCoverage) {
   }
   const RiskSummary s = summariseRisks(records, threeBenchmarks());
   ASSERT_EQ(s.curves.size(), 1u);
+  EXPECT_EQ(s.fronts, 11);  // a plan per level
   EXPECT_EQ(s.curves[0].levels.size(), 11u);
   EXPECT_DOUBLE_EQ(s.curves[0].mean[static_cast<int>(Metric::duration)][10], 130);
   // Duration benchmark range 101..202, selections 130..180: 50 / 101.
@@ -214,15 +223,9 @@ TEST(Risks, SharedFrontsCountEachPlanOnce) {
   std::vector<StudyRecord> records;
   for (int front = 0; front < 2; ++front)
     for (int i = 0; i <= 2; ++i) {
-      StudyRecord r;
-      r.scenario = "s";
-      r.task.kind = StudyKind::risks;
-      r.task.risk = "wind";
-      r.task.level = i / 2.0;
+      StudyRecord r = riskRecord("wind", i / 2.0, "wind=" + std::to_string(i) + "/front=" + std::to_string(front),
+                                 7 + static_cast<std::uint64_t>(front));
       r.task.run = front;
-      r.task.key = "wind=" + std::to_string(i) + "/front=" + std::to_string(front);
-      r.task.seed = 7 + static_cast<std::uint64_t>(front);
-      r.status = "ok";
       r.total_ms = 100.0 + 100.0 * front;
       r.front = {member(1, 1, 1, 150, 6000, 3), member(2, 0.5, 2, 160 + 10.0 * front, 7000, 4)};
       r.selected = i == 0 ? 0 : 1;
