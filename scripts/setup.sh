@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   nodejs chromium
   python3 python3-yaml  # scripts/front_extremes.py (the speed-ladder figures of docs/algorithms.md)
+  time                  # /usr/bin/time in scripts/risk_campaign.sh (the study times of docs/RESULTS.md)
 )
 # The report page (web/): Debian's npm, unless an npm is already there (a NodeSource nodejs bundles its own
 # and conflicts with Debian's npm package).
