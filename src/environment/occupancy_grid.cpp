@@ -92,7 +92,10 @@ double segmentBoxDistance2(const Vec3& a, const Vec3& d, const Vec3& lo, const V
     }
   }
   t[count++] = 1.0;
-  std::sort(t, t + count);
+  // Insertion sort of the (at most six) crossings: std::sort on this 8-element array draws GCC 12's
+  // -Warray-bounds false positive (its insertion-sort threshold is 16).
+  for (int i = 2; i + 1 < count; ++i)
+    for (int j = i; j > 1 && t[j] < t[j - 1]; --j) std::swap(t[j], t[j - 1]);
   double best = pointBoxDistance2(a, lo, hi);
   for (int i = 0; i + 1 < count; ++i) {
     const double s0 = t[i], s1 = t[i + 1];
