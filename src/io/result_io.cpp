@@ -31,6 +31,7 @@ json parameters(const Scenario& s, double field_resolution) {
         {"speed_sigma", p.speed_sigma >= 0 ? p.speed_sigma : 0.5 * s.limits.max_speed},
         {"seed_speed_levels", p.seed_speed_levels},
         {"seed_speed_generation", p.seed_speed_generation},
+        {"seed_clearing_rounds", p.seed_clearing_rounds}, {"seed_clearing_step", p.seed_clearing_step},
         {"weight_bounds", {p.min_weight, p.max_weight}}, {"crossover_probability", p.crossover_probability},
         {"crossover_distribution", p.crossover_distribution}, {"mutation_probability", p.mutation_probability},
         {"mutation_distribution", p.mutation_distribution}, {"optimizer", p.optimizer},
@@ -155,6 +156,9 @@ std::string resultJson(const PlanRecord& rec) {
   json seed_path = json::array();
   for (const auto& p : r.seed_path.nodes) seed_path.push_back(vec(p));
   doc["seed_path"] = seed_path;
+  doc["seed_clearing"] = {{"rounds", r.seed_clearing.rounds},
+                          {"max_shift_m", r.seed_clearing.max_shift},
+                          {"collision_free", r.seed_clearing.collision_free}};
   // Ranks within the front, as the vote uses them.
   std::array<std::vector<int>, 3> ranks;
   for (int o = 0; o < 3; ++o) {

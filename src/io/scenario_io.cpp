@@ -292,6 +292,11 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
     p.seed_speed_generation = f.integer("seed_speed_generation", p.seed_speed_generation);
     if (p.seed_speed_generation < 0)
       f.fail("planner.seed_speed_generation", std::to_string(p.seed_speed_generation), "must be >= 0");
+    p.seed_clearing_rounds = f.integer("seed_clearing_rounds", p.seed_clearing_rounds);
+    if (p.seed_clearing_rounds < 0)
+      f.fail("planner.seed_clearing_rounds", std::to_string(p.seed_clearing_rounds), "must be >= 0");
+    p.seed_clearing_step = f.number("seed_clearing_step", p.seed_clearing_step);
+    positive(f, "seed_clearing_step", p.seed_clearing_step);
     if (f.has("weight_bounds")) {
       const YAML::Node wb = f.node("weight_bounds");
       if (!wb.IsSequence() || wb.size() != 2) f.fail("planner.weight_bounds", "'" + Fields::describeNode(wb) + "'", "expected [min, max]");

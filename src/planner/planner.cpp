@@ -9,6 +9,7 @@
 
 #include "arena/core/error.hpp"
 #include "arena/core/parallel.hpp"
+#include "arena/init/seed_clearing.hpp"
 #include "arena/optimize/pagmo_bridge.hpp"
 
 namespace arena {
@@ -56,6 +57,9 @@ void validateSettings(const PlannerSettings& s) {
   require(std::isfinite(s.speed_sigma), "planner.speed_sigma", s.speed_sigma, "must be finite");
   require(s.seed_speed_levels >= 0, "planner.seed_speed_levels", s.seed_speed_levels, "must be >= 0");
   require(s.seed_speed_generation >= 0, "planner.seed_speed_generation", s.seed_speed_generation, "must be >= 0");
+  require(s.seed_clearing_rounds >= 0, "planner.seed_clearing_rounds", s.seed_clearing_rounds, "must be >= 0");
+  require(s.seed_clearing_step > 0 && std::isfinite(s.seed_clearing_step), "planner.seed_clearing_step",
+          s.seed_clearing_step, "must be positive");
   require(s.seeding_time_limit > 0 && std::isfinite(s.seeding_time_limit), "planner.seeding_time_limit",
           s.seeding_time_limit, "must be positive");
   require(s.time_limit >= 0 && std::isfinite(s.time_limit), "planner.time_limit", s.time_limit, "must be >= 0");
@@ -142,6 +146,42 @@ std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& ev
     population.push_back(std::move(z));
   }
   return population;
+}
+
+SeedClearing clearSeedPath(const TrajectoryEvaluator& evaluator, std::vector<Vec3>& nodes,
+                           const PlannerSettings& settings, const std::vector<double>& lower,
+                           const std::vector<double>& upper) {
+  const auto& layout = evaluator.layout();
+  require(static_cast<int>(nodes.size()) == layout.controlPointCount(), "seed nodes", nodes.size(),
+          "must match the control point count " + std::to_string(layout.controlPointCount()));
+  require(lower.size() == layout.dimension() && upper.size() == layout.dimension(), "design bounds", lower.size(),
+          "must have the problem dimension " + std::to_string(layout.dimension()));
+  const auto& def = evaluator.definition();
+  // Positions alone decide collisions; at min_speed the acceleration stays far below a_max.
+  const auto collides = [&](const std::vector<Vec3>& path) {
+    std::vector<ControlPoint> points(path.size());
+    for (std::size_t i = 0; i < path.size(); ++i) points[i] = {path[i], def.limits.min_speed, 1.0};
+    std::vector<double> z = layout.encode(points);
+    for (std::size_t k = 0; k < z.size(); ++k) z[k] = std::clamp(z[k], lower[k], upper[k]);
+    return evaluator.evaluate(z).collision_violation > 0.0;
+  };
+  SeedClearing clearing;
+  if (!collides(nodes)) return clearing;
+  const double r = def.environment->robotRadius();
+  std::vector<Vec3> pushed = nodes;
+  for (int round = 1; round <= settings.seed_clearing_rounds; ++round) {
+    pushNodesToClearance(*def.environment, pushed, r + round * settings.seed_clearing_step);
+    if (!collides(pushed)) {
+      clearing.rounds = round;
+      for (std::size_t i = 0; i < nodes.size(); ++i)
+        clearing.max_shift = std::max(clearing.max_shift, (pushed[i] - nodes[i]).norm());
+      nodes = std::move(pushed);
+      return clearing;
+    }
+  }
+  clearing.rounds = settings.seed_clearing_rounds;
+  clearing.collision_free = false;
+  return clearing;
 }
 
 // The speed ladder (beyond the paper, docs/algorithms.md): z's path at cruise speeds up to v_max, so that the
@@ -299,7 +339,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
     result.timing.total_ms = msSince(t_start);
     return result;
   }
-  const auto& nodes = result.seed_path.nodes;
+  std::vector<Vec3> nodes = result.seed_path.nodes;
 
   // 2. The problem and its initial population.
   const TrajectoryProblemDefinition def = trajectoryProblemDefinition(problem, settings, nodes);
@@ -318,6 +358,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   auto clip = [&](std::vector<double>& z) {
     for (std::size_t k = 0; k < z.size(); ++k) z[k] = std::clamp(z[k], lower[k], upper[k]);
   };
+  result.seed_clearing = clearSeedPath(evaluator, nodes, settings, lower, upper);
   // The first individual must be feasible when possible: try the rope at decreasing speeds. pagmo's
   // algorithms have no immigration: the speed ladder goes into their initial population.
   PlannerSettings seeding = settings;

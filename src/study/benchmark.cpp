@@ -112,11 +112,12 @@ BenchmarkResult runSingleObjective(const PlanningProblem& problem, const Planner
     result.timing.total_ms = msSince(t_start);
     return result;
   }
-  const auto& nodes = seed_path.nodes;
+  std::vector<Vec3> nodes = seed_path.nodes;
   result.control_points = static_cast<int>(nodes.size());
 
   const TrajectoryProblemDefinition def = trajectoryProblemDefinition(problem, settings, nodes);
   const TrajectoryEvaluator evaluator(def);
+  result.seed_clearing = clearSeedPath(evaluator, nodes, settings, evaluator.lowerBounds(), evaluator.upperBounds());
   const bool tie_break = objective == Objective::safety && settings_tie_break;
   const SingleObjectiveProblem sop(evaluator, objective, tie_break);
   std::vector<std::vector<double>> initial;

@@ -88,7 +88,7 @@ TEST(Benchmark, TimeBenchmarkIsFasterThanTheEnergyAndSafetyBenchmarks) {
   // (the safety run without its time tie-break).
   const auto& f = fixture();
   const BenchmarkResult t = runSingleObjective(f.problem, tiny(40), Objective::time);
-  const BenchmarkResult s = runSingleObjective(f.problem, tiny(40), Objective::safety, 10, false);
+  const BenchmarkResult s = runSingleObjective(f.problem, tiny(100), Objective::safety, 10, false);
   const BenchmarkResult e = runSingleObjective(f.problem, tiny(40), Objective::energy);
   ASSERT_TRUE(t.best && s.best && e.best);
   EXPECT_LT(t.best->evaluation.time, s.best->evaluation.time);
@@ -98,10 +98,11 @@ TEST(Benchmark, TimeBenchmarkIsFasterThanTheEnergyAndSafetyBenchmarks) {
 
 TEST(Benchmark, SafetyTiesAreBrokenByTime) {
   // On the real map many paths cost 0 safety; alone, the safety run returns a slow one; with the tie-break
-  // (the default) the fastest of them it met.
+  // (the default) the fastest of them it met. 100 generations: from the cleared rope (clearSeedPath) the
+  // population starts on the short path next to the voxels, and 60 left the alone run at 0.012.
   const auto& f = fixture();
-  const BenchmarkResult alone = runSingleObjective(f.problem, tiny(60), Objective::safety, 10, false);
-  const BenchmarkResult tied = runSingleObjective(f.problem, tiny(60), Objective::safety, 10, true);
+  const BenchmarkResult alone = runSingleObjective(f.problem, tiny(100), Objective::safety, 10, false);
+  const BenchmarkResult tied = runSingleObjective(f.problem, tiny(100), Objective::safety, 10, true);
   ASSERT_TRUE(alone.best && tied.best);
   EXPECT_DOUBLE_EQ(alone.best->evaluation.safety, 0.0);
   EXPECT_DOUBLE_EQ(tied.best->evaluation.safety, 0.0);

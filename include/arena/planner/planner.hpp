@@ -50,6 +50,10 @@ struct PlannerSettings {
   /// polygon (arena's engine; pagmo's algorithms get the ladder in the initial population). The feasible
   /// copies of one path would otherwise crowd out the detours of the front's safe end (docs/algorithms.md).
   int seed_speed_generation = 10;
+  /// Beyond the paper (clearSeedPath): rounds of pushing the rope's nodes off the obstacles while the rope
+  /// individual collides, to r + k seed_clearing_step in round k. 0 = the paper's rope individual.
+  int seed_clearing_rounds = 8;
+  double seed_clearing_step = 0.25;  ///< m
   double min_weight = 0.5, max_weight = 2.0;
   double crossover_probability = 0.95, crossover_distribution = 10.0;
   double mutation_probability = 0.01, mutation_distribution = 50.0;
@@ -104,10 +108,18 @@ struct PlanProgress {
 };
 using PlanObserver = std::function<void(const PlanProgress&)>;
 
+/// What clearSeedPath did to the rope's nodes.
+struct SeedClearing {
+  int rounds = 0;               ///< pushes made (0: the rope individual was collision-free as it came)
+  double max_shift = 0.0;       ///< m, the largest distance a node was moved from the rope
+  bool collision_free = true;   ///< the rope individual with the nodes returned is certified collision-free
+};
+
 struct PlanResult {
   PlanStatus status = PlanStatus::no_path;
   std::string reason;
-  RopePath seed_path;
+  RopePath seed_path;           ///< the rope as RRT-Rope made it (before clearing)
+  SeedClearing seed_clearing;
   std::vector<PlannedTrajectory> pareto;  ///< feasible, mutually non-dominated, distinct, densely checked
   int generations_run = 0;
   std::size_t evaluations = 0;
@@ -143,6 +155,17 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
 /// (σ = position_sigma) and speeds (σ = speed_sigma), weights 1. All clipped to the bounds.
 std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& evaluator, const std::vector<Vec3>& nodes,
                                                    const PlannerSettings& settings, double initial_speed);
+
+/// Beyond the paper (docs/seeding.md, "Clearing the rope"): the rope is pulled tight around obstacles, at the
+/// robot radius, and the NURBS its nodes control cuts its corners, so the rope individual often collides by a
+/// few centimetres (on six of the eight example scenarios, for most seeds), and the initial population then
+/// holds nothing feasible near the shortest path. While the rope individual (the nodes as control points at
+/// min_speed, weights 1, clipped to [lower, upper]) is not certified collision-free, round k = 1 ..
+/// seed_clearing_rounds pushes the nodes (pushNodesToClearance) to a field value of r + k seed_clearing_step.
+/// When no round clears it, `nodes` is left as it came (collision_free false).
+SeedClearing clearSeedPath(const TrajectoryEvaluator& evaluator, std::vector<Vec3>& nodes,
+                           const PlannerSettings& settings, const std::vector<double>& lower,
+                           const std::vector<double>& upper);
 
 /// The speed ladder of design vector z (seed_speed_levels = L): copies of z at cruise speeds v_max i / L
 /// (i = 1..L, at least min_speed) on its control points' positions and weights, each capped near the ends by a

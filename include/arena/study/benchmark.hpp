@@ -50,6 +50,7 @@ struct BenchmarkResult {
   Objective objective = Objective::time;
   std::optional<PlannedTrajectory> best;    ///< the best feasible member passing the dense check
   int control_points = 0;                   ///< of the design (rope nodes)
+  SeedClearing seed_clearing;               ///< what clearSeedPath did to the rope
   int generations_run = 0;
   std::size_t evaluations = 0;
   int rejected_by_dense_check = 0;          ///< candidates (incumbents and final members) that failed the check
