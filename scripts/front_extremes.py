@@ -6,7 +6,8 @@ usage: scripts/front_extremes.py ARENA SCENARIO.yaml TAG N [planner_key=value ..
 Each planner_key=value overrides the scenario's `planner` block (e.g. seed_speed_levels=0). The plans run two at
 a time into $FRONT_EXTREMES_DIR/TAG (default /tmp/front-extremes/TAG). Prints, over the N fronts, the best and the
 median of the smallest F_Time and of the smallest F_Energy, the median of the smallest F_Safety and how many
-fronts reach F_Safety = 0, and the median optimisation time.
+fronts reach F_Safety = 0, the median optimisation time, and in how many plans the rope individual collided and
+was cleared (result.json's seed_clearing; docs/seeding.md, "Clearing the rope").
 """
 import json, os, statistics, subprocess, sys
 from concurrent.futures import ThreadPoolExecutor
@@ -38,8 +39,10 @@ def plan(seed):
     if not result['pareto']:
         return None
     objectives = [p['objectives'] for p in result['pareto']]
+    clearing = result.get('seed_clearing', {'rounds': 0, 'collision_free': True})
     return (min(o['time'] for o in objectives), min(o['energy'] for o in objectives),
-            result['timing_ms']['optimisation'], min(o['safety'] for o in objectives))
+            result['timing_ms']['optimisation'], min(o['safety'] for o in objectives),
+            clearing['rounds'] > 0, clearing['collision_free'])
 
 
 with ThreadPoolExecutor(2) as pool:
@@ -50,4 +53,5 @@ times, energies = sorted(f[0] for f in fronts), sorted(f[1] for f in fronts)
 print(f'{tag}: {len(fronts)}/{count} fronts; fastest member: best {times[0]:.2f} s, median {statistics.median(times):.2f} s; '
       f'most economical: best {energies[0]:.0f} J, median {statistics.median(energies):.0f} J; '
       f'safest: median {statistics.median(f[3] for f in fronts):.3f}, {sum(f[3] == 0 for f in fronts)} at 0; '
-      f'optimisation {statistics.median(f[2] for f in fronts):.0f} ms (median)')
+      f'optimisation {statistics.median(f[2] for f in fronts):.0f} ms (median); '
+      f'rope individual collided in {sum(f[4] for f in fronts)}, left colliding in {sum(not f[5] for f in fronts)}')

@@ -72,6 +72,9 @@ TEST(PlanCommand, BadInputIsOneLineNamingTheField) {
   write(dir / "ladder.yaml", scenario(", seed_speed_generation: -1"));
   expectOneLineError(run("plan " + (dir / "ladder.yaml").string() + " --out " + out.string()),
                      "planner.seed_speed_generation = -1", out);
+  write(dir / "clearing.yaml", scenario(", seed_clearing_step: 0"));
+  expectOneLineError(run("plan " + (dir / "clearing.yaml").string() + " --out " + out.string()),
+                     "planner.seed_clearing_step = 0", out);
 
   std::string no_map = scenario();
   no_map.replace(no_map.find("map_test_3.bt"), 13, "no_such_map.bt");
@@ -96,6 +99,8 @@ TEST(PlanCommand, PlansAndVotes) {
   result << std::ifstream(dir / "out" / "result.json").rdbuf();
   EXPECT_NE(result.str().find("\"seed_speed_levels\": 4"), std::string::npos);
   EXPECT_NE(result.str().find("\"seed_speed_generation\": 10"), std::string::npos);
+  EXPECT_NE(result.str().find("\"seed_clearing_rounds\": 8"), std::string::npos);
+  EXPECT_NE(result.str().find("\"seed_clearing\": {"), std::string::npos);
   const CommandRun voted = run("vote " + (dir / "out" / "result.json").string() + " --risks battery=1");
   EXPECT_EQ(voted.code, 0) << voted.out;
   EXPECT_EQ(voted.out.rfind("selected ", 0), 0u) << voted.out;
