@@ -37,9 +37,11 @@ struct Scratch {
 };
 
 // The curve at every tabulated row, with the degree known at compile time so that the small products unroll.
+// Returns the largest |a|² of the rows; stops at the first row above `stop_above2` and returns its value (the
+// rows after it are then left untabulated).
 template <int P>
 inline __attribute__((always_inline)) double tabulate(const BasisTable& table, const double* H, int N,
-                                                      double speed_floor, Scratch& s) {
+                                                      double speed_floor, double stop_above2, Scratch& s) {
   const int M = table.size();
   double max_acc2 = 0.0;
   for (int j = 0, next_sample = 0; j < M; ++j) {
@@ -76,6 +78,7 @@ inline __attribute__((always_inline)) double tabulate(const BasisTable& table, c
     const double acc2 = pathAccelerationSquaredNorm(sigma2, cx * cx + cy * cy + cz * cz, C[3], D1[3], speed_floor);
     s.acceleration2[j] = acc2;
     max_acc2 = std::max(max_acc2, acc2);
+    if (acc2 > stop_above2) return max_acc2;
     if (next_sample < N && table.sampleRow(next_sample) == j) {
       s.positions[next_sample] = Vec3(C[0], C[1], C[2]);
       s.speeds[next_sample] = C[3];
@@ -89,12 +92,13 @@ inline __attribute__((always_inline)) double tabulate(const BasisTable& table, c
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
 __attribute__((target_clones("arch=x86-64-v3", "default")))
 #endif
-double tabulateAnyDegree(int p, const BasisTable& table, const double* H, int N, double speed_floor, Scratch& s) {
+double tabulateAnyDegree(int p, const BasisTable& table, const double* H, int N, double speed_floor,
+                         double stop_above2, Scratch& s) {
   switch (p) {
-    case 2: return tabulate<2>(table, H, N, speed_floor, s);
-    case 3: return tabulate<3>(table, H, N, speed_floor, s);
-    case 4: return tabulate<4>(table, H, N, speed_floor, s);
-    default: return tabulate<5>(table, H, N, speed_floor, s);
+    case 2: return tabulate<2>(table, H, N, speed_floor, stop_above2, s);
+    case 3: return tabulate<3>(table, H, N, speed_floor, stop_above2, s);
+    case 4: return tabulate<4>(table, H, N, speed_floor, stop_above2, s);
+    default: return tabulate<5>(table, H, N, speed_floor, stop_above2, s);
   }
 }
 
@@ -119,6 +123,17 @@ inline std::uint64_t zonesNear(const Box3* reach, std::size_t zone_count, const 
   std::uint64_t mask = 0;
   for (std::size_t z = 0; z < culled; ++z) mask |= static_cast<std::uint64_t>(chunk.intersects(reach[z])) << z;
   return mask;
+}
+
+/// EvaluationDepth::until_infeasible's result at an acceleration violation (|a|² = acc2 > a_max²). Out of line, so
+/// that the evaluation's hot path keeps the arc certification inlined.
+__attribute__((cold, noinline)) TrajectoryEvaluation stoppedAtAcceleration(double acc2, double a_max) {
+  TrajectoryEvaluation out;
+  out.max_acceleration = std::sqrt(acc2);
+  out.acceleration_violation = std::max(0.0, out.max_acceleration - a_max) / a_max;
+  out.time = out.safety = out.energy = std::numeric_limits<double>::infinity();
+  out.complete = false;
+  return out;
 }
 
 void validatePoint(const Waypoint& w, const char* name, const Environment& env, const VehicleLimits& limits) {
@@ -201,7 +216,13 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z, EvaluationDe
   // Curve, speed and acceleration at every tabulated parameter: the N samples and the interior knots, in
   // increasing order.
   TrajectoryEvaluation out;
-  double max_acc2 = tabulateAnyDegree(p, *table_, H, N, def_.limits.min_speed, s);
+  const double a_max = def_.limits.max_acceleration;
+  // With until_infeasible the tabulation stops at the first row above a_max: the violation is then certain
+  // (the margin of 1e-9 keeps sqrt(acc2) above a_max after rounding), and its value a lower bound.
+  const double stop_above2 = depth == EvaluationDepth::until_infeasible ? a_max * a_max * (1.0 + 1e-9)
+                                                                        : std::numeric_limits<double>::infinity();
+  double max_acc2 = tabulateAnyDegree(p, *table_, H, N, def_.limits.min_speed, stop_above2, s);
+  if (__builtin_expect(max_acc2 > stop_above2, 0)) return stoppedAtAcceleration(max_acc2, a_max);
   // Where the rows can miss the maximum (peaks between rows, near-cusps): see refineAccelerationMaximum.
   detail::AccelerationRows rows;
   rows.count = M;
@@ -214,15 +235,11 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z, EvaluationDe
   rows.table = table_.get();
   rows.speed_floor = def_.limits.min_speed;
   detail::SpanPolynomials curve(*table_, H, s.span_coefficients, s.span_ready);
-  max_acc2 = std::max(max_acc2, detail::refineAccelerationMaximum(curve, rows, def_.limits.max_acceleration));
+  max_acc2 = std::max(max_acc2, detail::refineAccelerationMaximum(curve, rows, a_max));
   out.max_acceleration = std::sqrt(max_acc2);
-  out.acceleration_violation =
-      std::max(0.0, out.max_acceleration - def_.limits.max_acceleration) / def_.limits.max_acceleration;
-  if (depth == EvaluationDepth::until_infeasible && out.acceleration_violation > 0.0) {
-    out.time = out.safety = out.energy = std::numeric_limits<double>::infinity();
-    out.complete = false;
-    return out;
-  }
+  out.acceleration_violation = std::max(0.0, out.max_acceleration - a_max) / a_max;
+  if (depth == EvaluationDepth::until_infeasible && out.acceleration_violation > 0.0)
+    return stoppedAtAcceleration(max_acc2, a_max);
 
   // Time (eq. time_cost) and energy (eq. energy_cost) over the N - 1 segments, with the one time rule.
   const double floor_speed = def_.limits.min_speed;

@@ -582,24 +582,28 @@ TEST(Evaluator, CertifiedFeasibleMeansDenselyCollisionFree) {
 
 TEST(Evaluator, UntilInfeasibleStopsOnlyAtAnAccelerationViolation) {
   // Random curves, about half above a_max: a curve within a_max gets the complete evaluation bit for bit
-  // (collisions included); one above it stops with the same acceleration violation and infinite objectives.
+  // (collisions included); one above it stops with a positive acceleration violation no larger than the
+  // complete one (the first row above a_max, or the search's first point above it) and infinite objectives.
   const auto env = smallWorld();
   auto def = straightLine(env, 10.0, 13.5, 10);
   def.limits.max_acceleration = 1.5;
   const TrajectoryEvaluator ev(def);
   std::mt19937_64 rng(11);
-  int stopped = 0, complete = 0, colliding = 0;
+  int stopped = 0, stopped_early = 0, complete = 0, colliding = 0;
   for (int trial = 0; trial < 200; ++trial) {
     const auto z = randomDesign(ev, rng, trial % 2 ? 0.7 : 1.5);
     const auto full = ev.evaluate(z.data());
     const auto quick = ev.evaluate(z.data(), EvaluationDepth::until_infeasible);
     EXPECT_TRUE(full.complete);
-    EXPECT_EQ(quick.max_acceleration, full.max_acceleration) << trial;
-    EXPECT_EQ(quick.acceleration_violation, full.acceleration_violation) << trial;
     if (full.acceleration_violation > 0.0) {
       ++stopped;
       EXPECT_FALSE(quick.complete) << trial;
-      EXPECT_GT(quick.violation(), 0.0) << trial;
+      EXPECT_GT(quick.acceleration_violation, 0.0) << trial;
+      EXPECT_LE(quick.acceleration_violation, full.acceleration_violation) << trial;
+      EXPECT_GT(quick.max_acceleration, def.limits.max_acceleration) << trial;
+      EXPECT_LE(quick.max_acceleration, full.max_acceleration) << trial;
+      EXPECT_EQ(quick.collision_violation, 0.0) << trial;
+      stopped_early += quick.max_acceleration < full.max_acceleration;
       EXPECT_EQ(quick.time, std::numeric_limits<double>::infinity()) << trial;
       EXPECT_EQ(quick.safety, std::numeric_limits<double>::infinity()) << trial;
       EXPECT_EQ(quick.energy, std::numeric_limits<double>::infinity()) << trial;
@@ -607,6 +611,8 @@ TEST(Evaluator, UntilInfeasibleStopsOnlyAtAnAccelerationViolation) {
       ++complete;
       colliding += full.collision_violation > 0.0;
       EXPECT_TRUE(quick.complete) << trial;
+      EXPECT_EQ(quick.max_acceleration, full.max_acceleration) << trial;
+      EXPECT_EQ(quick.acceleration_violation, 0.0) << trial;
       EXPECT_EQ(quick.time, full.time) << trial;
       EXPECT_EQ(quick.safety, full.safety) << trial;
       EXPECT_EQ(quick.energy, full.energy) << trial;
@@ -614,6 +620,7 @@ TEST(Evaluator, UntilInfeasibleStopsOnlyAtAnAccelerationViolation) {
     }
   }
   EXPECT_GT(stopped, 20);
+  EXPECT_GT(stopped_early, 10) << "the tabulation never stopped before the maximum row";
   EXPECT_GT(complete, 20);
   EXPECT_GT(colliding, 2);
 }

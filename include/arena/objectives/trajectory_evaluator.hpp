@@ -40,7 +40,9 @@ struct TrajectoryEvaluation {
   double acceleration_violation = 0.0;  ///< max(0, max_acceleration - a_max) / a_max
   double collision_violation = 0.0;     ///< 0 iff certified collision-free (see evaluate)
   /// False when EvaluationDepth::until_infeasible stopped early at an acceleration violation: the objectives
-  /// are then +infinity, the collision violation is not computed (0), and violation() is positive.
+  /// are then +infinity, the collision violation is not computed (0), and violation() is positive;
+  /// max_acceleration and acceleration_violation are lower bounds (the first tabulated row found above a_max,
+  /// or the search's first point above it).
   bool complete = true;
   double violation() const { return acceleration_violation + collision_violation; }
   bool feasible() const { return violation() <= 0.0; }
