@@ -48,6 +48,11 @@ class TrajectoryProblem final : public MultiObjectiveProblem {
   std::vector<double> lower_, upper_;
 };
 
+/// z clipped to the design bounds [lower, upper], component by component.
+void clipToBounds(std::vector<double>& z, const std::vector<double>& lower, const std::vector<double>& upper) {
+  for (std::size_t k = 0; k < z.size(); ++k) z[k] = std::clamp(z[k], lower[k], upper[k]);
+}
+
 void validateSettings(const PlannerSettings& s) {
   require(s.node_spacing > 0 && std::isfinite(s.node_spacing), "planner.node_spacing", s.node_spacing, "must be positive");
   require(s.generations >= 1, "planner.generations", s.generations, "must be at least 1");
@@ -120,10 +125,7 @@ std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& ev
   population.push_back(layout.encode(points));
   const auto& lo = evaluator.lowerBounds();
   const auto& hi = evaluator.upperBounds();
-  const auto clip = [&](std::vector<double>& z) {
-    for (std::size_t k = 0; k < z.size(); ++k) z[k] = std::clamp(z[k], lo[k], hi[k]);
-  };
-  clip(population.front());
+  clipToBounds(population.front(), lo, hi);
   const auto& limits = evaluator.definition().limits;
   if (settings.seed_speed_levels > 0 && !ladderImmigrates(evaluator, population.front(), settings)) {
     for (auto& z : speedLadder(evaluator, population.front(), settings)) {
@@ -142,7 +144,7 @@ std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& ev
       z[b + 3] += speed_sigma * unit(rng);
       // weights stay 1 (paper Sec. IV-B-1)
     }
-    clip(z);
+    clipToBounds(z, lo, hi);
     population.push_back(std::move(z));
   }
   return population;
@@ -162,7 +164,7 @@ SeedClearing clearSeedPath(const TrajectoryEvaluator& evaluator, std::vector<Vec
     std::vector<ControlPoint> points(path.size());
     for (std::size_t i = 0; i < path.size(); ++i) points[i] = {path[i], def.limits.min_speed, 1.0};
     std::vector<double> z = layout.encode(points);
-    for (std::size_t k = 0; k < z.size(); ++k) z[k] = std::clamp(z[k], lower[k], upper[k]);
+    clipToBounds(z, lower, upper);
     return evaluator.evaluate(z).collision_violation > 0.0;
   };
   SeedClearing clearing;
@@ -212,7 +214,7 @@ std::vector<std::vector<double>> speedLadder(const TrajectoryEvaluator& evaluato
       const double ramp_down = std::sqrt(v1 * v1 + def.limits.max_acceleration * (length - along[i]));
       copy[layout.interiorIndex(i) + 3] = std::min({cruise, ramp_up, ramp_down});
     }
-    for (std::size_t k = 0; k < copy.size(); ++k) copy[k] = std::clamp(copy[k], lo[k], hi[k]);
+    clipToBounds(copy, lo, hi);
     if (copy != z) ladder.push_back(std::move(copy));
   }
   return ladder;
@@ -355,9 +357,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
     for (int a = 0; a < 3; ++a) lower[b + a] = upper[b + a] = std::clamp(p1[a], lower[b + a], upper[b + a]);
   }
   const TrajectoryProblem mop(evaluator, lower, upper);
-  auto clip = [&](std::vector<double>& z) {
-    for (std::size_t k = 0; k < z.size(); ++k) z[k] = std::clamp(z[k], lower[k], upper[k]);
-  };
+  auto clip = [&](std::vector<double>& z) { clipToBounds(z, lower, upper); };
   result.seed_clearing = clearSeedPath(evaluator, nodes, settings, lower, upper);
   // The first individual must be feasible when possible: try the rope at decreasing speeds. pagmo's
   // algorithms have no immigration: the speed ladder goes into their initial population.
