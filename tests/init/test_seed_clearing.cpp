@@ -8,21 +8,14 @@
 
 #include "arena/environment/environment.hpp"
 #include "arena/init/seed_clearing.hpp"
+#include "support/voxel_world.hpp"
 
 namespace arena {
 namespace {
 
 // A 40 x 20 x 20 m world of 1 m voxels with one cube, by default [19, 20] x [9, 10] x [9, 10].
-std::unique_ptr<Environment> oneCube(const Index3& cube = Index3(19, 9, 9)) {
-  VoxelMap map;
-  map.resolution = 1.0;
-  map.occupied.push_back(cube);
-  EnvironmentSettings s;
-  s.bounds = {Vec3(0, 0, 0), Vec3(40, 20, 20)};
-  s.robot_radius = 0.5;
-  s.field_resolution = 0.5;
-  s.field_max_distance = 6.0;
-  return std::make_unique<Environment>(map, s);
+std::shared_ptr<const Environment> oneCube(const Index3& cube = Index3(19, 9, 9)) {
+  return test::voxelWorld({Vec3(0, 0, 0), Vec3(40, 20, 20)}, {cube}, 0.5);
 }
 
 TEST(PushNodesToClearance, MovesANodeStraightAwayFromTheObstacleToTheClearance) {

@@ -13,22 +13,16 @@
 #include "arena/core/error.hpp"
 #include "arena/objectives/trajectory_evaluator.hpp"
 #include "arena/planner/planner.hpp"
+#include "support/voxel_world.hpp"
 
 namespace arena {
 namespace {
 
 // A 60 x 20 x 20 m world, one far voxel so that the map is not empty, and a voxel across the line below if asked.
 std::shared_ptr<const Environment> emptyWorld(bool blocked = false) {
-  VoxelMap map;
-  map.resolution = 1.0;
-  map.occupied.push_back(Index3(59, 19, 0));
-  if (blocked) map.occupied.push_back(Index3(19, 9, 9));  // the cube [19, 20] x [9, 10] x [9, 10]
-  EnvironmentSettings s;
-  s.bounds = {Vec3(0, 0, 0), Vec3(60, 20, 20)};
-  s.robot_radius = 0.5;
-  s.field_resolution = 1.0;
-  s.field_max_distance = 6.0;
-  return std::make_shared<const Environment>(map, s);
+  std::vector<Index3> occupied = {Index3(59, 19, 0)};
+  if (blocked) occupied.push_back(Index3(19, 9, 9));  // the cube [19, 20] x [9, 10] x [9, 10]
+  return test::voxelWorld({Vec3(0, 0, 0), Vec3(60, 20, 20)}, std::move(occupied), 1.0);
 }
 
 // Nodes every `spacing` m on the line y = 10, z = 10 from x = 2, start and goal at rest.

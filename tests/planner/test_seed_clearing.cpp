@@ -6,31 +6,26 @@
 #include <algorithm>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "arena/core/error.hpp"
 #include "arena/init/rrt_rope.hpp"
 #include "arena/planner/planner.hpp"
 #include "support/example.hpp"
+#include "support/voxel_world.hpp"
 
 namespace arena {
 namespace {
 
 // A 60 x 20 x 20 m world of 1 m voxels with a wall x in [29, 31], z in [0, 12] across it, unless `open`.
 std::shared_ptr<const Environment> wallWorld(bool open = false) {
-  VoxelMap map;
-  map.resolution = 1.0;
-  map.occupied.push_back(Index3(59, 19, 0));
+  std::vector<Index3> occupied = {Index3(59, 19, 0)};
   if (!open)
     for (int x = 29; x < 31; ++x)
       for (int y = 0; y < 20; ++y)
-        for (int z = 0; z < 12; ++z) map.occupied.push_back(Index3(x, y, z));
-  EnvironmentSettings s;
-  s.bounds = {Vec3(0, 0, 0), Vec3(60, 20, 20)};
-  s.robot_radius = 0.5;
-  s.field_resolution = 0.5;
-  s.field_max_distance = 6.0;
-  return std::make_shared<const Environment>(map, s);
+        for (int z = 0; z < 12; ++z) occupied.push_back(Index3(x, y, z));
+  return test::voxelWorld({Vec3(0, 0, 0), Vec3(60, 20, 20)}, std::move(occupied), 0.5);
 }
 
 struct Seeded {
