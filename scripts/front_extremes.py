@@ -7,7 +7,8 @@ Each planner_key=value overrides the scenario's `planner` block (e.g. seed_speed
 a time into $FRONT_EXTREMES_DIR/TAG (default /tmp/front-extremes/TAG). Prints, over the N fronts, the best and the
 median of the smallest F_Time and of the smallest F_Energy, the median of the smallest F_Safety and how many
 fronts reach F_Safety = 0, the median optimisation time, and in how many plans the rope individual collided and
-was cleared (result.json's seed_clearing; docs/seeding.md, "Clearing the rope").
+was cleared, with the largest node shift that cleared it (result.json's seed_clearing; docs/seeding.md,
+"Clearing the rope").
 """
 import json, os, statistics, subprocess, sys
 from concurrent.futures import ThreadPoolExecutor
@@ -42,7 +43,7 @@ def plan(seed):
     clearing = result.get('seed_clearing', {'rounds': 0, 'collision_free': True})
     return (min(o['time'] for o in objectives), min(o['energy'] for o in objectives),
             result['timing_ms']['optimisation'], min(o['safety'] for o in objectives),
-            clearing['rounds'] > 0, clearing['collision_free'])
+            clearing['rounds'] > 0, clearing['collision_free'], clearing.get('max_shift_m', 0.0))
 
 
 with ThreadPoolExecutor(2) as pool:
@@ -54,4 +55,6 @@ print(f'{tag}: {len(fronts)}/{count} fronts; fastest member: best {times[0]:.2f}
       f'most economical: best {energies[0]:.0f} J, median {statistics.median(energies):.0f} J; '
       f'safest: median {statistics.median(f[3] for f in fronts):.3f}, {sum(f[3] == 0 for f in fronts)} at 0; '
       f'optimisation {statistics.median(f[2] for f in fronts):.0f} ms (median); '
-      f'rope individual collided in {sum(f[4] for f in fronts)}, left colliding in {sum(not f[5] for f in fronts)}')
+      f'rope individual collided in {sum(f[4] for f in fronts)}, left colliding in {sum(not f[5] for f in fronts)}'
+      + (f'; largest node shift to clear it: median {statistics.median(shifts):.2f} m, max {max(shifts):.2f} m'
+         if (shifts := [f[6] for f in fronts if f[4] and f[5]]) else ''))
