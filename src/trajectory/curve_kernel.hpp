@@ -361,6 +361,15 @@ struct AccelerationRows {
 
 // A local maximum of |a| above this fraction of a_max is located precisely.
 constexpr double kRefineFraction = 0.7;
+// The same for AccelerationPurpose::feasibility.
+constexpr double kFeasibilityRefineFraction = 0.9;
+
+/// What AccelerationSearch is for.
+enum class AccelerationPurpose {
+  maximum,      ///< the maximum of |a|: located to 1 % from kRefineFraction a_max up (the dense check's metric)
+  feasibility,  ///< whether |a| exceeds a_max: peaks are located precisely only from kFeasibilityRefineFraction
+                ///< a_max up, and the rows far below the curve's own maximum are not modelled (the optimiser)
+};
 // Rows below this fraction of a_max at both ends of an interval skip the Hermite peak test (1): a peak
 // between them that reaches kRefineFraction a_max needs an overshoot the resolution test (3) flags.
 constexpr double kSlopeFraction = 0.5;
@@ -530,12 +539,15 @@ class AccelerationSearch {
  public:
   static constexpr int kMaxSplits = 8;
 
-  AccelerationSearch(SpanPolynomials& curve, const AccelerationRows& rows, double a_max)
+  AccelerationSearch(SpanPolynomials& curve, const AccelerationRows& rows, double a_max, AccelerationPurpose purpose)
       : curve_(curve),
         rows_(rows),
         a_max2_(a_max * a_max),
-        refine_above2_((kRefineFraction * a_max) * (kRefineFraction * a_max)),
-        slope_above2_((kSlopeFraction * a_max) * (kSlopeFraction * a_max)) {}
+        refine_above2_(purpose == AccelerationPurpose::feasibility
+                           ? (kFeasibilityRefineFraction * a_max) * (kFeasibilityRefineFraction * a_max)
+                           : (kRefineFraction * a_max) * (kRefineFraction * a_max)),
+        slope_above2_((kSlopeFraction * a_max) * (kSlopeFraction * a_max)),
+        purpose_(purpose) {}
 
   double run() {
     const int M = rows_.count;
@@ -543,7 +555,7 @@ class AccelerationSearch {
     if (max_acc2_ > a_max2_ || M < 2) return max_acc2_;
     // Peaks are also modelled near the curve's own maximum (from 0.6 of it), so that the reported maximum
     // stays within a few percent of the true one on curves far below a_max.
-    slope_above2_ = std::min(slope_above2_, 0.36 * max_acc2_);
+    if (purpose_ == AccelerationPurpose::maximum) slope_above2_ = std::min(slope_above2_, 0.36 * max_acc2_);
     markQuietIntervals(rows_, slope_above2_);
     SearchPoint left = rowPoint(0);
     bool left_is_row = true;  // `left` holds row j (with its slope, if the interval before computed it)
@@ -688,11 +700,13 @@ class AccelerationSearch {
   const AccelerationRows& rows_;
   const double a_max2_, refine_above2_;
   double slope_above2_;
+  const AccelerationPurpose purpose_;
   double max_acc2_ = 0.0;
 };
 
-inline double refineAccelerationMaximum(SpanPolynomials& curve, const AccelerationRows& rows, double a_max) {
-  return AccelerationSearch(curve, rows, a_max).run();
+inline double refineAccelerationMaximum(SpanPolynomials& curve, const AccelerationRows& rows, double a_max,
+                                        AccelerationPurpose purpose = AccelerationPurpose::maximum) {
+  return AccelerationSearch(curve, rows, a_max, purpose).run();
 }
 
 /// Position at any u.

@@ -353,9 +353,11 @@ void expectAccelerationFound(const TrajectoryEvaluator& ev, const std::vector<do
   const double truth = bruteForceMaxAcceleration(t, ev.definition().limits.min_speed);
   const double a_max = ev.definition().limits.max_acceleration;
   const auto e = ev.evaluate(z);
+  const auto quick = ev.evaluate(z.data(), EvaluationDepth::until_infeasible);  // the optimiser's search
   const auto dense = denseCheck(t, env, ev.definition().energy, ev.definition().limits, 2000);
   if (truth > 1.01 * a_max) {
     EXPECT_GT(e.acceleration_violation, 0.0) << what << ": true maximum " << truth << ", evaluator " << e.max_acceleration;
+    EXPECT_GT(quick.acceleration_violation, 0.0) << what << ": true maximum " << truth;
     EXPECT_GT(dense.max_accel_mps2, a_max) << what << ": true maximum " << truth;
   } else if (truth <= a_max) {
     // The evaluator locates a maximum precisely where it matters, from 0.7 a_max up; below, it is an
@@ -366,6 +368,9 @@ void expectAccelerationFound(const TrajectoryEvaluator& ev, const std::vector<do
       EXPECT_LT(e.max_acceleration, 0.75 * a_max) << what;
     }
     EXPECT_NEAR(dense.max_accel_mps2, truth, 0.01 * truth) << what;
+    if (truth <= 0.99 * a_max) {
+      EXPECT_EQ(quick.acceleration_violation, 0.0) << what << ": true maximum " << truth;
+    }
     if (within) ++*within;
   }
 }
@@ -582,14 +587,14 @@ TEST(Evaluator, CertifiedFeasibleMeansDenselyCollisionFree) {
 
 TEST(Evaluator, UntilInfeasibleStopsOnlyAtAnAccelerationViolation) {
   // Random curves, about half above a_max: a curve within a_max gets the complete evaluation bit for bit
-  // (collisions included); one above it stops with a positive acceleration violation no larger than the
+  // (collisions included) but for the maximum below 0.9 a_max; one above it stops with a positive acceleration violation no larger than the
   // complete one (the first row above a_max, or the search's first point above it) and infinite objectives.
   const auto env = smallWorld();
   auto def = straightLine(env, 10.0, 13.5, 10);
   def.limits.max_acceleration = 1.5;
   const TrajectoryEvaluator ev(def);
   std::mt19937_64 rng(11);
-  int stopped = 0, stopped_early = 0, complete = 0, colliding = 0;
+  int stopped = 0, stopped_early = 0, complete = 0, colliding = 0, near_limit = 0;
   for (int trial = 0; trial < 200; ++trial) {
     const auto z = randomDesign(ev, rng, trial % 2 ? 0.7 : 1.5);
     const auto full = ev.evaluate(z.data());
@@ -611,7 +616,13 @@ TEST(Evaluator, UntilInfeasibleStopsOnlyAtAnAccelerationViolation) {
       ++complete;
       colliding += full.collision_violation > 0.0;
       EXPECT_TRUE(quick.complete) << trial;
-      EXPECT_EQ(quick.max_acceleration, full.max_acceleration) << trial;
+      // The feasibility search locates a peak precisely only from 0.9 a_max up: below, its maximum is an
+      // estimate no higher than the complete one.
+      EXPECT_LE(quick.max_acceleration, full.max_acceleration * (1 + 1e-12)) << trial;
+      if (full.max_acceleration >= 0.9 * def.limits.max_acceleration) {
+        EXPECT_NEAR(quick.max_acceleration, full.max_acceleration, 0.01 * full.max_acceleration) << trial;
+        ++near_limit;
+      }
       EXPECT_EQ(quick.acceleration_violation, 0.0) << trial;
       EXPECT_EQ(quick.time, full.time) << trial;
       EXPECT_EQ(quick.safety, full.safety) << trial;
@@ -623,6 +634,7 @@ TEST(Evaluator, UntilInfeasibleStopsOnlyAtAnAccelerationViolation) {
   EXPECT_GT(stopped_early, 10) << "the tabulation never stopped before the maximum row";
   EXPECT_GT(complete, 20);
   EXPECT_GT(colliding, 2);
+  EXPECT_GT(near_limit, 5);
 }
 
 TEST(Evaluator, ThreadSafeAndDeterministic) {
