@@ -99,30 +99,47 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
     }
   }
   m.mean_clearance_m = sum / samples;
+  // Margins for the certification: the field's lower bound of each row's clearance minus r, exact where it is
+  // negative.
+  for (int j = 0; j < samples; ++j) margin[j] = detail::clearanceMargin(env, pos[j], 0.0);
+
   // Exact minimum clearance, up to the field's reach (max_distance - the trilinear error, beyond which the
-  // field cannot tell the rows apart: the value reported for a trajectory that never comes closer). The
-  // exact value of a row lies within err of its trilinear value, so rows are queried from the smallest
-  // trilinear value up, each capped by the best so far, until no remaining row can beat it.
+  // field cannot tell the rows apart: the value reported for a trajectory that never comes closer). A row's
+  // exact clearance lies within err of its trilinear value and above its margin + r (a lower bound), so the
+  // smallest trilinear value + err bounds the minimum from above, and rows are queried from the smallest lower
+  // bound up, each capped by the best so far, until no remaining row can beat it. A query capped at c returns
+  // c when the clearance is at least c, so the minimum is exact (the row that set the first cap returns it).
   const double reach = std::max(field.maxDistance() - err, r);
+  m.min_clearance_m = std::min(reach, min_trilinear + err);
   std::vector<int> candidates;
   for (int j = 0; j < samples; ++j)
-    if (trilinear[j] - err < std::min(reach, min_trilinear + err)) candidates.push_back(j);
-  std::sort(candidates.begin(), candidates.end(), [&](int a, int b) { return trilinear[a] < trilinear[b]; });
-  m.min_clearance_m = reach;
+    if (margin[j] + r < m.min_clearance_m) candidates.push_back(j);
+  std::sort(candidates.begin(), candidates.end(), [&](int a, int b) { return margin[a] < margin[b]; });
   for (int j : candidates) {
-    if (trilinear[j] - err >= m.min_clearance_m) break;
+    if (margin[j] + r >= m.min_clearance_m) break;
     m.min_clearance_m = std::min(m.min_clearance_m, env.exactClearance(pos[j], m.min_clearance_m));
   }
-  for (int j = 0; j < samples; ++j) margin[j] = detail::clearanceMargin(env, pos[j], 0.0);
 
   bool free = true;
   for (int j = 0; j < samples && free; ++j) free = margin[j] >= 0.0;
   // With the deviation bound: the dense check is the planner's proof of the front (arc_certification.hpp).
+  // Blocks of kBlock rows whose end balls cover the whole block's arc are certified at once; the arcs of the
+  // other blocks one by one, between consecutive rows.
+  constexpr int kBlock = 8;
   const detail::CurveArcs</*Bounded=*/true> arcs(env, curve);
   const auto margin_at = [&](const Vec3& x, double need) { return detail::clearanceMargin(env, x, need); };
-  for (int j = 0; j + 1 < samples && free; ++j)
-    free = detail::certifyArc(arcs, margin_at, table.parameter(j), pos[j], margin[j], table.parameter(j + 1),
-                              pos[j + 1], margin[j + 1]) == 0.0;
+  const auto certified = [&](int a, int b) {
+    return detail::certifyArc(arcs, margin_at, table.parameter(a), pos[a], margin[a], table.parameter(b), pos[b],
+                              margin[b]) == 0.0;
+  };
+  for (int j = 0; j + 1 < samples && free; j += kBlock) {
+    const int end = std::min(j + kBlock, samples - 1);
+    const double chord = (pos[end] - pos[j]).norm();
+    if (end - j > 1 && margin[j] + margin[end] >= chord + 2.0 * arcs.ballDeviation(table.parameter(j), pos[j],
+                                                                                  table.parameter(end), pos[end], chord))
+      continue;
+    for (int k = j; k < end && free; ++k) free = certified(k, k + 1);
+  }
   m.collision_free = free;
   return m;
 }

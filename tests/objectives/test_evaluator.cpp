@@ -585,6 +585,36 @@ TEST(Evaluator, CertifiedFeasibleMeansDenselyCollisionFree) {
   EXPECT_GT(infeasible, 10);
 }
 
+TEST(DenseCheck, CertifiesOnlyCurvesFreeAtEveryExactPointWhateverItsRowCount) {
+  // The dense check certifies blocks of rows at once where their end balls cover the block; with few rows the
+  // blocks are long. Against 20 000 exact clearances per curve, at every row count: a curve certified free
+  // has none below the radius, and a curve with one is never certified.
+  const auto env = smallWorld();
+  const TrajectoryEvaluator ev(straightLine(env, 10.0, 13.5, 10));
+  const double r = env->robotRadius();
+  std::mt19937_64 rng(5);
+  int certified = 0, colliding = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const auto z = randomDesign(ev, rng);
+    const Trajectory t = ev.trajectory(z.data());
+    double exact = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 20000; ++k) exact = std::min(exact, env->exactClearance(t.state(k / 20000.0).position, r + 1.0));
+    for (int rows : {12, 40, 400}) {
+      const auto dense = denseCheck(t, *env, ev.definition().energy, ev.definition().limits, rows);
+      if (dense.collision_free) {
+        EXPECT_GE(exact, r) << "trial " << trial << ", " << rows << " rows";
+        ++certified;
+      }
+      if (exact < r - 1e-9) {
+        EXPECT_FALSE(dense.collision_free) << "trial " << trial << ", " << rows << " rows";
+        ++colliding;
+      }
+    }
+  }
+  EXPECT_GT(certified, 30);  // both cases are exercised
+  EXPECT_GT(colliding, 30);
+}
+
 TEST(Evaluator, UntilInfeasibleStopsOnlyAtAnAccelerationViolation) {
   // Random curves, about half above a_max: a curve within a_max gets the complete evaluation bit for bit
   // (collisions included) but for the maximum below 0.9 a_max; one above it stops with a positive acceleration violation no larger than the
