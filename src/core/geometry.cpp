@@ -1,22 +1,13 @@
 #include "arena/core/geometry.hpp"
 
-#include <sstream>
+#include "arena/core/error.hpp"
 
 namespace arena {
 
-std::string toString(const Box3& box) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "[(" << box.min.x() << ", " << box.min.y() << ", " << box.min.z() << "), (" << box.max.x() << ", "
-      << box.max.y() << ", " << box.max.z() << ")]";
-  return out.str();
-}
+std::string toString(const Box3& box) { return "[" + toString(box.min) + ", " + toString(box.max) + "]"; }
 
 std::string toString(const Vec3& point) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "(" << point.x() << ", " << point.y() << ", " << point.z() << ")";
-  return out.str();
+  return "(" + shortestDecimal(point.x()) + ", " + shortestDecimal(point.y()) + ", " + shortestDecimal(point.z()) + ")";
 }
 
 double polylineLength(const std::vector<Vec3>& path) {

@@ -1,22 +1,10 @@
 #include "arena/environment/oriented_box.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "arena/core/error.hpp"
 
 namespace arena {
-
-namespace {
-
-std::string formatVector(const Vec3& v) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-  return out.str();
-}
-
-}  // namespace
 
 OrientedBox OrientedBox::fromYawPitchRoll(std::string label, const Vec3& center, const Vec3& half_extents,
                                           double yaw, double pitch, double roll) {
@@ -46,10 +34,10 @@ Box3 OrientedBox::bounds() const {
 void OrientedBox::validate(const std::string& field) const {
   const std::string name = label.empty() ? field : field + " ('" + label + "')";
   if (!center.allFinite()) {
-    throw InvalidInput(name + ".center = " + formatVector(center) + ": must be finite");
+    throw InvalidInput(name + ".center = " + toString(center) + ": must be finite");
   }
   if (!half_extents.allFinite() || (half_extents.array() <= 0.0).any()) {
-    throw InvalidInput(name + ".half_extents = " + formatVector(half_extents) +
+    throw InvalidInput(name + ".half_extents = " + toString(half_extents) +
                        ": must be finite and positive");
   }
   if (!rotation.allFinite()) {

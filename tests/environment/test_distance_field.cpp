@@ -300,7 +300,7 @@ TEST(DistanceField, RejectsBadSettings) {
     }
     return std::string("no exception");
   };
-  EXPECT_NE(message(0.3, 2.0, region).find("resolution = 0.29999999999999999: must be the voxel size 1 divided by"),
+  EXPECT_NE(message(0.3, 2.0, region).find("resolution = 0.3: must be the voxel size 1 divided by"),
             std::string::npos);
   EXPECT_NE(message(1.5, 2.0, region).find("resolution = 1.5"), std::string::npos);
   EXPECT_NE(message(-0.5, 2.0, region).find("resolution = -0.5"), std::string::npos);

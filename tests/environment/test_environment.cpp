@@ -41,7 +41,7 @@ TEST(Environment, SettingsValidationNamesTheField) {
   EXPECT_EQ(constructionError(map, s), "field_resolution = 0: must be positive");
   s.field_resolution = 0.3;
   EXPECT_EQ(constructionError(map, s),
-            "field_resolution = 0.29999999999999999: must be the map resolution 0.5 divided by an integer from 1 to "
+            "field_resolution = 0.3: must be the map resolution 0.5 divided by an integer from 1 to "
             "1024");
   s = smallSettings();
   s.field_max_distance = -2;

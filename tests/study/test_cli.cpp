@@ -147,7 +147,7 @@ TEST(StudyCli, BadOptionsAreOneLineErrors) {
     std::string args, expected;
   };
   for (const Case& c : {Case{"sensitivity '" + kScenario + "' --shard 2/2 --out '" + dir + "'", "--shard = '2/2'"},
-                        Case{"sensitivity '" + kScenario + "' --step 0.3 --out '" + dir + "'", "step = 0.29999"},
+                        Case{"sensitivity '" + kScenario + "' --step 0.3 --out '" + dir + "'", "step = 0.3: "},
                         Case{"risks '" + kScenario + "' --risks wind,rain --out '" + dir + "'", "rain"},
                         Case{"risks '" + kScenario + "' --base safety=lots --out '" + dir + "'", "--base entry = 'safety=lots'"},
                         Case{"benchmark '" + kScenario + "' --objectives speed --out '" + dir + "'", "--objectives = 'speed'"},
