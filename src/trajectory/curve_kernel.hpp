@@ -423,8 +423,10 @@ struct HermiteExtrema {
 };
 inline HermiteExtrema hermiteExtrema(double f0, double f1, double d0, double d1, double h) {
   HermiteExtrema e{std::max(f0, f1), std::min(f0, f1)};
-  const double secant = (f1 - f0) / h;
-  const double c2 = (3.0 * secant - 2.0 * d0 - d1) / h, c3 = (d0 + d1 - 2.0 * secant) / (h * h);
+  // Two divisions instead of five: this runs at every interval the acceleration search models.
+  const double inv_h = 1.0 / h;
+  const double secant = (f1 - f0) * inv_h;
+  const double c2 = (3.0 * secant - 2.0 * d0 - d1) * inv_h, c3 = (d0 + d1 - 2.0 * secant) * (inv_h * inv_h);
   const auto consider = [&](double t) {
     if (!(t > 0.0 && t < h)) return;
     ++e.stationary;
@@ -444,9 +446,9 @@ inline HermiteExtrema hermiteExtrema(double f0, double f1, double d0, double d1,
   } else {
     const double disc = c2 * c2 - 3.0 * c3 * d0;
     if (disc >= 0.0) {
-      const double root = std::sqrt(disc);
-      consider((-c2 + root) / (3.0 * c3));
-      consider((-c2 - root) / (3.0 * c3));
+      const double root = std::sqrt(disc), inv_3c3 = 1.0 / (3.0 * c3);
+      consider((-c2 + root) * inv_3c3);
+      consider((-c2 - root) * inv_3c3);
     }
   }
   return e;
