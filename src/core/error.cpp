@@ -18,7 +18,8 @@ std::string shortest(T value, int max_digits, T (*read)(const char*, char**)) {
     std::snprintf(text, sizeof text, "%.*g", digits, static_cast<double>(value));
     if (!std::isfinite(value) || read(text, nullptr) == value) break;
   }
-  const int exponent = value != 0 && std::isfinite(value) ? static_cast<int>(std::floor(std::log10(std::abs(value)))) : 0;
+  const bool finite_nonzero = value != 0 && std::isfinite(value);
+  const int exponent = finite_nonzero ? static_cast<int>(std::floor(std::log10(std::abs(value)))) : 0;
   if (exponent >= digits && exponent < 17) digits = exponent + 1;
   std::snprintf(text, sizeof text, "%.*g", digits, static_cast<double>(value));
   return text;

@@ -135,9 +135,10 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
   for (int j = 0; j + 1 < samples && free; j += kBlock) {
     const int end = std::min(j + kBlock, samples - 1);
     const double chord = (pos[end] - pos[j]).norm();
-    if (end - j > 1 && margin[j] + margin[end] >= chord + 2.0 * arcs.ballDeviation(table.parameter(j), pos[j],
-                                                                                  table.parameter(end), pos[end], chord))
-      continue;
+    const auto deviation = [&] {
+      return arcs.ballDeviation(table.parameter(j), pos[j], table.parameter(end), pos[end], chord);
+    };
+    if (end - j > 1 && margin[j] + margin[end] >= chord + 2.0 * deviation()) continue;
     for (int k = j; k < end && free; ++k) free = certified(k, k + 1);
   }
   m.collision_free = free;

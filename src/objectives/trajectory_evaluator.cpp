@@ -235,9 +235,9 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z, EvaluationDe
   rows.table = table_.get();
   rows.speed_floor = def_.limits.min_speed;
   detail::SpanPolynomials curve(*table_, H, s.span_coefficients, s.span_ready);
-  max_acc2 = std::max(max_acc2, detail::refineAccelerationMaximum(
-      curve, rows, a_max,
-      depth == EvaluationDepth::until_infeasible ? detail::AccelerationPurpose::feasibility : detail::AccelerationPurpose::maximum));
+  const auto purpose = depth == EvaluationDepth::until_infeasible ? detail::AccelerationPurpose::feasibility
+                                                                  : detail::AccelerationPurpose::maximum;
+  max_acc2 = std::max(max_acc2, detail::refineAccelerationMaximum(curve, rows, a_max, purpose));
   out.max_acceleration = std::sqrt(max_acc2);
   out.acceleration_violation = std::max(0.0, out.max_acceleration - a_max) / a_max;
   if (depth == EvaluationDepth::until_infeasible && out.acceleration_violation > 0.0)

@@ -36,7 +36,7 @@ struct TrajectoryEvaluation {
   double time = 0.0;     ///< F_Time (s), eq. time_cost with arena's time rule
   double safety = 0.0;   ///< F_Safety, eq. safety_cost
   double energy = 0.0;   ///< F_Energy (J), eq. energy_cost
-  double max_acceleration = 0.0;        ///< m/s², at the samples and the interior knots
+  double max_acceleration = 0.0;        ///< m/s², the acceleration search's maximum (how precise: evaluate())
   double acceleration_violation = 0.0;  ///< max(0, max_acceleration - a_max) / a_max
   double collision_violation = 0.0;     ///< 0 iff certified collision-free (see evaluate)
   /// False when EvaluationDepth::until_infeasible stopped early at an acceleration violation: the objectives
@@ -66,8 +66,10 @@ class TrajectoryEvaluator {
   /// arc is bisected with exact checks. collision_violation = Σ max(0, r - d_field) over the samples
   /// (a smooth measure for the search) + the depth of every exact collision found.
   /// With EvaluationDepth::until_infeasible a trajectory above a_max skips the objectives and the collision
-  /// certification (about a quarter of NSGA-II's children late in a plan); a feasible one gets the complete
-  /// evaluation either way.
+  /// certification (about a quarter of NSGA-II's children late in a plan), and the acceleration search asks only
+  /// whether a_max is exceeded (detail::AccelerationPurpose::feasibility): a feasible trajectory gets the
+  /// complete evaluation's objectives and violations, but its max_acceleration is located precisely only from
+  /// 0.9 a_max up (below, an estimate no higher than the complete one).
   TrajectoryEvaluation evaluate(const double* z, EvaluationDepth depth = EvaluationDepth::complete) const;
   TrajectoryEvaluation evaluate(const std::vector<double>& z) const { return evaluate(z.data()); }
 
