@@ -363,6 +363,9 @@ struct AccelerationRows {
 constexpr double kRefineFraction = 0.7;
 // The same for AccelerationPurpose::feasibility.
 constexpr double kFeasibilityRefineFraction = 0.9;
+// kSlopeFraction for AccelerationPurpose::feasibility: a peak between rows below 0.7 a_max that reaches a_max
+// needs the overshoot (1 / 0.7 = 1.43) that one between rows below 0.5 a_max needs to reach kRefineFraction.
+constexpr double kFeasibilitySlopeFraction = 0.7;
 
 /// What AccelerationSearch is for.
 enum class AccelerationPurpose {
@@ -548,7 +551,9 @@ class AccelerationSearch {
         refine_above2_(purpose == AccelerationPurpose::feasibility
                            ? (kFeasibilityRefineFraction * a_max) * (kFeasibilityRefineFraction * a_max)
                            : (kRefineFraction * a_max) * (kRefineFraction * a_max)),
-        slope_above2_((kSlopeFraction * a_max) * (kSlopeFraction * a_max)),
+        slope_above2_(purpose == AccelerationPurpose::feasibility
+                          ? (kFeasibilitySlopeFraction * a_max) * (kFeasibilitySlopeFraction * a_max)
+                          : (kSlopeFraction * a_max) * (kSlopeFraction * a_max)),
         purpose_(purpose) {}
 
   double run() {
