@@ -598,7 +598,8 @@ TEST(DenseCheck, CertifiesOnlyCurvesFreeAtEveryExactPointWhateverItsRowCount) {
     const auto z = randomDesign(ev, rng);
     const Trajectory t = ev.trajectory(z.data());
     double exact = std::numeric_limits<double>::infinity();
-    for (int k = 0; k <= 20000; ++k) exact = std::min(exact, env->exactClearance(t.state(k / 20000.0).position, r + 1.0));
+    for (int k = 0; k <= 20000; ++k)
+      exact = std::min(exact, env->exactClearance(t.state(k / 20000.0).position, r + 1.0));
     for (int rows : {12, 40, 400}) {
       const auto dense = denseCheck(t, *env, ev.definition().energy, ev.definition().limits, rows);
       if (dense.collision_free) {
@@ -617,8 +618,9 @@ TEST(DenseCheck, CertifiesOnlyCurvesFreeAtEveryExactPointWhateverItsRowCount) {
 
 TEST(Evaluator, UntilInfeasibleStopsOnlyAtAnAccelerationViolation) {
   // Random curves, about half above a_max: a curve within a_max gets the complete evaluation bit for bit
-  // (collisions included) but for the maximum below 0.9 a_max; one above it stops with a positive acceleration violation no larger than the
-  // complete one (the first row above a_max, or the search's first point above it) and infinite objectives.
+  // (collisions included) but for its maximum acceleration below 0.9 a_max; one above it stops with a positive
+  // acceleration violation no larger than the complete one (the first row above a_max, or the search's first
+  // point above it) and infinite objectives.
   const auto env = smallWorld();
   auto def = straightLine(env, 10.0, 13.5, 10);
   def.limits.max_acceleration = 1.5;
