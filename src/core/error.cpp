@@ -12,7 +12,7 @@ namespace {
 // number has at most 17 digits before the point ("40", not "4e+01").
 template <typename T>
 std::string shortest(T value, int max_digits, T (*read)(const char*, char**)) {
-  char text[400];
+  char text[32];  // at most 17 significant digits, a sign, a point and an exponent
   int digits = 1;
   for (; digits < max_digits; ++digits) {
     std::snprintf(text, sizeof text, "%.*g", digits, static_cast<double>(value));

@@ -125,12 +125,17 @@ inline std::uint64_t zonesNear(const Box3* reach, std::size_t zone_count, const 
   return mask;
 }
 
+/// The maximum acceleration |a| = sqrt(acc2) and its violation max(0, |a| - a_max) / a_max.
+inline __attribute__((always_inline)) void setAcceleration(TrajectoryEvaluation& out, double acc2, double a_max) {
+  out.max_acceleration = std::sqrt(acc2);
+  out.acceleration_violation = std::max(0.0, out.max_acceleration - a_max) / a_max;
+}
+
 /// EvaluationDepth::until_infeasible's result at an acceleration violation (|a|² = acc2 > a_max²). Out of line, so
 /// that the evaluation's hot path keeps the arc certification inlined.
 __attribute__((cold, noinline)) TrajectoryEvaluation stoppedAtAcceleration(double acc2, double a_max) {
   TrajectoryEvaluation out;
-  out.max_acceleration = std::sqrt(acc2);
-  out.acceleration_violation = std::max(0.0, out.max_acceleration - a_max) / a_max;
+  setAcceleration(out, acc2, a_max);
   out.time = out.safety = out.energy = std::numeric_limits<double>::infinity();
   out.complete = false;
   return out;
@@ -238,8 +243,7 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z, EvaluationDe
   const auto purpose = depth == EvaluationDepth::until_infeasible ? detail::AccelerationPurpose::feasibility
                                                                   : detail::AccelerationPurpose::maximum;
   max_acc2 = std::max(max_acc2, detail::refineAccelerationMaximum(curve, rows, a_max, purpose));
-  out.max_acceleration = std::sqrt(max_acc2);
-  out.acceleration_violation = std::max(0.0, out.max_acceleration - a_max) / a_max;
+  setAcceleration(out, max_acc2, a_max);
   if (depth == EvaluationDepth::until_infeasible && out.acceleration_violation > 0.0)
     return stoppedAtAcceleration(max_acc2, a_max);
 

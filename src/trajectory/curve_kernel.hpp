@@ -370,8 +370,9 @@ constexpr double kFeasibilitySlopeFraction = 0.7;
 /// What AccelerationSearch is for.
 enum class AccelerationPurpose {
   maximum,      ///< the maximum of |a|: located to 1 % from kRefineFraction a_max up (the dense check's metric)
-  feasibility,  ///< whether |a| exceeds a_max: peaks are located precisely only from kFeasibilityRefineFraction
-                ///< a_max up, and the rows far below the curve's own maximum are not modelled (the optimiser)
+  feasibility,  ///< whether |a| exceeds a_max: peaks are modelled only on intervals reaching
+                ///< kFeasibilitySlopeFraction a_max and located precisely only from kFeasibilityRefineFraction
+                ///< a_max up (the optimiser)
 };
 // Rows below this fraction of a_max at both ends of an interval skip the Hermite peak test (1): a peak
 // between them that reaches kRefineFraction a_max needs an overshoot the resolution test (3) flags.
@@ -548,12 +549,10 @@ class AccelerationSearch {
       : curve_(curve),
         rows_(rows),
         a_max2_(a_max * a_max),
-        refine_above2_(purpose == AccelerationPurpose::feasibility
-                           ? (kFeasibilityRefineFraction * a_max) * (kFeasibilityRefineFraction * a_max)
-                           : (kRefineFraction * a_max) * (kRefineFraction * a_max)),
-        slope_above2_(purpose == AccelerationPurpose::feasibility
-                          ? (kFeasibilitySlopeFraction * a_max) * (kFeasibilitySlopeFraction * a_max)
-                          : (kSlopeFraction * a_max) * (kSlopeFraction * a_max)),
+        refine_above2_(squared(a_max * (purpose == AccelerationPurpose::feasibility ? kFeasibilityRefineFraction
+                                                                                     : kRefineFraction))),
+        slope_above2_(squared(a_max * (purpose == AccelerationPurpose::feasibility ? kFeasibilitySlopeFraction
+                                                                                    : kSlopeFraction))),
         purpose_(purpose) {}
 
   double run() {
@@ -581,6 +580,8 @@ class AccelerationSearch {
   }
 
  private:
+  static double squared(double x) { return x * x; }
+
   SearchPoint rowPoint(int j) const {
     SearchPoint point;
     point.u = rows_.u[j];

@@ -31,11 +31,7 @@ struct IsCoefficientVector<T, std::void_t<typename T::Scalar, decltype(std::decl
 template <typename T>
 std::string describe(const T& value) {
   if constexpr (std::is_floating_point_v<T>) {
-    if constexpr (std::is_same_v<T, float>) {
-      return shortestDecimal(value);
-    } else {
-      return shortestDecimal(static_cast<double>(value));
-    }
+    return shortestDecimal(static_cast<std::conditional_t<std::is_same_v<T, float>, float, double>>(value));
   } else if constexpr (error_detail::IsCoefficientVector<T>::value) {
     std::string out;
     for (decltype(value.size()) i = 0; i < value.size(); ++i)
