@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <string>
 #include <random>
@@ -375,16 +376,25 @@ void expectAccelerationFound(const TrajectoryEvaluator& ev, const std::vector<do
   }
 }
 
+// A longer run for a change to the search (docs/algorithms.md): ARENA_ACCELERATION_TRIALS=1500
+// ARENA_ACCELERATION_LIMIT=1.2 (and 2.2, 3.5) build/tests/test_objectives_evaluator --gtest_filter='*BruteForceScan*'.
+double fromEnvironment(const char* name, double otherwise) {
+  const char* text = std::getenv(name);
+  return text ? std::strtod(text, nullptr) : otherwise;
+}
+
 TEST(Evaluator, AccelerationMaximumMatchesABruteForceScan) {
   const auto env = smallWorld({}, /*wall=*/false);
   auto def = straightLine(env, 10.0, 10.0, 12);
   def.start.speed = def.goal.speed = 0.0;
-  def.limits.max_acceleration = 2.2;  // so that about half the random curves are within it
+  // 2.2 by default, so that about half the random curves are within it.
+  def.limits.max_acceleration = fromEnvironment("ARENA_ACCELERATION_LIMIT", 2.2);
+  const int trials = static_cast<int>(fromEnvironment("ARENA_ACCELERATION_TRIALS", 60));
   const TrajectoryEvaluator ev(def);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int within = 0;
-  for (int trial = 0; trial < 60; ++trial) {
+  for (int trial = 0; trial < trials; ++trial) {
     auto pts = ev.controlPoints(randomDesign(ev, rng, trial % 2 ? 0.5 : 1.5).data());
     // Every third curve doubles back on itself near a random interior point (a near-cusp), with a heavy
     // weight on it: the narrow spikes that rows 0.01 apart straddle.
