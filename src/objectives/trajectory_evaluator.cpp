@@ -29,77 +29,110 @@ struct Scratch {
   double speeds[kMaxSamples];
   double margins[kMaxSamples];
   double durations[kMaxSamples], energies[kMaxSamples];  // per segment (quadricSegmentCosts)
-  double acceleration2[kMaxRows];  // per tabulated parameter: |a|² and what the peak search needs
-  double sigma2[kMaxRows], g[kMaxRows], second2[kMaxRows];  // the row quantities (AccelerationRows)
+  // Per tabulated parameter (rounded up to whole blocks of rows): |a|² and what the peak search needs, and the
+  // curve (x, y, z, v).
+  static constexpr int kPaddedRows = kMaxRows + BasisTable::kBlockRows;
+  double acceleration2[kPaddedRows];
+  double sigma2[kPaddedRows], g[kPaddedRows], second2[kPaddedRows];  // the row quantities (AccelerationRows)
+  double curve[4][kPaddedRows];
   unsigned char quiet[kMaxRows];
   double span_coefficients[6 * 5 * kMaxControlPoints];  // SpanPolynomials, degree <= 5
   unsigned char span_ready[kMaxControlPoints];
 };
 
-// The curve at every tabulated row, with the degree known at compile time so that the small products unroll.
-// Returns the largest |a|² of the rows; stops at the first row above `stop_above2` and returns its value (the
-// rows after it are then left untabulated).
-template <int P>
+// The curve at every tabulated row, kBlockRows rows at once in vector lanes (BasisTable's blocks): the
+// products over a block's window of control points, then A4.2 and the acceleration per lane. Returns the
+// largest |a|² of the rows; stops after the first block with a row above `stop_above2` and returns the largest
+// |a|² up to that row (the rows after it are then left untabulated).
 inline __attribute__((always_inline)) double tabulate(const BasisTable& table, const double* H, int N,
                                                       double speed_floor, double stop_above2, Scratch& s) {
+  constexpr int L = BasisTable::kBlockRows;
+  static_assert(L == 4, "the lanes are 4 doubles");
+  typedef double v4 __attribute__((vector_size(32)));
+  // (Loads and stores by memcpy: no function returns a vector, whose ABI
+  // differs between the two builds.)
+  const auto store = [](double* p, const v4& v) { std::memcpy(p, &v, sizeof v); };
   const int M = table.size();
-  double max_acc2 = 0.0;
-  for (int j = 0, next_sample = 0; j < M; ++j) {
-    const double* N0 = table.values(j);
-    const double* h = H + 5 * table.firstIndex(j);
-    // A[d] = Σ_k N^(d)_k (w P, w)_k: a 4-wide part (x, y, z, v), in vector registers, and the weight.
-    typedef double v4 __attribute__((vector_size(32)));
-    v4 X0 = {0, 0, 0, 0}, X1 = X0, X2 = X0;
-    double W0 = 0, W1 = 0, W2 = 0;
-#pragma GCC unroll 8
-    for (int k = 0; k <= P; ++k) {
-      const double* hk = h + 5 * k;
-      v4 hv;
-      std::memcpy(&hv, hk, sizeof hv);
-      const double b0 = N0[k], b1 = N0[(P + 1) + k], b2 = N0[2 * (P + 1) + k];
-      X0 += b0 * hv;
-      X1 += b1 * hv;
-      X2 += b2 * hv;
-      W0 += b0 * hk[4];
-      W1 += b1 * hk[4];
-      W2 += b2 * hk[4];
+  const v4 zero = {0.0, 0.0, 0.0, 0.0}, floor = zero + speed_floor, stop = zero + stop_above2;
+  v4 max_acc2 = zero;
+  for (int b = 0, j = 0; j < M; ++b, j += L) {
+    const double* B = table.blockValues(b);
+    const double* h = H + 5 * table.blockFirst(b);
+    // A[d] = Σ_k N^(d)_k (w x, w y, w z, w v, w)_k, one row per lane: (w x, w y, w z), then (w v, w), so
+    // that the accumulators, the basis values and a broadcast fit in the 16 vector registers.
+    v4 A[3][5];
+    const int width = table.blockWidth(b);
+    const auto accumulate = [&](int c_begin, int c_end) {
+      for (int d = 0; d < 3; ++d)
+        for (int c = c_begin; c < c_end; ++c) A[d][c] = zero;
+      const double* hk = h;
+      const double* Bk = B;
+      for (int k = 0; k < width; ++k, hk += 5, Bk += 3 * L) {
+        v4 b0, b1, b2;
+        std::memcpy(&b0, Bk, sizeof b0);
+        std::memcpy(&b1, Bk + L, sizeof b1);
+        std::memcpy(&b2, Bk + 2 * L, sizeof b2);
+        for (int c = c_begin; c < c_end; ++c) {
+          const v4 hc = {hk[c], hk[c], hk[c], hk[c]};
+          A[0][c] += b0 * hc;
+          A[1][c] += b1 * hc;
+          A[2][c] += b2 * hc;
+        }
+      }
+    };
+    accumulate(0, 3);
+    accumulate(3, 5);
+    // A4.2: C = A0 / w, C' = (A1 - w' C) / w, C'' = (A2 - 2 w' C' - w'' C) / w.
+    const v4 inv_w = 1.0 / A[0][4], dw = A[1][4] * inv_w, ddw = A[2][4] * inv_w;
+    v4 C[4], D1[4], D2[4];
+    for (int c = 0; c < 4; ++c) {
+      C[c] = A[0][c] * inv_w;
+      D1[c] = A[1][c] * inv_w - dw * C[c];
+      D2[c] = A[2][c] * inv_w - (2.0 * dw) * D1[c] - ddw * C[c];
     }
-    // A4.2 in vector registers: C = A0 / w, C' = (A1 - w' C) / w, C'' = (A2 - 2 w' C' - w'' C) / w.
-    const double inv_w = 1.0 / W0, dw = W1 * inv_w, ddw = W2 * inv_w;
-    const v4 C = X0 * inv_w;
-    const v4 D1 = X1 * inv_w - dw * C;
-    const v4 D2 = X2 * inv_w - (2.0 * dw) * D1 - ddw * C;
-    const double sigma2 = D1[0] * D1[0] + D1[1] * D1[1] + D1[2] * D1[2];
-    s.sigma2[j] = sigma2;
-    s.g[j] = D1[0] * D2[0] + D1[1] * D2[1] + D1[2] * D2[2];
-    s.second2[j] = D2[0] * D2[0] + D2[1] * D2[1] + D2[2] * D2[2];
-    const double cx = D1[1] * D2[2] - D1[2] * D2[1], cy = D1[2] * D2[0] - D1[0] * D2[2],
-                 cz = D1[0] * D2[1] - D1[1] * D2[0];
-    const double acc2 = pathAccelerationSquaredNorm(sigma2, cx * cx + cy * cy + cz * cz, C[3], D1[3], speed_floor);
-    s.acceleration2[j] = acc2;
-    max_acc2 = std::max(max_acc2, acc2);
-    if (acc2 > stop_above2) return max_acc2;
-    if (next_sample < N && table.sampleRow(next_sample) == j) {
-      s.positions[next_sample] = Vec3(C[0], C[1], C[2]);
-      s.speeds[next_sample] = C[3];
-      ++next_sample;
+    const v4 sigma2 = D1[0] * D1[0] + D1[1] * D1[1] + D1[2] * D1[2];
+    const v4 cx = D1[1] * D2[2] - D1[2] * D2[1], cy = D1[2] * D2[0] - D1[0] * D2[2],
+             cz = D1[0] * D2[1] - D1[1] * D2[0];
+    // pathAccelerationSquaredNorm per lane (0 where |P'| = 0).
+    const v4 inv_sigma2 = 1.0 / sigma2, V = C[3] > floor ? C[3] : floor;
+    const v4 beta = V * V * inv_sigma2;
+    v4 acc2 = (C[3] * C[3] * D1[3] * D1[3] + beta * beta * (cx * cx + cy * cy + cz * cz)) * inv_sigma2;
+    acc2 = sigma2 > zero ? acc2 : zero;
+    store(s.sigma2 + j, sigma2);
+    store(s.g + j, D1[0] * D2[0] + D1[1] * D2[1] + D1[2] * D2[2]);
+    store(s.second2 + j, D2[0] * D2[0] + D2[1] * D2[1] + D2[2] * D2[2]);
+    store(s.acceleration2 + j, acc2);
+    for (int c = 0; c < 4; ++c) store(s.curve[c] + j, C[c]);
+    max_acc2 = max_acc2 < acc2 ? acc2 : max_acc2;
+    const auto above = acc2 > stop;
+    if (__builtin_expect((above[0] | above[1] | above[2] | above[3]) != 0, 0)) {
+      // The rows' largest |a|² up to the first one above the threshold.
+      double largest = 0.0;
+      for (int r = 0; r < j; ++r) largest = std::max(largest, s.acceleration2[r]);
+      for (int r = j; r < j + L; ++r) {
+        largest = std::max(largest, s.acceleration2[r]);
+        if (s.acceleration2[r] > stop_above2) break;
+      }
+      return largest;
     }
   }
-  return max_acc2;
+  double largest = 0.0;
+  for (int lane = 0; lane < L; ++lane) largest = std::max(largest, max_acc2[lane]);
+  for (int i = 0; i < N; ++i) {
+    const int r = table.sampleRow(i);
+    s.positions[i] = Vec3(s.curve[0][r], s.curve[1][r], s.curve[2][r]);
+    s.speeds[i] = s.curve[3][r];
+  }
+  return largest;
 }
 
 // Compiled twice, for x86-64-v3 (AVX2, FMA) and for the baseline, and chosen at load time by the CPU.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
 __attribute__((target_clones("arch=x86-64-v3", "default")))
 #endif
-double tabulateAnyDegree(int p, const BasisTable& table, const double* H, int N, double speed_floor,
-                         double stop_above2, Scratch& s) {
-  switch (p) {
-    case 2: return tabulate<2>(table, H, N, speed_floor, stop_above2, s);
-    case 3: return tabulate<3>(table, H, N, speed_floor, stop_above2, s);
-    case 4: return tabulate<4>(table, H, N, speed_floor, stop_above2, s);
-    default: return tabulate<5>(table, H, N, speed_floor, stop_above2, s);
-  }
+double tabulateRows(const BasisTable& table, const double* H, int N, double speed_floor, double stop_above2,
+                    Scratch& s) {
+  return tabulate(table, H, N, speed_floor, stop_above2, s);
 }
 
 // Zone culling by chunks of samples (evaluate()).
@@ -203,7 +236,6 @@ Trajectory TrajectoryEvaluator::trajectory(const double* z) const {
 }
 
 TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z, EvaluationDepth depth) const {
-  const int p = def_.degree;
   const int n = layout_.controlPointCount();
   const int N = def_.samples;
   const int M = table_->size();  // samples and interior knots, sorted
@@ -226,7 +258,7 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z, EvaluationDe
   // (the margin of 1e-9 keeps sqrt(acc2) above a_max after rounding), and its value a lower bound.
   const double stop_above2 = depth == EvaluationDepth::until_infeasible ? a_max * a_max * (1.0 + 1e-9)
                                                                         : std::numeric_limits<double>::infinity();
-  double max_acc2 = tabulateAnyDegree(p, *table_, H, N, def_.limits.min_speed, stop_above2, s);
+  double max_acc2 = tabulateRows(*table_, H, N, def_.limits.min_speed, stop_above2, s);
   if (__builtin_expect(max_acc2 > stop_above2, 0)) return stoppedAtAcceleration(max_acc2, a_max);
   // Where the rows can miss the maximum (peaks between rows, near-cusps): see refineAccelerationMaximum.
   detail::AccelerationRows rows;

@@ -43,6 +43,29 @@ BasisTable::BasisTable(std::vector<double> knots, int degree, std::vector<double
     for (int k = 0; k < kOrders; ++k)
       for (int i = 0; i <= p; ++i) out[k * (p + 1) + i] = (k <= order) ? ders[k * (p + 1) + i] : 0.0;
   }
+  // Blocks of kBlockRows rows, each over the window of control points its rows reach (rows are not required
+  // to be sorted, but sorted rows give narrow windows: p + 1 or p + 2 control points).
+  const int rows = static_cast<int>(parameters_.size());
+  for (int first_row = 0; first_row < rows; first_row += kBlockRows) {
+    int lo = first_[first_row], hi = first_[first_row];
+    for (int lane = 0; lane < kBlockRows; ++lane) {
+      const int j = std::min(first_row + lane, rows - 1);
+      lo = std::min(lo, first_[j]);
+      hi = std::max(hi, first_[j]);
+    }
+    const int width = hi - lo + p + 1;
+    block_first_.push_back(lo);
+    block_width_.push_back(width);
+    block_offset_.push_back(block_values_.size());
+    block_values_.resize(block_values_.size() + static_cast<std::size_t>(width) * 3 * kBlockRows, 0.0);
+    double* out = &block_values_[block_offset_.back()];
+    for (int lane = 0; lane < kBlockRows; ++lane) {
+      const int j = std::min(first_row + lane, rows - 1);
+      const double* v = values(j);
+      for (int i = 0; i <= p; ++i)
+        for (int d = 0; d < 3; ++d) out[(3 * (first_[j] - lo + i) + d) * kBlockRows + lane] = v[d * (p + 1) + i];
+    }
+  }
   at_knot_.assign(parameters_.size(), 0);
   for (std::size_t j = 0; j < parameters_.size(); ++j)
     for (int i = p + 1; i < control_points_; ++i)

@@ -1,7 +1,10 @@
 // B-spline basis functions against The NURBS Book (Piegl & Tiller, 2nd ed.), examples 2.3 and 2.4.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <memory>
 #include <random>
+#include <string>
 
 #include "arena/core/error.hpp"
 #include "arena/trajectory/basis.hpp"
@@ -107,6 +110,45 @@ TEST(Basis, TableMatchesDirectEvaluation) {
     for (int k = 0; k < 16; ++k) EXPECT_DOUBLE_EQ(table->values(j)[k], d[k]);
   }
   EXPECT_EQ(BasisTable::uniform(14, 3, 50, true).get(), table.get());  // cached
+}
+
+// The blocks of rows hold, lane by lane, each row's values at its own control points and zeros at the other
+// control points of the window; a product over the window is the row's product. Degrees 2 to 5 (the
+// evaluator's), row counts that do and do not fill the last block, and a knot vector with a double knot.
+TEST(Basis, BlocksOfRowsHoldEachRowsValuesAndZerosElsewhere) {
+  std::vector<std::shared_ptr<const BasisTable>> tables;
+  for (int p = 2; p <= 5; ++p)
+    for (int samples : {7, 50, 53}) tables.push_back(BasisTable::uniform(14, p, samples, true));
+  tables.push_back(std::make_shared<BasisTable>(kBookKnots, 2, std::vector<double>{0, 0.5, 1, 2.5, 4, 4.5, 5}));
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> coordinate(-10.0, 10.0);
+  for (const auto& table : tables) {
+    const int p = table->degree(), L = BasisTable::kBlockRows;
+    SCOPED_TRACE("degree " + std::to_string(p) + ", " + std::to_string(table->size()) + " rows");
+    ASSERT_EQ(table->blockCount(), (table->size() + L - 1) / L);
+    std::vector<double> h(table->controlPointCount());
+    for (double& x : h) x = coordinate(random);
+    for (int b = 0; b < table->blockCount(); ++b) {
+      const int first = table->blockFirst(b), width = table->blockWidth(b);
+      ASSERT_GE(first, 0);
+      ASSERT_LE(first + width, table->controlPointCount());
+      ASSERT_LE(width, 2 * (p + 1));
+      for (int lane = 0; lane < L; ++lane) {
+        const int j = std::min(b * L + lane, table->size() - 1);  // the last block repeats the last row
+        for (int d = 0; d < 3; ++d) {
+          double product = 0.0, expected = 0.0;
+          for (int k = 0; k < width; ++k) {
+            const double value = table->blockValues(b)[(3 * k + d) * L + lane];
+            const int i = first + k - table->firstIndex(j);  // the row's own index of this control point
+            EXPECT_EQ(value, i >= 0 && i <= p ? table->values(j)[d * (p + 1) + i] : 0.0) << "block " << b;
+            product += value * h[first + k];
+          }
+          for (int i = 0; i <= p; ++i) expected += table->values(j)[d * (p + 1) + i] * h[table->firstIndex(j) + i];
+          EXPECT_NEAR(product, expected, 1e-12 * (1.0 + std::abs(expected)));
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

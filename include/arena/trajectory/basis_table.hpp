@@ -2,6 +2,7 @@
 /// @file Basis functions at fixed parameters, computed once per (control-point count, degree, parameters),
 /// so that evaluating a curve at its samples is a small sparse product.
 
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -39,6 +40,17 @@ class BasisTable {
   const double* values(int j) const { return &values_[static_cast<std::size_t>(j) * kOrders * (degree_ + 1)]; }
   static constexpr int kOrders = 4;
 
+  /// The rows in blocks of kBlockRows consecutive rows, for products that evaluate a block's rows at once, one
+  /// per vector lane (the last block repeats the last row). Block b covers rows kBlockRows b ... and the window
+  /// of control points blockFirst(b) ... + blockWidth(b) - 1 that influence any of them. blockValues(b) holds,
+  /// for each control point k of the window and each order d = 0, 1, 2, the kBlockRows rows' values of
+  /// N^(d) at [(3 k + d) kBlockRows + lane]: 0 where the control point does not influence the row.
+  static constexpr int kBlockRows = 4;
+  int blockCount() const { return static_cast<int>(block_first_.size()); }
+  int blockFirst(int b) const { return block_first_[b]; }
+  int blockWidth(int b) const { return block_width_[b]; }
+  const double* blockValues(int b) const { return &block_values_[block_offset_[b]]; }
+
   /// The basis on knot span s (degree <= s < controlPointCount(), U_s < U_{s+1}) in power form:
   /// N_{s-p+k, p}(u) = sum_e M[k (p + 1) + e] t^e with t = (u - U_s) / (U_{s+1} - U_s); zeros for an empty span.
   /// (The Taylor coefficients at U_s from A2.3, so exact up to rounding.)
@@ -56,6 +68,9 @@ class BasisTable {
   std::vector<double> values_;
   std::vector<double> power_basis_;
   std::vector<unsigned char> at_knot_;
+  std::vector<int> block_first_, block_width_;
+  std::vector<std::size_t> block_offset_;
+  std::vector<double> block_values_;
 };
 
 }  // namespace arena
