@@ -36,7 +36,7 @@ include(GNUInstallDirs)
 file(GLOB_RECURSE ARENA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(arena SHARED ${ARENA_SOURCES})
 add_library(arena::arena ALIAS arena)
-target_compile_options(arena PRIVATE -Wall -Wextra)
+target_compile_options(arena PRIVATE -Wall -Wextra -fno-math-errno)
 # The evaluator's loop over segments, vectorised without changing a value (see the file).
 set_source_files_properties(src/objectives/segment_costs.cpp PROPERTIES
                             COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")

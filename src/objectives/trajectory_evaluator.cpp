@@ -23,6 +23,9 @@ namespace {
 constexpr int kMaxControlPoints = 128;
 constexpr int kMaxSamples = 512;
 constexpr int kMaxRows = 2 * kMaxSamples + 2 * kMaxControlPoints;
+// Zone culling by chunks of samples (zoneCosts).
+constexpr int kZoneChunk = 8;
+constexpr std::size_t kChunkCulledZones = 64;  // the bits of a mask
 struct Scratch {
   double homogeneous[5 * kMaxControlPoints];  // w x, w y, w z, w v, w per control point
   Vec3 positions[kMaxSamples];
@@ -36,6 +39,10 @@ struct Scratch {
   double sigma2[kPaddedRows], g[kPaddedRows], second2[kPaddedRows];  // the row quantities (AccelerationRows)
   double curve[4][kPaddedRows];
   unsigned char quiet[kMaxRows];
+  // The samples' coordinates, one array per axis, padded to whole chunks of zones (zoneCosts), and each
+  // sample's zone term.
+  double sample_axes[3][kMaxSamples + kZoneChunk];
+  double zone_terms[kMaxSamples];
   double span_coefficients[6 * 5 * kMaxControlPoints];  // SpanPolynomials, degree <= 5
   unsigned char span_ready[kMaxControlPoints];
 };
@@ -122,7 +129,10 @@ inline __attribute__((always_inline)) double tabulate(const BasisTable& table, c
     const int r = table.sampleRow(i);
     s.positions[i] = Vec3(s.curve[0][r], s.curve[1][r], s.curve[2][r]);
     s.speeds[i] = s.curve[3][r];
+    for (int a = 0; a < 3; ++a) s.sample_axes[a][i] = s.curve[a][r];
   }
+  for (int i = N; i % kZoneChunk != 0; ++i)
+    for (int a = 0; a < 3; ++a) s.sample_axes[a][i] = s.sample_axes[a][N - 1];
   return largest;
 }
 
@@ -135,27 +145,99 @@ double tabulateRows(const BasisTable& table, const double* H, int N, double spee
   return tabulate(table, H, N, speed_floor, stop_above2, s);
 }
 
-// Zone culling by chunks of samples (evaluate()).
-constexpr int kZoneChunk = 8;
-constexpr std::size_t kChunkCulledZones = 64;  // the bits of a mask
 
-// Bit z set for each of the first 64 zones whose reach meets the bounding box of points[0, count); a box
-// with a NaN coordinate meets every reach.
-inline std::uint64_t zonesNear(const Box3* reach, std::size_t zone_count, const Vec3* points, int count) {
-  Box3 chunk{points[0], points[0]};
-  bool finite = true;
-  for (int k = 0; k < count; ++k)
-    for (int a = 0; a < 3; ++a) {
-      const double v = points[k][a];
-      finite &= v == v;
-      chunk.min[a] = std::min(chunk.min[a], v);
-      chunk.max[a] = std::max(chunk.max[a], v);
-    }
+// A zone's frame as TrajectoryEvaluator keeps it (zone_frames_): the centre, axes[a] = column a of the rotation
+// (so that the local coordinate a is axes[a] · (x - centre)), the half extents.
+struct ZoneFrame {
+  double center[3];
+  double axes[3][3];
+  double half_extents[3];
+};
+static_assert(sizeof(ZoneFrame) == 15 * sizeof(double), "15 doubles per zone");
+
+// The zones' term of eq. convex_hull_cost at each sample (Σ over the zones of zoneCost, or zoneCost of the
+// nearest with ZoneAggregation::nearest), from the samples' coordinates per axis (`axes`, padded to whole
+// chunks). Zones whose reach does not hold a sample are farther than zone_radius from it: cost 0, distance not
+// needed (and the nearest zone only matters when it is within zone_radius). The reach is tested in two stages:
+// each chunk of kZoneChunk consecutive samples keeps only the zones whose reach meets its bounding box (a
+// trajectory passes near few of the zones; zones past the 64th are not culled by chunk), then each sample
+// takes the cost of those whose reach holds it (and 0 from the others, so that the sum is that over every
+// zone bit for bit). The samples of a chunk are computed four at a time, one per vector lane.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+#endif
+void zoneCosts(const ZoneFrame* frames, const Box3* reach, std::size_t zone_count,
+               const double* const* axes, int N, double zone_radius, bool nearest_only, double* terms) {
+  typedef double v4 __attribute__((vector_size(32)));
+  constexpr int kGroups = kZoneChunk / 4;
+  const v4 zero = {0.0, 0.0, 0.0, 0.0}, one = zero + 1.0, radius = zero + zone_radius;
+  const v4 infinity = zero + std::numeric_limits<double>::infinity();
   const std::size_t culled = std::min(zone_count, kChunkCulledZones);
-  if (!finite) return culled == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << culled) - 1;
-  std::uint64_t mask = 0;
-  for (std::size_t z = 0; z < culled; ++z) mask |= static_cast<std::uint64_t>(chunk.intersects(reach[z])) << z;
-  return mask;
+  for (int first = 0; first < N; first += kZoneChunk) {
+    v4 x[3][kGroups];
+    for (int a = 0; a < 3; ++a)
+      for (int g = 0; g < kGroups; ++g) std::memcpy(&x[a][g], axes[a] + first + 4 * g, sizeof(v4));
+    // The chunk's bounding box; a NaN coordinate meets every reach.
+    Box3 chunk;
+    bool finite = true;
+    for (int a = 0; a < 3; ++a) {
+      v4 lo = x[a][0], hi = x[a][0];
+      for (int g = 1; g < kGroups; ++g) {
+        lo = x[a][g] < lo ? x[a][g] : lo;
+        hi = x[a][g] > hi ? x[a][g] : hi;
+      }
+      chunk.min[a] = std::min(std::min(lo[0], lo[1]), std::min(lo[2], lo[3]));
+      chunk.max[a] = std::max(std::max(hi[0], hi[1]), std::max(hi[2], hi[3]));
+      for (int g = 0; g < kGroups; ++g) {
+        const auto nan = x[a][g] != x[a][g];
+        finite &= (nan[0] | nan[1] | nan[2] | nan[3]) == 0;
+      }
+    }
+    std::uint64_t mask = culled == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << culled) - 1;
+    if (finite) {
+      mask = 0;
+      for (std::size_t z = 0; z < culled; ++z) mask |= static_cast<std::uint64_t>(chunk.intersects(reach[z])) << z;
+    }
+    v4 term[kGroups], nearest[kGroups];
+    for (int g = 0; g < kGroups; ++g) term[g] = zero, nearest[g] = infinity;
+    const auto consider = [&](std::size_t z) {
+      const ZoneFrame& f = frames[z];
+      const Box3& box = reach[z];
+      for (int g = 0; g < kGroups; ++g) {
+        // OrientedBox::signedDistance in lanes: q = |R^T (x - c)| - e; outside |max(q, 0)|, inside min(max q, 0).
+        const v4 dx = x[0][g] - f.center[0], dy = x[1][g] - f.center[1], dz = x[2][g] - f.center[2];
+        v4 q[3];
+        for (int a = 0; a < 3; ++a) {
+          const v4 local = f.axes[a][0] * dx + f.axes[a][1] * dy + f.axes[a][2] * dz;
+          q[a] = (local < zero ? -local : local) - f.half_extents[a];
+        }
+        v4 outside2 = zero, largest = q[0];
+        for (int a = 0; a < 3; ++a) {
+          const v4 beyond = q[a] > zero ? q[a] : zero;
+          outside2 += beyond * beyond;
+          if (a > 0) largest = q[a] > largest ? q[a] : largest;
+        }
+        const v4 outside = {std::sqrt(outside2[0]), std::sqrt(outside2[1]), std::sqrt(outside2[2]),
+                            std::sqrt(outside2[3])};
+        const v4 distance = outside + (largest < zero ? largest : zero);
+        const auto held = (x[0][g] >= box.min[0]) & (x[0][g] <= box.max[0]) & (x[1][g] >= box.min[1]) &
+                          (x[1][g] <= box.max[1]) & (x[2][g] >= box.min[2]) & (x[2][g] <= box.max[2]);
+        if (nearest_only) {
+          const v4 candidate = held ? distance : infinity;
+          nearest[g] = candidate < nearest[g] ? candidate : nearest[g];
+        } else {
+          // zoneCost: 1 inside, 1 - d / r_ch between, 0 beyond r_ch; 0 outside the reach.
+          const v4 cost = distance <= zero ? one : (distance >= radius ? zero : one - distance / radius);
+          term[g] += held ? cost : zero;
+        }
+      }
+    };
+    for (std::uint64_t m = mask; m != 0; m &= m - 1) consider(static_cast<std::size_t>(__builtin_ctzll(m)));
+    for (std::size_t z = kChunkCulledZones; z < zone_count; ++z) consider(z);
+    for (int g = 0; g < kGroups; ++g)
+      for (int lane = 0; lane < 4 && first + 4 * g + lane < N; ++lane)
+        terms[first + 4 * g + lane] = nearest_only ? zoneCost(nearest[g][lane], zone_radius) : term[g][lane];
+  }
 }
 
 /// The maximum acceleration |a| = sqrt(acc2) and its violation max(0, |a| - a_max) / a_max.
@@ -214,7 +296,17 @@ TrajectoryEvaluator::TrajectoryEvaluator(TrajectoryProblemDefinition definition)
           "must be positive");
   sdf_weight_ = O.sdf_weight / (O.sdf_weight + O.zone_weight);
   zone_weight_ = O.zone_weight / (O.sdf_weight + O.zone_weight);
-  for (const auto& zone : def_.environment->zones()) zone_reach_.push_back(zone.bounds().expanded(O.zone_radius));
+  for (const auto& zone : def_.environment->zones()) {
+    zone_reach_.push_back(zone.bounds().expanded(O.zone_radius));
+    ZoneFrame frame;
+    for (int a = 0; a < 3; ++a) {
+      frame.center[a] = zone.center[a];
+      frame.half_extents[a] = zone.half_extents[a];
+      for (int b = 0; b < 3; ++b) frame.axes[a][b] = zone.rotation(b, a);
+    }
+    const double* packed = &frame.center[0];
+    zone_frames_.insert(zone_frames_.end(), packed, packed + 15);
+  }
   validatePoint(def_.start, "start", *def_.environment, L);
   validatePoint(def_.goal, "goal", *def_.environment, L);
   DesignBounds b;
@@ -306,38 +398,20 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z, EvaluationDe
   const auto& O = def_.objectives;
   double sdf_sum = 0, sdf_max = 0, zone_sum = 0, zone_max = 0, shallow = 0, deep = 0;
   field.distances(s.positions, N, s.margins);  // the field values for now; the margins below
-  // Zones whose reach does not hold a sample are farther than zone_radius from it: cost 0, distance not
-  // needed (and the nearest zone only matters when it is within zone_radius). The reach is tested in two
-  // stages: each chunk of kZoneChunk consecutive samples keeps only the zones whose reach meets its bounding
-  // box (a trajectory passes near few of the zones), then each sample tests those. Zones past the 64th are
-  // not culled by chunk. Either stage skips only zones of cost 0, so the costs are those of every zone.
   const std::size_t zone_count = zones.size();
-  const Box3* reach = zone_reach_.data();
-  std::uint64_t chunk_zones = 0;
+  if (zone_count > 0) {
+    const double* axes[3] = {s.sample_axes[0], s.sample_axes[1], s.sample_axes[2]};
+    zoneCosts(reinterpret_cast<const ZoneFrame*>(zone_frames_.data()), zone_reach_.data(), zone_count, axes, N, O.zone_radius,
+              O.zone_aggregation == ZoneAggregation::nearest, s.zone_terms);
+  }
   for (int j = 0; j < N; ++j) {
-    const Vec3& x = s.positions[j];
     const double d = s.margins[j];
     const double f_sdf = sdfCost(d, O.sdf_radius_min, O.sdf_radius_max);
     sdf_sum += f_sdf;
     sdf_max = std::max(sdf_max, f_sdf);
     if (zone_count > 0) {
-      if (j % kZoneChunk == 0) chunk_zones = zonesNear(reach, zone_count, s.positions + j, std::min(kZoneChunk, N - j));
-      const bool nearest_only = O.zone_aggregation == ZoneAggregation::nearest;
-      double nearest = std::numeric_limits<double>::infinity(), f_ch = 0.0;
-      const auto consider = [&](std::size_t z) {
-        if (!reach[z].contains(x)) return;
-        const double distance = zones[z].signedDistance(x);
-        if (nearest_only) {
-          nearest = std::min(nearest, distance);
-        } else {
-          f_ch += zoneCost(distance, O.zone_radius);
-        }
-      };
-      for (std::uint64_t m = chunk_zones; m != 0; m &= m - 1) consider(static_cast<std::size_t>(__builtin_ctzll(m)));
-      for (std::size_t z = kChunkCulledZones; z < zone_count; ++z) consider(z);
-      if (nearest_only) f_ch = zoneCost(nearest, O.zone_radius);
-      zone_sum += f_ch;
-      zone_max = std::max(zone_max, f_ch);
+      zone_sum += s.zone_terms[j];
+      zone_max = std::max(zone_max, s.zone_terms[j]);
     }
     shallow += std::max(0.0, r - d);
   }

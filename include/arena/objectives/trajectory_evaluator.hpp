@@ -83,6 +83,9 @@ class TrajectoryEvaluator {
   std::vector<double> lower_, upper_;
   double sdf_weight_, zone_weight_;  // normalised k_a, k_b
   std::vector<Box3> zone_reach_;     // each zone's bounds grown by zone_radius: outside, its cost is 0
+  /// Each zone's frame for its signed distance (OrientedBox::signedDistance), 15 doubles per zone for the
+  /// evaluator's vector lanes: the centre, the rotation's three columns, the half extents.
+  std::vector<double> zone_frames_;
 };
 
 }  // namespace arena
