@@ -13,7 +13,7 @@ namespace arena::detail {
 // Compiled twice, for x86-64-v3 (four segments at a time: the two square roots and two divisions per segment
 // dominate the loop) and for the baseline, and chosen at load time by the CPU.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("arch=x86-64-v3", "default")))
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif
 void quadricSegmentCosts(const Vec3* positions, const double* speeds, int N, double floor_speed,
                          const QuadricPowerModel& model, double* durations, double* energies) {

@@ -138,7 +138,7 @@ inline __attribute__((always_inline)) double tabulate(const BasisTable& table, c
 
 // Compiled twice, for x86-64-v3 (AVX2, FMA) and for the baseline, and chosen at load time by the CPU.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("arch=x86-64-v3", "default")))
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif
 double tabulateRows(const BasisTable& table, const double* H, int N, double speed_floor, double stop_above2,
                     Scratch& s) {
@@ -164,7 +164,7 @@ static_assert(sizeof(ZoneFrame) == 15 * sizeof(double), "15 doubles per zone");
 // takes the cost of those whose reach holds it (and 0 from the others, so that the sum is that over every
 // zone bit for bit). The samples of a chunk are computed four at a time, one per vector lane.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("arch=x86-64-v3", "default")))
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif
 void zoneCosts(const ZoneFrame* frames, const Box3* reach, std::size_t zone_count,
                const double* const* axes, int N, double zone_radius, bool nearest_only, double* terms) {

@@ -5,7 +5,7 @@ namespace arena::detail {
 // Compiled twice, for x86-64-v3 (AVX2: the loop vectorises four intervals at a time) and for the baseline
 // (where GCC 12 leaves it scalar), and chosen at load time by the CPU.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("arch=x86-64-v3", "default")))
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif
 void markQuietIntervals(const AccelerationRows& rows, double slope_above2) {
   const int M = rows.count;
