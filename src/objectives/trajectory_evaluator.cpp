@@ -240,6 +240,15 @@ void zoneCosts(const ZoneFrame* frames, const Box3* reach, std::size_t zone_coun
   }
 }
 
+// The acceleration search (detail::refineAccelerationMaximum), compiled for each target like the tabulation.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#endif
+double searchAcceleration(detail::SpanPolynomials& curve, const detail::AccelerationRows& rows, double a_max,
+                          detail::AccelerationPurpose purpose) {
+  return detail::refineAccelerationMaximum(curve, rows, a_max, purpose);
+}
+
 /// The maximum acceleration |a| = sqrt(acc2) and its violation max(0, |a| - a_max) / a_max.
 inline __attribute__((always_inline)) void setAcceleration(TrajectoryEvaluation& out, double acc2, double a_max) {
   out.max_acceleration = std::sqrt(acc2);
@@ -366,7 +375,7 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z, EvaluationDe
   detail::SpanPolynomials curve(*table_, H, s.span_coefficients, s.span_ready);
   const auto purpose = depth == EvaluationDepth::until_infeasible ? detail::AccelerationPurpose::feasibility
                                                                   : detail::AccelerationPurpose::maximum;
-  max_acc2 = std::max(max_acc2, detail::refineAccelerationMaximum(curve, rows, a_max, purpose));
+  max_acc2 = std::max(max_acc2, searchAcceleration(curve, rows, a_max, purpose));
   setAcceleration(out, max_acc2, a_max);
   if (depth == EvaluationDepth::until_infeasible && out.acceleration_violation > 0.0)
     return stoppedAtAcceleration(max_acc2, a_max);
