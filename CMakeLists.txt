@@ -37,9 +37,11 @@ file(GLOB_RECURSE ARENA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sr
 add_library(arena SHARED ${ARENA_SOURCES})
 add_library(arena::arena ALIAS arena)
 target_compile_options(arena PRIVATE -Wall -Wextra -fno-math-errno)
-# The evaluator's loop over segments, vectorised without changing a value (see the file).
+# The evaluator's loop over segments, vectorised without changing a value (see the file); the distance field's
+# lookups, equal in every build.
 set_source_files_properties(src/objectives/segment_costs.cpp PROPERTIES
                             COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
+set_source_files_properties(src/environment/distance_field.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_include_directories(arena
   PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -1,6 +1,7 @@
 #include "arena/environment/distance_field.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -388,6 +389,59 @@ void DistanceField::distances(const Vec3* points, int count, double* out) const 
   const std::size_t nxy = nx * dims_.y();
   const float* values = values_.data();
   for (int k = 0; k < count; ++k) out[k] = trilinear(values, nx, nxy, locate(points[k], region_.min, inv_h_, dims_));
+}
+
+// Compiled for each target (the file is compiled without contracting a * b + c into fused multiply-adds, so
+// that every build gives distance()'s values).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#endif
+void DistanceField::distances(const double* x, const double* y, const double* z, int count, double* out) const {
+  typedef double v4 __attribute__((vector_size(32)));
+  const double* axes[3] = {x, y, z};
+  const std::size_t nx = dims_.x();
+  const std::size_t nxy = nx * dims_.y();
+  const std::size_t stride[3] = {1, nx, nxy};
+  const float* values = values_.data();
+  const v4 zero = {0.0, 0.0, 0.0, 0.0};
+  int k = 0;
+  for (; k + 4 <= count; k += 4) {
+    // locate() in lanes: the cell and the offsets in it.
+    double offset[3][4], corner[8][4];
+    std::size_t base[4] = {0, 0, 0, 0};
+    for (int a = 0; a < 3; ++a) {
+      v4 u;
+      std::memcpy(&u, axes[a] + k, sizeof u);
+      u = (u - region_.min[a]) * inv_h_;
+      const v4 top = zero + static_cast<double>(dims_[a] - 1);
+      u = u > zero ? u : zero;  // also maps NaN to 0
+      u = u < top ? u : top;
+      for (int lane = 0; lane < 4; ++lane) {
+        int i = static_cast<int>(u[lane]);
+        if (i > dims_[a] - 2) i = dims_[a] - 2;
+        base[lane] += static_cast<std::size_t>(i) * stride[a];
+        offset[a][lane] = u[lane] - i;
+      }
+    }
+    // trilinear() in lanes: the 8 nodes of each lane's cell.
+    for (int lane = 0; lane < 4; ++lane) {
+      const float* v = values + base[lane];
+      const std::size_t at[8] = {0, 1, nx, nx + 1, nxy, nxy + 1, nxy + nx, nxy + nx + 1};
+      for (int c = 0; c < 8; ++c) corner[c][lane] = v[at[c]];
+    }
+    v4 t[3], node[8];
+    std::memcpy(t, offset, sizeof t);
+    std::memcpy(node, corner, sizeof node);
+    const v4 c00 = node[0] + t[0] * (node[1] - node[0]);
+    const v4 c10 = node[2] + t[0] * (node[3] - node[2]);
+    const v4 c01 = node[4] + t[0] * (node[5] - node[4]);
+    const v4 c11 = node[6] + t[0] * (node[7] - node[6]);
+    const v4 c0 = c00 + t[1] * (c10 - c00);
+    const v4 c1 = c01 + t[1] * (c11 - c01);
+    const v4 d = c0 + t[2] * (c1 - c0);
+    std::memcpy(out + k, &d, sizeof d);
+  }
+  for (; k < count; ++k) out[k] = distance(Vec3(x[k], y[k], z[k]));
 }
 
 double DistanceField::distance(const Vec3& p, Vec3& gradient) const {

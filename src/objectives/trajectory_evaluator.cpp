@@ -406,7 +406,7 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z, EvaluationDe
   const auto& zones = env.zones();
   const auto& O = def_.objectives;
   double sdf_sum = 0, sdf_max = 0, zone_sum = 0, zone_max = 0, shallow = 0, deep = 0;
-  field.distances(s.positions, N, s.margins);  // the field values for now; the margins below
+  field.distances(s.sample_axes[0], s.sample_axes[1], s.sample_axes[2], N, s.margins);  // the margins below
   const std::size_t zone_count = zones.size();
   if (zone_count > 0) {
     const double* axes[3] = {s.sample_axes[0], s.sample_axes[1], s.sample_axes[2]};

@@ -242,12 +242,25 @@ TEST(DistanceField, BatchLookupEqualsOneLookupPerPoint) {
   std::vector<Vec3> points;
   for (int n = 0; n < 300; ++n) points.emplace_back(u(rng), u(rng), u(rng));
   points.emplace_back(std::nan(""), 0.0, 0.0);
+  points.emplace_back(0.0, std::nan(""), 0.0);
+  points.emplace_back(0.0, 0.0, std::nan(""));  // 303 points: the lanes and a remainder of 3
   std::vector<double> batch(points.size(), -99.0);
   field.distances(points.data(), static_cast<int>(points.size()), batch.data());
+  // The same from one array per axis (the evaluator's layout), from every start so that each point passes
+  // through every lane and the remainder.
+  std::vector<double> axes[3];
+  for (const Vec3& p : points)
+    for (int a = 0; a < 3; ++a) axes[a].push_back(p[a]);
   double spread = 0.0;
   for (std::size_t k = 0; k < points.size(); ++k) {
     EXPECT_EQ(batch[k], field.distance(points[k])) << "point " << k;
     spread = std::max(spread, std::abs(batch[k] - batch[0]));
+  }
+  for (int start = 0; start < 4; ++start) {
+    const int count = static_cast<int>(points.size()) - start;
+    std::vector<double> lanes(count, -99.0);
+    field.distances(axes[0].data() + start, axes[1].data() + start, axes[2].data() + start, count, lanes.data());
+    for (int k = 0; k < count; ++k) EXPECT_EQ(lanes[k], field.distance(points[start + k])) << "point " << start + k;
   }
   EXPECT_GT(spread, 0.5);  // the points do see different values
 }

@@ -30,6 +30,9 @@ class DistanceField {
 
   /// distance() at each of `count` points, into `out` (one call for a trajectory's samples).
   void distances(const Vec3* points, int count, double* out) const;
+  /// The same from the points' coordinates, one array per axis (x[k], y[k], z[k]), four points at a time in
+  /// vector lanes; equal to distance() bit for bit.
+  void distances(const double* x, const double* y, const double* z, int count, double* out) const;
 
   /// A rigorous lower bound of the exact distance from `p` to the occupied cubes, from the 8 surrounding
   /// node values (1-Lipschitz: d(p) >= d(node) - |p - node|).
