@@ -463,10 +463,12 @@ inline HermiteExtrema hermiteExtrema(double f0, double f1, double d0, double d1,
 /// the bracket's middle when the last two steps did not halve it (a model that keeps proposing points near
 /// one end, as from a zero slope at a standing start, would otherwise creep), and replaces the end on the
 /// far side of the peak by it. It stops when the model predicts the value to 1e-4 and the slope there is
-/// flat (|s| h <= 1e-3 f), or after kPeakIterations steps. Returns the largest value evaluated.
+/// flat (|s| h <= 1e-3 f), or after kPeakIterations steps. With `settle_below` (the feasibility search's a_max²)
+/// it stops earlier where the model predicts the value to 1 % and the peak stays 2 % under settle_below: the
+/// question is then only whether the peak exceeds it. Returns the largest value evaluated.
 template <class F>
 double hermitePeakSearch(const F& value_and_slope, double lo, double flo, double slo, double hi, double fhi,
-                         double shi) {
+                         double shi, double settle_below = 0.0) {
   double best = std::max(flo, fhi);
   double width_before = 2.0 * (hi - lo), width_last = hi - lo;  // the bracket two steps and one step ago
   for (int it = 0; it < kPeakIterations; ++it) {
@@ -478,6 +480,8 @@ double hermitePeakSearch(const F& value_and_slope, double lo, double flo, double
     double f, s;
     value_and_slope(u, f, s);
     best = std::max(best, f);
+    const double peak = std::max(f, e.max_value);
+    if (!bisect && std::abs(f - e.max_value) <= 1e-2 * peak && 1.02 * peak < settle_below) break;
     if (!bisect && std::abs(f - e.max_value) <= 1e-4 * std::max(f, e.max_value) && std::abs(s) * h <= 1e-3 * f) break;
     if (s > 0.0) {
       lo = u, flo = f, slo = s;
@@ -679,7 +683,8 @@ class AccelerationSearch {
       max_acc2_ = std::max(max_acc2_, std::max(estimate, f));
       if (f <= 1.02 * estimate) return true;
     }
-    max_acc2_ = std::max(max_acc2_, hermitePeakSearch(value_and_slope, a.u, a.acc2, s0, b.u, b.acc2, s1));
+    const double settle_below = purpose_ == AccelerationPurpose::feasibility ? a_max2_ : 0.0;
+    max_acc2_ = std::max(max_acc2_, hermitePeakSearch(value_and_slope, a.u, a.acc2, s0, b.u, b.acc2, s1, settle_below));
     return true;
   }
 
