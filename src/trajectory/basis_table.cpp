@@ -26,6 +26,7 @@ BasisTable::BasisTable(std::vector<double> knots, int degree, std::vector<double
       parameters_(std::move(parameters)) {
   require(degree >= 1 && degree <= 7, "degree", degree, "must be between 1 and 7");
   validateClampedKnots(knots_, control_points_, degree_, "knots");
+  if (knots_ == clampedUniformKnots(control_points_, degree_)) uniform_spans_ = control_points_ - degree_;
   sample_rows_.resize(parameters_.size());
   for (std::size_t j = 0; j < parameters_.size(); ++j) sample_rows_[j] = static_cast<int>(j);
   const int p = degree_;

@@ -202,7 +202,7 @@ class SpanPolynomials {
       worst2 = std::max(worst2, (x - t * chord).squaredNorm());
       return true;
     };
-    for (int span = findSpan(last, P, ua, U); span <= last && U[span] < ub; ++span) {
+    for (int span = table_.span(ua); span <= last && U[span] < ub; ++span) {
       if (U[span + 1] <= U[span]) continue;  // an empty span (repeated knot)
       const double* c = coefficients<P>(span);
       const double length = U[span + 1] - U[span];
@@ -266,7 +266,7 @@ class SpanPolynomials {
   template <int P, int ORDERS>
   void evaluateDegree(double u, double A[4][5]) {
     const double* U = table_.knots().data();
-    const int span = findSpan(table_.controlPointCount() - 1, P, u, U);
+    const int span = table_.span(u);
     const double* c = coefficients<P>(span);
     const double inv_length = 1.0 / (U[span + 1] - U[span]);
     const double t = (u - U[span]) * inv_length;

@@ -112,6 +112,32 @@ TEST(Basis, TableMatchesDirectEvaluation) {
   EXPECT_EQ(BasisTable::uniform(14, 3, 50, true).get(), table.get());  // cached
 }
 
+// BasisTable::span's constant-time path on uniform knots against the bisection (findSpan), at random
+// parameters, at every knot and one ulp either side, and at the ends; and on a non-uniform knot vector.
+TEST(Basis, TableSpanEqualsFindSpan) {
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> parameter(0.0, 1.0);
+  for (int p = 1; p <= 5; ++p)
+    for (int n : {p + 1, p + 2, 14, 61}) {
+      const BasisTable table(n, p, {0.0, 1.0});
+      const auto& U = table.knots();
+      std::vector<double> u = {0.0, 1.0, 1e-300, std::nextafter(1.0, 0.0)};
+      for (int k = 0; k < 2000; ++k) u.push_back(parameter(random));
+      for (double knot : U) {
+        u.push_back(knot);
+        u.push_back(std::nextafter(knot, 0.0));
+        u.push_back(std::nextafter(knot, 1.0));
+      }
+      for (double x : u) {
+        if (x < 0.0 || x > 1.0) continue;
+        ASSERT_EQ(table.span(x), findSpan(n - 1, p, x, U.data())) << "n " << n << ", p " << p << ", u " << x;
+      }
+    }
+  const BasisTable book(kBookKnots, 2, {0.0, 5.0});
+  for (double x : {0.0, 0.5, 1.0, 2.5, 3.999, 4.0, 4.5, 5.0})
+    EXPECT_EQ(book.span(x), findSpan(7, 2, x, kBookKnots.data())) << "u " << x;
+}
+
 // The blocks of rows hold, lane by lane, each row's values at its own control points and zeros at the other
 // control points of the window; a product over the window is the row's product. Degrees 2 to 5 (the
 // evaluator's), row counts that do and do not fill the last block, and a knot vector with a double knot.

@@ -6,6 +6,8 @@
 #include <memory>
 #include <vector>
 
+#include "arena/trajectory/basis.hpp"
+
 namespace arena {
 
 class BasisTable {
@@ -32,6 +34,19 @@ class BasisTable {
   int sampleCount() const { return static_cast<int>(sample_rows_.size()); }
   int sampleRow(int j) const { return sample_rows_[j]; }
   const std::vector<double>& knots() const { return knots_; }
+  /// findSpan(controlPointCount() - 1, degree(), u, knots()): in constant time on a clamped uniform knot vector
+  /// (the planner's), by bisection on others.
+  int span(double u) const {
+    if (uniform_spans_ > 0 && u > 0.0 && u < 1.0) {
+      int s = degree_ + static_cast<int>(u * uniform_spans_);
+      s = s < degree_ ? degree_ : (s > control_points_ - 1 ? control_points_ - 1 : s);
+      // The product can round across a knot: step to the span with U[s] <= u < U[s + 1].
+      while (s > degree_ && u < knots_[s]) --s;
+      while (s < control_points_ - 1 && u >= knots_[s + 1]) ++s;
+      return s;
+    }
+    return findSpan(control_points_ - 1, degree_, u, knots_.data());
+  }
   /// Whether parameter j is one of the distinct interior knots (where derivatives of order >= degree jump).
   bool atInteriorKnot(int j) const { return at_knot_[j] != 0; }
   /// Index of the first of the degree + 1 control points that influence parameter j.
@@ -61,6 +76,7 @@ class BasisTable {
  private:
   int control_points_;
   int degree_;
+  int uniform_spans_ = 0;  ///< control_points_ - degree_ when the knots are clampedUniformKnots', else 0
   std::vector<double> knots_;
   std::vector<double> parameters_;
   std::vector<int> first_;
