@@ -43,6 +43,7 @@ struct Scratch {
   // sample's zone term.
   double sample_axes[3][kMaxSamples + kZoneChunk];
   double zone_terms[kMaxSamples];
+  int arcs[kMaxSamples];  // arcsNotCoveredByBalls
   double span_coefficients[6 * 5 * kMaxControlPoints];  // SpanPolynomials, degree <= 5
   unsigned char span_ready[kMaxControlPoints];
 };
@@ -240,6 +241,87 @@ void zoneCosts(const ZoneFrame* frames, const Box3* reach, std::size_t zone_coun
   }
 }
 
+// The field's part of eq. safety_cost over the samples (Σ and max of sdfCost), the zones' (Σ and max of their
+// terms; `zone_terms` may be null), and the shallow collision measure Σ max(0, r - d), four samples at a time.
+struct SampleSums {
+  double sdf_sum = 0.0, sdf_max = 0.0, zone_sum = 0.0, zone_max = 0.0, shallow = 0.0;
+};
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#endif
+SampleSums sampleSums(const double* field_values, const double* zone_terms, int N, double r_min, double r_max,
+                      double r) {
+  typedef double v4 __attribute__((vector_size(32)));
+  const v4 zero = {0.0, 0.0, 0.0, 0.0}, one = zero + 1.0, lo = zero + r_min, hi = zero + r_max, radius = zero + r;
+  const double scale = r_min / (r_max - r_min);  // sdfCost's
+  v4 sdf_sum = zero, sdf_max = zero, zone_sum = zero, zone_max = zero, shallow = zero;
+  int j = 0;
+  for (; j + 4 <= N; j += 4) {
+    v4 d;
+    std::memcpy(&d, field_values + j, sizeof d);
+    const v4 f = d <= lo ? one : (d >= hi ? zero : scale * (r_max / d - 1.0));  // sdfCost
+    sdf_sum += f;
+    sdf_max = sdf_max < f ? f : sdf_max;
+    const v4 gap = radius - d;
+    shallow += zero < gap ? gap : zero;
+    if (zone_terms != nullptr) {
+      v4 z;
+      std::memcpy(&z, zone_terms + j, sizeof z);
+      zone_sum += z;
+      zone_max = zone_max < z ? z : zone_max;
+    }
+  }
+  SampleSums sums;
+  for (int lane = 0; lane < 4; ++lane) {
+    sums.sdf_sum += sdf_sum[lane];
+    sums.sdf_max = std::max(sums.sdf_max, sdf_max[lane]);
+    sums.zone_sum += zone_sum[lane];
+    sums.zone_max = std::max(sums.zone_max, zone_max[lane]);
+    sums.shallow += shallow[lane];
+  }
+  for (; j < N; ++j) {
+    const double f = sdfCost(field_values[j], r_min, r_max);
+    sums.sdf_sum += f;
+    sums.sdf_max = std::max(sums.sdf_max, f);
+    sums.shallow += std::max(0.0, r - field_values[j]);
+    if (zone_terms != nullptr) {
+      sums.zone_sum += zone_terms[j];
+      sums.zone_max = std::max(sums.zone_max, zone_terms[j]);
+    }
+  }
+  return sums;
+}
+
+// The arcs between consecutive samples that the clearance balls alone do not cover, with certifyArc's first
+// test (estimated deviation, CurveArcs<false>): c_i + c_{i+1} >= L + (kArcToChord - 1) L for the chord of
+// length L. Writes their indices i into `arcs` and returns their count; four arcs at a time.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#endif
+int arcsNotCoveredByBalls(const double* const* axes, const double* margins, int N, int* arcs) {
+  typedef double v4 __attribute__((vector_size(32)));
+  int count = 0, i = 0;
+  for (; i + 5 <= N; i += 4) {  // arcs i .. i + 3 need samples up to i + 4
+    v4 chord2 = {0.0, 0.0, 0.0, 0.0};
+    for (int a = 0; a < 3; ++a) {
+      v4 p0, p1;
+      std::memcpy(&p0, axes[a] + i, sizeof p0);
+      std::memcpy(&p1, axes[a] + i + 1, sizeof p1);
+      const v4 d = p1 - p0;
+      chord2 += d * d;
+    }
+    const v4 chord = {std::sqrt(chord2[0]), std::sqrt(chord2[1]), std::sqrt(chord2[2]), std::sqrt(chord2[3])};
+    v4 c0, c1;
+    std::memcpy(&c0, margins + i, sizeof c0);
+    std::memcpy(&c1, margins + i + 1, sizeof c1);
+    const auto covered = c0 + c1 >= chord + 2.0 * (0.5 * (detail::kArcToChord - 1.0) * chord);
+    for (int lane = 0; lane < 4; ++lane)
+      if (!covered[lane]) arcs[count++] = i + lane;
+  }
+  for (; i + 1 < N; ++i) arcs[count++] = i;  // the last few: certifyArc tests them itself
+  return count;
+}
+
 // The acceleration search (detail::refineAccelerationMaximum), compiled for each target like the tabulation.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
@@ -405,25 +487,17 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z, EvaluationDe
   const double trilinear_error = field.resolution() * (std::sqrt(3.0) / 2.0);
   const auto& zones = env.zones();
   const auto& O = def_.objectives;
-  double sdf_sum = 0, sdf_max = 0, zone_sum = 0, zone_max = 0, shallow = 0, deep = 0;
   field.distances(s.sample_axes[0], s.sample_axes[1], s.sample_axes[2], N, s.margins);  // the margins below
   const std::size_t zone_count = zones.size();
+  const double* axes[3] = {s.sample_axes[0], s.sample_axes[1], s.sample_axes[2]};
   if (zone_count > 0) {
-    const double* axes[3] = {s.sample_axes[0], s.sample_axes[1], s.sample_axes[2]};
-    zoneCosts(reinterpret_cast<const ZoneFrame*>(zone_frames_.data()), zone_reach_.data(), zone_count, axes, N, O.zone_radius,
-              O.zone_aggregation == ZoneAggregation::nearest, s.zone_terms);
+    zoneCosts(reinterpret_cast<const ZoneFrame*>(zone_frames_.data()), zone_reach_.data(), zone_count, axes, N,
+              O.zone_radius, O.zone_aggregation == ZoneAggregation::nearest, s.zone_terms);
   }
-  for (int j = 0; j < N; ++j) {
-    const double d = s.margins[j];
-    const double f_sdf = sdfCost(d, O.sdf_radius_min, O.sdf_radius_max);
-    sdf_sum += f_sdf;
-    sdf_max = std::max(sdf_max, f_sdf);
-    if (zone_count > 0) {
-      zone_sum += s.zone_terms[j];
-      zone_max = std::max(zone_max, s.zone_terms[j]);
-    }
-    shallow += std::max(0.0, r - d);
-  }
+  const SampleSums sums = sampleSums(s.margins, zone_count > 0 ? s.zone_terms : nullptr, N, O.sdf_radius_min,
+                                     O.sdf_radius_max, r);
+  const double shallow = sums.shallow;
+  double deep = 0.0;
   // A sample whose field value is below the radius already makes the trajectory infeasible, and the
   // shallow sum measures it: the exact checks are needed only when every sample looks free.
   if (shallow == 0.0) {
@@ -441,14 +515,16 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z, EvaluationDe
       s.margins[j] = c;
     }
   }
-  out.safety = sdf_weight_ * (sdf_sum / N + sdf_max) + zone_weight_ * (zone_sum / N + zone_max);
+  out.safety = sdf_weight_ * (sums.sdf_sum / N + sums.sdf_max) + zone_weight_ * (sums.zone_sum / N + sums.zone_max);
 
   // Arcs between samples: certified by the clearance balls (or, where they graze a voxel, by the capsule
   // around their chord), bisected with exact checks where needed.
   if (deep == 0.0 && shallow == 0.0) {
     const detail::CurveArcs</*Bounded=*/false> arcs(env, curve);
     const auto margin = [&](const Vec3& x, double need) { return detail::clearanceMargin(env, x, need); };
-    for (int i = 0; i + 1 < N; ++i) {
+    const int count = arcsNotCoveredByBalls(axes, s.margins, N, s.arcs);
+    for (int k = 0; k < count; ++k) {
+      const int i = s.arcs[k];
       deep += detail::certifyArc(arcs, margin, table_->parameter(table_->sampleRow(i)), s.positions[i],
                                  s.margins[i], table_->parameter(table_->sampleRow(i + 1)), s.positions[i + 1],
                                  s.margins[i + 1]);
