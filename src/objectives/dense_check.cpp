@@ -49,27 +49,26 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
   const DistanceField& field = env.field();
   const double r = env.robotRadius();
   const double err = field.resolution() * (std::sqrt(3.0) / 2.0);
+  // The rows four at a time (detail::tabulateRows), then the field at each; arrays padded to whole blocks.
+  const std::size_t padded = static_cast<std::size_t>(rows) + BasisTable::kBlockRows;
+  std::vector<double> acc2(padded), sigma2(padded), g(padded), second2(padded), curve_rows(4 * padded);
+  const detail::TabulatedRows tabulated{acc2.data(), sigma2.data(), g.data(), second2.data(),
+                                        {&curve_rows[0], &curve_rows[padded], &curve_rows[2 * padded],
+                                         &curve_rows[3 * padded]}};
+  detail::tabulateRows(table, H.data(), limits.min_speed, std::numeric_limits<double>::infinity(), tabulated);
+  const double* const* axes = tabulated.curve;  // x, y, z, then v
   std::vector<Vec3> pos(rows);
-  std::vector<double> speed(rows), trilinear(rows), margin(rows), acc2(rows);
-  std::vector<double> sigma2(rows), g(rows), second2(rows);
+  std::vector<double> speed(rows), trilinear(rows), margin(rows);
   std::vector<unsigned char> quiet(rows);
   TrajectoryMetrics m;
   m.within_bounds = true;
   for (int j = 0; j < rows; ++j) {
-    Vec3 x, a;
-    double v;
-    detail::RowQuantities q;
-    detail::evaluateTabulated(table, j, H.data(), limits.min_speed, x, v, a, &q);
-    sigma2[j] = q.sigma2;
-    g[j] = q.g;
-    second2[j] = q.second2;
-    acc2[j] = a.squaredNorm();
-    pos[j] = x;
-    speed[j] = v;
-    m.max_speed_mps = std::max(m.max_speed_mps, v);
-    m.within_bounds = m.within_bounds && env.bounds().contains(x);
-    trilinear[j] = field.distance(x);
+    pos[j] = Vec3(axes[0][j], axes[1][j], axes[2][j]);
+    speed[j] = axes[3][j];
+    m.max_speed_mps = std::max(m.max_speed_mps, speed[j]);
+    m.within_bounds = m.within_bounds && env.bounds().contains(pos[j]);
   }
+  field.distances(axes[0], axes[1], axes[2], rows, trilinear.data());
   detail::AccelerationRows accel_rows;
   accel_rows.count = rows;
   accel_rows.u = u.data();

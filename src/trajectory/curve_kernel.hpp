@@ -110,32 +110,6 @@ inline double rowSlope(const BasisTable& table, int j, const double* H, double s
   }
 }
 
-/// Position, speed and path acceleration (with the speed floor, pathAcceleration) at tabulated parameter j (A4.2
-/// for the rational derivatives), and the row quantities when asked.
-inline void evaluateTabulated(const BasisTable& table, int j, const double* H, double speed_floor, Vec3& position,
-                              double& speed, Vec3& acceleration, RowQuantities* q = nullptr) {
-  const int stride = table.degree() + 1;
-  const double* N0 = table.values(j);
-  const double* N1 = N0 + stride;
-  const double* N2 = N1 + stride;
-  const double* h = H + 5 * table.firstIndex(j);
-  double A0[5] = {0, 0, 0, 0, 0}, A1[5] = {0, 0, 0, 0, 0}, A2[5] = {0, 0, 0, 0, 0};
-  for (int k = 0; k < stride; ++k, h += 5) {
-    for (int c = 0; c < 5; ++c) {
-      A0[c] += N0[k] * h[c];
-      A1[c] += N1[k] * h[c];
-      A2[c] += N2[k] * h[c];
-    }
-  }
-  double C[4], D1[4], D2[4];
-  rationalDerivatives(A0, A1, A2, C, D1, D2);
-  position = Vec3(C[0], C[1], C[2]);
-  speed = C[3];
-  const Vec3 dP(D1[0], D1[1], D1[2]), ddP(D2[0], D2[1], D2[2]);
-  acceleration = pathAcceleration(dP, ddP, C[3], D1[3], speed_floor);
-  if (q) setRowQuantities(dP, ddP, *q);
-}
-
 /// One curve's homogeneous sums A(u) = sum_k N_k(u) (w P, w)_k as polynomials on each knot span, in the power
 /// form t = (u - U_s) / (U_{s+1} - U_s) of BasisTable::powerBasis. A span's coefficients are computed the first
 /// time a parameter in it is asked for (the searches between rows touch a few spans per curve); A and its
@@ -346,6 +320,23 @@ inline void evaluateAccelerationAndSlope(SpanPolynomials& curve, double u, doubl
 /// Per tabulated row (increasing u): |a|² and the row quantities, one array each (so that the pass over all
 /// intervals vectorises); `table` gives d|a|²/du at a row when the search needs it. `quiet` is the caller's
 /// scratch of count bytes.
+/// The curve at every row of a BasisTable, as tabulateRows writes it: |a|² (pathAccelerationSquaredNorm with the
+/// speed floor), the row quantities |P'|², P'·P'', |P''|², and the curve (x, y, z, v). Each array holds at least
+/// table.size() rounded up to whole blocks (BasisTable::kBlockRows).
+struct TabulatedRows {
+  double* acc2;
+  double* sigma2;
+  double* g;
+  double* second2;
+  double* curve[4];
+};
+
+/// Tabulates the curve with homogeneous control points H at every row of `table`, four rows at once in vector
+/// lanes. Returns the largest |a|² of the rows; stops after the first block with a row above `stop_above2`
+/// and returns the largest |a|² up to that row (the rows after it are then left untabulated).
+double tabulateRows(const BasisTable& table, const double* H, double speed_floor, double stop_above2,
+                    const TabulatedRows& rows);
+
 struct AccelerationRows {
   int count = 0;
   const double* u = nullptr;
