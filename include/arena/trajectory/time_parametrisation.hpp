@@ -60,8 +60,9 @@ inline double pathAccelerationSquaredNorm(double sigma2, double cross2, double v
 /// (|c|²)' = 2 c·(P' × P''')) and V = v_floor constant:
 ///   d|a|²/du = (v² v'²/σ²)' + (V⁴ |c|²/σ⁶)' = 2 v v' (v'² + v v'')/σ² - 2 g v² v'²/σ⁴ + V⁴ ((|c|²)'/σ⁶ - 6 g |c|²/σ⁸).
 /// (From above where v = v_floor exactly: |a|² has a kink there.)
-inline double pathAccelerationSlope(const Vec3& dP, const Vec3& ddP, const Vec3& dddP, double v, double dv,
-                                    double ddv, double speed_floor) {
+inline __attribute__((always_inline)) double pathAccelerationSlope(const Vec3& dP, const Vec3& ddP,
+                                                                  const Vec3& dddP, double v, double dv, double ddv,
+                                                                  double speed_floor) {
   const double sigma2 = dP.squaredNorm();
   if (!(sigma2 > 0.0)) return 0.0;
   const double s2 = 1.0 / sigma2, s4 = s2 * s2;
