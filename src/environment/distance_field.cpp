@@ -15,6 +15,7 @@
 
 #ifdef __linux__
 #include <sys/mman.h>
+#include "../core/target_clones.hpp"
 #endif
 
 namespace arena {
@@ -391,11 +392,9 @@ void DistanceField::distances(const Vec3* points, int count, double* out) const 
   for (int k = 0; k < count; ++k) out[k] = trilinear(values, nx, nxy, locate(points[k], region_.min, inv_h_, dims_));
 }
 
-// Compiled for each target (the file is compiled without contracting a * b + c into fused multiply-adds, so
-// that every build gives distance()'s values).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#endif
+// Cloned per instruction set (ARENA_TARGET_CLONES). The file is compiled without contracting a * b + c into
+// fused multiply-adds, so that every clone gives distance()'s values.
+ARENA_TARGET_CLONES
 void DistanceField::distances(const double* x, const double* y, const double* z, int count, double* out) const {
   typedef double v4 __attribute__((vector_size(32)));
   const double* axes[3] = {x, y, z};

@@ -7,14 +7,13 @@
 #include <cmath>
 
 #include "arena/trajectory/time_parametrisation.hpp"
+#include "../core/target_clones.hpp"
 
 namespace arena::detail {
 
-// Compiled twice, for x86-64-v3 (four segments at a time: the two square roots and two divisions per segment
-// dominate the loop) and for the baseline, and chosen at load time by the CPU.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#endif
+// Cloned per instruction set (ARENA_TARGET_CLONES; the vector builds take four segments at a time: the two
+// square roots and two divisions per segment dominate the loop).
+ARENA_TARGET_CLONES
 void quadricSegmentCosts(const Vec3* positions, const double* speeds, int N, double floor_speed,
                          const QuadricPowerModel& model, double* durations, double* energies) {
   const auto& c = model.coefficients();

@@ -13,6 +13,7 @@
 #include "arena/core/error.hpp"
 #include "arena/trajectory/basis.hpp"
 #include "arena/trajectory/time_parametrisation.hpp"
+#include "../core/target_clones.hpp"
 
 namespace arena {
 namespace {
@@ -50,9 +51,7 @@ struct Scratch {
 
 // The samples' rows of the tabulation: positions, one array per axis (padded to whole chunks of zones) and
 // speeds.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#endif
+ARENA_TARGET_CLONES
 void gatherSamples(const BasisTable& table, int N, Scratch& s) {
   for (int i = 0; i < N; ++i) {
     const int r = table.sampleRow(i);
@@ -81,9 +80,7 @@ static_assert(sizeof(ZoneFrame) == 15 * sizeof(double), "15 doubles per zone");
 // trajectory passes near few of the zones; zones past the 64th are not culled by chunk), then each sample
 // takes the cost of those whose reach holds it (and 0 from the others, so that the sum is that over every
 // zone bit for bit). The samples of a chunk are computed four at a time, one per vector lane.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#endif
+ARENA_TARGET_CLONES
 void zoneCosts(const ZoneFrame* frames, const Box3* reach, std::size_t zone_count,
                const double* const* axes, int N, double zone_radius, bool nearest_only, double* terms) {
   typedef double v4 __attribute__((vector_size(32)));
@@ -163,9 +160,7 @@ void zoneCosts(const ZoneFrame* frames, const Box3* reach, std::size_t zone_coun
 struct SampleSums {
   double sdf_sum = 0.0, sdf_max = 0.0, zone_sum = 0.0, zone_max = 0.0, shallow = 0.0;
 };
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#endif
+ARENA_TARGET_CLONES
 SampleSums sampleSums(const double* field_values, const double* zone_terms, int N, double r_min, double r_max,
                       double r) {
   typedef double v4 __attribute__((vector_size(32)));
@@ -212,9 +207,7 @@ SampleSums sampleSums(const double* field_values, const double* zone_terms, int 
 // The arcs between consecutive samples that the clearance balls alone do not cover, with certifyArc's first
 // test (estimated deviation, CurveArcs<false>): c_i + c_{i+1} >= L + (kArcToChord - 1) L for the chord of
 // length L. Writes their indices i into `arcs` and returns their count; four arcs at a time.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#endif
+ARENA_TARGET_CLONES
 int arcsNotCoveredByBalls(const double* const* axes, const double* margins, int N, int* arcs) {
   typedef double v4 __attribute__((vector_size(32)));
   int count = 0, i = 0;
@@ -239,10 +232,8 @@ int arcsNotCoveredByBalls(const double* const* axes, const double* margins, int 
   return count;
 }
 
-// The acceleration search (detail::refineAccelerationMaximum), compiled for each target like the tabulation.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#endif
+// The acceleration search (detail::refineAccelerationMaximum), cloned per instruction set like the tabulation.
+ARENA_TARGET_CLONES
 double searchAcceleration(detail::SpanPolynomials& curve, const detail::AccelerationRows& rows, double a_max,
                           detail::AccelerationPurpose purpose) {
   return detail::refineAccelerationMaximum(curve, rows, a_max, purpose);

@@ -1,4 +1,5 @@
 #include "curve_kernel.hpp"
+#include "../core/target_clones.hpp"
 
 namespace arena::detail {
 namespace {
@@ -10,8 +11,7 @@ inline __attribute__((always_inline)) double tabulate(const BasisTable& table, c
   constexpr int L = BasisTable::kBlockRows;
   static_assert(L == 4, "the lanes are 4 doubles");
   typedef double v4 __attribute__((vector_size(32)));
-  // (Loads and stores by memcpy: no function returns a vector, whose ABI
-  // differs between the two builds.)
+  // (Loads and stores by memcpy: no function returns a vector, whose ABI differs between the clones.)
   const auto store = [](double* p, const v4& v) { std::memcpy(p, &v, sizeof v); };
   const int M = table.size();
   const v4 zero = {0.0, 0.0, 0.0, 0.0}, floor = zero + speed_floor, stop = zero + stop_above2;
@@ -84,10 +84,8 @@ inline __attribute__((always_inline)) double tabulate(const BasisTable& table, c
 
 }  // namespace
 
-// Compiled for x86-64-v4 (AVX-512), x86-64-v3 (AVX2, FMA) and the baseline, chosen at load time by the CPU.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#endif
+// Cloned per instruction set (ARENA_TARGET_CLONES).
+ARENA_TARGET_CLONES
 double tabulateRows(const BasisTable& table, const double* H, double speed_floor, double stop_above2,
                     const TabulatedRows& rows) {
   return tabulate(table, H, speed_floor, stop_above2, rows);
@@ -95,11 +93,9 @@ double tabulateRows(const BasisTable& table, const double* H, double speed_floor
 
 
 
-// Compiled twice, for x86-64-v3 (AVX2: the loop vectorises four intervals at a time) and for the baseline
-// (where GCC 12 leaves it scalar), and chosen at load time by the CPU.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#endif
+// Cloned per instruction set (ARENA_TARGET_CLONES: the vector builds take four intervals at a time; GCC 12
+// leaves the baseline scalar).
+ARENA_TARGET_CLONES
 void markQuietIntervals(const AccelerationRows& rows, double slope_above2) {
   const int M = rows.count;
   const double* u = rows.u;
