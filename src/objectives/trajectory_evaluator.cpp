@@ -63,14 +63,10 @@ void gatherSamples(const BasisTable& table, int N, Scratch& s) {
     for (int a = 0; a < 3; ++a) s.sample_axes[a][i] = s.sample_axes[a][N - 1];
 }
 
-// A zone's frame as TrajectoryEvaluator keeps it (zone_frames_): the centre, axes[a] = column a of the rotation
-// (so that the local coordinate a is axes[a] · (x - centre)), the half extents.
-struct ZoneFrame {
-  double center[3];
-  double axes[3][3];
-  double half_extents[3];
-};
-static_assert(sizeof(ZoneFrame) == 15 * sizeof(double), "15 doubles per zone");
+// A zone's frame as TrajectoryEvaluator keeps it (zone_frames_), kZoneFrameSize doubles per zone: the centre,
+// then axis a = column a of the rotation for a = 0, 1, 2 (so that the local coordinate a is axis a · (x - centre)),
+// then the half extents.
+constexpr std::size_t kZoneFrameSize = 15, kFrameAxes = 3, kFrameHalfExtents = 12;
 
 // The zones' term of eq. convex_hull_cost at each sample (Σ over the zones of zoneCost, or zoneCost of the
 // nearest with ZoneAggregation::nearest), from the samples' coordinates per axis (`axes`, padded to whole
@@ -81,7 +77,7 @@ static_assert(sizeof(ZoneFrame) == 15 * sizeof(double), "15 doubles per zone");
 // takes the cost of those whose reach holds it (and 0 from the others, so that the sum is that over every
 // zone bit for bit). The samples of a chunk are computed four at a time, one per vector lane.
 ARENA_TARGET_CLONES
-void zoneCosts(const ZoneFrame* frames, const Box3* reach, std::size_t zone_count,
+void zoneCosts(const double* frames, const Box3* reach, std::size_t zone_count,
                const double* const* axes, int N, double zone_radius, bool nearest_only, double* terms) {
   typedef double v4 __attribute__((vector_size(32)));
   constexpr int kGroups = kZoneChunk / 4;
@@ -116,15 +112,17 @@ void zoneCosts(const ZoneFrame* frames, const Box3* reach, std::size_t zone_coun
     v4 term[kGroups], nearest[kGroups];
     for (int g = 0; g < kGroups; ++g) term[g] = zero, nearest[g] = infinity;
     const auto consider = [&](std::size_t z) {
-      const ZoneFrame& f = frames[z];
+      const double* center = frames + kZoneFrameSize * z;
+      const double* axis = center + kFrameAxes;  // axis[3 a + b]
+      const double* half_extents = center + kFrameHalfExtents;
       const Box3& box = reach[z];
       for (int g = 0; g < kGroups; ++g) {
         // OrientedBox::signedDistance in lanes: q = |R^T (x - c)| - e; outside |max(q, 0)|, inside min(max q, 0).
-        const v4 dx = x[0][g] - f.center[0], dy = x[1][g] - f.center[1], dz = x[2][g] - f.center[2];
+        const v4 dx = x[0][g] - center[0], dy = x[1][g] - center[1], dz = x[2][g] - center[2];
         v4 q[3];
         for (int a = 0; a < 3; ++a) {
-          const v4 local = f.axes[a][0] * dx + f.axes[a][1] * dy + f.axes[a][2] * dz;
-          q[a] = (local < zero ? -local : local) - f.half_extents[a];
+          const v4 local = axis[3 * a] * dx + axis[3 * a + 1] * dy + axis[3 * a + 2] * dz;
+          q[a] = (local < zero ? -local : local) - half_extents[a];
         }
         v4 outside2 = zero, largest = q[0];
         for (int a = 0; a < 3; ++a) {
@@ -297,14 +295,13 @@ TrajectoryEvaluator::TrajectoryEvaluator(TrajectoryProblemDefinition definition)
   zone_weight_ = O.zone_weight / (O.sdf_weight + O.zone_weight);
   for (const auto& zone : def_.environment->zones()) {
     zone_reach_.push_back(zone.bounds().expanded(O.zone_radius));
-    ZoneFrame frame;
+    double frame[kZoneFrameSize];
     for (int a = 0; a < 3; ++a) {
-      frame.center[a] = zone.center[a];
-      frame.half_extents[a] = zone.half_extents[a];
-      for (int b = 0; b < 3; ++b) frame.axes[a][b] = zone.rotation(b, a);
+      frame[a] = zone.center[a];
+      frame[kFrameHalfExtents + a] = zone.half_extents[a];
+      for (int b = 0; b < 3; ++b) frame[kFrameAxes + 3 * a + b] = zone.rotation(b, a);
     }
-    const double* packed = &frame.center[0];
-    zone_frames_.insert(zone_frames_.end(), packed, packed + 15);
+    zone_frames_.insert(zone_frames_.end(), frame, frame + kZoneFrameSize);
   }
   validatePoint(def_.start, "start", *def_.environment, L);
   validatePoint(def_.goal, "goal", *def_.environment, L);
@@ -403,8 +400,8 @@ TrajectoryEvaluation TrajectoryEvaluator::evaluate(const double* z, EvaluationDe
   const std::size_t zone_count = zones.size();
   const double* axes[3] = {s.sample_axes[0], s.sample_axes[1], s.sample_axes[2]};
   if (zone_count > 0) {
-    zoneCosts(reinterpret_cast<const ZoneFrame*>(zone_frames_.data()), zone_reach_.data(), zone_count, axes, N,
-              O.zone_radius, O.zone_aggregation == ZoneAggregation::nearest, s.zone_terms);
+    zoneCosts(zone_frames_.data(), zone_reach_.data(), zone_count, axes, N, O.zone_radius,
+              O.zone_aggregation == ZoneAggregation::nearest, s.zone_terms);
   }
   const SampleSums sums = sampleSums(s.margins, zone_count > 0 ? s.zone_terms : nullptr, N, O.sdf_radius_min,
                                      O.sdf_radius_max, r);
