@@ -45,7 +45,8 @@ BasisTable::BasisTable(std::vector<double> knots, int degree, std::vector<double
       for (int i = 0; i <= p; ++i) out[k * (p + 1) + i] = (k <= order) ? ders[k * (p + 1) + i] : 0.0;
   }
   // Blocks of kBlockRows rows, each over the window of control points its rows reach (rows are not required
-  // to be sorted, but sorted rows give narrow windows: p + 1 or p + 2 control points).
+  // to be sorted, but sorted rows give narrow windows: p + 1 or p + 2 control points where a span holds several
+  // rows).
   const int rows = static_cast<int>(parameters_.size());
   for (int first_row = 0; first_row < rows; first_row += kBlockRows) {
     int lo = first_[first_row], hi = first_[first_row];
