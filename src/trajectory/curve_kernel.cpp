@@ -2,12 +2,12 @@
 #include "../core/target_clones.hpp"
 
 namespace arena::detail {
-namespace {
 
 // Four rows at once, one per vector lane (BasisTable's blocks): the products over a block's window of control
-// points, then A4.2 and the acceleration per lane.
-inline __attribute__((always_inline)) double tabulate(const BasisTable& table, const double* H, double speed_floor,
-                                                      double stop_above2, const TabulatedRows& s) {
+// points, then A4.2 and the acceleration per lane. Cloned per instruction set (ARENA_TARGET_CLONES).
+ARENA_TARGET_CLONES
+double tabulateRows(const BasisTable& table, const double* H, double speed_floor, double stop_above2,
+                    const TabulatedRows& s) {
   constexpr int L = BasisTable::kBlockRows;
   static_assert(L == 4, "the lanes are 4 doubles");
   typedef double v4 __attribute__((vector_size(32)));
@@ -81,17 +81,6 @@ inline __attribute__((always_inline)) double tabulate(const BasisTable& table, c
   for (int lane = 0; lane < L; ++lane) largest = std::max(largest, max_acc2[lane]);
   return largest;
 }
-
-}  // namespace
-
-// Cloned per instruction set (ARENA_TARGET_CLONES).
-ARENA_TARGET_CLONES
-double tabulateRows(const BasisTable& table, const double* H, double speed_floor, double stop_above2,
-                    const TabulatedRows& rows) {
-  return tabulate(table, H, speed_floor, stop_above2, rows);
-}
-
-
 
 // Cloned per instruction set (ARENA_TARGET_CLONES: the vector builds take four intervals at a time; GCC 12
 // leaves the baseline scalar).

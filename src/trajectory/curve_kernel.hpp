@@ -317,9 +317,6 @@ inline void evaluateAccelerationAndSlope(SpanPolynomials& curve, double u, doubl
   accelerationAndSlope(A[0], A[1], A[2], A[3], speed_floor, acc2, slope);
 }
 
-/// Per tabulated row (increasing u): |a|² and the row quantities, one array each (so that the pass over all
-/// intervals vectorises); `table` gives d|a|²/du at a row when the search needs it. `quiet` is the caller's
-/// scratch of count bytes.
 /// The curve at every row of a BasisTable, as tabulateRows writes it: |a|² (pathAccelerationSquaredNorm with the
 /// speed floor), the row quantities |P'|², P'·P'', |P''|², and the curve (x, y, z, v). Each array holds at least
 /// table.size() rounded up to whole blocks (BasisTable::kBlockRows).
@@ -337,6 +334,9 @@ struct TabulatedRows {
 double tabulateRows(const BasisTable& table, const double* H, double speed_floor, double stop_above2,
                     const TabulatedRows& rows);
 
+/// Per tabulated row (increasing u): |a|² and the row quantities, one array each (so that the pass over all
+/// intervals vectorises); `table` gives d|a|²/du at a row when the search needs it. `quiet` is the caller's
+/// scratch of count bytes.
 struct AccelerationRows {
   int count = 0;
   const double* u = nullptr;
