@@ -1,21 +1,21 @@
 #include "arena/environment/distance_field.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <memory>
 #include <mutex>
 #include <sstream>
 
+#include "../core/target_clones.hpp"
 #include "arena/core/error.hpp"
 #include "arena/core/parallel.hpp"
 
 #ifdef __linux__
 #include <sys/mman.h>
-#include "../core/target_clones.hpp"
 #endif
 
 namespace arena {
