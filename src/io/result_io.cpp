@@ -32,6 +32,7 @@ json parameters(const Scenario& s, double field_resolution) {
         {"seed_speed_levels", p.seed_speed_levels},
         {"seed_speed_generation", p.seed_speed_generation},
         {"seed_clearing_rounds", p.seed_clearing_rounds}, {"seed_clearing_step", p.seed_clearing_step},
+        {"refinement_offspring", p.refinement_offspring}, {"refinement_start", p.refinement_start},
         {"weight_bounds", {p.min_weight, p.max_weight}}, {"crossover_probability", p.crossover_probability},
         {"crossover_distribution", p.crossover_distribution}, {"mutation_probability", p.mutation_probability},
         {"mutation_distribution", p.mutation_distribution}, {"optimizer", p.optimizer},

@@ -297,6 +297,12 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
       f.fail("planner.seed_clearing_rounds", std::to_string(p.seed_clearing_rounds), "must be >= 0");
     p.seed_clearing_step = f.number("seed_clearing_step", p.seed_clearing_step);
     positive(f, "seed_clearing_step", p.seed_clearing_step);
+    p.refinement_offspring = f.integer("refinement_offspring", p.refinement_offspring);
+    if (p.refinement_offspring < 0)
+      f.fail("planner.refinement_offspring", std::to_string(p.refinement_offspring), "must be >= 0");
+    p.refinement_start = f.number("refinement_start", p.refinement_start);
+    if (!(p.refinement_start >= 0 && p.refinement_start <= 1))
+      f.fail("planner.refinement_start", describe(p.refinement_start), "must be in [0, 1] (a fraction of planner.generations)");
     if (f.has("weight_bounds")) {
       const YAML::Node wb = f.node("weight_bounds");
       if (!wb.IsSequence() || wb.size() != 2) f.fail("planner.weight_bounds", "'" + Fields::describeNode(wb) + "'", "expected [min, max]");
@@ -332,6 +338,9 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
     if (nsga && (p.population < 8 || p.population % 4 != 0))
       top.fail("planner.population", std::to_string(p.population), "NSGA-II needs a multiple of 4, at least 8");
     if (p.population < 2) top.fail("planner.population", std::to_string(p.population), "must be at least 2");
+    if (p.refinement_offspring > p.population)
+      top.fail("planner.refinement_offspring", std::to_string(p.refinement_offspring),
+               "must be at most planner.population (" + std::to_string(p.population) + ")");
   }
   if (top.has("seed")) {
     const double seed = top.number("seed", 1);

@@ -35,6 +35,8 @@ using optimize_detail::Variation;
 using optimize_detail::VariationSettings;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+/// 1.5^(-1/4): the 1/5 success rule's shrink factor (Nsga2Settings::refinement_offspring).
+constexpr double kRefinementShrink = 0.9036020036098449;
 constexpr double kLargest = std::numeric_limits<double>::max();
 
 // ---------------------------------------------------------------------------------------------------------
@@ -482,6 +484,10 @@ void validate(const MultiObjectiveProblem& problem, const std::vector<std::vecto
   require(s.observer_every >= 1, "observer_every", s.observer_every, "must be >= 1");
   require(s.immigration_generation >= 0, "immigration_generation", s.immigration_generation, "must be >= 0");
   require(s.time_limit_s >= 0.0, "time_limit_s", s.time_limit_s, "must be >= 0 (0: no limit)");
+  require(s.refinement_offspring >= 0 && s.refinement_offspring <= s.population, "refinement_offspring",
+          s.refinement_offspring, "must be in [0, population " + std::to_string(s.population) + "]");
+  require(s.refinement_initial_step > 0.0 && s.refinement_initial_step <= 1.0, "refinement_initial_step",
+          s.refinement_initial_step, "must be in (0, 1]");
   require(s.constraint_handling == ConstraintHandling::constrained_domination ||
               s.constraint_handling == ConstraintHandling::death_penalty,
           "constraint_handling", static_cast<int>(s.constraint_handling), "unknown value");
@@ -489,6 +495,19 @@ void validate(const MultiObjectiveProblem& problem, const std::vector<std::vecto
   const std::size_t n = problem.dimension();
   require(n >= 1, "problem dimension", n, "must be >= 1");
   require(problem.objectiveCount() >= 1, "problem objectiveCount", problem.objectiveCount(), "must be >= 1");
+  if (s.refinement_offspring > 0) {
+    require(!s.refinement_objectives.empty(), "refinement_objectives", "empty",
+            "must name at least one objective when refinement_offspring > 0");
+    for (const int m : s.refinement_objectives)
+      require(m >= 0 && static_cast<std::size_t>(m) < problem.objectiveCount(), "refinement_objectives", m,
+              "must be an objective index below " + std::to_string(problem.objectiveCount()));
+  }
+  for (std::size_t g = 0; g < s.refinement_groups.size(); ++g) {
+    const std::string field = "refinement_groups[" + std::to_string(g) + "]";
+    require(!s.refinement_groups[g].empty(), field, "empty", "must hold at least one variable index");
+    for (const std::size_t i : s.refinement_groups[g])
+      require(i < n, field, i, "must hold variable indices below the dimension " + std::to_string(n));
+  }
   const auto& lower = problem.lowerBounds();
   const auto& upper = problem.upperBounds();
   require(lower.size() == n, "problem lowerBounds size", lower.size(), "must equal the dimension");
@@ -525,7 +544,8 @@ class Nsga2Run {
         operators_(VariationSettings{settings.crossover_probability, settings.crossover_distribution,
                                      settings.mutation_probability, settings.mutation_distribution},
                    lower_.data(), upper_.data(), n_),
-        random_(settings.seed) {
+        random_(settings.seed),
+        refinement_random_(settings.seed ^ 0x9e3779b97f4a7c15ull) {
     const std::size_t slots = 2 * N_;
     x_.assign(slots * n_, 0.0);
     objectives_.assign(slots * M_, 0.0);
@@ -544,6 +564,12 @@ class Nsga2Run {
     in_population_.assign(slots, 0);
     selected_.assign(slots, 0);
     sorter_.reserve(slots, M_);
+    refinement_groups_ = settings.refinement_groups;
+    if (refinement_groups_.empty())
+      for (std::size_t i = 0; i < n_; ++i) refinement_groups_.push_back({i});
+    refinement_step_.assign(M_, settings.refinement_initial_step);
+    refinement_parent_value_.assign(static_cast<std::size_t>(settings.refinement_offspring), 0.0);
+    refinement_made_.assign(static_cast<std::size_t>(settings.refinement_offspring), 0);
   }
 
   Nsga2Result run(const std::vector<std::vector<double>>& initial, const Nsga2Observer& observer) {
@@ -580,8 +606,10 @@ class Nsga2Run {
         break;
       }
       makeOffspring();
+      if (generation >= settings_.refinement_generation) refine();
       if (generation == settings_.immigration_generation && settings_.immigration) immigrate();
       evaluateBatch(pool, offspring_.data(), copy_of_.data(), settings_.screen_offspring && populationFeasible());
+      if (generation >= settings_.refinement_generation) adaptRefinementSteps();
       result.evaluations += N_;
       select();
       result.generations_run = generation;
@@ -676,6 +704,58 @@ class Nsga2Run {
     }
   }
 
+  /// Nsga2Settings::refinement_offspring: (1+1)-ES children from each refined objective's best feasible member
+  /// overwrite the last offspring. Offspring position N - 1 - j refines refinement_objectives[j mod size].
+  void refine() {
+    const auto& objectives = settings_.refinement_objectives;
+    for (std::size_t j = 0; j < refinement_made_.size(); ++j) {
+      const std::size_t m = static_cast<std::size_t>(objectives[j % objectives.size()]);
+      refinement_made_[j] = 0;
+      std::size_t parent = 0;
+      double best = kInfinity;
+      for (std::size_t k = 0; k < N_; ++k) {
+        const std::size_t slot = population_[k];
+        const double value = objectives_[slot * M_ + m];
+        if (violation_[slot] <= 0.0 && value < best) {
+          best = value;
+          parent = slot;
+        }
+      }
+      if (!(best < kInfinity)) continue;  // no feasible member yet: the SBX child stays
+      const std::size_t position = N_ - 1 - j;
+      double* child = &x_[offspring_[position] * n_];
+      std::copy_n(&x_[parent * n_], n_, child);
+      const auto& group = refinement_groups_[refinement_random_.below(static_cast<std::uint32_t>(refinement_groups_.size()))];
+      for (const std::size_t i : group) {
+        const double moved = child[i] + refinement_step_[m] * (upper_[i] - lower_[i]) * gaussian();
+        child[i] = std::min(std::max(moved, lower_[i]), upper_[i]);
+      }
+      copy_of_[position] = -1;
+      refinement_parent_value_[j] = best;
+      refinement_made_[j] = 1;
+    }
+  }
+
+  /// The 1/5 success rule per refined objective: σ × 1.5 after a success, × 1.5^(-1/4) after a failure, so σ
+  /// stays put when one child in five succeeds.
+  void adaptRefinementSteps() {
+    const auto& objectives = settings_.refinement_objectives;
+    for (std::size_t j = 0; j < refinement_made_.size(); ++j) {
+      if (!refinement_made_[j]) continue;
+      const std::size_t m = static_cast<std::size_t>(objectives[j % objectives.size()]);
+      const std::size_t slot = offspring_[N_ - 1 - j];
+      const bool success = violation_[slot] <= 0.0 && objectives_[slot * M_ + m] < refinement_parent_value_[j];
+      double& step = refinement_step_[m];
+      step = std::min(std::max(step * (success ? 1.5 : kRefinementShrink), 1e-6), 0.2);
+    }
+  }
+
+  /// A standard normal draw (Box-Muller) from the refinement's own stream.
+  double gaussian() {
+    const double u1 = 1.0 - refinement_random_.uniform(), u2 = refinement_random_.uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+  }
+
   /// Nsga2Settings::immigration: its design vectors overwrite the first offspring (evaluated like them).
   void immigrate() {
     std::vector<Individual> population(N_, Individual{std::vector<double>(n_), std::vector<double>(M_), 0.0});
@@ -754,7 +834,12 @@ class Nsga2Run {
   const std::vector<double> lower_, upper_;
   Variation operators_;
   Random random_;
+  Random refinement_random_;  ///< Nsga2Settings::refinement_offspring's own stream
   Sorter sorter_;
+  std::vector<std::vector<std::size_t>> refinement_groups_;
+  std::vector<double> refinement_step_;          ///< σ per objective (fraction of each variable's range)
+  std::vector<double> refinement_parent_value_;  ///< per refinement position: the parent's objective value
+  std::vector<unsigned char> refinement_made_;   ///< per refinement position: an ES child was made this generation
 
   std::vector<double> x_, objectives_, violation_, keys_, crowding_;
   std::vector<int> rank_;

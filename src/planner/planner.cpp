@@ -65,6 +65,10 @@ void validateSettings(const PlannerSettings& s) {
   require(s.seed_clearing_rounds >= 0, "planner.seed_clearing_rounds", s.seed_clearing_rounds, "must be >= 0");
   require(s.seed_clearing_step > 0 && std::isfinite(s.seed_clearing_step), "planner.seed_clearing_step",
           s.seed_clearing_step, "must be positive");
+  require(s.refinement_offspring >= 0 && s.refinement_offspring <= s.population, "planner.refinement_offspring",
+          s.refinement_offspring, "must be in [0, population " + std::to_string(s.population) + "]");
+  require(s.refinement_start >= 0 && s.refinement_start <= 1, "planner.refinement_start", s.refinement_start,
+          "must be in [0, 1] (a fraction of planner.generations)");
   require(s.seeding_time_limit > 0 && std::isfinite(s.seeding_time_limit), "planner.seeding_time_limit",
           s.seeding_time_limit, "must be positive");
   require(s.time_limit >= 0 && std::isfinite(s.time_limit), "planner.time_limit", s.time_limit, "must be >= 0");
@@ -245,6 +249,21 @@ void setSpeedLadderImmigration(Nsga2Settings& ns, const TrajectoryEvaluator& eva
   };
 }
 
+void setExtremeRefinement(Nsga2Settings& ns, const DesignVectorLayout& layout, const PlannerSettings& settings,
+                          std::vector<int> objectives) {
+  ns.refinement_offspring = settings.refinement_offspring;
+  ns.refinement_generation =
+      std::max(1, static_cast<int>(std::ceil(settings.refinement_start * settings.generations)));
+  ns.refinement_objectives = std::move(objectives);
+  ns.refinement_groups.clear();
+  ns.refinement_groups.push_back({layout.startWeightIndex()});
+  for (int i = 1; i <= layout.interiorPoints(); ++i) {
+    const std::size_t first = layout.interiorIndex(i);
+    ns.refinement_groups.push_back({first, first + 1, first + 2, first + 3, first + 4});
+  }
+  ns.refinement_groups.push_back({layout.goalWeightIndex()});
+}
+
 std::vector<ControlPoint> resamplePath(const std::vector<ControlPoint>& path, int count) {
   require(!path.empty(), "warm_start path", "empty", "needs at least one point");
   require(count >= 2, "resample count", count, "must be at least 2");
@@ -391,6 +410,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
     Nsga2Settings ns = nsga2Settings(settings);
     ns.time_limit_s = remaining;
     setSpeedLadderImmigration(ns, evaluator, rope_individual, settings);
+    setExtremeRefinement(ns, layout, settings, {0, 2});  // time and energy  // time and energy; the safe end is reached by the Gaussian detours
     Nsga2Observer watch;
     const int report_every = std::max(1, settings.generations / 20);
     const int stall_every = settings.stall_generations;

@@ -81,10 +81,11 @@ TEST(ResultCheck, EachKindOfBadResultFailsNamingTheCheck) {
   }), "pareto[1]: clearance"));
   EXPECT_TRUE(mentions(checkEdited("speed", [&](json& d) { interior(d, [](json& q) { q[3] = 2.5; }); }),
                        "pareto[1]: speed"));
-  // A zigzag of 6 m across the path at every control point: v² κ far above a_max.
+  // A zigzag of 10 m across the path at every control point: v² κ far above a_max (6 m gave 0.93 a_max on
+  // some fronts' pareto[1]).
   EXPECT_TRUE(mentions(checkEdited("acceleration", [&](json& d) {
     int side = 1;
-    interior(d, [&](json& q) { q[2] = q[2].get<double>() + 3.0 * (side = -side); });
+    interior(d, [&](json& q) { q[2] = q[2].get<double>() + 5.0 * (side = -side); });
   }), "pareto[1]: acceleration"));
   EXPECT_TRUE(mentions(checkEdited("bounds", [&](json& d) { interior(d, [](json& q) { q[2] = 500.0; }); }),
                        "pareto[1]: leaves the bounds"));

@@ -75,6 +75,12 @@ TEST(PlanCommand, BadInputIsOneLineNamingTheField) {
   write(dir / "clearing.yaml", scenario(", seed_clearing_step: 0"));
   expectOneLineError(run("plan " + (dir / "clearing.yaml").string() + " --out " + out.string()),
                      "planner.seed_clearing_step = 0", out);
+  write(dir / "refinement.yaml", scenario(", refinement_offspring: 41"));
+  expectOneLineError(run("plan " + (dir / "refinement.yaml").string() + " --out " + out.string()),
+                     "planner.refinement_offspring = 41", out);
+  write(dir / "refinement_start.yaml", scenario(", refinement_start: 1.5"));
+  expectOneLineError(run("plan " + (dir / "refinement_start.yaml").string() + " --out " + out.string()),
+                     "planner.refinement_start = 1.5", out);
 
   std::string no_map = scenario();
   no_map.replace(no_map.find("map_test_3.bt"), 13, "no_such_map.bt");
@@ -100,6 +106,8 @@ TEST(PlanCommand, PlansAndVotes) {
   EXPECT_NE(result.str().find("\"seed_speed_levels\": 4"), std::string::npos);
   EXPECT_NE(result.str().find("\"seed_speed_generation\": 10"), std::string::npos);
   EXPECT_NE(result.str().find("\"seed_clearing_rounds\": 8"), std::string::npos);
+  EXPECT_NE(result.str().find("\"refinement_offspring\": 4"), std::string::npos);
+  EXPECT_NE(result.str().find("\"refinement_start\": 0.25"), std::string::npos);
   EXPECT_NE(result.str().find("\"seed_clearing\": {"), std::string::npos);
   const CommandRun voted = run("vote " + (dir / "out" / "result.json").string() + " --risks battery=1");
   EXPECT_EQ(voted.code, 0) << voted.out;

@@ -240,11 +240,12 @@ TEST(Nsga2, ImmigrantsReplaceOffspringOnceAndCompeteInTheSelection) {
 
 TEST(Nsga2, GenerationsAllocateNothing) {
   // Every buffer is allocated before the first generation: between the observer's calls for generations 2
-  // and 60 the allocation count does not move (one thread and a pool of three).
+  // and 60 the allocation count does not move (one thread and a pool of three; the second with refinement).
   const t::Tnk tnk;
   for (const int threads : {1, 3}) {
     Nsga2Settings settings = small(40, 60);
     settings.threads = threads;
+    settings.refinement_offspring = threads == 3 ? 4 : 0;
     std::size_t at_2 = 0, at_60 = 0;
     runNsga2(tnk, {}, settings, [&](int generation, const std::vector<Individual>&) {
       if (generation == 2) at_2 = g_allocations.load();
@@ -634,3 +635,144 @@ TEST(ConstrainedNsga2, BandedZdt1FromARandomAllInfeasiblePopulation) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------------------------------------------------
+// Extreme refinement (Nsga2Settings::refinement_offspring)
+
+namespace {
+
+/// ZDT1 that records every x it evaluates, in order (one thread).
+struct RecordingZdt : t::Zdt {
+  explicit RecordingZdt(std::size_t n) : t::Zdt(1, n) {}
+  mutable std::vector<std::vector<double>> evaluated;
+  double evaluate(const double* x, double* f) const override {
+    evaluated.emplace_back(x, x + dimension());
+    return t::Zdt::evaluate(x, f);
+  }
+};
+
+}  // namespace
+
+TEST(Nsga2Refinement, ChildrenMoveOneGroupOfTheBestMemberInTheRefinedObjective) {
+  // Without crossover and mutation every SBX child is a copy of a parent and is not evaluated, so the
+  // evaluations of a generation are exactly its refinement children. Each must equal the population's best
+  // member in f2 (objective 1) outside one group and lie in the bounds; generations before
+  // refinement_generation evaluate nothing.
+  RecordingZdt zdt(6);
+  Nsga2Settings settings = small(12, 20, 4);
+  settings.crossover_probability = 0.0;
+  settings.mutation_probability = 0.0;
+  settings.refinement_offspring = 3;
+  settings.refinement_generation = 5;
+  settings.refinement_objectives = {1};
+  const std::vector<std::vector<std::size_t>> groups{{0}, {1, 2}, {3, 4, 5}};
+  settings.refinement_groups = groups;
+  std::vector<std::size_t> marks;        // evaluations recorded when generation g ended (index g)
+  std::vector<std::vector<double>> best;  // the best x in f2 of the population after generation g
+  runNsga2(zdt, {}, settings, [&](int generation, const std::vector<Individual>& population) {
+    EXPECT_EQ(static_cast<std::size_t>(generation), marks.size() + 1);
+    marks.push_back(zdt.evaluated.size());
+    const auto it = std::min_element(population.begin(), population.end(), [](const auto& a, const auto& b) {
+      return a.objectives[1] < b.objectives[1];
+    });
+    best.push_back(it->x);
+    return true;
+  });
+  ASSERT_EQ(marks.size(), 20u);
+  EXPECT_EQ(marks[0], 12u);  // the first population only
+  for (int g = 2; g <= 4; ++g) EXPECT_EQ(marks[g - 1], 12u) << g;
+  int moved_groups[3] = {0, 0, 0};
+  for (int g = 5; g <= 20; ++g) {
+    ASSERT_EQ(marks[g - 1] - marks[g - 2], 3u) << g;
+    const std::vector<double>& parent = best[g - 2];
+    for (std::size_t e = marks[g - 2]; e < marks[g - 1]; ++e) {
+      const std::vector<double>& child = zdt.evaluated[e];
+      int groups_changed = 0;
+      for (std::size_t k = 0; k < groups.size(); ++k) {
+        bool changed = false;
+        for (const std::size_t i : groups[k]) changed |= child[i] != parent[i];
+        if (changed) ++moved_groups[k];
+        groups_changed += changed;
+      }
+      EXPECT_LE(groups_changed, 1) << "generation " << g;
+      for (const double v : child) {
+        EXPECT_GE(v, 0.0);
+        EXPECT_LE(v, 1.0);
+      }
+    }
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_GT(moved_groups[k], 0) << "group " << k << " never drawn";
+}
+
+TEST(Nsga2Refinement, ImprovesTheRefinedExtremeAtTheSameEvaluationCount) {
+  // ZDT1 (n = 30): the f2 extreme (x1 = 1, the rest 0; f2 = 0) needs all 29 tail variables at 0. With 4 of
+  // 40 offspring refining f2 the run's best f2 is far lower than the plain run's, for each seed, at the same
+  // evaluation count.
+  const t::Zdt zdt(1, 30);
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    Nsga2Settings plain = small(40, 150, seed);
+    Nsga2Settings refined = plain;
+    refined.refinement_offspring = 4;
+    refined.refinement_objectives = {1};
+    const auto a = runNsga2(zdt, {}, plain), b = runNsga2(zdt, {}, refined);
+    EXPECT_EQ(a.evaluations, b.evaluations);
+    const auto bestF2 = [](const std::vector<Individual>& population) {
+      double v = INFINITY;
+      for (const auto& i : population) v = std::min(v, i.objectives[1]);
+      return v;
+    };
+    EXPECT_LT(bestF2(b.population), 0.5 * bestF2(a.population)) << "seed " << seed;
+  }
+}
+
+TEST(Nsga2Refinement, ItsOwnRandomStreamLeavesTheRestOfTheRunAsWithout) {
+  // Refinement that never starts (refinement_generation past the last generation) gives the plain run bit
+  // for bit: its draws come from a stream of its own.
+  const t::Tnk tnk;
+  Nsga2Settings plain = small(20, 40, 9);
+  Nsga2Settings late = plain;
+  late.refinement_offspring = 4;
+  late.refinement_generation = 41;
+  const auto a = runNsga2(tnk, {}, plain), b = runNsga2(tnk, {}, late);
+  ASSERT_EQ(a.population.size(), b.population.size());
+  for (std::size_t k = 0; k < a.population.size(); ++k) {
+    EXPECT_EQ(a.population[k].x, b.population[k].x);
+    EXPECT_EQ(a.population[k].objectives, b.population[k].objectives);
+  }
+  // Started, it changes the run, reproducibly, and the same on two threads.
+  late.refinement_generation = 1;
+  Nsga2Settings two = late;
+  two.threads = 2;
+  const auto c = runNsga2(tnk, {}, late), d = runNsga2(tnk, {}, late), e = runNsga2(tnk, {}, two);
+  bool differs = false;
+  for (std::size_t k = 0; k < a.population.size(); ++k) {
+    differs |= a.population[k].x != c.population[k].x;
+    EXPECT_EQ(c.population[k].x, d.population[k].x);
+    EXPECT_EQ(c.population[k].x, e.population[k].x);
+  }
+  EXPECT_TRUE(differs);
+}
+
+TEST(Nsga2Refinement, SettingsAreChecked) {
+  const t::Zdt zdt(1, 5);
+  Nsga2Settings s = small(12, 5);
+  s.refinement_offspring = -1;
+  expectInvalid(zdt, s, "refinement_offspring");
+  s.refinement_offspring = 13;
+  expectInvalid(zdt, s, "refinement_offspring");
+  s.refinement_offspring = 2;
+  s.refinement_objectives = {};
+  expectInvalid(zdt, s, "refinement_objectives");
+  s.refinement_objectives = {2};
+  expectInvalid(zdt, s, "refinement_objectives");
+  s.refinement_objectives = {0};
+  s.refinement_groups = {{0, 5}};
+  expectInvalid(zdt, s, "refinement_groups[0]");
+  s.refinement_groups = {{}};
+  expectInvalid(zdt, s, "refinement_groups[0]");
+  s.refinement_groups = {};
+  s.refinement_initial_step = 0.0;
+  expectInvalid(zdt, s, "refinement_initial_step");
+  s.refinement_initial_step = 0.002;
+  EXPECT_NO_THROW(runNsga2(zdt, {}, s));
+}

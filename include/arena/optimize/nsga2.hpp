@@ -49,6 +49,20 @@ struct Nsga2Settings {
   /// then compete in the usual selection. 0 (the default) or no function: none.
   int immigration_generation = 0;
   std::function<std::vector<std::vector<double>>(const std::vector<Individual>& population)> immigration;
+  /// Extreme refinement (beyond Deb et al. 2002): the last `refinement_offspring` of each generation's N_pop
+  /// offspring are made not by SBX and polynomial mutation but by a (1+1)-ES step from the population's best
+  /// feasible member in one objective (slot j refines refinement_objectives[j mod size]): one variable group,
+  /// drawn uniformly, moves by a Gaussian of σ (upper - lower) per variable. Each refined objective keeps its
+  /// own σ, adapted by Rechenberg's 1/5 success rule (a success: a feasible child better in that objective than
+  /// its parent). The children then compete in the usual selection, so the evaluation count is unchanged. They
+  /// draw from a random stream of their own: with 0 (the default) a run is the same bit for bit as without.
+  /// No feasible member: the slot keeps its SBX child.
+  int refinement_offspring = 0;
+  int refinement_generation = 1;  ///< the first generation whose offspring include refinement children
+  std::vector<int> refinement_objectives{0};
+  /// The variable groups (indices); empty: every variable its own group.
+  std::vector<std::vector<std::size_t>> refinement_groups;
+  double refinement_initial_step = 0.002;  ///< σ at the start, a fraction of each variable's range
 };
 
 /// Called after each generation (see Nsga2Settings::observer_every) with (generation, population); return false

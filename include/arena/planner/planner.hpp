@@ -54,6 +54,14 @@ struct PlannerSettings {
   /// individual collides, to r + k seed_clearing_step in round k. 0 = the paper's rope individual.
   int seed_clearing_rounds = 8;
   double seed_clearing_step = 0.25;  ///< m
+  /// Beyond the paper (extreme refinement, arena's engine only; docs/algorithms.md): from generation
+  /// ceil(refinement_start N_gen) on (at least 1), `refinement_offspring` of each generation's N_pop offspring
+  /// are (1+1)-ES steps from the population's fastest and most economical feasible members, in turn
+  /// (Nsga2Settings::refinement_offspring; one control point's x, y, z, |v| and w move per step). The
+  /// evaluation count is unchanged. The late start leaves the safe end's detours time to become feasible
+  /// before the refined fast members breed. 0 offspring = the paper's NSGA-II.
+  int refinement_offspring = 4;
+  double refinement_start = 0.25;
   double min_weight = 0.5, max_weight = 2.0;
   double crossover_probability = 0.95, crossover_distribution = 10.0;
   double mutation_probability = 0.01, mutation_distribution = 50.0;
@@ -180,6 +188,12 @@ std::vector<std::vector<double>> speedLadder(const TrajectoryEvaluator& evaluato
 /// shortest control polygon, or of `fallback` when none is feasible.
 void setSpeedLadderImmigration(Nsga2Settings& ns, const TrajectoryEvaluator& evaluator, std::vector<double> fallback,
                                const PlannerSettings& settings);
+
+/// Sets ns's extreme refinement from the settings (refinement_offspring, refinement_start) for `objectives`
+/// (indices into the problem's objective vector): one variable group per interior control point
+/// (x, y, z, |v|, w) and one for each end weight.
+void setExtremeRefinement(Nsga2Settings& ns, const DesignVectorLayout& layout, const PlannerSettings& settings,
+                          std::vector<int> objectives);
 
 /// A guide path resampled at `count` >= 2 points of equal arc length (ends included), speeds interpolated
 /// linearly along it, weights 1. Throws InvalidInput on an empty path.
