@@ -302,7 +302,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
       f.fail("planner.refinement_offspring", std::to_string(p.refinement_offspring), "must be >= 0");
     p.refinement_start = f.number("refinement_start", p.refinement_start);
     if (!(p.refinement_start >= 0 && p.refinement_start <= 1))
-      f.fail("planner.refinement_start", describe(p.refinement_start), "must be in [0, 1] (a fraction of planner.generations)");
+      f.fail("planner.refinement_start", describe(p.refinement_start),
+             "must be in [0, 1] (a fraction of planner.generations)");
     if (f.has("weight_bounds")) {
       const YAML::Node wb = f.node("weight_bounds");
       if (!wb.IsSequence() || wb.size() != 2) f.fail("planner.weight_bounds", "'" + Fields::describeNode(wb) + "'", "expected [min, max]");

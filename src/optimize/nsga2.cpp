@@ -725,7 +725,8 @@ class Nsga2Run {
       const std::size_t position = N_ - 1 - j;
       double* child = &x_[offspring_[position] * n_];
       std::copy_n(&x_[parent * n_], n_, child);
-      const auto& group = refinement_groups_[refinement_random_.below(static_cast<std::uint32_t>(refinement_groups_.size()))];
+      const auto groups = static_cast<std::uint32_t>(refinement_groups_.size());
+      const auto& group = refinement_groups_[refinement_random_.below(groups)];
       for (const std::size_t i : group) {
         const double moved = child[i] + refinement_step_[m] * (upper_[i] - lower_[i]) * gaussian();
         child[i] = std::min(std::max(moved, lower_[i]), upper_[i]);

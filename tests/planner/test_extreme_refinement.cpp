@@ -24,7 +24,8 @@ TEST(ExtremeRefinement, GroupsAreTheControlPointsAndTheEndWeightsCoveringEveryVa
   EXPECT_EQ(ns.refinement_groups.back(), (std::vector<std::size_t>{36}));  // w_n
   for (int i = 1; i <= 7; ++i) {
     const std::size_t x = layout.interiorIndex(i);
-    EXPECT_EQ(ns.refinement_groups[static_cast<std::size_t>(i)], (std::vector<std::size_t>{x, x + 1, x + 2, x + 3, x + 4}));
+    const std::vector<std::size_t> point{x, x + 1, x + 2, x + 3, x + 4};  // x, y, z, |v|, w of control point i
+    EXPECT_EQ(ns.refinement_groups[static_cast<std::size_t>(i)], point);
   }
   std::vector<int> seen(layout.dimension(), 0);
   for (const auto& group : ns.refinement_groups)
