@@ -263,9 +263,8 @@ std::vector<Vec3> resample(const std::vector<Vec3>& rope, int segments, double m
   return keepCorners(rope, arc, samples, spacing, max_edge, segment_free);
 }
 
-}  // namespace
-
-std::vector<Vec3> ropeShortcut(const std::vector<Vec3>& path, double node_spacing, const SegmentFree& segment_free) {
+/// ropeShortcut's preconditions: at least 2 finite points, a positive finite spacing, free edges.
+void requireRopeInput(const std::vector<Vec3>& path, double node_spacing, const SegmentFree& segment_free) {
   require(path.size() >= 2, "path", path.size(), "needs at least 2 points (start and goal)");
   require(std::isfinite(node_spacing) && node_spacing > 0.0, "node_spacing", node_spacing, "must be positive and finite");
   for (std::size_t i = 0; i < path.size(); ++i)
@@ -273,6 +272,22 @@ std::vector<Vec3> ropeShortcut(const std::vector<Vec3>& path, double node_spacin
   for (std::size_t i = 1; i < path.size(); ++i)
     require(segment_free(path[i - 1], path[i]), "path edge " + std::to_string(i - 1) + "-" + std::to_string(i),
             toString(path[i - 1]) + " -> " + toString(path[i]), "is not free");
+}
+
+}  // namespace
+
+double quickRopeLength(const std::vector<Vec3>& path, double node_spacing, const SegmentFree& segment_free) {
+  requireRopeInput(path, node_spacing, segment_free);
+  const std::vector<Vec3> rope = withoutDuplicates(path);
+  const double length = polylineLength(rope);
+  if (length <= 1e-12) return 0.0;
+  const double step = std::min(node_spacing, length / 3.0);
+  const std::vector<Vec3> forward = pullForward(subdivide(rope, step), 0.0, segment_free);
+  return std::min(length, polylineLength(pullBackward(subdivide(forward, step), 0.0, segment_free)));
+}
+
+std::vector<Vec3> ropeShortcut(const std::vector<Vec3>& path, double node_spacing, const SegmentFree& segment_free) {
+  requireRopeInput(path, node_spacing, segment_free);
 
   std::vector<Vec3> rope = withoutDuplicates(path);
   double length = polylineLength(rope);

@@ -181,6 +181,7 @@ RopePath planRopePath(const Environment& env, const Vec3& start, const Vec3& goa
           "must be >= 0 (0: OMPL's default) and finite");
   require(settings.rrt_attempts >= 1 && settings.rrt_attempts <= 1000, "rope.rrt_attempts", settings.rrt_attempts,
           "must be from 1 to 1000");
+  require(settings.rope_candidates >= 1, "rope.rope_candidates", settings.rope_candidates, "must be at least 1");
   requireFreeEnd(env, start, "start");
   requireFreeEnd(env, goal, "goal");
   require((goal - start).norm() > 1e-9, "goal", toString(goal), "coincides with the start");
@@ -195,28 +196,46 @@ RopePath planRopePath(const Environment& env, const Vec3& start, const Vec3& goa
   } else {
     // Each run gets what is left of the budget; the first one failing means no path (the others would
     // search the same space with the same budget at most).
+    struct Candidate {
+      int attempt;
+      double quick_length;
+      std::vector<Vec3> rrt;
+    };
+    std::vector<Candidate> candidates;
     std::string status_name;
-    double best = std::numeric_limits<double>::infinity();
     for (int attempt = 0; attempt < settings.rrt_attempts; ++attempt) {
       const double remaining = settings.time_limit_s - result.rrt_time_s;
       if (remaining <= 0.0) break;
       const auto t_rrt = std::chrono::steady_clock::now();
       std::vector<Vec3> rrt = runRrtConnect(env, start, goal, settings.rrt_range, omplSeed(settings.seed, attempt),
                                             remaining, &status_name);
-      result.rrt_time_s += secondsSince(t_rrt);
       ++result.attempts;
       if (rrt.empty()) {
+        result.rrt_time_s += secondsSince(t_rrt);
+        result.quick_lengths.push_back(std::numeric_limits<double>::infinity());
         if (attempt == 0) break;
         continue;
       }
+      const double quick_length = quickRopeLength(rrt, settings.node_spacing, segment_free);
+      result.rrt_time_s += secondsSince(t_rrt);
+      result.quick_lengths.push_back(quick_length);
+      candidates.push_back({attempt, quick_length, std::move(rrt)});
+    }
+    // The shortest quick ropes first (ties: the earlier run), then the full rope on the first few.
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.quick_length < b.quick_length; });
+    const std::size_t roped = std::min(candidates.size(), static_cast<std::size_t>(settings.rope_candidates));
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < roped; ++k) {
       const auto t_rope = std::chrono::steady_clock::now();
-      std::vector<Vec3> nodes = ropeShortcut(rrt, settings.node_spacing, segment_free);
+      std::vector<Vec3> nodes = ropeShortcut(candidates[k].rrt, settings.node_spacing, segment_free);
       result.rope_time_s += secondsSince(t_rope);
+      ++result.ropes;
       const double length = polylineLength(nodes);
       if (length < best) {
         best = length;
-        result.best_attempt = attempt;
-        result.rrt_path = std::move(rrt);
+        result.best_attempt = candidates[k].attempt;
+        result.rrt_path = std::move(candidates[k].rrt);
         result.nodes = std::move(nodes);
       }
     }

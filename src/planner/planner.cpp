@@ -75,6 +75,7 @@ void validateSettings(const PlannerSettings& s) {
   require(s.threads >= 1, "planner.threads", s.threads, "must be at least 1");
   require(s.dense_samples >= 1000, "planner.dense_samples", s.dense_samples, "must be at least 1000");
   require(s.rrt_attempts >= 1, "planner.rrt_attempts", s.rrt_attempts, "must be at least 1");
+  require(s.rope_candidates >= 1, "planner.rope_candidates", s.rope_candidates, "must be at least 1");
   require(s.stall_generations >= 0, "planner.stall_generations", s.stall_generations, "must be >= 0");
   require(s.stall_tolerance >= 0 && std::isfinite(s.stall_tolerance), "planner.stall_tolerance", s.stall_tolerance,
           "must be >= 0");
@@ -326,6 +327,7 @@ RopeSettings ropeSettings(const PlannerSettings& settings) {
                                               : settings.seeding_time_limit;
   rope.seed = settings.seed;
   rope.rrt_attempts = settings.rrt_attempts;
+  rope.rope_candidates = settings.rope_candidates;
   return rope;
 }
 

@@ -243,5 +243,38 @@ TEST(RopeShortcut, RejectsBadInputNamingIt) {
             std::string::npos);
 }
 
+TEST(QuickRopeLength, FreeSpaceGivesTheStraightDistance) {
+  // One forward pass from the start sees the goal at once: |goal - start|, whatever the zigzag.
+  const std::vector<Vec3> zigzag{{0, 0, 0}, {10, 8, 3}, {20, -5, 1}, {25, 6, -4}, {30, 0, 0}};
+  EXPECT_NEAR(quickRopeLength(zigzag, 5.0, kAlwaysFree), 30.0, 1e-12);
+  EXPECT_EQ(quickRopeLength({{1, 1, 1}, {4, 1, 1}, {1, 1, 1}}, 5.0, kAlwaysFree), 0.0);
+}
+
+TEST(QuickRopeLength, StaysBetweenTheShortestPathAndThePathAroundABall) {
+  // Around the ball: never shorter than the analytic shortest path or the full rope, never longer than the
+  // path itself, and within 20 % of the full rope (one pass at δ = 5 m against repeated passes and refinement;
+  // 9-17 % here, where the whole path wraps a ball of radius 8 m, so that every node sits on a bend).
+  const SphereWorld world{{0, 0, 0}, 8.0};
+  const Vec3 a(-12, 0, 0), b(12, 0, 0);
+  const double shortest = shortestAroundSphere(a, b, world.center, world.radius);
+  const std::vector<std::vector<Vec3>> detours{
+      {a, {-12, 0, 14}, {12, 0, 14}, b},
+      {a, {-6, 13, 2}, {7, 12, -3}, b},
+      {a, {-12, -15, 0}, {0, -12, 9}, {5, -11, -6}, {14, 4, -9}, b},
+  };
+  for (const auto& detour : detours) {
+    const double quick = quickRopeLength(detour, 5.0, world);
+    const double full = lengthOf(ropeShortcut(detour, 5.0, world));
+    std::printf("[ figure   ] ball: quick rope %.3f m, full rope %.3f m, path %.3f m\n", quick, full, lengthOf(detour));
+    EXPECT_GE(quick, shortest - 1e-9);
+    EXPECT_LE(quick, lengthOf(detour) + 1e-9);
+    EXPECT_LE(quick, 1.2 * full);
+    EXPECT_GE(quick, full - 0.05);
+  }
+  EXPECT_THROW(quickRopeLength({a}, 5.0, world), InvalidInput);
+  EXPECT_THROW(quickRopeLength({a, b}, 5.0, world), InvalidInput);  // the edge crosses the ball
+  EXPECT_THROW(quickRopeLength(detours[0], 0.0, world), InvalidInput);
+}
+
 }  // namespace
 }  // namespace arena

@@ -96,7 +96,7 @@ TEST_F(MapTest3, SameSeedGivesIdenticalNodesAndAnotherSeedAnotherTree) {
   const RopePath second = planRopePath(*env_, kStart, kGoal, settings);
   ASSERT_EQ(first.status, SeedStatus::ok) << first.reason;
   ASSERT_EQ(second.status, SeedStatus::ok) << second.reason;
-  EXPECT_EQ(first.attempts, 4);
+  EXPECT_EQ(first.attempts, 16);
   EXPECT_EQ(first.best_attempt, second.best_attempt);
   EXPECT_EQ(first.rrt_path, second.rrt_path);
   EXPECT_EQ(first.nodes, second.nodes);
@@ -107,10 +107,11 @@ TEST_F(MapTest3, SameSeedGivesIdenticalNodesAndAnotherSeedAnotherTree) {
   EXPECT_NE(other.rrt_path, first.rrt_path);  // the seed reaches OMPL's sampler
 }
 
-TEST_F(MapTest3, MoreAttemptsNeverGiveALongerRope) {
+TEST_F(MapTest3, MoreAttemptsNeverGiveALongerRopeWhenEveryRunIsRoped) {
   // Attempt 0 is the same run whatever the number of attempts, and the shortest rope is kept
   RopeSettings settings;
   settings.time_limit_s = 10.0;
+  settings.rope_candidates = 1000;
   for (std::uint64_t seed : {1u, 8u, 12u}) {
     settings.seed = seed;
     settings.rrt_attempts = 1;
@@ -120,11 +121,50 @@ TEST_F(MapTest3, MoreAttemptsNeverGiveALongerRope) {
     ASSERT_EQ(single.status, SeedStatus::ok) << single.reason;
     ASSERT_EQ(several.status, SeedStatus::ok) << several.reason;
     EXPECT_EQ(single.attempts, 1);
+    EXPECT_EQ(several.ropes, 4);
     EXPECT_LE(several.length, single.length + 1e-12) << "seed " << seed;
     if (several.best_attempt == 0) {
       EXPECT_EQ(several.nodes, single.nodes);
     }
   }
+}
+
+TEST_F(MapTest3, ScreeningRopesTheRunsWithTheShortestQuickRopes) {
+  // 16 runs, 2 roped: the kept run is one of the two with the shortest quick rope; with 1 roped it is the
+  // shortest (the earlier on a tie). Every run roped finds a rope at most as long, from the same runs.
+  RopeSettings settings;
+  settings.time_limit_s = 10.0;
+  settings.rrt_attempts = 16;
+  for (std::uint64_t seed : {1u, 5u}) {
+    settings.seed = seed;
+    settings.rope_candidates = 2;
+    const RopePath two = planRopePath(*env_, kStart, kGoal, settings);
+    ASSERT_EQ(two.status, SeedStatus::ok) << two.reason;
+    EXPECT_EQ(two.attempts, 16);
+    EXPECT_EQ(two.ropes, 2);
+    ASSERT_EQ(two.quick_lengths.size(), 16u);
+    std::vector<int> order(16);
+    for (int k = 0; k < 16; ++k) order[static_cast<std::size_t>(k)] = k;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return two.quick_lengths[static_cast<std::size_t>(a)] < two.quick_lengths[static_cast<std::size_t>(b)];
+    });
+    EXPECT_TRUE(two.best_attempt == order[0] || two.best_attempt == order[1]) << two.best_attempt;
+    settings.rope_candidates = 1;
+    const RopePath one = planRopePath(*env_, kStart, kGoal, settings);
+    EXPECT_EQ(one.ropes, 1);
+    EXPECT_EQ(one.best_attempt, order[0]);
+    EXPECT_EQ(one.quick_lengths, two.quick_lengths);
+    settings.rope_candidates = 16;
+    const RopePath all = planRopePath(*env_, kStart, kGoal, settings);
+    EXPECT_EQ(all.ropes, 16);
+    EXPECT_LE(all.length, two.length + 1e-12);
+    EXPECT_LE(two.length, one.length + 1e-12);
+    // A quick rope is one pass of the full rope's first level: never shorter than the full rope's taut
+    // path, within the final resampling (which may push nodes off the corners by up to a few cm).
+    EXPECT_GE(two.quick_lengths[static_cast<std::size_t>(two.best_attempt)], two.length - 0.05);
+  }
+  settings.rope_candidates = 0;
+  EXPECT_NE(errorOf(*env_, kStart, kGoal, settings).find("rope.rope_candidates"), std::string::npos);
 }
 
 TEST_F(MapTest3, StartOrGoalNotFreeIsInvalidInputNamingIt) {

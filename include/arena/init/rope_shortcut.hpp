@@ -21,4 +21,11 @@ namespace arena {
 std::vector<Vec3> ropeShortcut(const std::vector<Vec3>& path, double node_spacing,
                                const std::function<bool(const Vec3&, const Vec3&)>& segment_free);
 
+/// The length after one forward and one backward pass of ropeShortcut's level 0 (intermediate nodes every
+/// min(node_spacing, length / 3), each connected to the farthest node ahead it sees), without the repeated
+/// passes, the refinement levels and the resampling: a cheap estimate of ropeShortcut's length, to rank
+/// candidate paths (planRopePath). Same preconditions as ropeShortcut.
+double quickRopeLength(const std::vector<Vec3>& path, double node_spacing,
+                       const std::function<bool(const Vec3&, const Vec3&)>& segment_free);
+
 }  // namespace arena

@@ -19,9 +19,13 @@ struct RopeSettings {
   double time_limit_s = 1.0;     ///< budget of all RRT-Connect runs together (the rope comes on top)
   double rrt_range = 0.0;        ///< RRT-Connect step (m); 0 lets OMPL choose (a fifth of the bounds' diagonal)
   std::uint64_t seed = 1;
-  /// Independent RRT-Connect runs (seeds derived from `seed`), each shortened by the rope; the shortest
-  /// rope is kept. 1 is RRT-Rope as published; more avoids a seed's unlucky homotopy class (docs/seeding.md).
-  int rrt_attempts = 4;
+  /// Independent RRT-Connect runs (seeds derived from `seed`). 1 (with rope_candidates 1) is RRT-Rope as
+  /// published; more avoids a seed's unlucky homotopy class (docs/seeding.md).
+  int rrt_attempts = 16;
+  /// Of those runs, the `rope_candidates` whose quickRopeLength is shortest (ties: the earlier run) are
+  /// shortened by the full rope, and the shortest rope is kept. A run costs far less than its rope (about a
+  /// tenth on the examples), so many runs are screened and few roped.
+  int rope_candidates = 2;
 };
 
 enum class SeedStatus { ok, no_path };
@@ -36,6 +40,9 @@ struct RopePath {
   double rope_time_s = 0.0;      ///< rope shortcut and resampling alone
   std::string reason;            ///< set when status == no_path
   int attempts = 0;              ///< RRT-Connect runs made (0 when the straight segment start-goal is free)
+  int ropes = 0;                 ///< of these, the runs shortened by the full rope
+  /// quickRopeLength of each run's path, in run order (+infinity for a run that found none)
+  std::vector<double> quick_lengths;
   int best_attempt = -1;         ///< index of the run whose rope was kept
 };
 

@@ -69,7 +69,8 @@ struct PlannerSettings {
   std::string optimizer = "nsga2";
   ConstraintHandling constraint_handling = ConstraintHandling::constrained_domination;
   double seeding_time_limit = 2.0;  ///< s, RRT-Connect
-  int rrt_attempts = 4;             ///< independent RRT-Connect runs, the shortest rope kept
+  int rrt_attempts = 16;            ///< independent RRT-Connect runs (RopeSettings::rrt_attempts)
+  int rope_candidates = 2;          ///< of those, the runs shortened by the full rope; the shortest kept
   double time_limit = 0.0;          ///< s for the whole plan, 0 = none (anytime: the best front so far)
   int threads = 1;
   int dense_samples = 2000;
