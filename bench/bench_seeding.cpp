@@ -38,6 +38,7 @@ arena::RopeSettings settingsFor(const benchmark::State& state) {
   arena::RopeSettings settings;
   settings.node_spacing = static_cast<double>(state.range(0)) / 10.0;  // δ_rope in decimetres
   settings.rrt_attempts = static_cast<int>(state.range(1));
+  settings.rope_candidates = static_cast<int>(state.range(2));
   settings.time_limit_s = 10.0;
   return settings;
 }
@@ -78,7 +79,7 @@ void BM_RrtConnect(benchmark::State& state) {
   }
 }
 
-/// The rope alone (one rope per successful attempt), as timed inside planRopePath.
+/// The ropes alone (one per roped run), as timed inside planRopePath.
 void BM_Rope(benchmark::State& state) {
   const arena::Environment& env = mapTest3();
   arena::RopeSettings settings = settingsFor(state);
@@ -89,11 +90,13 @@ void BM_Rope(benchmark::State& state) {
   }
 }
 
-// Args: {δ_rope in dm, RRT-Connect attempts}. δ = 5 m is the paper's default, 2 m its benchmark setting;
-// 1 attempt is RRT-Rope as published, 4 arena's default.
+// Args: {δ_rope in dm, RRT-Connect attempts, runs roped}. δ = 5 m is the paper's default, 2 m its benchmark
+// setting; 1 attempt roped is RRT-Rope as published, 4 each roped arena's default until session 13, 16 screened
+// by their quick rope with the best 2 roped the default since.
 // Fixed iterations: seeds 1..20 in every repetition, whatever the (manual) time per iteration.
 #define SEEDING_ARGS \
-  Args({50, 1})->Args({50, 4})->Args({20, 1})->Args({20, 4})->Iterations(20)->Unit(benchmark::kMillisecond)
+  Args({50, 1, 1})->Args({50, 4, 4})->Args({50, 16, 2})->Args({20, 1, 1})->Args({20, 4, 4})->Args({20, 16, 2}) \
+      ->Iterations(20)->Unit(benchmark::kMillisecond)
 BENCHMARK(BM_PlanRopePath)->SEEDING_ARGS;
 BENCHMARK(BM_RrtConnect)->SEEDING_ARGS->UseManualTime();
 BENCHMARK(BM_Rope)->SEEDING_ARGS->UseManualTime();
