@@ -9,6 +9,8 @@
 #include "arena/core/error.hpp"
 #include "arena/planner/planner.hpp"
 
+#include "support/planner_refusal.hpp"
+
 namespace arena {
 namespace {
 
@@ -53,14 +55,7 @@ TEST(ExtremeRefinement, StartsAtTheGivenFractionOfTheGenerations) {
   EXPECT_EQ(ns.refinement_offspring, 0);
 }
 
-void expectRefused(const PlannerSettings& settings, const std::string& field) {
-  try {
-    plan(PlanningProblem{}, settings);
-    ADD_FAILURE() << "expected InvalidInput for " << field;
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-  }
-}
+using test::expectRefused;
 
 TEST(ExtremeRefinement, BadSettingsAreRefusedByThePlanner) {
   PlannerSettings settings;

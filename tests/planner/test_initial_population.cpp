@@ -13,6 +13,7 @@
 #include "arena/core/error.hpp"
 #include "arena/objectives/trajectory_evaluator.hpp"
 #include "arena/planner/planner.hpp"
+#include "support/planner_refusal.hpp"
 #include "support/voxel_world.hpp"
 
 namespace arena {
@@ -115,14 +116,7 @@ TEST(InitialPopulation, LadderFitsInASmallPopulation) {
   EXPECT_DOUBLE_EQ(interiorSpeed(l.evaluator, population[1], 1), 0.5);
 }
 
-void expectRefused(const PlannerSettings& settings, const std::string& field) {
-  try {
-    plan(PlanningProblem{}, settings);
-    ADD_FAILURE() << "expected InvalidInput for " << field;
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-  }
-}
+using test::expectRefused;
 
 TEST(InitialPopulation, BadLadderSettingsAreRefusedByThePlanner) {
   PlannerSettings settings;
