@@ -328,7 +328,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
     if (p.rrt_attempts < 1 || p.rrt_attempts > 1000)
       f.fail("planner.rrt_attempts", std::to_string(p.rrt_attempts), "must be from 1 to 1000");
     p.rope_candidates = f.integer("rope_candidates", p.rope_candidates);
-    if (p.rope_candidates < 1) f.fail("planner.rope_candidates", std::to_string(p.rope_candidates), "must be at least 1");
+    if (p.rope_candidates < 1)
+      f.fail("planner.rope_candidates", std::to_string(p.rope_candidates), "must be at least 1");
     p.time_limit = f.number("time_limit", p.time_limit);
     if (p.time_limit < 0) f.fail("planner.time_limit", describe(p.time_limit), "must be >= 0 (0 = none)");
     p.threads = f.integer("threads", p.threads);

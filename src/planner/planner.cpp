@@ -412,7 +412,8 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
     Nsga2Settings ns = nsga2Settings(settings);
     ns.time_limit_s = remaining;
     setSpeedLadderImmigration(ns, evaluator, rope_individual, settings);
-    setExtremeRefinement(ns, layout, settings, {0, 2});  // time and energy  // time and energy; the safe end is reached by the Gaussian detours
+    // Time and energy: the safe end is reached by the Gaussian detours, which the late start protects.
+    setExtremeRefinement(ns, layout, settings, {0, 2});
     Nsga2Observer watch;
     const int report_every = std::max(1, settings.generations / 20);
     const int stall_every = settings.stall_generations;

@@ -130,7 +130,7 @@ BenchmarkResult runSingleObjective(const PlanningProblem& problem, const Planner
   const auto t_opt = Clock::now();
   Nsga2Settings ns = nsga2Settings(settings);
   setSpeedLadderImmigration(ns, evaluator, initial.front(), settings);
-  setExtremeRefinement(ns, evaluator.layout(), settings, {0});  // the one objective, as the planner refines its extremes
+  setExtremeRefinement(ns, evaluator.layout(), settings, {0});  // the one objective, as the planner does
   ns.time_limit_s =
       settings.time_limit > 0 ? std::max(1e-3, settings.time_limit - msSince(t_start) / 1000.0) : 0.0;
   // Dense check of candidates; the best passing one is kept.
