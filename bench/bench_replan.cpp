@@ -2,7 +2,7 @@
 // one thread: a replan from a mid-flight state (position, speed, velocity direction) cold (RRT-Rope + the
 // Gaussian filter, 1000 generations) and warm-started (the previous front shifted to the state, plus RRT-Rope,
 // with the early stop of docs/mission.md). Map load and distance field excluded.
-//   build-mission/bench/bench_replan [--runs R] [--at T] [--replan-generations G] [--stall S]
+//   build-mission/bench/bench_replan [--runs R] [--at T] [--replan-generations G] [--stall S] [--refinement-start F]
 // Prints one line per run and the medians (wall: PlanTiming::total_ms; CPU: the process's clock()).
 #include <algorithm>
 #include <cstdio>
@@ -32,12 +32,13 @@ struct Variant {
 
 int main(int argc, char** argv) {
   int runs = 7, replan_generations = MissionSettings{}.replan_generations, stall = MissionSettings{}.stall_generations;
-  double at = 10.0;
+  double at = 10.0, refinement_start = -1.0;  // < 0: the scenario's
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--runs")) runs = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--at")) at = std::atof(argv[i + 1]);
     if (!std::strcmp(argv[i], "--replan-generations")) replan_generations = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--stall")) stall = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--refinement-start")) refinement_start = std::atof(argv[i + 1]);
   }
   const Scenario scenario = loadScenario(std::string(ARENA_SOURCE_DIR) + "/examples/powerline.yaml");
   const LoadedEnvironment loaded = buildEnvironment(scenario);
@@ -73,6 +74,7 @@ int main(int argc, char** argv) {
       s.generations = v.generations;
       s.stall_generations = v.stall;
       if (v.warm) s.warm_start = warm_paths;
+      if (refinement_start >= 0) s.refinement_start = refinement_start;
       const std::clock_t cpu0 = std::clock();
       const PlanResult result = plan(replan, s);
       const double cpu = 1000.0 * (std::clock() - cpu0) / CLOCKS_PER_SEC;

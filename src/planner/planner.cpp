@@ -253,8 +253,11 @@ void setSpeedLadderImmigration(Nsga2Settings& ns, const TrajectoryEvaluator& eva
 void setExtremeRefinement(Nsga2Settings& ns, const DesignVectorLayout& layout, const PlannerSettings& settings,
                           std::vector<int> objectives) {
   ns.refinement_offspring = settings.refinement_offspring;
+  // A warm start's population is the previous front, whose safe end is there already: no late start.
   ns.refinement_generation =
-      std::max(1, static_cast<int>(std::ceil(settings.refinement_start * settings.generations)));
+      settings.warm_start.empty()
+          ? std::max(1, static_cast<int>(std::ceil(settings.refinement_start * settings.generations)))
+          : 1;
   ns.refinement_objectives = std::move(objectives);
   ns.refinement_groups.clear();
   ns.refinement_groups.push_back({layout.startWeightIndex()});

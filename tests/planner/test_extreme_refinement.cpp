@@ -50,6 +50,12 @@ TEST(ExtremeRefinement, StartsAtTheGivenFractionOfTheGenerations) {
   settings.refinement_start = 0.0;
   setExtremeRefinement(ns, layout, settings, {0});
   EXPECT_EQ(ns.refinement_generation, 1);
+  // A warm start (replanning) refines from generation 1 whatever the fraction.
+  settings.refinement_start = 0.25;
+  settings.warm_start = {{ControlPoint{}, ControlPoint{}}};
+  setExtremeRefinement(ns, layout, settings, {0});
+  EXPECT_EQ(ns.refinement_generation, 1);
+  settings.warm_start.clear();
   settings.refinement_offspring = 0;
   setExtremeRefinement(ns, layout, settings, {0});
   EXPECT_EQ(ns.refinement_offspring, 0);

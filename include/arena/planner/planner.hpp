@@ -59,7 +59,8 @@ struct PlannerSettings {
   /// are (1+1)-ES steps from the population's fastest and most economical feasible members, in turn
   /// (Nsga2Settings::refinement_offspring; one control point's x, y, z, |v| and w move per step). The
   /// evaluation count is unchanged. The late start leaves the safe end's detours time to become feasible
-  /// before the refined fast members breed. 0 offspring = the paper's NSGA-II.
+  /// before the refined fast members breed; with a warm start (replanning) the refinement starts at
+  /// generation 1, as the population is then the previous front. 0 offspring = the paper's NSGA-II.
   int refinement_offspring = 4;
   double refinement_start = 0.25;
   double min_weight = 0.5, max_weight = 2.0;
