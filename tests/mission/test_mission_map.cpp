@@ -35,8 +35,10 @@ MissionResult fly(const std::string& telemetry, const VotingCoefficients& base) 
                     readTelemetry(std::string(ARENA_SOURCE_DIR) + "/examples/telemetry/" + telemetry), s);
 }
 
+/// atan2(|a × b|, a · b): accurate for small angles, where acos of the normalised dot product cannot resolve
+/// less than about 1e-6 degrees (one ulp below 1 is 1.5e-8 rad).
 double angleDeg(const Vec3& a, const Vec3& b) {
-  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / 3.14159265358979323846;
 }
 
 }  // namespace
