@@ -68,7 +68,7 @@ void BM_PlanRopePath(benchmark::State& state) {
   state.counters["failures"] = failures;
 }
 
-/// RRT-Connect alone (all attempts), as timed inside planRopePath.
+/// The RRT-Connect runs and their quick ropes (all attempts), as timed inside planRopePath.
 void BM_RrtConnect(benchmark::State& state) {
   const arena::Environment& env = mapTest3();
   arena::RopeSettings settings = settingsFor(state);

@@ -16,7 +16,7 @@ class Environment;
 
 struct RopeSettings {
   double node_spacing = 5.0;     ///< δ_rope (m): the final path has nodes every δ_rope metres
-  double time_limit_s = 1.0;     ///< budget of all RRT-Connect runs together (the rope comes on top)
+  double time_limit_s = 1.0;     ///< budget of all RRT-Connect runs and their quick ropes (the ropes on top)
   double rrt_range = 0.0;        ///< RRT-Connect step (m); 0 lets OMPL choose (a fifth of the bounds' diagonal)
   std::uint64_t seed = 1;
   /// Independent RRT-Connect runs (seeds derived from `seed`). 1 (with rope_candidates 1) is RRT-Rope as
@@ -36,7 +36,7 @@ struct RopePath {
   std::vector<Vec3> nodes;       ///< rope-shortened path, equidistant nodes (start and goal included)
   double length = 0.0;           ///< of `nodes`
   double planning_time_s = 0.0;  ///< total: validation + RRT-Connect + rope
-  double rrt_time_s = 0.0;       ///< RRT-Connect alone (about 0 when the straight segment start-goal is free)
+  double rrt_time_s = 0.0;       ///< RRT-Connect and the quick ropes (about 0 when start-goal is free)
   double rope_time_s = 0.0;      ///< rope shortcut and resampling alone
   std::string reason;            ///< set when status == no_path
   int attempts = 0;              ///< RRT-Connect runs made (0 when the straight segment start-goal is free)

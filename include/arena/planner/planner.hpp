@@ -191,9 +191,9 @@ std::vector<std::vector<double>> speedLadder(const TrajectoryEvaluator& evaluato
 void setSpeedLadderImmigration(Nsga2Settings& ns, const TrajectoryEvaluator& evaluator, std::vector<double> fallback,
                                const PlannerSettings& settings);
 
-/// Sets ns's extreme refinement from the settings (refinement_offspring, refinement_start) for `objectives`
-/// (indices into the problem's objective vector): one variable group per interior control point
-/// (x, y, z, |v|, w) and one for each end weight.
+/// Sets ns's extreme refinement from the settings (refinement_offspring, refinement_start; generation 1 with a
+/// warm start) for `objectives` (indices into the problem's objective vector): one variable group per interior
+/// control point (x, y, z, |v|, w) and one for each end weight.
 void setExtremeRefinement(Nsga2Settings& ns, const DesignVectorLayout& layout, const PlannerSettings& settings,
                           std::vector<int> objectives);
 
