@@ -208,6 +208,10 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
               << " threads; loading the map and building the distance field\n";
   const LoadedEnvironment loaded = buildEnvironment(scenario, threads);
   const PlanningProblem problem = planningProblem(scenario, loaded.environment);
+  // Every setting the runs use, beside their records (which carry each run's seed and budget only).
+  writeText(out / "parameters.json",
+            studyParametersJson(toString(kind), scenario, study_seed, plan_settings, benchmark_settings,
+                                loaded.environment->settings().field_resolution));
 
   std::ofstream lines(runs_path, std::ios::app);
   if (!lines) throw InvalidInput("--out = " + out.string() + ": cannot append to " + runs_path.string());

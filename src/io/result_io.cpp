@@ -53,6 +53,11 @@ json parameters(const Scenario& s, double field_resolution) {
   };
 }
 
+json parametersWith(Scenario s, const PlannerSettings& planner, double field_resolution) {
+  s.planner = planner;
+  return parameters(s, field_resolution);
+}
+
 json trajectoryJson(const PlannedTrajectory& t, const std::array<int, 3>& ranks, double score, int samples,
                     double speed_floor) {
   json cps = json::array();
@@ -110,6 +115,18 @@ PlanRecord planRecord(const Scenario& scenario, const LoadedEnvironment& loaded,
   record.map_load_ms = loaded.map_load_ms;
   record.distance_field_ms = loaded.distance_field_ms;
   return record;
+}
+
+std::string studyParametersJson(const std::string& study, const Scenario& scenario, std::uint64_t seed,
+                                const PlannerSettings& plans, const PlannerSettings& benchmarks,
+                                double field_resolution) {
+  const json doc = {{"schema_version", 1},
+                    {"study", study},
+                    {"scenario", scenario.name},
+                    {"seed", seed},
+                    {"plans", parametersWith(scenario, plans, field_resolution)},
+                    {"benchmarks", parametersWith(scenario, benchmarks, field_resolution)}};
+  return doc.dump(1) + "\n";
 }
 
 std::string resultJson(const PlanRecord& rec) {

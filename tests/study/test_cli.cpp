@@ -40,6 +40,15 @@ TEST(StudyCli, ShardsMergeToTheUnshardedStudy) {
   const std::string bench = dir + "/b/runs.jsonl";
   ASSERT_EQ(readRecords(bench).size(), 3u);
   EXPECT_TRUE(fs::exists(dir + "/b/benchmark.md"));
+  // Every setting of the runs beside their records: the plans' budget as given on the command line, the
+  // benchmarks' (the same here: --generations and friends override both), the rest from the scenario.
+  const std::string parameters = readAll(dir + "/b/parameters.json");
+  EXPECT_NE(parameters.find("\"study\": \"benchmark\""), std::string::npos) << parameters;
+  EXPECT_NE(parameters.find("\"generations\": 4"), std::string::npos) << parameters;
+  EXPECT_NE(parameters.find("\"population\": 8"), std::string::npos) << parameters;
+  EXPECT_NE(parameters.find("\"refinement_offspring\": 4"), std::string::npos) << parameters;
+  EXPECT_NE(parameters.find("\"rope_candidates\": 2"), std::string::npos) << parameters;
+  EXPECT_NE(parameters.find("\"benchmarks\": {"), std::string::npos) << parameters;
   const std::string sens = "sensitivity '" + kScenario + "' --runs 1 --step 0.5 --threads 2" + kTiny;
   ASSERT_EQ(run(sens + "--out '" + dir + "/all' --benchmarks '" + bench + "'", log), 0) << readAll(log);
   for (int i = 0; i < 2; ++i)

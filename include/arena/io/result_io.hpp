@@ -2,6 +2,7 @@
 /// @file The result file (JSON; schema in docs/result-schema.md) and the selected trajectory as CSV.
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,13 @@ PlanRecord planRecord(const Scenario& scenario, const LoadedEnvironment& loaded,
 
 /// The result document as JSON text.
 std::string resultJson(const PlanRecord& record);
+
+/// A study's parameters as JSON text: {"study", "scenario", "seed", "plans": {...}, "benchmarks": {...}}, where
+/// "plans" and "benchmarks" are result.json's `parameters` object (planner, objectives, limits, distance field,
+/// map) with the planner settings of the study's plans and of its benchmark runs (docs/studies.md).
+std::string studyParametersJson(const std::string& study, const Scenario& scenario, std::uint64_t seed,
+                                const PlannerSettings& plans, const PlannerSettings& benchmarks,
+                                double field_resolution);
 
 /// Writes `text` to `path` atomically (a temporary file renamed), so that a failed run leaves no file that
 /// looks valid. Throws InvalidInput naming the path on failure.
