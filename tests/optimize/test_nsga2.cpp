@@ -667,8 +667,8 @@ TEST(Nsga2Refinement, ChildrenMoveOneGroupOfTheBestMemberInTheRefinedObjective) 
   settings.refinement_objectives = {1};
   const std::vector<std::vector<std::size_t>> groups{{0}, {1, 2}, {3, 4, 5}};
   settings.refinement_groups = groups;
-  std::vector<std::size_t> marks;        // evaluations recorded when generation g ended (index g)
-  std::vector<std::vector<double>> best;  // the best x in f2 of the population after generation g
+  std::vector<std::size_t> marks;        // evaluations recorded when generation g ended (index g - 1)
+  std::vector<std::vector<double>> best;  // the best x in f2 of the population after generation g (index g - 1)
   runNsga2(zdt, {}, settings, [&](int generation, const std::vector<Individual>& population) {
     EXPECT_EQ(static_cast<std::size_t>(generation), marks.size() + 1);
     marks.push_back(zdt.evaluated.size());
