@@ -24,6 +24,7 @@
 
 #include "arena/core/error.hpp"
 #include "arena/environment/environment.hpp"
+#include "arena/init/lattice_path.hpp"
 
 namespace arena {
 namespace {
@@ -171,6 +172,15 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+const char* toString(SeedSource source) {
+  switch (source) {
+    case SeedSource::straight_segment: return "straight_segment";
+    case SeedSource::rrt_connect: return "rrt_connect";
+    case SeedSource::lattice: return "lattice";
+  }
+  return "?";
+}
+
 RopePath planRopePath(const Environment& env, const Vec3& start, const Vec3& goal, const RopeSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
   require(std::isfinite(settings.node_spacing) && settings.node_spacing > 0.0, "rope.node_spacing",
@@ -182,6 +192,10 @@ RopePath planRopePath(const Environment& env, const Vec3& start, const Vec3& goa
   require(settings.rrt_attempts >= 1 && settings.rrt_attempts <= 1000, "rope.rrt_attempts", settings.rrt_attempts,
           "must be from 1 to 1000");
   require(settings.rope_candidates >= 1, "rope.rope_candidates", settings.rope_candidates, "must be at least 1");
+  require(std::isfinite(settings.lattice_spacing) && settings.lattice_spacing >= 0.0, "rope.lattice_spacing",
+          settings.lattice_spacing, "must be >= 0 (0: no lattice candidate) and finite");
+  require(settings.lattice_max_expansions >= 1, "rope.lattice_max_expansions", settings.lattice_max_expansions,
+          "must be at least 1");
   requireFreeEnd(env, start, "start");
   requireFreeEnd(env, goal, "goal");
   require((goal - start).norm() > 1e-9, "goal", toString(goal), "coincides with the start");
@@ -189,11 +203,29 @@ RopePath planRopePath(const Environment& env, const Vec3& start, const Vec3& goa
   RopePath result;
   const auto segment_free = [&env](const Vec3& a, const Vec3& b) { return env.segmentFree(a, b); };
   if (env.segmentFree(start, goal)) {
-    result.rrt_path = {start, goal};
+    result.source = SeedSource::straight_segment;
+    result.roped_path = {start, goal};
     const auto t_rope = std::chrono::steady_clock::now();
-    result.nodes = ropeShortcut(result.rrt_path, settings.node_spacing, segment_free);
+    result.nodes = ropeShortcut(result.roped_path, settings.node_spacing, segment_free);
     result.rope_time_s = secondsSince(t_rope);
   } else {
+    double best = std::numeric_limits<double>::infinity();
+    if (settings.lattice_spacing > 0.0) {
+      // Always roped: its lattice corners make its quick rope a poor guess of its rope, and it is one path.
+      const auto t_lattice = std::chrono::steady_clock::now();
+      LatticePath lattice = latticePath(env, start, goal, settings.lattice_spacing, settings.lattice_max_expansions);
+      result.lattice_time_s = secondsSince(t_lattice);
+      result.lattice_expansions = lattice.expansions;
+      if (!lattice.points.empty()) {
+        const auto t_rope = std::chrono::steady_clock::now();
+        result.nodes = ropeShortcut(lattice.points, settings.node_spacing, segment_free);
+        result.rope_time_s += secondsSince(t_rope);
+        ++result.ropes;
+        best = result.lattice_length = polylineLength(result.nodes);
+        result.source = SeedSource::lattice;
+        result.roped_path = std::move(lattice.points);
+      }
+    }
     // Each run gets what is left of the budget; the first one failing means no path (the others would
     // search the same space with the same budget at most).
     struct Candidate {
@@ -204,7 +236,7 @@ RopePath planRopePath(const Environment& env, const Vec3& start, const Vec3& goa
     std::vector<Candidate> candidates;
     std::string status_name;
     for (int attempt = 0; attempt < settings.rrt_attempts; ++attempt) {
-      const double remaining = settings.time_limit_s - result.rrt_time_s;
+      const double remaining = settings.time_limit_s - result.rrt_time_s - result.lattice_time_s;
       if (remaining <= 0.0) break;
       const auto t_rrt = std::chrono::steady_clock::now();
       std::vector<Vec3> rrt = runRrtConnect(env, start, goal, settings.rrt_range, omplSeed(settings.seed, attempt),
@@ -225,7 +257,6 @@ RopePath planRopePath(const Environment& env, const Vec3& start, const Vec3& goa
     std::stable_sort(candidates.begin(), candidates.end(),
                      [](const Candidate& a, const Candidate& b) { return a.quick_length < b.quick_length; });
     const std::size_t roped = std::min(candidates.size(), static_cast<std::size_t>(settings.rope_candidates));
-    double best = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < roped; ++k) {
       const auto t_rope = std::chrono::steady_clock::now();
       std::vector<Vec3> nodes = ropeShortcut(candidates[k].rrt, settings.node_spacing, segment_free);
@@ -234,14 +265,24 @@ RopePath planRopePath(const Environment& env, const Vec3& start, const Vec3& goa
       const double length = polylineLength(nodes);
       if (length < best) {
         best = length;
+        if (!result.nodes.empty()) result.other_ropes.push_back(std::move(result.nodes));
         result.best_attempt = candidates[k].attempt;
-        result.rrt_path = std::move(candidates[k].rrt);
+        result.source = SeedSource::rrt_connect;
+        result.roped_path = std::move(candidates[k].rrt);
         result.nodes = std::move(nodes);
+      } else {
+        result.other_ropes.push_back(std::move(nodes));
       }
     }
+    std::stable_sort(result.other_ropes.begin(), result.other_ropes.end(),
+                     [](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+                       return polylineLength(a) < polylineLength(b);
+                     });
     if (result.nodes.empty()) {
       std::ostringstream out;
       out << "RRT-Connect found no path within " << settings.time_limit_s << " s (OMPL status: " << status_name << ")";
+      if (settings.lattice_spacing > 0.0)
+        out << ", nor did the lattice search (" << result.lattice_expansions << " nodes expanded)";
       // Tell an unreachable goal from a search that ran out of time.
       if (!env.mayConnect(start, goal))
         out << "; none exists: every path from the start to the goal comes closer than the robot radius "

@@ -29,7 +29,7 @@ json parameters(const Scenario& s, double field_resolution) {
        {{"degree", p.degree}, {"node_spacing", p.node_spacing}, {"generations", p.generations},
         {"population", p.population}, {"samples", p.samples}, {"position_sigma", p.position_sigma},
         {"speed_sigma", p.speed_sigma >= 0 ? p.speed_sigma : 0.5 * s.limits.max_speed},
-        {"seed_speed_levels", p.seed_speed_levels},
+        {"seed_speed_levels", p.seed_speed_levels}, {"seed_other_ropes", p.seed_other_ropes},
         {"seed_speed_generation", p.seed_speed_generation},
         {"seed_clearing_rounds", p.seed_clearing_rounds}, {"seed_clearing_step", p.seed_clearing_step},
         {"refinement_offspring", p.refinement_offspring}, {"refinement_start", p.refinement_start},
@@ -39,7 +39,7 @@ json parameters(const Scenario& s, double field_resolution) {
         {"constraint_handling",
          p.constraint_handling == ConstraintHandling::constrained_domination ? "constrained_domination" : "death_penalty"},
         {"seeding_time_limit", p.seeding_time_limit}, {"rrt_attempts", p.rrt_attempts},
-        {"rope_candidates", p.rope_candidates}, {"time_limit", p.time_limit},
+        {"rope_candidates", p.rope_candidates}, {"lattice_spacing", p.lattice_spacing}, {"time_limit", p.time_limit},
         {"threads", p.threads}, {"dense_samples", p.dense_samples}}},
       {"objectives",
        {{"sdf_radius_min", o.sdf_radius_min}, {"sdf_radius_max", o.sdf_radius_max}, {"zone_radius", o.zone_radius},
@@ -175,6 +175,12 @@ std::string resultJson(const PlanRecord& rec) {
   json seed_path = json::array();
   for (const auto& p : r.seed_path.nodes) seed_path.push_back(vec(p));
   doc["seed_path"] = seed_path;
+  doc["seeding"] = {{"source", toString(r.seed_path.source)},
+                    {"length_m", r.seed_path.length},
+                    {"rrt_attempts_made", r.seed_path.attempts},
+                    {"ropes", r.seed_path.ropes},
+                    {"lattice_length_m", r.seed_path.lattice_length},
+                    {"lattice_expansions", r.seed_path.lattice_expansions}};
   doc["seed_clearing"] = {{"rounds", r.seed_clearing.rounds},
                           {"max_shift_m", r.seed_clearing.max_shift},
                           {"collision_free", r.seed_clearing.collision_free}};

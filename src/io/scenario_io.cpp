@@ -292,6 +292,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
     p.seed_speed_generation = f.integer("seed_speed_generation", p.seed_speed_generation);
     if (p.seed_speed_generation < 0)
       f.fail("planner.seed_speed_generation", std::to_string(p.seed_speed_generation), "must be >= 0");
+    p.seed_other_ropes = f.integer("seed_other_ropes", p.seed_other_ropes);
+    if (p.seed_other_ropes < 0) f.fail("planner.seed_other_ropes", std::to_string(p.seed_other_ropes), "must be >= 0");
     p.seed_clearing_rounds = f.integer("seed_clearing_rounds", p.seed_clearing_rounds);
     if (p.seed_clearing_rounds < 0)
       f.fail("planner.seed_clearing_rounds", std::to_string(p.seed_clearing_rounds), "must be >= 0");
@@ -330,6 +332,9 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
     p.rope_candidates = f.integer("rope_candidates", p.rope_candidates);
     if (p.rope_candidates < 1)
       f.fail("planner.rope_candidates", std::to_string(p.rope_candidates), "must be at least 1");
+    p.lattice_spacing = f.number("lattice_spacing", p.lattice_spacing);
+    if (p.lattice_spacing < 0)
+      f.fail("planner.lattice_spacing", describe(p.lattice_spacing), "must be >= 0 (0 = no lattice candidate)");
     p.time_limit = f.number("time_limit", p.time_limit);
     if (p.time_limit < 0) f.fail("planner.time_limit", describe(p.time_limit), "must be >= 0 (0 = none)");
     p.threads = f.integer("threads", p.threads);

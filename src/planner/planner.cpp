@@ -63,6 +63,7 @@ void validateSettings(const PlannerSettings& s) {
   require(s.seed_speed_levels >= 0, "planner.seed_speed_levels", s.seed_speed_levels, "must be >= 0");
   require(s.seed_speed_generation >= 0, "planner.seed_speed_generation", s.seed_speed_generation, "must be >= 0");
   require(s.seed_clearing_rounds >= 0, "planner.seed_clearing_rounds", s.seed_clearing_rounds, "must be >= 0");
+  require(s.seed_other_ropes >= 0, "planner.seed_other_ropes", s.seed_other_ropes, "must be >= 0");
   require(s.seed_clearing_step > 0 && std::isfinite(s.seed_clearing_step), "planner.seed_clearing_step",
           s.seed_clearing_step, "must be positive");
   require(s.refinement_offspring >= 0 && s.refinement_offspring <= s.population, "planner.refinement_offspring",
@@ -76,6 +77,8 @@ void validateSettings(const PlannerSettings& s) {
   require(s.dense_samples >= 1000, "planner.dense_samples", s.dense_samples, "must be at least 1000");
   require(s.rrt_attempts >= 1, "planner.rrt_attempts", s.rrt_attempts, "must be at least 1");
   require(s.rope_candidates >= 1, "planner.rope_candidates", s.rope_candidates, "must be at least 1");
+  require(s.lattice_spacing >= 0 && std::isfinite(s.lattice_spacing), "planner.lattice_spacing", s.lattice_spacing,
+          "must be >= 0 (0 = no lattice candidate)");
   require(s.stall_generations >= 0, "planner.stall_generations", s.stall_generations, "must be >= 0");
   require(s.stall_tolerance >= 0 && std::isfinite(s.stall_tolerance), "planner.stall_tolerance", s.stall_tolerance,
           "must be >= 0");
@@ -189,6 +192,31 @@ SeedClearing clearSeedPath(const TrajectoryEvaluator& evaluator, std::vector<Vec
   clearing.rounds = settings.seed_clearing_rounds;
   clearing.collision_free = false;
   return clearing;
+}
+
+int seedOtherRopes(const TrajectoryEvaluator& evaluator, const std::vector<std::vector<Vec3>>& other_ropes,
+                   const PlannerSettings& settings, double speed, const std::vector<double>& lower,
+                   const std::vector<double>& upper, std::size_t keep_last,
+                   std::vector<std::vector<double>>& population) {
+  const auto& layout = evaluator.layout();
+  // Never more than half the population: the rope individual and its speed ladder come first.
+  const std::size_t half = population.size() / 2;
+  const std::size_t count = std::min({other_ropes.size(), static_cast<std::size_t>(std::max(0, settings.seed_other_ropes)),
+                                      half - std::min(half, keep_last)});
+  for (std::size_t k = 0; k < count; ++k) {
+    std::vector<ControlPoint> path;
+    path.reserve(other_ropes[k].size());
+    for (const Vec3& p : other_ropes[k]) path.push_back({p, speed, 1.0});
+    std::vector<ControlPoint> points = resamplePath(path, layout.controlPointCount());
+    std::vector<Vec3> positions(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) positions[i] = points[i].position;
+    clearSeedPath(evaluator, positions, settings, lower, upper);
+    for (std::size_t i = 0; i < points.size(); ++i) points[i].position = positions[i];
+    std::vector<double> z = layout.encode(points);
+    clipToBounds(z, lower, upper);
+    population[population.size() - 1 - keep_last - k] = std::move(z);
+  }
+  return static_cast<int>(count);
 }
 
 // The speed ladder (beyond the paper, docs/algorithms.md): z's path at cruise speeds up to v_max, so that the
@@ -331,6 +359,7 @@ RopeSettings ropeSettings(const PlannerSettings& settings) {
   rope.seed = settings.seed;
   rope.rrt_attempts = settings.rrt_attempts;
   rope.rope_candidates = settings.rope_candidates;
+  rope.lattice_spacing = settings.lattice_spacing;
   return rope;
 }
 
@@ -389,8 +418,10 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   if (settings.optimizer != "nsga2") seeding.seed_speed_generation = 0;
   std::vector<std::vector<double>> initial;
   std::vector<double> rope_individual;  // as initialPopulation judged its feasibility (where the ladder goes)
+  double rope_speed = 0.0;
   for (double fraction : {0.5, 0.25, 0.1}) {
     const double speed = std::max(problem.limits.min_speed, fraction * problem.limits.max_speed);
+    rope_speed = speed;
     initial = initialPopulation(evaluator, nodes, seeding, speed);
     rope_individual = initial.front();
     for (auto& z : initial) clip(z);
@@ -405,6 +436,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
     clip(z);
     initial[initial.size() - 1 - k] = std::move(z);
   }
+  seedOtherRopes(evaluator, result.seed_path.other_ropes, settings, rope_speed, lower, upper, warm, initial);
 
   // 3. Optimisation.
   const auto t_opt = Clock::now();

@@ -81,6 +81,12 @@ TEST(PlanCommand, BadInputIsOneLineNamingTheField) {
   write(dir / "refinement_start.yaml", scenario(", refinement_start: 1.5"));
   expectOneLineError(run("plan " + (dir / "refinement_start.yaml").string() + " --out " + out.string()),
                      "planner.refinement_start = 1.5", out);
+  write(dir / "lattice.yaml", scenario(", lattice_spacing: -2"));
+  expectOneLineError(run("plan " + (dir / "lattice.yaml").string() + " --out " + out.string()),
+                     "planner.lattice_spacing = -2", out);
+  write(dir / "other_ropes.yaml", scenario(", seed_other_ropes: -1"));
+  expectOneLineError(run("plan " + (dir / "other_ropes.yaml").string() + " --out " + out.string()),
+                     "planner.seed_other_ropes = -1", out);
 
   std::string no_map = scenario();
   no_map.replace(no_map.find("map_test_3.bt"), 13, "no_such_map.bt");
@@ -109,6 +115,12 @@ TEST(PlanCommand, PlansAndVotes) {
   EXPECT_NE(result.str().find("\"refinement_offspring\": 4"), std::string::npos);
   EXPECT_NE(result.str().find("\"refinement_start\": 0.25"), std::string::npos);
   EXPECT_NE(result.str().find("\"seed_clearing\": {"), std::string::npos);
+  EXPECT_NE(result.str().find("\"lattice_spacing\": 1.5"), std::string::npos);
+  EXPECT_NE(result.str().find("\"seed_other_ropes\": 1"), std::string::npos);
+  // Where the seed came from: the authors' query needs a search, so the rope is RRT-Connect's or the lattice's.
+  EXPECT_NE(result.str().find("\"seeding\": {"), std::string::npos);
+  EXPECT_TRUE(result.str().find("\"source\": \"lattice\"") != std::string::npos ||
+              result.str().find("\"source\": \"rrt_connect\"") != std::string::npos);
   const CommandRun voted = run("vote " + (dir / "out" / "result.json").string() + " --risks battery=1");
   EXPECT_EQ(voted.code, 0) << voted.out;
   EXPECT_EQ(voted.out.rfind("selected ", 0), 0u) << voted.out;

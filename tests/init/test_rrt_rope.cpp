@@ -74,14 +74,14 @@ TEST_F(MapTest3, AuthorsQueryGivesAFreeRopeWithNodesEveryFiveMetres) {
   EXPECT_EQ(path.nodes.back(), kGoal);
   for (std::size_t i = 1; i < path.nodes.size(); ++i)
     EXPECT_TRUE(env.segmentFree(path.nodes[i - 1], path.nodes[i])) << "edge " << i - 1 << "-" << i;
-  for (std::size_t i = 1; i < path.rrt_path.size(); ++i)
-    EXPECT_TRUE(env.segmentFree(path.rrt_path[i - 1], path.rrt_path[i])) << "RRT edge " << i - 1 << "-" << i;
+  for (std::size_t i = 1; i < path.roped_path.size(); ++i)
+    EXPECT_TRUE(env.segmentFree(path.roped_path[i - 1], path.roped_path[i])) << "RRT edge " << i - 1 << "-" << i;
 
   const double straight = (kGoal - kStart).norm();  // 68.2 m
   EXPECT_NEAR(path.length, lengthOf(path.nodes), 1e-9);
   EXPECT_GT(path.length, straight);
   EXPECT_LT(path.length, 1.03 * straight);
-  EXPECT_LE(path.length, lengthOf(path.rrt_path) + 1e-9);
+  EXPECT_LE(path.length, lengthOf(path.roped_path) + 1e-9);
   // Nodes every δ: about straight / δ edges, each at most a little over δ
   EXPECT_GE(path.nodes.size(), static_cast<std::size_t>(std::ceil(straight / 5.0)) + 1);
   EXPECT_LE(path.nodes.size(), static_cast<std::size_t>(std::ceil(1.10 * straight / 5.0)) + 3);
@@ -92,19 +92,20 @@ TEST_F(MapTest3, AuthorsQueryGivesAFreeRopeWithNodesEveryFiveMetres) {
 TEST_F(MapTest3, SameSeedGivesIdenticalNodesAndAnotherSeedAnotherTree) {
   RopeSettings settings;
   settings.time_limit_s = 10.0;
+  settings.lattice_spacing = 0.0;  // RRT-Connect's runs alone (the lattice candidate is the same for any seed)
   const RopePath first = planRopePath(*env_, kStart, kGoal, settings);
   const RopePath second = planRopePath(*env_, kStart, kGoal, settings);
   ASSERT_EQ(first.status, SeedStatus::ok) << first.reason;
   ASSERT_EQ(second.status, SeedStatus::ok) << second.reason;
   EXPECT_EQ(first.attempts, 16);
   EXPECT_EQ(first.best_attempt, second.best_attempt);
-  EXPECT_EQ(first.rrt_path, second.rrt_path);
+  EXPECT_EQ(first.roped_path, second.roped_path);
   EXPECT_EQ(first.nodes, second.nodes);
 
   settings.seed = 2;
   const RopePath other = planRopePath(*env_, kStart, kGoal, settings);
   ASSERT_EQ(other.status, SeedStatus::ok) << other.reason;
-  EXPECT_NE(other.rrt_path, first.rrt_path);  // the seed reaches OMPL's sampler
+  EXPECT_NE(other.roped_path, first.roped_path);  // the seed reaches OMPL's sampler
 }
 
 TEST_F(MapTest3, MoreAttemptsNeverGiveALongerRopeWhenEveryRunIsRoped) {
@@ -112,6 +113,7 @@ TEST_F(MapTest3, MoreAttemptsNeverGiveALongerRopeWhenEveryRunIsRoped) {
   RopeSettings settings;
   settings.time_limit_s = 10.0;
   settings.rope_candidates = 1000;
+  settings.lattice_spacing = 0.0;
   for (std::uint64_t seed : {1u, 8u, 12u}) {
     settings.seed = seed;
     settings.rrt_attempts = 1;
@@ -135,6 +137,7 @@ TEST_F(MapTest3, ScreeningRopesTheRunsWithTheShortestQuickRopes) {
   RopeSettings settings;
   settings.time_limit_s = 10.0;
   settings.rrt_attempts = 16;
+  settings.lattice_spacing = 0.0;  // the runs' screening alone (test_lattice_path.cpp: with the lattice's rope)
   for (std::uint64_t seed : {1u, 5u}) {
     settings.seed = seed;
     settings.rope_candidates = 2;
@@ -217,7 +220,7 @@ TEST(RrtRope, FreeStraightSegmentSkipsRrtConnect) {
   const Vec3 goal(38, 2, 2);  // 36 m along y = 2, far from the shell
   const RopePath path = planRopePath(env, start, goal, RopeSettings{});
   ASSERT_EQ(path.status, SeedStatus::ok) << path.reason;
-  EXPECT_EQ(path.rrt_path, (std::vector<Vec3>{start, goal}));
+  EXPECT_EQ(path.roped_path, (std::vector<Vec3>{start, goal}));
   EXPECT_EQ(path.attempts, 0);
   ASSERT_EQ(path.nodes.size(), 9u);  // 36 / 5 = 7.2 -> 8 edges of 4.5 m
   for (std::size_t k = 0; k < path.nodes.size(); ++k)

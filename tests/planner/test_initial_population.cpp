@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <memory>
@@ -225,6 +226,66 @@ TEST(SpeedLadder, ImmigratesOnTheShortestFeasibleMemberOrOnTheRope) {
     setSpeedLadderImmigration(none, l.evaluator, rope, settings);
     EXPECT_EQ(none.immigration_generation, 0);
     EXPECT_FALSE(static_cast<bool>(none.immigration));
+  }
+}
+
+TEST(SeedOtherRopes, ResampledRopesReplaceTheLastGaussianIndividualsBeforeTheWarmStarts) {
+  const Line l = line(8, 5.0);  // x = 2 .. 37 on y = z = 10; 6 interior control points
+  const auto& layout = l.evaluator.layout();
+  const std::vector<double>& lower = l.evaluator.lowerBounds();
+  const std::vector<double>& upper = l.evaluator.upperBounds();
+  const std::vector<std::vector<double>> before = populationOf(l, 12, 0);
+  // Two doglegs of two equal legs in the free world (nothing to clear): their control points at equal arc
+  // length are easy to write down.
+  const std::vector<std::vector<Vec3>> ropes = {{Vec3(2, 10, 10), Vec3(19.5, 16, 10), Vec3(37, 10, 10)},
+                                                {Vec3(2, 10, 10), Vec3(19.5, 4, 12), Vec3(37, 10, 10)}};
+  PlannerSettings settings;
+  settings.seed_other_ropes = 2;
+  std::vector<std::vector<double>> population = before;
+  EXPECT_EQ(seedOtherRopes(l.evaluator, ropes, settings, 1.5, lower, upper, 1, population), 2);
+  for (std::size_t k = 0; k < population.size(); ++k) {
+    if (k == 10 || k == 9) continue;
+    EXPECT_EQ(population[k], before[k]) << "individual " << k;
+  }
+  for (int r = 0; r < 2; ++r) {
+    const std::vector<double>& z = population[static_cast<std::size_t>(10 - r)];
+    const Vec3 corner = ropes[static_cast<std::size_t>(r)][1];
+    for (int i = 1; i <= layout.interiorPoints(); ++i) {
+      const std::size_t b = layout.interiorIndex(i);
+      // Control point i of 8 at arc fraction i / 7: on the first leg while i / 7 < 1/2.
+      const double f = static_cast<double>(i) / 7.0;
+      const Vec3 expected = f <= 0.5 ? Vec3(Vec3(2, 10, 10) + 2.0 * f * (corner - Vec3(2, 10, 10)))
+                                     : Vec3(corner + (2.0 * f - 1.0) * (Vec3(37, 10, 10) - corner));
+      for (int a = 0; a < 3; ++a) EXPECT_NEAR(z[b + a], expected[a], 1e-9) << "rope " << r << ", point " << i;
+      EXPECT_EQ(z[b + 3], 1.5);
+      EXPECT_EQ(z[b + 4], 1.0);
+    }
+  }
+
+  // One rope at most, none, and never more than half the population with the warm start's.
+  settings.seed_other_ropes = 1;
+  population = before;
+  EXPECT_EQ(seedOtherRopes(l.evaluator, ropes, settings, 1.5, lower, upper, 0, population), 1);
+  EXPECT_NE(population[11], before[11]);
+  EXPECT_EQ(population[10], before[10]);
+  settings.seed_other_ropes = 0;
+  population = before;
+  EXPECT_EQ(seedOtherRopes(l.evaluator, ropes, settings, 1.5, lower, upper, 0, population), 0);
+  EXPECT_EQ(population, before);
+  settings.seed_other_ropes = 2;
+  EXPECT_EQ(seedOtherRopes(l.evaluator, ropes, settings, 1.5, lower, upper, 5, population), 1);
+  EXPECT_NE(population[6], before[6]);
+  EXPECT_EQ(seedOtherRopes(l.evaluator, ropes, settings, 1.5, lower, upper, 6, population), 0);
+}
+
+TEST(SeedOtherRopes, BadSeedingSettingsAreRefusedByThePlanner) {
+  PlannerSettings settings;
+  settings.seed_other_ropes = -1;
+  test::expectRefused(settings, "planner.seed_other_ropes");
+  for (double spacing : {-1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    settings = PlannerSettings{};
+    settings.lattice_spacing = spacing;
+    test::expectRefused(settings, "planner.lattice_spacing");
   }
 }
 

@@ -54,6 +54,11 @@ struct PlannerSettings {
   /// individual collides, to r + k seed_clearing_step in round k. 0 = the paper's rope individual.
   int seed_clearing_rounds = 8;
   double seed_clearing_step = 0.25;  ///< m
+  /// Beyond the paper: the other ropes the seeding made (RopePath::other_ropes, shortest first), up to this
+  /// many, each resampled to the control point count, cleared like the rope and at the rope individual's
+  /// speed, replace the last Gaussian individuals (before any warm start), so that the front starts in more
+  /// than one homotopy class (docs/seeding.md, "The lattice candidate"). 0 = the kept rope alone (the paper).
+  int seed_other_ropes = 1;
   /// Beyond the paper (extreme refinement, arena's engine only; docs/algorithms.md): from generation
   /// ceil(refinement_start N_gen) on (at least 1), `refinement_offspring` of each generation's N_pop offspring
   /// are (1+1)-ES steps from the population's fastest and most economical feasible members, in turn
@@ -72,6 +77,7 @@ struct PlannerSettings {
   double seeding_time_limit = 2.0;  ///< s, RRT-Connect
   int rrt_attempts = 16;            ///< independent RRT-Connect runs (RopeSettings::rrt_attempts)
   int rope_candidates = 2;          ///< of those, the runs shortened by the full rope; the shortest kept
+  double lattice_spacing = 1.5;     ///< m, the lattice candidate (RopeSettings::lattice_spacing); 0 = none
   double time_limit = 0.0;          ///< s for the whole plan, 0 = none (anytime: the best front so far)
   int threads = 1;
   int dense_samples = 2000;
@@ -176,6 +182,16 @@ std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& ev
 SeedClearing clearSeedPath(const TrajectoryEvaluator& evaluator, std::vector<Vec3>& nodes,
                            const PlannerSettings& settings, const std::vector<double>& lower,
                            const std::vector<double>& upper);
+
+/// Beyond the paper (docs/seeding.md, "The lattice candidate"): the first min(seed_other_ropes, |other_ropes|,
+/// |population| / 2 - keep_last) of `other_ropes` (RopePath::other_ropes), each resampled at equal arc length to
+/// the control point count, at `speed` with weights 1, its nodes cleared by clearSeedPath and clipped to
+/// [lower, upper], replace population[|population| - 1 - keep_last - k] for k = 0, 1, ... (the last Gaussian
+/// individuals before `keep_last` warm-start ones). Returns how many were placed.
+int seedOtherRopes(const TrajectoryEvaluator& evaluator, const std::vector<std::vector<Vec3>>& other_ropes,
+                   const PlannerSettings& settings, double speed, const std::vector<double>& lower,
+                   const std::vector<double>& upper, std::size_t keep_last,
+                   std::vector<std::vector<double>>& population);
 
 /// The speed ladder of design vector z (seed_speed_levels = L): copies of z at cruise speeds v_max i / L
 /// (i = 1..L, at least min_speed) on its control points' positions and weights, each capped near the ends by a
