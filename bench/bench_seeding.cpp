@@ -39,6 +39,7 @@ arena::RopeSettings settingsFor(const benchmark::State& state) {
   settings.node_spacing = static_cast<double>(state.range(0)) / 10.0;  // δ_rope in decimetres
   settings.rrt_attempts = static_cast<int>(state.range(1));
   settings.rope_candidates = static_cast<int>(state.range(2));
+  settings.lattice_spacing = static_cast<double>(state.range(3)) / 10.0;  // dm; 0 = no lattice candidate
   settings.time_limit_s = 10.0;
   return settings;
 }
@@ -47,7 +48,8 @@ arena::RopeSettings settingsFor(const benchmark::State& state) {
 void BM_PlanRopePath(benchmark::State& state) {
   const arena::Environment& env = mapTest3();
   arena::RopeSettings settings = settingsFor(state);
-  double length = 0.0, longest = 0.0, nodes = 0.0, rrt = 0.0, rope = 0.0, failures = 0.0;
+  double length = 0.0, longest = 0.0, nodes = 0.0, rrt = 0.0, rope = 0.0, lattice = 0.0, lattice_kept = 0.0,
+         failures = 0.0;
   for (auto _ : state) {
     const arena::RopePath path = arena::planRopePath(env, kStart, kGoal, settings);
     benchmark::DoNotOptimize(path.nodes.data());
@@ -57,6 +59,8 @@ void BM_PlanRopePath(benchmark::State& state) {
     nodes += static_cast<double>(path.nodes.size());
     rrt += path.rrt_time_s;
     rope += path.rope_time_s;
+    lattice += path.lattice_time_s;
+    if (path.source == arena::SeedSource::lattice) lattice_kept += 1.0;
     ++settings.seed;
   }
   const auto n = static_cast<double>(state.iterations());
@@ -65,6 +69,8 @@ void BM_PlanRopePath(benchmark::State& state) {
   state.counters["nodes"] = nodes / n;
   state.counters["rrt_ms"] = 1e3 * rrt / n;
   state.counters["rope_ms"] = 1e3 * rope / n;
+  state.counters["lattice_ms"] = 1e3 * lattice / n;
+  state.counters["lattice_kept"] = lattice_kept;
   state.counters["failures"] = failures;
 }
 
@@ -90,13 +96,14 @@ void BM_Rope(benchmark::State& state) {
   }
 }
 
-// Args: {δ_rope in dm, RRT-Connect attempts, runs roped}. δ = 5 m is the paper's default, 2 m its benchmark
-// setting; 1 attempt roped is RRT-Rope as published, 4 each roped arena's default until session 13, 16 screened
-// by their quick rope with the best 2 roped the default since.
+// Args: {δ_rope in dm, RRT-Connect attempts, runs roped, lattice spacing in dm}. δ = 5 m is the paper's default,
+// 2 m its benchmark setting; 1 attempt roped without lattice is RRT-Rope as published, 4 each roped arena's
+// default until session 13, 16 screened by their quick rope with the best 2 roped session 13's, and the same with
+// the lattice candidate (1.5 m, on this 1 m field 2 m) the default since session 14.
 // Fixed iterations: seeds 1..20 in every repetition, whatever the (manual) time per iteration.
 #define SEEDING_ARGS \
-  Args({50, 1, 1})->Args({50, 4, 4})->Args({50, 16, 2})->Args({20, 1, 1})->Args({20, 4, 4})->Args({20, 16, 2}) \
-      ->Iterations(20)->Unit(benchmark::kMillisecond)
+  Args({50, 1, 1, 0})->Args({50, 4, 4, 0})->Args({50, 16, 2, 0})->Args({50, 16, 2, 15})->Args({20, 1, 1, 0}) \
+      ->Args({20, 4, 4, 0})->Args({20, 16, 2, 0})->Args({20, 16, 2, 15})->Iterations(20)->Unit(benchmark::kMillisecond)
 BENCHMARK(BM_PlanRopePath)->SEEDING_ARGS;
 BENCHMARK(BM_RrtConnect)->SEEDING_ARGS->UseManualTime();
 BENCHMARK(BM_Rope)->SEEDING_ARGS->UseManualTime();

@@ -179,6 +179,7 @@ std::string resultJson(const PlanRecord& rec) {
                     {"length_m", r.seed_path.length},
                     {"rrt_attempts_made", r.seed_path.attempts},
                     {"ropes", r.seed_path.ropes},
+                    {"other_ropes_seeded", r.other_ropes_seeded},
                     {"lattice_length_m", r.seed_path.lattice_length},
                     {"lattice_expansions", r.seed_path.lattice_expansions}};
   doc["seed_clearing"] = {{"rounds", r.seed_clearing.rounds},

@@ -194,19 +194,24 @@ SeedClearing clearSeedPath(const TrajectoryEvaluator& evaluator, std::vector<Vec
   return clearing;
 }
 
-int seedOtherRopes(const TrajectoryEvaluator& evaluator, const std::vector<std::vector<Vec3>>& other_ropes,
+int seedOtherRopes(const TrajectoryEvaluator& evaluator, const std::vector<Vec3>& kept_rope,
+                   const std::vector<std::vector<Vec3>>& other_ropes,
                    const PlannerSettings& settings, double speed, const std::vector<double>& lower,
                    const std::vector<double>& upper, std::size_t keep_last,
                    std::vector<std::vector<double>>& population) {
   const auto& layout = evaluator.layout();
   // Never more than half the population: the rope individual and its speed ladder come first.
   const std::size_t half = population.size() / 2;
-  const std::size_t count = std::min({other_ropes.size(), static_cast<std::size_t>(std::max(0, settings.seed_other_ropes)),
-                                      half - std::min(half, keep_last)});
-  for (std::size_t k = 0; k < count; ++k) {
+  const std::size_t most = std::min(static_cast<std::size_t>(std::max(0, settings.seed_other_ropes)),
+                                    half - std::min(half, keep_last));
+  std::size_t count = 0;
+  for (const std::vector<Vec3>& rope : other_ropes) {
+    if (count == most) break;
+    // Sampled every 0.5 m: the distance is then at most 0.25 m short.
+    if (hausdorffDistance(kept_rope, rope, 0.5) <= settings.position_sigma) continue;
     std::vector<ControlPoint> path;
-    path.reserve(other_ropes[k].size());
-    for (const Vec3& p : other_ropes[k]) path.push_back({p, speed, 1.0});
+    path.reserve(rope.size());
+    for (const Vec3& p : rope) path.push_back({p, speed, 1.0});
     std::vector<ControlPoint> points = resamplePath(path, layout.controlPointCount());
     std::vector<Vec3> positions(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) positions[i] = points[i].position;
@@ -214,7 +219,8 @@ int seedOtherRopes(const TrajectoryEvaluator& evaluator, const std::vector<std::
     for (std::size_t i = 0; i < points.size(); ++i) points[i].position = positions[i];
     std::vector<double> z = layout.encode(points);
     clipToBounds(z, lower, upper);
-    population[population.size() - 1 - keep_last - k] = std::move(z);
+    population[population.size() - 1 - keep_last - count] = std::move(z);
+    ++count;
   }
   return static_cast<int>(count);
 }
@@ -436,7 +442,8 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
     clip(z);
     initial[initial.size() - 1 - k] = std::move(z);
   }
-  seedOtherRopes(evaluator, result.seed_path.other_ropes, settings, rope_speed, lower, upper, warm, initial);
+  result.other_ropes_seeded =
+      seedOtherRopes(evaluator, result.seed_path.nodes, result.seed_path.other_ropes, settings, rope_speed, lower, upper, warm, initial);
 
   // 3. Optimisation.
   const auto t_opt = Clock::now();

@@ -1,8 +1,13 @@
 // Box3's containment and intersection: closed boxes, hand-picked points and boxes on every face and axis.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <string>
+#include <vector>
 
+#include "arena/core/error.hpp"
 #include "arena/core/geometry.hpp"
 
 namespace arena {
@@ -47,4 +52,53 @@ TEST(Box3, IntersectsWhenTheBoxesShareAPoint) {
 }
 
 }  // namespace
+TEST(HausdorffDistance, ParallelSegmentsAndAPointAreExact) {
+  const std::vector<Vec3> a = {Vec3(0, 0, 0), Vec3(10, 0, 0)};
+  EXPECT_NEAR(hausdorffDistance(a, {Vec3(0, 3, 0), Vec3(10, 3, 0)}, 0.5), 3.0, 1e-12);
+  EXPECT_NEAR(hausdorffDistance(a, {Vec3(5, 0, 4)}, 0.5), std::hypot(5.0, 4.0), 1e-12);
+  // A U around the segment: its far corners are 3 from it, the segment's middle is 3 from the U's top.
+  EXPECT_NEAR(hausdorffDistance(a, {Vec3(0, 0, 0), Vec3(0, 3, 0), Vec3(10, 3, 0), Vec3(10, 0, 0)}, 0.5), 3.0, 1e-12);
+  EXPECT_EQ(hausdorffDistance(a, a, 0.5), 0.0);
+}
+
+TEST(HausdorffDistance, StaysWithinHalfAStepBelowADenseBruteForce) {
+  // Brute force: both polylines sampled every 2 cm, each sample's distance to the other's samples; it is within
+  // 1 cm of the exact value either way.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> coordinate(-10.0, 10.0);
+  const auto dense = [](const std::vector<Vec3>& p) {
+    std::vector<Vec3> out{p.front()};
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      const int parts = static_cast<int>(std::ceil((p[i] - p[i - 1]).norm() / 0.02));
+      for (int k = 1; k <= parts; ++k) out.push_back(p[i - 1] + (p[i] - p[i - 1]) * (static_cast<double>(k) / parts));
+    }
+    return out;
+  };
+  for (int trial = 0; trial < 4; ++trial) {
+    std::vector<Vec3> a, b;
+    for (int k = 0; k < 4; ++k) a.emplace_back(coordinate(rng), coordinate(rng), coordinate(rng));
+    for (int k = 0; k < 3; ++k) b.emplace_back(coordinate(rng), coordinate(rng), coordinate(rng));
+    const std::vector<Vec3> da = dense(a), db = dense(b);
+    double brute = 0.0;
+    for (int pass = 0; pass < 2; ++pass) {
+      const auto& from = pass == 0 ? da : db;
+      const auto& to = pass == 0 ? db : da;
+      for (std::size_t i = 0; i < from.size(); ++i) {
+        double nearest = 1e300;
+        for (const Vec3& q : to) nearest = std::min(nearest, (from[i] - q).norm());
+        brute = std::max(brute, nearest);
+      }
+    }
+    const double h = hausdorffDistance(a, b, 0.5);
+    EXPECT_LE(h, brute + 0.01 + 1e-9) << trial;  // never above the exact value
+    EXPECT_GE(h, brute - 0.25 - 0.01) << trial;  // at most half a step below it
+    EXPECT_NEAR(hausdorffDistance(a, b, 0.02), brute, 0.02 + 1e-9) << trial;
+  }
+}
+
+TEST(HausdorffDistance, RejectsAnEmptyPolylineOrABadStep) {
+  EXPECT_THROW(hausdorffDistance({}, {Vec3(0, 0, 0)}, 0.5), InvalidInput);
+  EXPECT_THROW(hausdorffDistance({Vec3(0, 0, 0)}, {Vec3(1, 0, 0)}, 0.0), InvalidInput);
+}
+
 }  // namespace arena

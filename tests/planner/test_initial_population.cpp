@@ -235,21 +235,23 @@ TEST(SeedOtherRopes, ResampledRopesReplaceTheLastGaussianIndividualsBeforeTheWar
   const std::vector<double>& lower = l.evaluator.lowerBounds();
   const std::vector<double>& upper = l.evaluator.upperBounds();
   const std::vector<std::vector<double>> before = populationOf(l, 12, 0);
-  // Two doglegs of two equal legs in the free world (nothing to clear): their control points at equal arc
-  // length are easy to write down.
-  const std::vector<std::vector<Vec3>> ropes = {{Vec3(2, 10, 10), Vec3(19.5, 16, 10), Vec3(37, 10, 10)},
-                                                {Vec3(2, 10, 10), Vec3(19.5, 4, 12), Vec3(37, 10, 10)}};
+  // Doglegs of two equal legs in the free world (nothing to clear), whose control points at equal arc length are
+  // easy to write down: the first 2 m from the kept line (within σ = 5 m: left out), the others 6 m.
+  const std::vector<std::vector<Vec3>> ropes = {{Vec3(2, 10, 10), Vec3(19.5, 12, 10), Vec3(37, 10, 10)},
+                                                {Vec3(2, 10, 10), Vec3(19.5, 16, 10), Vec3(37, 10, 10)},
+                                                {Vec3(2, 10, 10), Vec3(19.5, 4, 10), Vec3(37, 10, 10)}};
   PlannerSettings settings;
   settings.seed_other_ropes = 2;
+  settings.position_sigma = 5.0;
   std::vector<std::vector<double>> population = before;
-  EXPECT_EQ(seedOtherRopes(l.evaluator, ropes, settings, 1.5, lower, upper, 1, population), 2);
+  EXPECT_EQ(seedOtherRopes(l.evaluator, l.nodes, ropes, settings, 1.5, lower, upper, 1, population), 2);
   for (std::size_t k = 0; k < population.size(); ++k) {
     if (k == 10 || k == 9) continue;
     EXPECT_EQ(population[k], before[k]) << "individual " << k;
   }
   for (int r = 0; r < 2; ++r) {
     const std::vector<double>& z = population[static_cast<std::size_t>(10 - r)];
-    const Vec3 corner = ropes[static_cast<std::size_t>(r)][1];
+    const Vec3 corner = ropes[static_cast<std::size_t>(r + 1)][1];
     for (int i = 1; i <= layout.interiorPoints(); ++i) {
       const std::size_t b = layout.interiorIndex(i);
       // Control point i of 8 at arc fraction i / 7: on the first leg while i / 7 < 1/2.
@@ -262,20 +264,26 @@ TEST(SeedOtherRopes, ResampledRopesReplaceTheLastGaussianIndividualsBeforeTheWar
     }
   }
 
+  // Nothing farther than σ = 7 m: none placed.
+  settings.position_sigma = 7.0;
+  population = before;
+  EXPECT_EQ(seedOtherRopes(l.evaluator, l.nodes, ropes, settings, 1.5, lower, upper, 0, population), 0);
+  EXPECT_EQ(population, before);
+  settings.position_sigma = 5.0;
   // One rope at most, none, and never more than half the population with the warm start's.
   settings.seed_other_ropes = 1;
   population = before;
-  EXPECT_EQ(seedOtherRopes(l.evaluator, ropes, settings, 1.5, lower, upper, 0, population), 1);
+  EXPECT_EQ(seedOtherRopes(l.evaluator, l.nodes, ropes, settings, 1.5, lower, upper, 0, population), 1);
   EXPECT_NE(population[11], before[11]);
   EXPECT_EQ(population[10], before[10]);
   settings.seed_other_ropes = 0;
   population = before;
-  EXPECT_EQ(seedOtherRopes(l.evaluator, ropes, settings, 1.5, lower, upper, 0, population), 0);
+  EXPECT_EQ(seedOtherRopes(l.evaluator, l.nodes, ropes, settings, 1.5, lower, upper, 0, population), 0);
   EXPECT_EQ(population, before);
   settings.seed_other_ropes = 2;
-  EXPECT_EQ(seedOtherRopes(l.evaluator, ropes, settings, 1.5, lower, upper, 5, population), 1);
+  EXPECT_EQ(seedOtherRopes(l.evaluator, l.nodes, ropes, settings, 1.5, lower, upper, 5, population), 1);
   EXPECT_NE(population[6], before[6]);
-  EXPECT_EQ(seedOtherRopes(l.evaluator, ropes, settings, 1.5, lower, upper, 6, population), 0);
+  EXPECT_EQ(seedOtherRopes(l.evaluator, l.nodes, ropes, settings, 1.5, lower, upper, 6, population), 0);
 }
 
 TEST(SeedOtherRopes, BadSeedingSettingsAreRefusedByThePlanner) {

@@ -41,6 +41,11 @@ std::string toString(const Vec3& point);
 /// Sum of the lengths of the edges of a polyline.
 double polylineLength(const std::vector<Vec3>& path);
 
+/// The Hausdorff distance between two polylines (each a non-empty point list), from points at most
+/// `sample_step` apart along each, measured exactly to the other's edges: at most sample_step / 2 below the exact
+/// value, never above it. Throws InvalidInput for an empty polyline or a non-positive sample_step.
+double hausdorffDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b, double sample_step);
+
 /// A fixed end of the trajectory: position and speed norm (paper Sec. IV-A, (x_a, y_a, z_a, v_a)).
 struct Waypoint {
   Vec3 position = Vec3::Zero();

@@ -136,6 +136,7 @@ struct PlanResult {
   std::string reason;
   RopePath seed_path;           ///< the rope as RRT-Rope made it (before clearing)
   SeedClearing seed_clearing;
+  int other_ropes_seeded = 0;   ///< other ropes in the initial population (seedOtherRopes)
   std::vector<PlannedTrajectory> pareto;  ///< feasible, mutually non-dominated, distinct, densely checked
   int generations_run = 0;
   std::size_t evaluations = 0;
@@ -183,12 +184,14 @@ SeedClearing clearSeedPath(const TrajectoryEvaluator& evaluator, std::vector<Vec
                            const PlannerSettings& settings, const std::vector<double>& lower,
                            const std::vector<double>& upper);
 
-/// Beyond the paper (docs/seeding.md, "The lattice candidate"): the first min(seed_other_ropes, |other_ropes|,
-/// |population| / 2 - keep_last) of `other_ropes` (RopePath::other_ropes), each resampled at equal arc length to
-/// the control point count, at `speed` with weights 1, its nodes cleared by clearSeedPath and clipped to
-/// [lower, upper], replace population[|population| - 1 - keep_last - k] for k = 0, 1, ... (the last Gaussian
-/// individuals before `keep_last` warm-start ones). Returns how many were placed.
-int seedOtherRopes(const TrajectoryEvaluator& evaluator, const std::vector<std::vector<Vec3>>& other_ropes,
+/// Beyond the paper (docs/seeding.md, "The lattice candidate"): of `other_ropes` (RopePath::other_ropes), in
+/// order, those farther than position_sigma from `kept_rope` (hausdorffDistance; a nearer one is where the
+/// Gaussian individuals already are), at most min(seed_other_ropes, |population| / 2 - keep_last) of them, each
+/// resampled at equal arc length to the control point count, at `speed` with weights 1, its nodes cleared by
+/// clearSeedPath and clipped to [lower, upper], replace population[|population| - 1 - keep_last - k] for k = 0,
+/// 1, ... (the last Gaussian individuals before `keep_last` warm-start ones). Returns how many were placed.
+int seedOtherRopes(const TrajectoryEvaluator& evaluator, const std::vector<Vec3>& kept_rope,
+                   const std::vector<std::vector<Vec3>>& other_ropes,
                    const PlannerSettings& settings, double speed, const std::vector<double>& lower,
                    const std::vector<double>& upper, std::size_t keep_last,
                    std::vector<std::vector<double>>& population);
