@@ -31,6 +31,6 @@ struct LatticePath {
 /// that no lattice edge certifies are not found; RRT-Connect covers them.
 /// Throws InvalidInput for a non-positive or non-finite spacing or a max_expansions below 1.
 LatticePath latticePath(const Environment& env, const Vec3& start, const Vec3& goal, double spacing,
-                        int max_expansions = 200000);
+                        int max_expansions = 50000);
 
 }  // namespace arena

@@ -16,7 +16,7 @@ class Environment;
 
 struct RopeSettings {
   double node_spacing = 5.0;     ///< δ_rope (m): the final path has nodes every δ_rope metres
-  double time_limit_s = 1.0;     ///< budget of all RRT-Connect runs and their quick ropes (the ropes on top)
+  double time_limit_s = 1.0;     ///< budget of the lattice search and all RRT-Connect runs with their quick ropes (the ropes on top)
   double rrt_range = 0.0;        ///< RRT-Connect step (m); 0 lets OMPL choose (a fifth of the bounds' diagonal)
   std::uint64_t seed = 1;
   /// Independent RRT-Connect runs (seeds derived from `seed`). 1 (with rope_candidates 1) is RRT-Rope as
@@ -30,7 +30,7 @@ struct RopeSettings {
   /// runs' candidates; 0 leaves it out (the paper's seeding). Rounded to a multiple of the field resolution.
   double lattice_spacing = 1.5;
   /// A* expansions at most for the lattice candidate (bounds its cost on any map).
-  int lattice_max_expansions = 200000;
+  int lattice_max_expansions = 50000;
 };
 
 /// Where the kept rope came from.
