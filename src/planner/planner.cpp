@@ -194,6 +194,39 @@ SeedClearing clearSeedPath(const TrajectoryEvaluator& evaluator, std::vector<Vec
   return clearing;
 }
 
+namespace {
+
+/// The free polyline `path` with exactly `count` (>= 2) nodes and its corners kept, unlike a resampling at equal
+/// arc length, which cuts them and lands control points in the obstacles the rope bends around: while there are
+/// too few nodes, the longest edge is split at its middle; while there are too many, the interior node nearest
+/// to the segment joining its neighbours is left out, if that segment is free. Empty when no node can go.
+std::vector<Vec3> withNodeCount(std::vector<Vec3> path, std::size_t count, const Environment& env) {
+  while (path.size() < count) {
+    std::size_t longest = 1;
+    for (std::size_t i = 2; i < path.size(); ++i)
+      if ((path[i] - path[i - 1]).squaredNorm() > (path[longest] - path[longest - 1]).squaredNorm()) longest = i;
+    path.insert(path.begin() + static_cast<std::ptrdiff_t>(longest), 0.5 * (path[longest - 1] + path[longest]));
+  }
+  while (path.size() > count) {
+    std::size_t best = 0;
+    double best_offset = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+      const Vec3 a = path[i - 1], d = path[i + 1] - a;
+      const double t = d.squaredNorm() > 0 ? std::clamp((path[i] - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+      const double offset = (path[i] - (a + t * d)).norm();
+      if (offset < best_offset && env.segmentFree(path[i - 1], path[i + 1])) {
+        best_offset = offset;
+        best = i;
+      }
+    }
+    if (best == 0) return {};
+    path.erase(path.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+  return path;
+}
+
+}  // namespace
+
 int seedOtherRopes(const TrajectoryEvaluator& evaluator, const std::vector<Vec3>& kept_rope,
                    const std::vector<std::vector<Vec3>>& other_ropes,
                    const PlannerSettings& settings, double speed, const std::vector<double>& lower,
@@ -209,14 +242,13 @@ int seedOtherRopes(const TrajectoryEvaluator& evaluator, const std::vector<Vec3>
     if (count == most) break;
     // Sampled every 0.5 m: the distance is then at most 0.25 m short.
     if (hausdorffDistance(kept_rope, rope, 0.5) <= settings.position_sigma) continue;
-    std::vector<ControlPoint> path;
-    path.reserve(rope.size());
-    for (const Vec3& p : rope) path.push_back({p, speed, 1.0});
-    std::vector<ControlPoint> points = resamplePath(path, layout.controlPointCount());
-    std::vector<Vec3> positions(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) positions[i] = points[i].position;
+    std::vector<Vec3> positions =
+        withNodeCount(rope, static_cast<std::size_t>(layout.controlPointCount()), *evaluator.definition().environment);
+    if (positions.empty()) continue;
     clearSeedPath(evaluator, positions, settings, lower, upper);
-    for (std::size_t i = 0; i < points.size(); ++i) points[i].position = positions[i];
+    std::vector<ControlPoint> points;
+    points.reserve(positions.size());
+    for (const Vec3& p : positions) points.push_back({p, speed, 1.0});
     std::vector<double> z = layout.encode(points);
     clipToBounds(z, lower, upper);
     population[population.size() - 1 - keep_last - count] = std::move(z);

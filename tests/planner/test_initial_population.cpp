@@ -235,8 +235,9 @@ TEST(SeedOtherRopes, ResampledRopesReplaceTheLastGaussianIndividualsBeforeTheWar
   const std::vector<double>& lower = l.evaluator.lowerBounds();
   const std::vector<double>& upper = l.evaluator.upperBounds();
   const std::vector<std::vector<double>> before = populationOf(l, 12, 0);
-  // Doglegs of two equal legs in the free world (nothing to clear), whose control points at equal arc length are
-  // easy to write down: the first 2 m from the kept line (within σ = 5 m: left out), the others 6 m.
+  // Doglegs of two equal legs in the free world (nothing to clear): the first 2 m from the kept line (within
+  // σ = 5 m: left out), the others 6 m. Three nodes become eight by splitting the longest edge (the first of
+  // equals) five times: the nodes at 0, 1/8, ..., 6/8 of the length and the goal, the corner at 4/8.
   const std::vector<std::vector<Vec3>> ropes = {{Vec3(2, 10, 10), Vec3(19.5, 12, 10), Vec3(37, 10, 10)},
                                                 {Vec3(2, 10, 10), Vec3(19.5, 16, 10), Vec3(37, 10, 10)},
                                                 {Vec3(2, 10, 10), Vec3(19.5, 4, 10), Vec3(37, 10, 10)}};
@@ -254,14 +255,35 @@ TEST(SeedOtherRopes, ResampledRopesReplaceTheLastGaussianIndividualsBeforeTheWar
     const Vec3 corner = ropes[static_cast<std::size_t>(r + 1)][1];
     for (int i = 1; i <= layout.interiorPoints(); ++i) {
       const std::size_t b = layout.interiorIndex(i);
-      // Control point i of 8 at arc fraction i / 7: on the first leg while i / 7 < 1/2.
-      const double f = static_cast<double>(i) / 7.0;
+      // Interior control point i at arc fraction i / 8: on the first leg up to the corner (i = 4).
+      const double f = static_cast<double>(i) / 8.0;
       const Vec3 expected = f <= 0.5 ? Vec3(Vec3(2, 10, 10) + 2.0 * f * (corner - Vec3(2, 10, 10)))
                                      : Vec3(corner + (2.0 * f - 1.0) * (Vec3(37, 10, 10) - corner));
       for (int a = 0; a < 3; ++a) EXPECT_NEAR(z[b + a], expected[a], 1e-9) << "rope " << r << ", point " << i;
       EXPECT_EQ(z[b + 3], 1.5);
       EXPECT_EQ(z[b + 4], 1.0);
     }
+  }
+
+  // More nodes than control points: the ones on a straight stretch go first, the corner stays.
+  {
+    std::vector<Vec3> dense{Vec3(2, 10, 10)};
+    for (int k = 1; k <= 4; ++k) dense.push_back(Vec3(2, 10, 10) + 0.2 * k * (Vec3(19.5, 16, 10) - Vec3(2, 10, 10)));
+    dense.push_back(Vec3(19.5, 16, 10));
+    for (int k = 1; k <= 3; ++k) dense.push_back(Vec3(19.5, 16, 10) + 0.25 * k * (Vec3(37, 10, 10) - Vec3(19.5, 16, 10)));
+    dense.push_back(Vec3(37, 10, 10));  // 10 nodes, the corner the sixth
+    population = before;
+    EXPECT_EQ(seedOtherRopes(l.evaluator, l.nodes, {dense}, settings, 1.5, lower, upper, 0, population), 1);
+    bool corner = false;
+    for (int i = 1; i <= layout.interiorPoints(); ++i) {
+      const std::size_t b = layout.interiorIndex(i);
+      const Vec3 p(population[11][b], population[11][b + 1], population[11][b + 2]);
+      corner = corner || (p - Vec3(19.5, 16, 10)).norm() < 1e-12;
+      const double off_first = (p - Vec3(2, 10, 10)).cross(Vec3(17.5, 6, 0)).norm() / Vec3(17.5, 6, 0).norm();
+      const double off_second = (p - Vec3(37, 10, 10)).cross(Vec3(17.5, -6, 0)).norm() / Vec3(17.5, -6, 0).norm();
+      EXPECT_LT(std::min(off_first, off_second), 1e-9) << "point " << i << " is off the dogleg";
+    }
+    EXPECT_TRUE(corner);
   }
 
   // Nothing farther than σ = 7 m: none placed.

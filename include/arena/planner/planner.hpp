@@ -187,9 +187,11 @@ SeedClearing clearSeedPath(const TrajectoryEvaluator& evaluator, std::vector<Vec
 /// Beyond the paper (docs/seeding.md, "The lattice candidate"): of `other_ropes` (RopePath::other_ropes), in
 /// order, those farther than position_sigma from `kept_rope` (hausdorffDistance; a nearer one is where the
 /// Gaussian individuals already are), at most min(seed_other_ropes, |population| / 2 - keep_last) of them, each
-/// resampled at equal arc length to the control point count, at `speed` with weights 1, its nodes cleared by
-/// clearSeedPath and clipped to [lower, upper], replace population[|population| - 1 - keep_last - k] for k = 0,
-/// 1, ... (the last Gaussian individuals before `keep_last` warm-start ones). Returns how many were placed.
+/// brought to the control point count with its corners kept (the longest edges split at their middles, or the
+/// interior nodes nearest to their neighbours' chord left out where that chord is free; a rope with no such node
+/// is passed over), at `speed` with weights 1, its nodes cleared by clearSeedPath and clipped to [lower, upper],
+/// replace population[|population| - 1 - keep_last - k] for k = 0, 1, ... (the last Gaussian individuals before
+/// `keep_last` warm-start ones). Returns how many were placed.
 int seedOtherRopes(const TrajectoryEvaluator& evaluator, const std::vector<Vec3>& kept_rope,
                    const std::vector<std::vector<Vec3>>& other_ropes,
                    const PlannerSettings& settings, double speed, const std::vector<double>& lower,
