@@ -54,10 +54,11 @@ struct PlannerSettings {
   /// individual collides, to r + k seed_clearing_step in round k. 0 = the paper's rope individual.
   int seed_clearing_rounds = 8;
   double seed_clearing_step = 0.25;  ///< m
-  /// Beyond the paper: the other ropes the seeding made (RopePath::other_ropes, shortest first), up to this
-  /// many, each resampled to the control point count, cleared like the rope and at the rope individual's
-  /// speed, replace the last Gaussian individuals (before any warm start), so that the front starts in more
-  /// than one homotopy class (docs/seeding.md, "The lattice candidate"). 0 = the kept rope alone (the paper).
+  /// Beyond the paper: of the other ropes the seeding made (RopePath::other_ropes, shortest first), those
+  /// farther than position_sigma from the kept rope, up to this many, brought to the control point count with
+  /// their corners kept, cleared like the rope and at the rope individual's speed, replace the last Gaussian
+  /// individuals (before any warm start), so that the front starts in more than one homotopy class
+  /// (seedOtherRopes; docs/seeding.md, "The lattice candidate"). 0 = the kept rope alone (the paper).
   int seed_other_ropes = 1;
   /// Beyond the paper (extreme refinement, arena's engine only; docs/algorithms.md): from generation
   /// ceil(refinement_start N_gen) on (at least 1), `refinement_offspring` of each generation's N_pop offspring
