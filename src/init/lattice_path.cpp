@@ -101,10 +101,15 @@ LatticePath latticePath(const Environment& env, const Vec3& start, const Vec3& g
   const Box3& bounds = env.bounds();
   Index3 first, count;
   for (int k = 0; k < 3; ++k) {
-    first[k] = std::max(0, static_cast<int>(std::ceil((bounds.min[k] - origin[k]) / h - 1e-9)));
-    const int last = std::min(field.dims()[k] - 1, static_cast<int>(std::floor((bounds.max[k] - origin[k]) / h + 1e-9)));
-    if (last < first[k]) return result;
-    count[k] = (last - first[k]) / stride + 1;
+    // The first and last field nodes inside the bounds, with the same arithmetic as `position` below (a node a
+    // rounding error outside would fail the final segmentFree and lose the candidate).
+    int lo = std::max(0, static_cast<int>(std::ceil((bounds.min[k] - origin[k]) / h - 1e-9)));
+    while (lo < field.dims()[k] && origin[k] + h * lo < bounds.min[k]) ++lo;
+    int last = std::min(field.dims()[k] - 1, static_cast<int>(std::floor((bounds.max[k] - origin[k]) / h + 1e-9)));
+    while (last >= lo && origin[k] + h * last > bounds.max[k]) --last;
+    if (last < lo) return result;
+    first[k] = lo;
+    count[k] = (last - lo) / stride + 1;
   }
   const auto position = [&](const Index3& u) -> Vec3 {
     return origin + h * (first + stride * u).cast<double>();
