@@ -16,7 +16,8 @@ class Environment;
 
 struct RopeSettings {
   double node_spacing = 5.0;     ///< δ_rope (m): the final path has nodes every δ_rope metres
-  double time_limit_s = 1.0;     ///< budget of the lattice search and all RRT-Connect runs with their quick ropes (the ropes on top)
+  /// Budget of the lattice search and all RRT-Connect runs with their quick ropes (the full ropes come on top).
+  double time_limit_s = 1.0;
   double rrt_range = 0.0;        ///< RRT-Connect step (m); 0 lets OMPL choose (a fifth of the bounds' diagonal)
   std::uint64_t seed = 1;
   /// Independent RRT-Connect runs (seeds derived from `seed`). 1 (with rope_candidates 1) is RRT-Rope as
@@ -48,13 +49,13 @@ struct RopePath {
   /// often another homotopy class, which the planner seeds beside the kept one.
   std::vector<std::vector<Vec3>> other_ropes;
   double length = 0.0;           ///< of `nodes`
-  double planning_time_s = 0.0;  ///< total: validation + RRT-Connect + rope
+  double planning_time_s = 0.0;  ///< total: validation + lattice search + RRT-Connect + ropes
   double rrt_time_s = 0.0;       ///< RRT-Connect and the quick ropes (about 0 when start-goal is free)
   double lattice_time_s = 0.0;   ///< the lattice search (its rope is in rope_time_s)
   double rope_time_s = 0.0;      ///< rope shortcut and resampling alone
   std::string reason;            ///< set when status == no_path
   int attempts = 0;              ///< RRT-Connect runs made (0 when the straight segment start-goal is free)
-  int ropes = 0;                 ///< of these, the runs shortened by the full rope
+  int ropes = 0;                 ///< full ropes made: the lattice's and the screened runs' (rope_candidates)
   /// quickRopeLength of each run's path, in run order (+infinity for a run that found none)
   std::vector<double> quick_lengths;
   int best_attempt = -1;         ///< index of the run whose rope was kept (-1: the lattice's or start-goal)
@@ -65,7 +66,8 @@ struct RopePath {
 /// Finds a collision-free polyline from start to goal inside env.bounds() (validity: Environment::pointFree;
 /// edges: Environment::segmentFree, exact): RRT-Connect's runs, screened by their quick ropes, and the lattice
 /// candidate (latticePath, when lattice_spacing > 0), which is always roped; shortens them with the rope,
-/// keeps the shortest (ties: the lattice's) and resamples it every node_spacing metres (at least 2 intermediate nodes, so that a degree-3 curve has enough control points). Deterministic
+/// keeps the shortest (ties: the lattice's) and resamples it every node_spacing metres (at least 2 intermediate
+/// nodes, so that a degree-3 curve has enough control points). Deterministic
 /// for a seed. An unreachable goal is status no_path with a reason, not an exception; a start or goal not
 /// free throws InvalidInput naming it, so do non-positive or non-finite settings and a goal equal to the start.
 /// When the straight segment start-goal is free, the search is skipped (roped_path = {start, goal}).
