@@ -19,16 +19,18 @@ double polylineLength(const std::vector<Vec3>& path) {
   return length;
 }
 
+double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double length2 = d.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((p - a).dot(d) / length2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * d)).norm();
+}
+
 namespace {
 
 double distanceToPolyline(const Vec3& p, const std::vector<Vec3>& path) {
   double best = (p - path.front()).norm();
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const Vec3 d = path[i] - path[i - 1];
-    const double length2 = d.squaredNorm();
-    const double t = length2 > 0.0 ? std::clamp((p - path[i - 1]).dot(d) / length2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (p - (path[i - 1] + t * d)).norm());
-  }
+  for (std::size_t i = 1; i < path.size(); ++i) best = std::min(best, distanceToSegment(p, path[i - 1], path[i]));
   return best;
 }
 

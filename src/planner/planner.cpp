@@ -211,9 +211,7 @@ std::vector<Vec3> withNodeCount(std::vector<Vec3> path, std::size_t count, const
     std::size_t best = 0;
     double best_offset = std::numeric_limits<double>::infinity();
     for (std::size_t i = 1; i + 1 < path.size(); ++i) {
-      const Vec3 a = path[i - 1], d = path[i + 1] - a;
-      const double t = d.squaredNorm() > 0 ? std::clamp((path[i] - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-      const double offset = (path[i] - (a + t * d)).norm();
+      const double offset = distanceToSegment(path[i], path[i - 1], path[i + 1]);
       if (offset < best_offset && env.segmentFree(path[i - 1], path[i + 1])) {
         best_offset = offset;
         best = i;

@@ -41,6 +41,9 @@ std::string toString(const Vec3& point);
 /// Sum of the lengths of the edges of a polyline.
 double polylineLength(const std::vector<Vec3>& path);
 
+/// Distance from p to the segment [a, b] (to a when a == b).
+double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b);
+
 /// The Hausdorff distance between two polylines (each a non-empty point list), from points at most
 /// `sample_step` apart along each, measured exactly to the other's edges: at most sample_step / 2 below the exact
 /// value, never above it. Throws InvalidInput for an empty polyline or a non-positive sample_step.
