@@ -1,10 +1,10 @@
 // The full plan with the paper's defaults on the example (map_test_3, the authors' query), excluding map
 // load and distance-field build: seeding, optimisation and the dense check reported separately.
-//   build-release/bench/bench_plan [--threads N] [--runs R] [--generations G] [--seed-speed-levels L] [--seed-speed-generation G] [--seed-clearing-rounds R] [--refinement-offspring K] [--lattice-spacing M] [--seed-other-ropes K] [SCENARIO.yaml]
+//   build-release/bench/bench_plan [--threads N] [--runs R] [--generations G] [--seed-speed-levels L] [--seed-speed-generation G] [--seed-clearing-rounds R] [--refinement-offspring K] [--lattice-spacing M] [--seed-other-ropes K] [--seed-other-rope-levels L] [SCENARIO.yaml]
 // (--seed-speed-levels 0: the paper's initial population; --seed-speed-generation 0: the ladder in the initial
 // population, as before the ladder entered late; --seed-clearing-rounds 0: the rope as RRT-Rope makes it, not
 // cleared; --refinement-offspring 0: the paper's NSGA-II, no extreme refinement; --lattice-spacing 0: no lattice
-// candidate in the seeding; --seed-other-ropes 0: the kept rope alone seeds the population; all for A/B runs)
+// candidate in the seeding; --seed-other-ropes 0: the kept rope alone seeds the population; --seed-other-rope-levels 0: no clearance ladder; all for A/B runs)
 // (default: examples/powerline.yaml, the README's main job)
 // Prints one line per run and the medians.
 #include <algorithm>
@@ -26,7 +26,7 @@ static double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   int threads = 1, runs = 7, generations = -1, seed_speed_levels = -1, seed_speed_generation = -1,
-      seed_clearing_rounds = -1, refinement_offspring = -1, seed_other_ropes = -1;
+      seed_clearing_rounds = -1, refinement_offspring = -1, seed_other_ropes = -1, seed_other_rope_levels = -1;
   double lattice_spacing = -1.0;
   std::string path = std::string(ARENA_SOURCE_DIR) + "/examples/powerline.yaml";
   for (int i = 1; i < argc; ++i) {
@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
       if (!std::strcmp(argv[i], "--refinement-offspring")) refinement_offspring = std::atoi(argv[i + 1]);
       if (!std::strcmp(argv[i], "--lattice-spacing")) lattice_spacing = std::atof(argv[i + 1]);
       if (!std::strcmp(argv[i], "--seed-other-ropes")) seed_other_ropes = std::atoi(argv[i + 1]);
+      if (!std::strcmp(argv[i], "--seed-other-rope-levels")) seed_other_rope_levels = std::atoi(argv[i + 1]);
       ++i;
     }
   }
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
     if (refinement_offspring >= 0) s.refinement_offspring = refinement_offspring;
     if (lattice_spacing >= 0) s.lattice_spacing = lattice_spacing;
     if (seed_other_ropes >= 0) s.seed_other_ropes = seed_other_ropes;
+    if (seed_other_rope_levels >= 0) s.seed_other_rope_levels = seed_other_rope_levels;
     const std::clock_t cpu0 = std::clock();
     const PlanResult result = plan(problem, s);
     cpu.push_back(1000.0 * (std::clock() - cpu0) / CLOCKS_PER_SEC);

@@ -5,8 +5,8 @@ usage: scripts/front_extremes.py ARENA SCENARIO.yaml TAG N [planner_key=value ..
 
 Each planner_key=value overrides the scenario's `planner` block (e.g. seed_speed_levels=0). The plans run two at
 a time into $FRONT_EXTREMES_DIR/TAG (default /tmp/front-extremes/TAG). Prints, over the N fronts, the best and the
-median of the smallest F_Time and of the smallest F_Energy, the median of the smallest F_Safety and how many
-fronts reach F_Safety = 0, the median optimisation time, and in how many plans the rope individual collided and
+median of the smallest F_Time and of the smallest F_Energy, the median and the best of the smallest F_Safety, how many
+fronts come within 0.0001 of that best and how many reach F_Safety = 0, the median optimisation time, and in how many plans the rope individual collided and
 was cleared, with the largest node shift that cleared it (result.json's seed_clearing; docs/seeding.md,
 "Clearing the rope").
 """
@@ -51,9 +51,10 @@ with ThreadPoolExecutor(2) as pool:
 if not fronts:
     sys.exit(f'{tag}: no front in {count} plans')
 times, energies = sorted(f[0] for f in fronts), sorted(f[1] for f in fronts)
+safest = sorted(f[3] for f in fronts)
 print(f'{tag}: {len(fronts)}/{count} fronts; fastest member: best {times[0]:.2f} s, median {statistics.median(times):.2f} s; '
       f'most economical: best {energies[0]:.0f} J, median {statistics.median(energies):.0f} J; '
-      f'safest: median {statistics.median(f[3] for f in fronts):.3f}, {sum(f[3] == 0 for f in fronts)} at 0; '
+      f'safest: median {statistics.median(safest):.4f}, best {safest[0]:.4f}, {sum(s <= safest[0] + 1e-4 for s in safest)} within 0.0001 of it, {sum(s == 0 for s in safest)} at 0; '
       f'optimisation {statistics.median(f[2] for f in fronts):.0f} ms (median); '
       f'rope individual collided in {sum(f[4] for f in fronts)}, left colliding in {sum(not f[5] for f in fronts)}'
       + (f'; largest node shift to clear it: median {statistics.median(shifts):.2f} m, max {max(shifts):.2f} m'

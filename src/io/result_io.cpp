@@ -30,6 +30,7 @@ json parameters(const Scenario& s, double field_resolution) {
         {"population", p.population}, {"samples", p.samples}, {"position_sigma", p.position_sigma},
         {"speed_sigma", p.speed_sigma >= 0 ? p.speed_sigma : 0.5 * s.limits.max_speed},
         {"seed_speed_levels", p.seed_speed_levels}, {"seed_other_ropes", p.seed_other_ropes},
+        {"seed_other_rope_levels", p.seed_other_rope_levels}, {"seed_other_rope_step", p.seed_other_rope_step},
         {"seed_speed_generation", p.seed_speed_generation},
         {"seed_clearing_rounds", p.seed_clearing_rounds}, {"seed_clearing_step", p.seed_clearing_step},
         {"refinement_offspring", p.refinement_offspring}, {"refinement_start", p.refinement_start},

@@ -294,6 +294,11 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
       f.fail("planner.seed_speed_generation", std::to_string(p.seed_speed_generation), "must be >= 0");
     p.seed_other_ropes = f.integer("seed_other_ropes", p.seed_other_ropes);
     if (p.seed_other_ropes < 0) f.fail("planner.seed_other_ropes", std::to_string(p.seed_other_ropes), "must be >= 0");
+    p.seed_other_rope_levels = f.integer("seed_other_rope_levels", p.seed_other_rope_levels);
+    if (p.seed_other_rope_levels < 0)
+      f.fail("planner.seed_other_rope_levels", std::to_string(p.seed_other_rope_levels), "must be >= 0");
+    p.seed_other_rope_step = f.number("seed_other_rope_step", p.seed_other_rope_step);
+    positive(f, "seed_other_rope_step", p.seed_other_rope_step);
     p.seed_clearing_rounds = f.integer("seed_clearing_rounds", p.seed_clearing_rounds);
     if (p.seed_clearing_rounds < 0)
       f.fail("planner.seed_clearing_rounds", std::to_string(p.seed_clearing_rounds), "must be >= 0");

@@ -64,6 +64,9 @@ void validateSettings(const PlannerSettings& s) {
   require(s.seed_speed_generation >= 0, "planner.seed_speed_generation", s.seed_speed_generation, "must be >= 0");
   require(s.seed_clearing_rounds >= 0, "planner.seed_clearing_rounds", s.seed_clearing_rounds, "must be >= 0");
   require(s.seed_other_ropes >= 0, "planner.seed_other_ropes", s.seed_other_ropes, "must be >= 0");
+  require(s.seed_other_rope_levels >= 0, "planner.seed_other_rope_levels", s.seed_other_rope_levels, "must be >= 0");
+  require(std::isfinite(s.seed_other_rope_step) && s.seed_other_rope_step > 0, "planner.seed_other_rope_step",
+          s.seed_other_rope_step, "must be > 0");
   require(s.seed_clearing_step > 0 && std::isfinite(s.seed_clearing_step), "planner.seed_clearing_step",
           s.seed_clearing_step, "must be positive");
   require(s.refinement_offspring >= 0 && s.refinement_offspring <= s.population, "planner.refinement_offspring",
@@ -231,28 +234,41 @@ int seedOtherRopes(const TrajectoryEvaluator& evaluator, const std::vector<Vec3>
                    const std::vector<double>& upper, std::size_t keep_last,
                    std::vector<std::vector<double>>& population) {
   const auto& layout = evaluator.layout();
+  const Environment& env = *evaluator.definition().environment;
   // Never more than half the population: the rope individual and its speed ladder come first.
   const std::size_t half = population.size() / 2;
-  const std::size_t most = std::min(static_cast<std::size_t>(std::max(0, settings.seed_other_ropes)),
-                                    half - std::min(half, keep_last));
-  std::size_t count = 0;
-  for (const std::vector<Vec3>& rope : other_ropes) {
-    if (count == most) break;
-    // Sampled every 0.5 m: the distance is then at most 0.25 m short.
-    if (hausdorffDistance(kept_rope, rope, 0.5) <= settings.position_sigma) continue;
-    std::vector<Vec3> positions =
-        withNodeCount(rope, static_cast<std::size_t>(layout.controlPointCount()), *evaluator.definition().environment);
-    if (positions.empty()) continue;
-    clearSeedPath(evaluator, positions, settings, lower, upper);
+  const std::size_t slots = half - std::min(half, keep_last);
+  std::size_t placed = 0;  // individuals
+  const auto place = [&](const std::vector<Vec3>& positions) {
     std::vector<ControlPoint> points;
     points.reserve(positions.size());
     for (const Vec3& p : positions) points.push_back({p, speed, 1.0});
     std::vector<double> z = layout.encode(points);
     clipToBounds(z, lower, upper);
-    population[population.size() - 1 - keep_last - count] = std::move(z);
-    ++count;
+    population[population.size() - 1 - keep_last - placed] = std::move(z);
+    ++placed;
+  };
+  int ropes = 0;
+  for (const std::vector<Vec3>& rope : other_ropes) {
+    if (ropes >= settings.seed_other_ropes || placed == slots) break;
+    // Sampled every 0.5 m: the distance is then at most 0.25 m short.
+    if (hausdorffDistance(kept_rope, rope, 0.5) <= settings.position_sigma) continue;
+    std::vector<Vec3> positions = withNodeCount(rope, static_cast<std::size_t>(layout.controlPointCount()), env);
+    if (positions.empty()) continue;
+    clearSeedPath(evaluator, positions, settings, lower, upper);
+    place(positions);
+    ++ropes;
+    // The clearance ladder: each rung from the cleared rope, not from the rung before.
+    std::vector<Vec3> previous = positions;
+    for (int k = 1; k <= settings.seed_other_rope_levels && placed < slots; ++k) {
+      std::vector<Vec3> pushed = positions;
+      pushNodesToClearance(env, pushed, env.robotRadius() + k * settings.seed_other_rope_step);
+      if (pushed == previous) continue;
+      place(pushed);
+      previous = std::move(pushed);
+    }
   }
-  return static_cast<int>(count);
+  return ropes;
 }
 
 // The speed ladder (beyond the paper, docs/algorithms.md): z's path at cruise speeds up to v_max, so that the

@@ -87,6 +87,12 @@ TEST(PlanCommand, BadInputIsOneLineNamingTheField) {
   write(dir / "other_ropes.yaml", scenario(", seed_other_ropes: -1"));
   expectOneLineError(run("plan " + (dir / "other_ropes.yaml").string() + " --out " + out.string()),
                      "planner.seed_other_ropes = -1", out);
+  write(dir / "other_rope_levels.yaml", scenario(", seed_other_rope_levels: -2"));
+  expectOneLineError(run("plan " + (dir / "other_rope_levels.yaml").string() + " --out " + out.string()),
+                     "planner.seed_other_rope_levels = -2", out);
+  write(dir / "other_rope_step.yaml", scenario(", seed_other_rope_step: 0"));
+  expectOneLineError(run("plan " + (dir / "other_rope_step.yaml").string() + " --out " + out.string()),
+                     "planner.seed_other_rope_step = 0", out);
 
   std::string no_map = scenario();
   no_map.replace(no_map.find("map_test_3.bt"), 13, "no_such_map.bt");
@@ -117,6 +123,8 @@ TEST(PlanCommand, PlansAndVotes) {
   EXPECT_NE(result.str().find("\"seed_clearing\": {"), std::string::npos);
   EXPECT_NE(result.str().find("\"lattice_spacing\": 1.5"), std::string::npos);
   EXPECT_NE(result.str().find("\"seed_other_ropes\": 1"), std::string::npos);
+  EXPECT_NE(result.str().find("\"seed_other_rope_levels\": 3"), std::string::npos);
+  EXPECT_NE(result.str().find("\"seed_other_rope_step\": 1.0"), std::string::npos);
   // Where the seed came from: the authors' query needs a search, so the rope is RRT-Connect's or the lattice's.
   EXPECT_NE(result.str().find("\"seeding\": {"), std::string::npos);
   EXPECT_TRUE(result.str().find("\"source\": \"lattice\"") != std::string::npos ||

@@ -20,10 +20,10 @@
 namespace arena {
 namespace {
 
-// A 60 x 20 x 20 m world, one far voxel so that the map is not empty, and a voxel across the line below if asked.
-std::shared_ptr<const Environment> emptyWorld(bool blocked = false) {
+// A 60 x 20 x 20 m world, one far voxel so that the map is not empty, and `extra` voxels.
+std::shared_ptr<const Environment> world(std::vector<Index3> extra = {}) {
   std::vector<Index3> occupied = {Index3(59, 19, 0)};
-  if (blocked) occupied.push_back(Index3(19, 9, 9));  // the cube [19, 20] x [9, 10] x [9, 10]
+  occupied.insert(occupied.end(), extra.begin(), extra.end());
   return test::voxelWorld({Vec3(0, 0, 0), Vec3(60, 20, 20)}, std::move(occupied), 1.0);
 }
 
@@ -32,11 +32,13 @@ struct Line {
   std::vector<Vec3> nodes;
   TrajectoryEvaluator evaluator;
 };
-Line line(int count, double spacing, bool blocked = false) {
+// With `blocked`, the voxel [19, 20] x [9, 10] x [9, 10] across the line.
+Line line(int count, double spacing, bool blocked = false, std::vector<Index3> extra = {}) {
   std::vector<Vec3> nodes;
   for (int i = 0; i < count; ++i) nodes.emplace_back(2.0 + spacing * i, 10.0, 10.0);
+  if (blocked) extra.push_back(Index3(19, 9, 9));
   TrajectoryProblemDefinition def;
-  def.environment = emptyWorld(blocked);
+  def.environment = world(std::move(extra));
   def.start = {nodes.front(), 0.0};
   def.goal = {nodes.back(), 0.0};
   def.interior_points = count - 2;
@@ -308,10 +310,80 @@ TEST(SeedOtherRopes, ResampledRopesReplaceTheLastGaussianIndividualsBeforeTheWar
   EXPECT_EQ(seedOtherRopes(l.evaluator, l.nodes, ropes, settings, 1.5, lower, upper, 6, population), 0);
 }
 
+TEST(SeedOtherRopes, EachRopeIsFollowedByItsClearanceLadder) {
+  // The voxels [19, 20] x [17, 18] x [9, 11] 1 m beyond the far rope's corner (19.5, 16, 10); its other nodes
+  // are more than 4.5 m from it, so the rungs at r + k (r = 0.5 m, step 1 m) move the corner alone.
+  const Line l = line(8, 5.0, false, {Index3(19, 17, 9), Index3(19, 17, 10)});
+  const auto& layout = l.evaluator.layout();
+  const DistanceField& field = l.evaluator.definition().environment->field();
+  const std::vector<double>& lower = l.evaluator.lowerBounds();
+  const std::vector<double>& upper = l.evaluator.upperBounds();
+  const std::vector<std::vector<double>> before = populationOf(l, 12, 0);
+  const std::vector<Vec3> far = {Vec3(2, 10, 10), Vec3(19.5, 16, 10), Vec3(37, 10, 10)};
+  PlannerSettings settings;
+  settings.position_sigma = 5.0;
+  ASSERT_EQ(settings.seed_other_rope_levels, 3);
+  ASSERT_EQ(settings.seed_other_rope_step, 1.0);
+  settings.seed_clearing_rounds = 0;  // the rope as it is, corner 1 m from the voxel
+  std::vector<std::vector<double>> population = before;
+  EXPECT_EQ(seedOtherRopes(l.evaluator, l.nodes, {far}, settings, 1.5, lower, upper, 0, population), 1);
+  for (std::size_t k = 0; k < 8; ++k) EXPECT_EQ(population[k], before[k]) << "individual " << k;
+  const auto pointOf = [&](const std::vector<double>& z, int i) {
+    const std::size_t b = layout.interiorIndex(i);
+    return Vec3(z[b], z[b + 1], z[b + 2]);
+  };
+  const int corner = 4;  // interior control point 4 is node 4 of 0 .. 7: the corner
+  EXPECT_NEAR((pointOf(population[11], corner) - far[1]).norm(), 0.0, 1e-12);
+  for (int rung = 1; rung <= 3; ++rung) {
+    const std::vector<double>& z = population[static_cast<std::size_t>(11 - rung)];
+    const Vec3 moved = pointOf(z, corner);
+    // Pushed straight away from the voxel (the gradient is along −y here) to the rung's clearance.
+    EXPECT_NEAR(field.distance(moved), 0.5 + rung, 0.05) << "rung " << rung;
+    EXPECT_NEAR(moved.x(), 19.5, 1e-6);
+    EXPECT_NEAR(moved.z(), 10.0, 1e-6);
+    EXPECT_NEAR(moved.y(), 16.5 - rung, 1e-6);
+    for (int i = 1; i <= layout.interiorPoints(); ++i) {
+      const std::size_t b = layout.interiorIndex(i);
+      if (i != corner) {
+        for (int a = 0; a < 3; ++a) EXPECT_EQ(z[b + a], population[11][b + a]) << "rung " << rung << ", point " << i;
+      }
+      EXPECT_EQ(z[b + 3], 1.5);
+      EXPECT_EQ(z[b + 4], 1.0);
+    }
+  }
+  // A rung that moves nothing is skipped: at step 0.25 the rungs at 0.75 and 1 m leave the corner (1 m) as it is.
+  settings.seed_other_rope_step = 0.25;
+  population = before;
+  EXPECT_EQ(seedOtherRopes(l.evaluator, l.nodes, {far}, settings, 1.5, lower, upper, 0, population), 1);
+  EXPECT_NEAR(field.distance(pointOf(population[10], corner)), 1.25, 0.05);
+  EXPECT_EQ(population[9], before[9]);
+  settings.seed_other_rope_step = 1.0;
+  // No ladder; and the half-population cap counts the rungs: 6 slots, the warm start's 4 leave 2.
+  settings.seed_other_rope_levels = 0;
+  population = before;
+  EXPECT_EQ(seedOtherRopes(l.evaluator, l.nodes, {far}, settings, 1.5, lower, upper, 0, population), 1);
+  EXPECT_EQ(population[10], before[10]);
+  settings.seed_other_rope_levels = 3;
+  population = before;
+  EXPECT_EQ(seedOtherRopes(l.evaluator, l.nodes, {far}, settings, 1.5, lower, upper, 4, population), 1);
+  EXPECT_NE(population[7], before[7]);
+  EXPECT_NE(population[6], before[6]);
+  for (std::size_t k = 0; k < 6; ++k) EXPECT_EQ(population[k], before[k]) << "individual " << k;
+  for (std::size_t k = 8; k < 12; ++k) EXPECT_EQ(population[k], before[k]) << "individual " << k;
+}
+
 TEST(SeedOtherRopes, BadSeedingSettingsAreRefusedByThePlanner) {
   PlannerSettings settings;
   settings.seed_other_ropes = -1;
   test::expectRefused(settings, "planner.seed_other_ropes");
+  settings = PlannerSettings{};
+  settings.seed_other_rope_levels = -1;
+  test::expectRefused(settings, "planner.seed_other_rope_levels");
+  for (double step : {0.0, -1.0, std::nan("")}) {
+    settings = PlannerSettings{};
+    settings.seed_other_rope_step = step;
+    test::expectRefused(settings, "planner.seed_other_rope_step");
+  }
   for (double spacing : {-1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
     settings = PlannerSettings{};
     settings.lattice_spacing = spacing;

@@ -60,6 +60,13 @@ struct PlannerSettings {
   /// individuals (before any warm start), so that the front starts in more than one homotopy class
   /// (seedOtherRopes; docs/seeding.md, "The lattice candidate"). 0 = the kept rope alone (the paper).
   int seed_other_ropes = 1;
+  /// Beyond the paper (the clearance ladder, seedOtherRopes): each seeded other rope is followed by this many
+  /// copies with their interior nodes pushed off the obstacles to a field value of r + k seed_other_rope_step
+  /// (k = 1 .., pushNodesToClearance), so that its class starts with safer members than the obstacle-hugging
+  /// rope and is not lost in the first generations (docs/seeding.md, "The other class's clearance ladder").
+  /// 0 = the other rope alone.
+  int seed_other_rope_levels = 3;
+  double seed_other_rope_step = 1.0;  ///< m
   /// Beyond the paper (extreme refinement, arena's engine only; docs/algorithms.md): from generation
   /// ceil(refinement_start N_gen) on (at least 1), `refinement_offspring` of each generation's N_pop offspring
   /// are (1+1)-ES steps from the population's fastest and most economical feasible members, in turn
@@ -187,12 +194,15 @@ SeedClearing clearSeedPath(const TrajectoryEvaluator& evaluator, std::vector<Vec
 
 /// Beyond the paper (docs/seeding.md, "The lattice candidate"): of `other_ropes` (RopePath::other_ropes), in
 /// order, those farther than position_sigma from `kept_rope` (hausdorffDistance; a nearer one is where the
-/// Gaussian individuals already are), at most min(seed_other_ropes, |population| / 2 - keep_last) of them, each
-/// brought to the control point count with its corners kept (the longest edges split at their middles, or the
-/// interior nodes nearest to their neighbours' chord left out where that chord is free; a rope with no such node
-/// is passed over), at `speed` with weights 1, its nodes cleared by clearSeedPath and clipped to [lower, upper],
-/// replace population[|population| - 1 - keep_last - k] for k = 0, 1, ... (the last Gaussian individuals before
-/// `keep_last` warm-start ones). Returns how many were placed.
+/// Gaussian individuals already are), at most seed_other_ropes of them, each brought to the control point count
+/// with its corners kept (the longest edges split at their middles, or the interior nodes nearest to their
+/// neighbours' chord left out where that chord is free; a rope with no such node is passed over), its nodes
+/// cleared by clearSeedPath, then followed by its clearance ladder: up to seed_other_rope_levels copies with the
+/// interior nodes pushed to r + k seed_other_rope_step (k = 1, 2, ...; a copy equal to the one before it is
+/// skipped). Each individual is at `speed` with weights 1, clipped to [lower, upper], and replaces
+/// population[|population| - 1 - keep_last - j] for j = 0, 1, ... (the last Gaussian individuals before
+/// `keep_last` warm-start ones), at most |population| / 2 - keep_last of them in all. Returns how many ropes were
+/// placed.
 int seedOtherRopes(const TrajectoryEvaluator& evaluator, const std::vector<Vec3>& kept_rope,
                    const std::vector<std::vector<Vec3>>& other_ropes,
                    const PlannerSettings& settings, double speed, const std::vector<double>& lower,
