@@ -316,8 +316,11 @@ void setSpeedLadderImmigration(Nsga2Settings& ns, const TrajectoryEvaluator& eva
       for (std::size_t i = 1; i < points.size(); ++i) length += (points[i].position - points[i - 1].position).norm();
       return length;
     };
+    // The rope individual is a candidate too: when another class's members have crowded it and its
+    // descendants out by then, its ladder brings the short class back (docs/seeding.md, "The other class's
+    // clearance ladder").
     const std::vector<double>* base = &fallback;
-    double shortest = std::numeric_limits<double>::infinity();
+    double shortest = polygonLength(fallback);
     for (const auto& individual : population) {
       if (!individual.feasible()) continue;
       const double length = polygonLength(individual.x);

@@ -184,7 +184,7 @@ TEST(SpeedLadder, KeepsAnIndividualsPathAndWeightsAndRampsAlongItsPolygon) {
   }
 }
 
-TEST(SpeedLadder, ImmigratesOnTheShortestFeasibleMemberOrOnTheRope) {
+TEST(SpeedLadder, ImmigratesOnTheShortestOfTheFeasibleMembersAndTheRopeIndividual) {
   const Line l = line(8, 5.0);
   const auto& layout = l.evaluator.layout();
   const auto paper = populationOf(l, 12, 0);
@@ -195,25 +195,40 @@ TEST(SpeedLadder, ImmigratesOnTheShortestFeasibleMemberOrOnTheRope) {
   setSpeedLadderImmigration(ns, l.evaluator, rope, settings);
   EXPECT_EQ(ns.immigration_generation, 7);
   ASSERT_TRUE(static_cast<bool>(ns.immigration));
-  // The rope's straight path, infeasible; a Gaussian individual, feasible and long; the rope with one node
-  // 1 m off the line, feasible and the shortest feasible.
+  // The rope with one node 1 m off the line (feasible); a Gaussian individual (feasible and long); the rope's
+  // straight path, marked infeasible in the population.
   std::vector<double> bent = rope;
   bent[layout.interiorIndex(3) + 1] += 1.0;
-  std::vector<Individual> population = {{rope, {0, 0, 0}, 1.0}, {paper[5], {0, 0, 0}, 0.0}, {bent, {0, 0, 0}, 0.0}};
   const auto positionsOf = [&](const std::vector<double>& z) {
     std::vector<double> p;
     for (int i = 1; i <= layout.interiorPoints(); ++i)
       for (int a = 0; a < 3; ++a) p.push_back(z[layout.interiorIndex(i) + a]);
     return p;
   };
+  // The rope individual lost from the population: its ladder, not that of the shortest member left (bent).
+  std::vector<Individual> population = {{paper[5], {0, 0, 0}, 0.0}, {bent, {0, 0, 0}, 0.0}};
   auto immigrants = ns.immigration(population);
-  ASSERT_EQ(immigrants.size(), 3u);  // 0.5, 1.5, 2 m/s: the 1 m/s level equals bent's speeds
-  for (const auto& z : immigrants) EXPECT_EQ(positionsOf(z), positionsOf(bent));
-  // None feasible: the ladder of the rope.
-  for (auto& individual : population) individual.violation = 1.0;
-  immigrants = ns.immigration(population);
+  ASSERT_EQ(immigrants.size(), 3u);  // 0.5, 1.5, 2 m/s: the 1 m/s level equals the rope individual's speeds
+  for (const auto& z : immigrants) EXPECT_EQ(positionsOf(z), positionsOf(rope));
+  // A feasible member shorter than the rope individual: its ladder. Here the rope individual is bent and
+  // the straight path, feasible, is in the population.
+  Nsga2Settings from_bent;
+  setSpeedLadderImmigration(from_bent, l.evaluator, bent, settings);
+  ASSERT_TRUE(static_cast<bool>(from_bent.immigration));
+  population = {{paper[5], {0, 0, 0}, 0.0}, {rope, {0, 0, 0}, 0.0}};
+  immigrants = from_bent.immigration(population);
   ASSERT_EQ(immigrants.size(), 3u);
   for (const auto& z : immigrants) EXPECT_EQ(positionsOf(z), positionsOf(rope));
+  // The straight path infeasible, the Gaussian one longer than the rope individual: the rope individual's.
+  population = {{paper[5], {0, 0, 0}, 0.0}, {rope, {0, 0, 0}, 1.0}};
+  immigrants = from_bent.immigration(population);
+  ASSERT_EQ(immigrants.size(), 3u);
+  for (const auto& z : immigrants) EXPECT_EQ(positionsOf(z), positionsOf(bent));
+  // None feasible: the rope individual's.
+  for (auto& individual : population) individual.violation = 1.0;
+  immigrants = from_bent.immigration(population);
+  ASSERT_EQ(immigrants.size(), 3u);
+  for (const auto& z : immigrants) EXPECT_EQ(positionsOf(z), positionsOf(bent));
   // A short run: at its last generation.
   settings.generations = 5;
   Nsga2Settings short_run;

@@ -218,8 +218,9 @@ std::vector<std::vector<double>> speedLadder(const TrajectoryEvaluator& evaluato
 
 /// Sets ns's immigration to the speed ladder at generation min(seed_speed_generation, generations), nothing when
 /// seed_speed_levels, seed_speed_generation or generations is 0 or when `fallback` (the rope individual, as
-/// initialPopulation made it) is infeasible. The ladder is that of the population's feasible member with the
-/// shortest control polygon, or of `fallback` when none is feasible.
+/// initialPopulation made it) is infeasible. The ladder is that of the design vector with the shortest control
+/// polygon among the population's feasible members and `fallback` (`fallback` on a tie), so that the rope's
+/// class comes back when it has been crowded out of the population.
 void setSpeedLadderImmigration(Nsga2Settings& ns, const TrajectoryEvaluator& evaluator, std::vector<double> fallback,
                                const PlannerSettings& settings);
 
