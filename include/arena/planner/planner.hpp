@@ -46,8 +46,9 @@ struct PlannerSettings {
   /// When the speed ladder enters (beyond the paper): 0 puts it in the initial population, after the rope
   /// individual. g >= 1 does so too when the rope individual is infeasible. When it is feasible, g >= 1 keeps
   /// the initial population the paper's and, before generation min(g, N_gen)'s offspring are evaluated,
-  /// replaces the first of them by the ladder on the population's feasible member with the shortest control
-  /// polygon (arena's engine; pagmo's algorithms get the ladder in the initial population). The feasible
+  /// replaces the first of them by the ladder on the shortest control polygon among the population's feasible
+  /// members and the rope individual (arena's engine; pagmo's algorithms get the ladder in the initial
+  /// population; setSpeedLadderImmigration). The feasible
   /// copies of one path would otherwise crowd out the detours of the front's safe end (docs/algorithms.md).
   int seed_speed_generation = 10;
   /// Beyond the paper (clearSeedPath): rounds of pushing the rope's nodes off the obstacles while the rope
