@@ -306,21 +306,22 @@ std::vector<std::vector<double>> speedLadder(const TrajectoryEvaluator& evaluato
 }
 
 void setSpeedLadderImmigration(Nsga2Settings& ns, const TrajectoryEvaluator& evaluator, std::vector<double> fallback,
-                               const PlannerSettings& settings) {
+                               const PlannerSettings& settings, bool other_class_seeded) {
   if (!ladderImmigrates(evaluator, fallback, settings)) return;
   ns.immigration_generation = std::min(settings.seed_speed_generation, settings.generations);
-  ns.immigration = [&evaluator, fallback = std::move(fallback), settings](const std::vector<Individual>& population) {
+  ns.immigration = [&evaluator, fallback = std::move(fallback), settings,
+                    other_class_seeded](const std::vector<Individual>& population) {
     const auto polygonLength = [&](const std::vector<double>& z) {
       const auto points = evaluator.controlPoints(z.data());
       double length = 0.0;
       for (std::size_t i = 1; i < points.size(); ++i) length += (points[i].position - points[i - 1].position).norm();
       return length;
     };
-    // The rope individual is a candidate too: when another class's members have crowded it and its
-    // descendants out by then, its ladder brings the short class back (docs/seeding.md, "The other class's
-    // clearance ladder").
+    // With another class seeded, the rope individual is a candidate too: when that class's members have
+    // crowded it and its descendants out by then, its ladder brings the rope's class back (docs/seeding.md,
+    // "The other class's clearance ladder"). Without, the rope's class is the population's only one.
     const std::vector<double>* base = &fallback;
-    double shortest = polygonLength(fallback);
+    double shortest = other_class_seeded ? polygonLength(fallback) : std::numeric_limits<double>::infinity();
     for (const auto& individual : population) {
       if (!individual.feasible()) continue;
       const double length = polygonLength(individual.x);
@@ -502,7 +503,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   if (settings.optimizer == "nsga2") {
     Nsga2Settings ns = nsga2Settings(settings);
     ns.time_limit_s = remaining;
-    setSpeedLadderImmigration(ns, evaluator, rope_individual, settings);
+    setSpeedLadderImmigration(ns, evaluator, rope_individual, settings, result.other_ropes_seeded > 0);
     // Time and energy: the safe end is reached by the Gaussian detours, which the late start protects.
     setExtremeRefinement(ns, layout, settings, {0, 2});
     Nsga2Observer watch;

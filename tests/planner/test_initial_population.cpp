@@ -184,7 +184,7 @@ TEST(SpeedLadder, KeepsAnIndividualsPathAndWeightsAndRampsAlongItsPolygon) {
   }
 }
 
-TEST(SpeedLadder, ImmigratesOnTheShortestOfTheFeasibleMembersAndTheRopeIndividual) {
+TEST(SpeedLadder, ImmigratesOnTheShortestFeasibleMemberOrOnTheRopeIndividual) {
   const Line l = line(8, 5.0);
   const auto& layout = l.evaluator.layout();
   const auto paper = populationOf(l, 12, 0);
@@ -192,11 +192,10 @@ TEST(SpeedLadder, ImmigratesOnTheShortestOfTheFeasibleMembersAndTheRopeIndividua
   PlannerSettings settings;
   settings.seed_speed_generation = 7;
   Nsga2Settings ns;
-  setSpeedLadderImmigration(ns, l.evaluator, rope, settings);
+  setSpeedLadderImmigration(ns, l.evaluator, rope, settings, /*other_class_seeded=*/true);
   EXPECT_EQ(ns.immigration_generation, 7);
   ASSERT_TRUE(static_cast<bool>(ns.immigration));
-  // The rope with one node 1 m off the line (feasible); a Gaussian individual (feasible and long); the rope's
-  // straight path, marked infeasible in the population.
+  // `bent`: the rope with one node 1 m off the line (feasible); paper[5]: a Gaussian individual (feasible, long).
   std::vector<double> bent = rope;
   bent[layout.interiorIndex(3) + 1] += 1.0;
   const auto positionsOf = [&](const std::vector<double>& z) {
@@ -205,15 +204,22 @@ TEST(SpeedLadder, ImmigratesOnTheShortestOfTheFeasibleMembersAndTheRopeIndividua
       for (int a = 0; a < 3; ++a) p.push_back(z[layout.interiorIndex(i) + a]);
     return p;
   };
-  // The rope individual lost from the population: its ladder, not that of the shortest member left (bent).
+  // Another class seeded and the rope individual lost from the population: its ladder, not that of the
+  // shortest member left (bent).
   std::vector<Individual> population = {{paper[5], {0, 0, 0}, 0.0}, {bent, {0, 0, 0}, 0.0}};
   auto immigrants = ns.immigration(population);
   ASSERT_EQ(immigrants.size(), 3u);  // 0.5, 1.5, 2 m/s: the 1 m/s level equals the rope individual's speeds
   for (const auto& z : immigrants) EXPECT_EQ(positionsOf(z), positionsOf(rope));
+  // The population's only class: the shortest feasible member's (bent), the rope individual no candidate.
+  Nsga2Settings one_class;
+  setSpeedLadderImmigration(one_class, l.evaluator, rope, settings);
+  immigrants = one_class.immigration(population);
+  ASSERT_EQ(immigrants.size(), 3u);
+  for (const auto& z : immigrants) EXPECT_EQ(positionsOf(z), positionsOf(bent));
   // A feasible member shorter than the rope individual: its ladder. Here the rope individual is bent and
   // the straight path, feasible, is in the population.
   Nsga2Settings from_bent;
-  setSpeedLadderImmigration(from_bent, l.evaluator, bent, settings);
+  setSpeedLadderImmigration(from_bent, l.evaluator, bent, settings, /*other_class_seeded=*/true);
   ASSERT_TRUE(static_cast<bool>(from_bent.immigration));
   population = {{paper[5], {0, 0, 0}, 0.0}, {rope, {0, 0, 0}, 0.0}};
   immigrants = from_bent.immigration(population);

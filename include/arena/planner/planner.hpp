@@ -46,9 +46,9 @@ struct PlannerSettings {
   /// When the speed ladder enters (beyond the paper): 0 puts it in the initial population, after the rope
   /// individual. g >= 1 does so too when the rope individual is infeasible. When it is feasible, g >= 1 keeps
   /// the initial population the paper's and, before generation min(g, N_gen)'s offspring are evaluated,
-  /// replaces the first of them by the ladder on the shortest control polygon among the population's feasible
-  /// members and the rope individual (arena's engine; pagmo's algorithms get the ladder in the initial
-  /// population; setSpeedLadderImmigration). The feasible
+  /// replaces the first of them by the ladder on the population's feasible member with the shortest control
+  /// polygon, or on the rope individual when it is shorter and another class was seeded (arena's engine;
+  /// pagmo's algorithms get the ladder in the initial population; setSpeedLadderImmigration). The feasible
   /// copies of one path would otherwise crowd out the detours of the front's safe end (docs/algorithms.md).
   int seed_speed_generation = 10;
   /// Beyond the paper (clearSeedPath): rounds of pushing the rope's nodes off the obstacles while the rope
@@ -219,11 +219,12 @@ std::vector<std::vector<double>> speedLadder(const TrajectoryEvaluator& evaluato
 
 /// Sets ns's immigration to the speed ladder at generation min(seed_speed_generation, generations), nothing when
 /// seed_speed_levels, seed_speed_generation or generations is 0 or when `fallback` (the rope individual, as
-/// initialPopulation made it) is infeasible. The ladder is that of the design vector with the shortest control
-/// polygon among the population's feasible members and `fallback` (`fallback` on a tie), so that the rope's
-/// class comes back when it has been crowded out of the population.
+/// initialPopulation made it) is infeasible. The ladder is that of the population's feasible member with the
+/// shortest control polygon, or of `fallback` when none is feasible. With `other_class_seeded` (seedOtherRopes
+/// placed a rope), `fallback` competes too (and wins a tie), so that the rope's class comes back when the other
+/// class has crowded it out of the population.
 void setSpeedLadderImmigration(Nsga2Settings& ns, const TrajectoryEvaluator& evaluator, std::vector<double> fallback,
-                               const PlannerSettings& settings);
+                               const PlannerSettings& settings, bool other_class_seeded = false);
 
 /// Sets ns's extreme refinement from the settings (refinement_offspring, refinement_start; generation 1 with a
 /// warm start) for `objectives` (indices into the problem's objective vector): one variable group per interior
