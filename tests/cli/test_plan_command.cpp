@@ -69,30 +69,25 @@ TEST(PlanCommand, BadInputIsOneLineNamingTheField) {
   write(dir / "zone.yaml", scenario() + "zones:\n  - {label: \"cable-box\", center: [95.367, 15.637, 6.376], half_extents: [2, 2, 2]}\n");
   expectOneLineError(run("plan " + (dir / "zone.yaml").string() + " --out " + out.string()), "inside zone 'cable-box'", out);
 
-  write(dir / "ladder.yaml", scenario(", seed_speed_generation: -1"));
-  expectOneLineError(run("plan " + (dir / "ladder.yaml").string() + " --out " + out.string()),
-                     "planner.seed_speed_generation = -1", out);
-  write(dir / "clearing.yaml", scenario(", seed_clearing_step: 0"));
-  expectOneLineError(run("plan " + (dir / "clearing.yaml").string() + " --out " + out.string()),
-                     "planner.seed_clearing_step = 0", out);
-  write(dir / "refinement.yaml", scenario(", refinement_offspring: 41"));
-  expectOneLineError(run("plan " + (dir / "refinement.yaml").string() + " --out " + out.string()),
-                     "planner.refinement_offspring = 41", out);
-  write(dir / "refinement_start.yaml", scenario(", refinement_start: 1.5"));
-  expectOneLineError(run("plan " + (dir / "refinement_start.yaml").string() + " --out " + out.string()),
-                     "planner.refinement_start = 1.5", out);
-  write(dir / "lattice.yaml", scenario(", lattice_spacing: -2"));
-  expectOneLineError(run("plan " + (dir / "lattice.yaml").string() + " --out " + out.string()),
-                     "planner.lattice_spacing = -2", out);
-  write(dir / "other_ropes.yaml", scenario(", seed_other_ropes: -1"));
-  expectOneLineError(run("plan " + (dir / "other_ropes.yaml").string() + " --out " + out.string()),
-                     "planner.seed_other_ropes = -1", out);
-  write(dir / "other_rope_levels.yaml", scenario(", seed_other_rope_levels: -2"));
-  expectOneLineError(run("plan " + (dir / "other_rope_levels.yaml").string() + " --out " + out.string()),
-                     "planner.seed_other_rope_levels = -2", out);
-  write(dir / "other_rope_step.yaml", scenario(", seed_other_rope_step: 0"));
-  expectOneLineError(run("plan " + (dir / "other_rope_step.yaml").string() + " --out " + out.string()),
-                     "planner.seed_other_rope_step = 0", out);
+  // Planner keys beyond the paper: each bad value refused on one line naming the key and the value.
+  const struct {
+    const char* file;
+    const char* planner_extra;
+    const char* expected;
+  } bad_keys[] = {
+      {"ladder.yaml", ", seed_speed_generation: -1", "planner.seed_speed_generation = -1"},
+      {"clearing.yaml", ", seed_clearing_step: 0", "planner.seed_clearing_step = 0"},
+      {"refinement.yaml", ", refinement_offspring: 41", "planner.refinement_offspring = 41"},
+      {"refinement_start.yaml", ", refinement_start: 1.5", "planner.refinement_start = 1.5"},
+      {"lattice.yaml", ", lattice_spacing: -2", "planner.lattice_spacing = -2"},
+      {"other_ropes.yaml", ", seed_other_ropes: -1", "planner.seed_other_ropes = -1"},
+      {"other_rope_levels.yaml", ", seed_other_rope_levels: -2", "planner.seed_other_rope_levels = -2"},
+      {"other_rope_step.yaml", ", seed_other_rope_step: 0", "planner.seed_other_rope_step = 0"},
+  };
+  for (const auto& bad : bad_keys) {
+    write(dir / bad.file, scenario(bad.planner_extra));
+    expectOneLineError(run("plan " + (dir / bad.file).string() + " --out " + out.string()), bad.expected, out);
+  }
 
   std::string no_map = scenario();
   no_map.replace(no_map.find("map_test_3.bt"), 13, "no_such_map.bt");
