@@ -360,7 +360,8 @@ constexpr double kFeasibilitySlopeFraction = 0.7;
 
 /// What AccelerationSearch is for.
 enum class AccelerationPurpose {
-  maximum,      ///< the maximum of |a|: located to 1 % from kRefineFraction a_max up (the dense check's metric)
+  maximum,      ///< the maximum of |a| (the dense check's metric): located to rounding from kRefineFraction a_max
+                ///< up (kPrecisePeakIterations, kPreciseGoldenSteps), an estimate to 1 % below
   feasibility,  ///< whether |a| exceeds a_max: peaks are modelled only on intervals reaching
                 ///< kFeasibilitySlopeFraction a_max and located precisely only from kFeasibilityRefineFraction
                 ///< a_max up (the optimiser)
@@ -370,6 +371,17 @@ enum class AccelerationPurpose {
 constexpr double kSlopeFraction = 0.5;
 constexpr int kPeakIterations = 12;
 constexpr int kDipSteps = 12;
+// AccelerationPurpose::maximum locates every searched peak to rounding: the dense check's maximum decides
+// whether a trajectory meets a_max (checkDensely), and 12 steps left it up to 5e-6 below the peak.
+constexpr int kPrecisePeakIterations = 60;
+constexpr int kPreciseGoldenSteps = 60;
+
+/// When hermitePeakSearch stops: the model predicts the value to `value` (relative) where the slope is flat
+/// (|s| h <= `slope` f), or after `iterations` steps.
+struct PeakPrecision {
+  double value = 1e-4, slope = 1e-3;
+  int iterations = kPeakIterations;
+};
 // A dip of |P'|² predicted below 1/kDipRatio of its rows' values is searched.
 constexpr double kDipRatio = 1.25;
 // An interval over which P' may change by more than this fraction of its length (h |P''| / |P'| at either
@@ -453,16 +465,17 @@ inline HermiteExtrema hermiteExtrema(double f0, double f1, double d0, double d1,
 /// each step evaluates (value and slope) the cubic Hermite model's maximum, kept 5 % inside the bracket, or
 /// the bracket's middle when the last two steps did not halve it (a model that keeps proposing points near
 /// one end, as from a zero slope at a standing start, would otherwise creep), and replaces the end on the
-/// far side of the peak by it. It stops when the model predicts the value to 1e-4 and the slope there is
-/// flat (|s| h <= 1e-3 f), or after kPeakIterations steps. With `settle_below` (the feasibility search's a_max²)
+/// far side of the peak by it. It stops as `precision` says (by default when the model predicts the value to
+/// 1e-4 and the slope there is flat, |s| h <= 1e-3 f, or after kPeakIterations steps). With `settle_below` (the
+/// feasibility search's a_max²)
 /// it stops earlier where the model predicts the value to 1 % and the peak stays 2 % under settle_below: the
 /// question is then only whether the peak exceeds it. Returns the largest value evaluated.
 template <class F>
 double hermitePeakSearch(const F& value_and_slope, double lo, double flo, double slo, double hi, double fhi,
-                         double shi, double settle_below = 0.0) {
+                         double shi, double settle_below = 0.0, const PeakPrecision& precision = {}) {
   double best = std::max(flo, fhi);
   double width_before = 2.0 * (hi - lo), width_last = hi - lo;  // the bracket two steps and one step ago
-  for (int it = 0; it < kPeakIterations; ++it) {
+  for (int it = 0; it < precision.iterations; ++it) {
     const double h = hi - lo;
     if (!(h > 0.0)) break;
     const HermiteExtrema e = hermiteExtrema(flo, fhi, slo, shi, h);
@@ -473,7 +486,9 @@ double hermitePeakSearch(const F& value_and_slope, double lo, double flo, double
     best = std::max(best, f);
     const double peak = std::max(f, e.max_value);
     if (!bisect && std::abs(f - e.max_value) <= 1e-2 * peak && 1.02 * peak < settle_below) break;
-    if (!bisect && std::abs(f - e.max_value) <= 1e-4 * std::max(f, e.max_value) && std::abs(s) * h <= 1e-3 * f) break;
+    if (!bisect && std::abs(f - e.max_value) <= precision.value * std::max(f, e.max_value) &&
+        std::abs(s) * h <= precision.slope * f)
+      break;
     if (s > 0.0) {
       lo = u, flo = f, slo = s;
     } else {
@@ -548,7 +563,10 @@ class AccelerationSearch {
                                                                                      : kRefineFraction))),
         slope_above2_(squared(a_max * (purpose == AccelerationPurpose::feasibility ? kFeasibilitySlopeFraction
                                                                                     : kSlopeFraction))),
-        purpose_(purpose) {}
+        purpose_(purpose),
+        peak_precision_(purpose == AccelerationPurpose::maximum ? PeakPrecision{1e-12, 1e-9, kPrecisePeakIterations}
+                                                                 : PeakPrecision{}),
+        golden_steps_(purpose == AccelerationPurpose::maximum ? kPreciseGoldenSteps : kDipSteps) {}
 
   double run() {
     const int M = rows_.count;
@@ -633,7 +651,7 @@ class AccelerationSearch {
     // (3) Not resolved: split. (1) also asks for a split where its cubic model cannot be trusted.
     if (unresolvedAt(h2, a.q.sigma2, a.q.second2) || unresolvedAt(h2, b.q.sigma2, b.q.second2) || !peakBetween(a, b, h)) {
       if (depth >= kMaxSplits) {
-        const double peak = goldenMaximum([&](double u) { return accelerationAt(u); }, a.u, b.u, kDipSteps);
+        const double peak = goldenMaximum([&](double u) { return accelerationAt(u); }, a.u, b.u, golden_steps_);
         max_acc2_ = std::max(max_acc2_, peak * peak);
         return;
       }
@@ -675,7 +693,8 @@ class AccelerationSearch {
       if (f <= 1.02 * estimate) return true;
     }
     const double settle_below = purpose_ == AccelerationPurpose::feasibility ? a_max2_ : 0.0;
-    max_acc2_ = std::max(max_acc2_, hermitePeakSearch(value_and_slope, a.u, a.acc2, s0, b.u, b.acc2, s1, settle_below));
+    max_acc2_ = std::max(max_acc2_, hermitePeakSearch(value_and_slope, a.u, a.acc2, s0, b.u, b.acc2, s1, settle_below,
+                                                      peak_precision_));
     return true;
   }
 
@@ -696,7 +715,7 @@ class AccelerationSearch {
       if (predicted2 < refine_above2_ || predicted2 <= max_acc2_) return;
     }
     // |a| peaks near the dip, not necessarily at it (the speed changes too): search the interval for it.
-    const double peak = goldenMaximum([&](double u) { return accelerationAt(u); }, a.u, b.u, kDipSteps);
+    const double peak = goldenMaximum([&](double u) { return accelerationAt(u); }, a.u, b.u, golden_steps_);
     max_acc2_ = std::max(max_acc2_, peak * peak);
   }
 
@@ -705,6 +724,8 @@ class AccelerationSearch {
   const double a_max2_, refine_above2_;
   double slope_above2_;
   const AccelerationPurpose purpose_;
+  const PeakPrecision peak_precision_;
+  const int golden_steps_;
   double max_acc2_ = 0.0;
 };
 

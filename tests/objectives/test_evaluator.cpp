@@ -362,9 +362,12 @@ void expectAccelerationFound(const TrajectoryEvaluator& ev, const std::vector<do
     EXPECT_GT(dense.max_accel_mps2, a_max) << what << ": true maximum " << truth;
   } else if (truth <= a_max) {
     // The evaluator locates a maximum precisely where it matters, from 0.7 a_max up; below, it is an
-    // estimate. The dense check reports it to 1 % everywhere.
+    // estimate. The dense check reports it to 1 % everywhere, and from 0.7 a_max up never below the brute
+    // force's (whose 20 000 parameters can fall beside a narrow peak, so it is the lower of the two) by more
+    // than rounding: that maximum decides whether a trajectory meets a_max (checkDensely).
     if (truth >= 0.7 * a_max) {
       EXPECT_NEAR(e.max_acceleration, truth, 0.01 * truth) << what;
+      EXPECT_GE(dense.max_accel_mps2, truth * (1 - 1e-9)) << what;
     } else {
       EXPECT_LT(e.max_acceleration, 0.75 * a_max) << what;
     }
@@ -389,7 +392,7 @@ TEST(Evaluator, AccelerationMaximumMatchesABruteForceScan) {
   def.start.speed = def.goal.speed = 0.0;
   // 2.2 by default, so that about half the random curves are within it.
   def.limits.max_acceleration = fromEnvironment("ARENA_ACCELERATION_LIMIT", 2.2);
-  const int trials = static_cast<int>(fromEnvironment("ARENA_ACCELERATION_TRIALS", 60));
+  const int trials = static_cast<int>(fromEnvironment("ARENA_ACCELERATION_TRIALS", 200));
   const TrajectoryEvaluator ev(def);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
