@@ -173,6 +173,7 @@ std::string resultJson(const PlanRecord& rec) {
   doc["rejections"] = {{"collision", r.rejections.collision}, {"bounds", r.rejections.bounds},
                        {"speed", r.rejections.speed}, {"acceleration", r.rejections.acceleration},
                        {"worst_acceleration", r.rejections.worst_acceleration}};
+  doc["slowed_to_acceleration_limit"] = r.slowed_to_acceleration_limit;
   json seed_path = json::array();
   for (const auto& p : r.seed_path.nodes) seed_path.push_back(vec(p));
   doc["seed_path"] = seed_path;

@@ -93,15 +93,10 @@ void validateSettings(const PlannerSettings& s) {
           "expected nsga2, pagmo-nsga2, pagmo-moead, pagmo-nspso or pagmo-maco");
 }
 
-/// Tolerance of the dense check on a_max: the optimiser locates acceleration peaks to a fraction of a percent
-/// between its rows; the dense check, on 40 times more rows, may find them slightly higher.
-constexpr double kAccelerationTolerance = 0.01;
-
-/// A dense check that the trajectory may be returned: certified collision-free, inside the bounds, speed and
-/// acceleration within the limits.
-bool passesDenseCheck(const TrajectoryMetrics& m, const VehicleLimits& limits) {
-  return m.collision_free && m.within_bounds && m.max_speed_mps <= limits.max_speed * (1 + 1e-9) &&
-         m.max_accel_mps2 <= limits.max_acceleration * (1 + kAccelerationTolerance);
+/// Whether a's objectives dominate b's (minimisation: no worse in all three, better in one).
+bool dominates(const TrajectoryEvaluation& a, const TrajectoryEvaluation& b) {
+  return a.time <= b.time && a.safety <= b.safety && a.energy <= b.energy &&
+         (a.time < b.time || a.safety < b.safety || a.energy < b.energy);
 }
 
 /// Whether the speed ladder immigrates (at generation min(seed_speed_generation, generations)) rather than
@@ -123,6 +118,42 @@ const char* toString(PlanStatus status) {
     case PlanStatus::no_feasible_trajectory: return "no_feasible_trajectory";
   }
   return "unknown";
+}
+
+void PlanResult::Rejections::count(const TrajectoryMetrics& metrics, const VehicleLimits& limits) {
+  collision += !metrics.collision_free;
+  bounds += !metrics.within_bounds;
+  speed += metrics.max_speed_mps > limits.max_speed * (1 + kLimitRounding);
+  if (metrics.max_accel_mps2 > limits.max_acceleration * (1 + kLimitRounding)) {
+    ++acceleration;
+    worst_acceleration = std::max(worst_acceleration, metrics.max_accel_mps2);
+  }
+}
+
+DenselyChecked checkDensely(const TrajectoryEvaluator& evaluator, std::vector<double> design, const Environment& env,
+                            const EnergyModel& energy, const VehicleLimits& limits, int samples) {
+  DenselyChecked checked;
+  checked.metrics = denseCheck(evaluator.trajectory(design.data()), env, energy, limits, samples);
+  checked.passes = meetsLimits(checked.metrics, limits);
+  const DesignVectorLayout& layout = evaluator.layout();
+  const std::vector<double>& lower = evaluator.lowerBounds();
+  for (int attempt = 0; attempt < 3 && !checked.passes; ++attempt) {
+    const TrajectoryMetrics& m = checked.metrics;
+    const bool acceleration_alone = m.collision_free && m.within_bounds &&
+                                    m.max_speed_mps <= limits.max_speed * (1 + kLimitRounding) &&
+                                    m.max_accel_mps2 <= limits.max_acceleration * (1 + kAccelerationSlowingRange);
+    if (!acceleration_alone) break;
+    const double scale = (1 - 1e-7) * std::sqrt(limits.max_acceleration / m.max_accel_mps2);
+    for (int i = 1; i <= layout.interiorPoints(); ++i) {
+      const std::size_t speed = layout.interiorIndex(i) + 3;
+      design[speed] = std::max(design[speed] * scale, lower[speed]);
+    }
+    checked.slowed = true;
+    checked.metrics = denseCheck(evaluator.trajectory(design.data()), env, energy, limits, samples);
+    checked.passes = meetsLimits(checked.metrics, limits);
+  }
+  checked.design = std::move(design);
+  return checked;
 }
 
 std::vector<std::vector<double>> initialPopulation(const TrajectoryEvaluator& evaluator, const std::vector<Vec3>& nodes,
@@ -569,28 +600,31 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   // 4. The front, each member re-checked densely from its NURBS definition.
   const auto t_verify = Clock::now();
   const std::vector<std::size_t> members = paretoFront(run.population);
-  std::vector<TrajectoryMetrics> checks(members.size());
+  std::vector<DenselyChecked> checks(members.size());
   parallelFor(members.size(), settings.threads, [&](std::size_t k) {
-    checks[k] = denseCheck(evaluator.trajectory(run.population[members[k]].x.data()), env, problem.energy,
-                           problem.limits, settings.dense_samples);
+    checks[k] = checkDensely(evaluator, run.population[members[k]].x, env, problem.energy, problem.limits,
+                             settings.dense_samples);
   });
-  for (std::size_t k = 0; k < members.size(); ++k) {
-    const Individual& ind = run.population[members[k]];
-    Trajectory trajectory = evaluator.trajectory(ind.x.data());
-    const TrajectoryMetrics& metrics = checks[k];
-    if (!passesDenseCheck(metrics, problem.limits)) {
-      auto& why = result.rejections;
-      why.collision += !metrics.collision_free;
-      why.bounds += !metrics.within_bounds;
-      why.speed += metrics.max_speed_mps > problem.limits.max_speed * (1 + 1e-9);
-      if (metrics.max_accel_mps2 > problem.limits.max_acceleration * (1 + kAccelerationTolerance)) {
-        ++why.acceleration;
-        why.worst_acceleration = std::max(why.worst_acceleration, metrics.max_accel_mps2);
-      }
+  for (DenselyChecked& checked : checks) {
+    if (!checked.passes) {
+      result.rejections.count(checked.metrics, problem.limits);
       ++result.rejected_by_dense_check;
       continue;
     }
-    result.pareto.push_back({ind.x, std::move(trajectory), evaluator.evaluate(ind.x), metrics});
+    result.slowed_to_acceleration_limit += checked.slowed;
+    Trajectory trajectory = evaluator.trajectory(checked.design.data());
+    TrajectoryEvaluation evaluation = evaluator.evaluate(checked.design);
+    result.pareto.push_back({std::move(checked.design), std::move(trajectory), evaluation, checked.metrics});
+  }
+  // A slowed member takes a little longer (and, with it, more energy): keep the front mutually non-dominated.
+  if (result.slowed_to_acceleration_limit > 0) {
+    std::vector<PlannedTrajectory> kept;
+    for (const auto& member : result.pareto) {
+      bool dominated = false;
+      for (const auto& other : result.pareto) dominated = dominated || dominates(other.evaluation, member.evaluation);
+      if (!dominated) kept.push_back(member);
+    }
+    result.pareto = std::move(kept);
   }
   // Order by time, for stable output.
   std::stable_sort(result.pareto.begin(), result.pareto.end(), [](const auto& a, const auto& b) {

@@ -83,11 +83,6 @@ PlannerSettings paperBenchmarkSettings(PlannerSettings base) {
   return base;
 }
 
-bool passesDenseCheck(const TrajectoryMetrics& m, const VehicleLimits& limits) {
-  return m.collision_free && m.within_bounds && m.max_speed_mps <= limits.max_speed * (1 + 1e-9) &&
-         m.max_accel_mps2 <= limits.max_acceleration * 1.01;
-}
-
 BenchmarkResult runSingleObjective(const PlanningProblem& problem, const PlannerSettings& settings,
                                    Objective objective, int incumbent_every, bool settings_tie_break) {
   const auto t_start = Clock::now();
@@ -141,21 +136,16 @@ BenchmarkResult runSingleObjective(const PlanningProblem& problem, const Planner
     if (result.best && !better(ind.objectives, best_key)) return false;
     last_tried = ind.objectives;
     const auto t0 = Clock::now();
-    Trajectory trajectory = evaluator.trajectory(ind.x.data());
-    TrajectoryMetrics metrics = denseCheck(trajectory, env, problem.energy, problem.limits, settings.dense_samples);
-    bool ok = passesDenseCheck(metrics, problem.limits);
+    DenselyChecked checked = checkDensely(evaluator, ind.x, env, problem.energy, problem.limits,
+                                          settings.dense_samples);
+    const bool ok = checked.passes;
     if (!ok) {
-      auto& why = result.rejections;
-      why.collision += !metrics.collision_free;
-      why.bounds += !metrics.within_bounds;
-      why.speed += metrics.max_speed_mps > problem.limits.max_speed * (1 + 1e-9);
-      if (metrics.max_accel_mps2 > problem.limits.max_acceleration * 1.01) {
-        ++why.acceleration;
-        why.worst_acceleration = std::max(why.worst_acceleration, metrics.max_accel_mps2);
-      }
+      result.rejections.count(checked.metrics, problem.limits);
       ++result.rejected_by_dense_check;
     } else {
-      result.best = PlannedTrajectory{ind.x, std::move(trajectory), evaluator.evaluate(ind.x), metrics};
+      Trajectory trajectory = evaluator.trajectory(checked.design.data());
+      TrajectoryEvaluation evaluation = evaluator.evaluate(checked.design);
+      result.best = PlannedTrajectory{std::move(checked.design), std::move(trajectory), evaluation, checked.metrics};
       result.best_generation = generation;
       best_key = ind.objectives;
     }

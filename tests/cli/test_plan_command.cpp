@@ -116,6 +116,7 @@ TEST(PlanCommand, PlansAndVotes) {
   EXPECT_NE(result.str().find("\"refinement_offspring\": 4"), std::string::npos);
   EXPECT_NE(result.str().find("\"refinement_start\": 0.25"), std::string::npos);
   EXPECT_NE(result.str().find("\"seed_clearing\": {"), std::string::npos);
+  EXPECT_NE(result.str().find("\"slowed_to_acceleration_limit\": "), std::string::npos);
   EXPECT_NE(result.str().find("\"lattice_spacing\": 1.5"), std::string::npos);
   EXPECT_NE(result.str().find("\"seed_other_ropes\": 1"), std::string::npos);
   EXPECT_NE(result.str().find("\"seed_other_rope_levels\": 3"), std::string::npos);

@@ -44,8 +44,8 @@ TEST_P(ExamplePlan, NonEmptyFeasibleFront) {
     // Feasible by the dense check: clear of the map by the robot radius, within the vehicle's limits.
     const auto& m = t.at("metrics");
     EXPECT_GE(m.at("min_clearance_m").get<double>(), robot_radius);
-    EXPECT_LE(m.at("max_speed_mps").get<double>(), 2.0 * 1.0001);
-    EXPECT_LE(m.at("max_accel_mps2").get<double>(), 2.2 * 1.05);
+    EXPECT_LE(m.at("max_speed_mps").get<double>(), 2.0 * (1 + 1e-9));
+    EXPECT_LE(m.at("max_accel_mps2").get<double>(), 2.2 * (1 + 1e-9));
     EXPECT_GT(m.at("length_m").get<double>(), 30.0);
   }
   EXPECT_GE(result.at("selected").get<int>(), 0);

@@ -74,7 +74,7 @@ TEST(Benchmark, EachObjectiveIsMinimisedAndDenselyChecked) {
     EXPECT_EQ(a.generations_run, 4);
     EXPECT_EQ(b.evaluations, 16u * 25u);
     EXPECT_LE(objectiveValue(b.best->evaluation, o), objectiveValue(a.best->evaluation, o));
-    EXPECT_TRUE(passesDenseCheck(b.best->metrics, f.problem.limits));
+    EXPECT_TRUE(meetsLimits(b.best->metrics, f.problem.limits));
     EXPECT_TRUE(b.best->evaluation.feasible());
     // The kept design re-evaluates to the recorded objectives.
     const FrontMember m = frontMember(*b.best);

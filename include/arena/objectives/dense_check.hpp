@@ -24,4 +24,11 @@ struct TrajectoryMetrics {
 TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& env, const EnergyModel& energy,
                              const VehicleLimits& limits, int samples = 2000);
 
+/// Relative allowance for rounding in meetsLimits's comparisons with v_max and a_max.
+constexpr double kLimitRounding = 1e-9;
+
+/// Whether a dense check's metrics meet the hard limits, what every returned trajectory must: certified
+/// collision-free, inside the bounds, speed <= v_max and |a| <= a_max (both to kLimitRounding).
+bool meetsLimits(const TrajectoryMetrics& metrics, const VehicleLimits& limits);
+
 }  // namespace arena

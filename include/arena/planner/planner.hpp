@@ -154,9 +154,35 @@ struct PlanResult {
   struct Rejections {
     int collision = 0, bounds = 0, speed = 0, acceleration = 0;
     double worst_acceleration = 0;  ///< the largest dense acceleration among the rejected (m/s²)
+    /// Counts a failed dense check of `metrics` under each limit it breaks.
+    void count(const TrajectoryMetrics& metrics, const VehicleLimits& limits);
   } rejections;
+  /// Front members slowed to meet a_max (checkDensely); `pareto` holds those that stayed non-dominated.
+  int slowed_to_acceleration_limit = 0;
   PlanTiming timing;
 };
+
+/// How far above a_max a dense maximum may be for checkDensely to slow the trajectory to fit: the optimiser
+/// decides feasibility from rows and a peak search that locates peaks to a fraction of a percent
+/// (docs/algorithms.md, "Hard constraints"); a larger excess is a gap of that search and is rejected.
+constexpr double kAccelerationSlowingRange = 0.01;
+
+/// A design vector after its dense check (checkDensely).
+struct DenselyChecked {
+  std::vector<double> design;   ///< the design vector, its interior speeds scaled if `slowed`
+  TrajectoryMetrics metrics;    ///< the dense check of `design`
+  bool passes = false;          ///< meetsLimits(metrics, limits)
+  bool slowed = false;          ///< the interior speeds were scaled to meet a_max
+};
+
+/// The dense check of design vector `design` (denseCheck, `samples` rows), the acceptance of every trajectory
+/// plan() and the benchmarks return. Beyond the paper: a trajectory that fails on acceleration alone, by at
+/// most kAccelerationSlowingRange, is slowed to fit rather than rejected: its interior control speeds are
+/// scaled by c = (1 - 1e-7) sqrt(a_max / max|a|) (clipped to their bounds) and it is checked again, at most
+/// three times. Along a fixed path |a| = |v dv/ds T + V^2 kappa N| scales by exactly c^2 wherever the speed is
+/// at least v_floor and the end speeds are 0; elsewhere the check decides. The path is unchanged.
+DenselyChecked checkDensely(const TrajectoryEvaluator& evaluator, std::vector<double> design, const Environment& env,
+                            const EnergyModel& energy, const VehicleLimits& limits, int samples);
 
 /// The optimiser's problem for a rope of `nodes` (start and goal included): the nodes' count sets the
 /// interior control points. Throws InvalidInput (planner.node_spacing) when they are too few for the degree.

@@ -64,8 +64,4 @@ struct BenchmarkResult {
 BenchmarkResult runSingleObjective(const PlanningProblem& problem, const PlannerSettings& settings,
                                    Objective objective, int incumbent_every = 10, bool safety_time_tie_break = true);
 
-/// The planner's dense-check acceptance (the same rule as plan(): certified collision-free, inside the
-/// bounds, speed <= v_max, acceleration <= a_max + 1 %).
-bool passesDenseCheck(const TrajectoryMetrics& metrics, const VehicleLimits& limits);
-
 }  // namespace arena::study
