@@ -36,10 +36,11 @@ int runCheck(const CheckArgs& a) {
       std::printf("  pareto[%zu]: malformed\n", i);
       continue;
     }
-    std::printf("  pareto[%zu]: clearance %s%.3f m (radius %.3g), speed %.4f and acceleration %.4f of the limits, "
-                "%.2f s\n",
+    std::printf("  pareto[%zu]: clearance %s%.3f m (radius %.3g), speed %.4f and acceleration %.4f of the limits "
+                "(%.9f from the curve's derivatives), %.2f s\n",
                 i, t.min_clearance_m >= result.robot_radius + 1.0 ? ">= " : "", t.min_clearance_m, result.robot_radius,
-                t.max_speed_mps / result.max_speed, t.max_accel_mps2 / result.max_acceleration, t.duration_s);
+                t.max_speed_mps / result.max_speed, t.max_accel_mps2 / result.max_acceleration,
+                t.max_path_accel_mps2 / result.max_acceleration, t.duration_s);
   }
   std::printf("  selected %d, the vote gives %d\n", result.front.selected, check.expected_selection);
   for (const auto& f : check.failures) std::printf("FAILED %s\n", f.c_str());

@@ -61,11 +61,12 @@ class VoxelGrid {
   std::vector<bool> bits_;
 };
 
-/// (x, y, z, v) of the rational B-spline at u: sum N_i,p(u) w_i Q_i / sum N_i,p(u) w_i, with the basis by the
-/// Cox-de Boor recursion on u's knot span (right-continuous; the end of the range belongs to the last span).
-std::array<double, 4> nurbsAt(const SavedNurbs& c, double u) {
-  const int n = static_cast<int>(c.control_points.size()) - 1, p = c.degree;
-  const std::vector<double>& U = c.knots;
+using Homogeneous = std::array<double, 5>;  // w x, w y, w z, w v, w
+
+/// The non-rational B-spline of degree p with knots U and control points Q at u, by the Cox-de Boor recursion on
+/// u's knot span (right-continuous; the end of the range belongs to the last span).
+Homogeneous bsplineAt(int p, const std::vector<double>& U, const std::vector<Homogeneous>& Q, double u) {
+  const int n = static_cast<int>(Q.size()) - 1;
   int s = p;
   while (s < n && U[s + 1] <= u) ++s;
   std::vector<double> N(p + 1, 0.0), next(p + 1);
@@ -80,13 +81,103 @@ std::array<double, 4> nurbsAt(const SavedNurbs& c, double u) {
     }
     std::copy(next.begin(), next.begin() + d + 1, N.begin());
   }
-  double sum[5] = {0, 0, 0, 0, 0};
-  for (int r = 0; r <= p; ++r) {
-    const auto& q = c.control_points[s - p + r];
-    for (int k = 0; k < 4; ++k) sum[k] += N[r] * q[4] * q[k];
-    sum[4] += N[r] * q[4];
+  Homogeneous sum{0, 0, 0, 0, 0};
+  for (int r = 0; r <= p; ++r)
+    for (int k = 0; k < 5; ++k) sum[k] += N[r] * Q[s - p + r][k];
+  return sum;
+}
+
+/// A B-spline's derivative curve: degree p - 1, the knots without the first and the last, control points
+/// p (Q_{i+1} - Q_i) / (U_{i+p+1} - U_{i+1}) (The NURBS Book, eq. 3.4; 0 over an empty knot interval).
+struct BSpline {
+  int degree;
+  std::vector<double> knots;
+  std::vector<Homogeneous> points;
+  BSpline derivative() const {
+    BSpline d{degree - 1, std::vector<double>(knots.begin() + 1, knots.end() - 1), {}};
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+      const double span = knots[i + degree + 1] - knots[i + 1];
+      Homogeneous q{0, 0, 0, 0, 0};
+      if (span > 0)
+        for (int k = 0; k < 5; ++k) q[k] = degree * (points[i + 1][k] - points[i][k]) / span;
+      d.points.push_back(q);
+    }
+    return d;
   }
-  return {sum[0] / sum[4], sum[1] / sum[4], sum[2] / sum[4], sum[3] / sum[4]};
+  Homogeneous at(double u) const { return bsplineAt(degree, knots, points, u); }
+};
+
+/// A saved curve in homogeneous form, and its first two derivative curves (degree >= 2 for the second).
+struct RationalCurve {
+  BSpline curve, first, second;
+  explicit RationalCurve(const SavedNurbs& c) : curve{c.degree, c.knots, {}}, first{}, second{} {
+    for (const auto& q : c.control_points) curve.points.push_back({q[4] * q[0], q[4] * q[1], q[4] * q[2], q[4] * q[3], q[4]});
+    first = curve.derivative();
+    // Degree 1 has no second derivative curve; its |a| is not computed (checkTrajectory).
+    second = first.degree >= 1 ? first.derivative() : first;
+  }
+  /// (x, y, z, v) at u.
+  std::array<double, 4> at(double u) const {
+    const Homogeneous A = curve.at(u);
+    return {A[0] / A[4], A[1] / A[4], A[2] / A[4], A[3] / A[4]};
+  }
+  /// |a| at u of the motion along the path at speed v (docs/algorithms.md, "Velocity and acceleration"):
+  /// a = v dv/ds T + V^2 kappa N with V = max(v, v_floor), from the rational derivatives by the quotient rule
+  /// (The NURBS Book, eq. 4.8): C = A / w, C' = (A' - w' C) / w, C'' = (A'' - 2 w' C' - w'' C) / w.
+  double acceleration(double u, double speed_floor) const {
+    const Homogeneous A = curve.at(u), A1 = first.at(u), A2 = second.at(u);
+    double C[4], D1[4], D2[4];
+    for (int k = 0; k < 4; ++k) {
+      C[k] = A[k] / A[4];
+      D1[k] = (A1[k] - A1[4] * C[k]) / A[4];
+      D2[k] = (A2[k] - 2 * A1[4] * D1[k] - A2[4] * C[k]) / A[4];
+    }
+    const double sigma = std::sqrt(D1[0] * D1[0] + D1[1] * D1[1] + D1[2] * D1[2]);
+    if (!(sigma > 0)) return 0.0;  // a stationary parameter: no direction to speak of (the time rule skips it)
+    double T[3], normal[3], along = 0;
+    for (int a = 0; a < 3; ++a) T[a] = D1[a] / sigma;
+    for (int a = 0; a < 3; ++a) along += D2[a] * T[a];
+    const double v = C[3], V = std::max(v, speed_floor), dv_ds = D1[3] / sigma;
+    double a2 = 0;
+    for (int a = 0; a < 3; ++a) {
+      normal[a] = (D2[a] - along * T[a]) / (sigma * sigma);  // kappa N
+      const double acc = v * dv_ds * T[a] + V * V * normal[a];
+      a2 += acc * acc;
+    }
+    return std::sqrt(a2);
+  }
+};
+
+/// The largest |a| over [u0, u1]: at `count` equally spaced parameters, then a golden-section search between
+/// the neighbours of every sampled local maximum above `refine_above`.
+double maxPathAcceleration(const RationalCurve& c, double u0, double u1, int count, double speed_floor,
+                           double refine_above) {
+  std::vector<double> u(count), a(count);
+  for (int j = 0; j < count; ++j) {
+    u[j] = j + 1 == count ? u1 : u0 + (u1 - u0) * j / (count - 1);
+    a[j] = c.acceleration(u[j], speed_floor);
+  }
+  double best = *std::max_element(a.begin(), a.end());
+  for (int j = 0; j < count; ++j) {
+    const bool local = (j == 0 || a[j] >= a[j - 1]) && (j + 1 == count || a[j] >= a[j + 1]);
+    if (!local || a[j] < refine_above) continue;
+    double lo = u[std::max(j - 1, 0)], hi = u[std::min(j + 1, count - 1)];
+    constexpr double golden = 0.6180339887498949;
+    double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
+    double f1 = c.acceleration(x1, speed_floor), f2 = c.acceleration(x2, speed_floor);
+    for (int step = 0; step < 80; ++step) {
+      best = std::max({best, f1, f2});
+      if (f1 > f2) {
+        hi = x2, x2 = x1, f2 = f1;
+        x1 = hi - golden * (hi - lo), f1 = c.acceleration(x1, speed_floor);
+      } else {
+        lo = x1, x1 = x2, f1 = f2;
+        x2 = lo + golden * (hi - lo), f2 = c.acceleration(x2, speed_floor);
+      }
+    }
+    best = std::max({best, f1, f2});
+  }
+  return best;
 }
 
 TrajectoryCheck checkTrajectory(const SavedNurbs& c, const SavedResult& r, const VoxelGrid& voxels, int count) {
@@ -97,8 +188,9 @@ TrajectoryCheck checkTrajectory(const SavedNurbs& c, const SavedResult& r, const
   for (const auto& q : c.control_points) t.well_formed = t.well_formed && q[4] > 0.0;
   if (!t.well_formed) return t;
   const double u0 = c.knots[c.degree], u1 = c.knots[n];
+  const RationalCurve curve(c);
   std::vector<std::array<double, 4>> S(count);
-  for (int j = 0; j < count; ++j) S[j] = nurbsAt(c, j + 1 == count ? u1 : u0 + (u1 - u0) * j / (count - 1));
+  for (int j = 0; j < count; ++j) S[j] = curve.at(j + 1 == count ? u1 : u0 + (u1 - u0) * j / (count - 1));
   // The time rule: dt_i = d_i / max((v_i + v_{i+1}) / 2, v_floor).
   std::vector<double> time(count, 0.0);
   t.min_clearance_m = r.robot_radius + 1.0;
@@ -126,6 +218,8 @@ TrajectoryCheck checkTrajectory(const SavedNurbs& c, const SavedResult& r, const
     }
     t.max_accel_mps2 = std::max(t.max_accel_mps2, std::sqrt(a2));
   }
+  t.max_path_accel_mps2 =
+      c.degree >= 2 ? maxPathAcceleration(curve, u0, u1, count, r.min_speed, 0.5 * r.max_acceleration) : 0.0;
   return t;
 }
 
@@ -159,6 +253,9 @@ ResultCheck checkResult(const SavedResult& r, const VoxelMap& map, int samples) 
     if (t.max_accel_mps2 > r.max_acceleration * (1 + kCheckAccelerationTolerance))
       out.failures.push_back(name + format("acceleration %.4g m/s^2 > max_acceleration %.4g m/s^2 + 5 %%",
                                            t.max_accel_mps2, r.max_acceleration));
+    if (t.max_path_accel_mps2 > r.max_acceleration * (1 + kCheckPathAccelerationTolerance))
+      out.failures.push_back(name + format("path acceleration %.9g m/s^2 > max_acceleration %.9g m/s^2",
+                                           t.max_path_accel_mps2, r.max_acceleration));
   }
   for (std::size_t i = 0; i < f.size(); ++i)
     for (std::size_t k = 0; k < f.size(); ++k) {

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -61,12 +62,21 @@ TEST(ResultCheck, APlansResultPasses) {
   EXPECT_TRUE(c.passed()) << (c.failures.empty() ? "" : c.failures.front());
   EXPECT_EQ(c.expected_selection, planned().doc["selected"].get<int>());
   ASSERT_EQ(c.trajectories.size(), planned().doc["pareto"].size());
+  int precise = 0;
   for (std::size_t i = 0; i < c.trajectories.size(); ++i) {
     const auto& t = c.trajectories[i];
     const json& m = planned().doc["pareto"][i]["metrics"];
     EXPECT_NEAR(t.duration_s, m["duration_s"].get<double>(), 0.01 * t.duration_s);
     EXPECT_LE(t.max_speed_mps, m["max_speed_mps"].get<double>() * (1 + 1e-6));
+    // The curve's derivatives against the planner's acceleration search, which locates peaks to rounding from
+    // 0.7 a_max up: the same maximum there, found by other code.
+    const double planner = m["max_accel_mps2"].get<double>();
+    if (planner >= 0.7 * planned().doc["parameters"]["limits"]["max_acceleration"].get<double>()) {
+      EXPECT_NEAR(t.max_path_accel_mps2, planner, 1e-9 * planner) << i;
+      ++precise;
+    }
   }
+  EXPECT_GE(precise, 3);  // the comparison is exercised
 }
 
 TEST(ResultCheck, EachKindOfBadResultFailsNamingTheCheck) {
@@ -87,6 +97,32 @@ TEST(ResultCheck, EachKindOfBadResultFailsNamingTheCheck) {
     int side = 1;
     interior(d, [&](json& q) { q[2] = q[2].get<double>() + 5.0 * (side = -side); });
   }), "pareto[1]: acceleration"));
+  // Just above a_max, far inside the finite differences' 5 %: the curve's derivatives find it. The interior
+  // speeds of the member closest to a_max, scaled so that |a| (∝ v² along a fixed path) exceeds a_max by 1e-6
+  // at the peak (the planner's own maximum, from the result's metrics).
+  std::size_t closest = 0;
+  const json& front = planned().doc["pareto"];
+  for (std::size_t i = 0; i < front.size(); ++i)
+    if (front[i]["metrics"]["max_accel_mps2"].get<double>() > front[closest]["metrics"]["max_accel_mps2"].get<double>())
+      closest = i;
+  const double peak = front[closest]["metrics"]["max_accel_mps2"].get<double>();
+  const double a_max = planned().doc["parameters"]["limits"]["max_acceleration"].get<double>();
+  ASSERT_GT(peak, 0.5 * a_max);
+  const double scale = std::sqrt(a_max * (1 + 1e-6) / peak);
+  const ResultCheck just_above = checkEdited("just_above_a_max", [&](json& d) {
+    json& points = d["pareto"][closest]["nurbs"]["control_points"];
+    for (std::size_t j = 1; j + 1 < points.size(); ++j) points[j][3] = points[j][3].get<double>() * scale;
+  });
+  const std::string entry = "pareto[" + std::to_string(closest) + "]: ";
+  EXPECT_TRUE(mentions(just_above, entry + "path acceleration")) << peak;
+  EXPECT_FALSE(mentions(just_above, entry + "acceleration ")) << "the finite differences' 5 % should not see it";
+  // And the same member scaled to 1e-6 below a_max passes.
+  const ResultCheck just_below = checkEdited("just_below_a_max", [&](json& d) {
+    json& points = d["pareto"][closest]["nurbs"]["control_points"];
+    for (std::size_t j = 1; j + 1 < points.size(); ++j)
+      points[j][3] = points[j][3].get<double>() * std::sqrt(a_max * (1 - 1e-6) / peak);
+  });
+  EXPECT_FALSE(mentions(just_below, entry + "path acceleration"));
   EXPECT_TRUE(mentions(checkEdited("bounds", [&](json& d) { interior(d, [](json& q) { q[2] = 500.0; }); }),
                        "pareto[1]: leaves the bounds"));
   EXPECT_TRUE(mentions(checkEdited("weight", [&](json& d) { interior(d, [](json& q) { q[4] = -1.0; }); }),

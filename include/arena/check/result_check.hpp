@@ -1,7 +1,8 @@
 #pragma once
 /// @file An independent check of a saved result: every trajectory re-evaluated from its `nurbs` block alone
 /// against the raw voxels, with code that shares nothing with the planner (its own Cox-de Boor evaluation,
-/// voxel distances and finite differences), as anyone re-checking a result would. `arena check` runs it.
+/// derivative curves, voxel distances and finite differences), as anyone re-checking a result would. `arena
+/// check` runs it.
 
 #include <string>
 #include <vector>
@@ -16,6 +17,10 @@ struct TrajectoryCheck {
   double min_clearance_m = 0;  ///< exact distance to the nearest occupied cube, capped at radius + 1 m
   double max_speed_mps = 0;
   double max_accel_mps2 = 0;   ///< second differences of the positions over the time rule's timestamps
+  /// |a| = |v dv/ds T + V^2 kappa N| (V = max(v, min_speed)) from the curve's own derivatives (derivative
+  /// curves and the quotient rule), its maximum at the parameters refined by a golden-section search around
+  /// each sampled peak above 0.5 max_acceleration (0 for degree 1, whose curvature is not a function)
+  double max_path_accel_mps2 = 0;
   double duration_s = 0;       ///< by the time rule (docs/algorithms.md)
   bool well_formed = false;    ///< degree, knot count and order, positive weights
   bool within_bounds = false;
@@ -31,6 +36,9 @@ struct ResultCheck {
 /// The limits the check applies: clearance >= robot radius, speed <= v_max (1e-9), acceleration <= a_max and
 /// this tolerance (the 5 %; second differences are no exact derivative).
 constexpr double kCheckAccelerationTolerance = 0.05;
+/// The same for the acceleration from the curve's derivatives: rounding only (the planner returns trajectories
+/// within a_max to 1e-9, docs/algorithms.md, "The dense check's acceleration").
+constexpr double kCheckPathAccelerationTolerance = 1e-9;
 
 /// Checks every trajectory of `result` (clearance, bounds, speed, acceleration), the front (mutually
 /// non-dominated and distinct objectives) and the vote (the coefficients from eq.
