@@ -39,6 +39,7 @@ namespace {
 struct PlanCheck {
   std::vector<std::string> failures;
   double worst_clearance_margin = 1e300, worst_speed_ratio = 0, worst_accel_ratio = 0, worst_duration_error = 0;
+  double worst_path_accel_ratio = 0;  ///< from the curve's derivatives (TrajectoryCheck::max_path_accel_mps2)
   int members = 0;
 };
 
@@ -56,6 +57,7 @@ PlanCheck checkPlan(const std::string& result_file, const arena::PlanResult& res
     pc.worst_clearance_margin = std::min(pc.worst_clearance_margin, t.min_clearance_m - saved.robot_radius);
     pc.worst_speed_ratio = std::max(pc.worst_speed_ratio, t.max_speed_mps / saved.max_speed);
     pc.worst_accel_ratio = std::max(pc.worst_accel_ratio, t.max_accel_mps2 / saved.max_acceleration);
+    pc.worst_path_accel_ratio = std::max(pc.worst_path_accel_ratio, t.max_path_accel_mps2 / saved.max_acceleration);
     const double duration = result.pareto[i].metrics.duration_s;
     pc.worst_duration_error = std::max(pc.worst_duration_error, std::abs(duration - t.duration_s) / t.duration_s);
   }
@@ -81,7 +83,7 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   int queries = 8, samples = 20000;
   double clearance = 1.0;
   bool random_speeds = false;
@@ -149,8 +151,8 @@ int main(int argc, char** argv) {
       return x;
     };
     const double diagonal = (b.max - b.min).norm();
-    int ok = 0, no_path = 0, other = 0, members = 0, scenario_failures = 0;
-    double worst_margin = 1e300, worst_speed = 0, worst_accel = 0, worst_duration = 0;
+    int ok = 0, no_path = 0, other = 0, members = 0, scenario_failures = 0, slowed = 0;
+    double worst_margin = 1e300, worst_speed = 0, worst_accel = 0, worst_path_accel = 0, worst_duration = 0;
     std::vector<double> plan_ms;
     for (int q = 0; q < queries; ++q) {
       arena::Scenario s = base;
@@ -181,10 +183,12 @@ int main(int argc, char** argv) {
       const std::string status = arena::toString(result.status);
       (status == "ok" ? ok : status == "no_path" ? no_path : other)++;
       members += c.members;
+      slowed += result.slowed_to_acceleration_limit;
       if (c.members > 0) {
         worst_margin = std::min(worst_margin, c.worst_clearance_margin);
         worst_speed = std::max(worst_speed, c.worst_speed_ratio);
         worst_accel = std::max(worst_accel, c.worst_accel_ratio);
+        worst_path_accel = std::max(worst_path_accel, c.worst_path_accel_ratio);
         worst_duration = std::max(worst_duration, c.worst_duration_error);
       }
       std::printf("%s query %d: start (%.1f, %.1f, %.1f) goal (%.1f, %.1f, %.1f) seed %llu: %s%s%s, front %d, "
@@ -205,13 +209,22 @@ int main(int argc, char** argv) {
     }
     failed_plans += scenario_failures;
     std::printf("%s: %d queries: %d ok, %d no_path, %d other; %d members checked at %d points; worst clearance "
-                "margin %.3f m, speed %.4f and acceleration %.4f of the limits, duration vs metrics %.2e; plan "
-                "median %.0f ms; %d plans failed a check\n",
+                "margin %.3f m, speed %.4f and acceleration %.4f of the limits (%.9f from the curve's derivatives; "
+                "members slowed to meet it: %d), duration vs metrics %.2e; plan median %.0f ms; %d plans failed a check\n",
                 base.name.c_str(), queries, ok, no_path, other, members, samples, members ? worst_margin : 0.0,
-                worst_speed, worst_accel, worst_duration, median(plan_ms), scenario_failures);
+                worst_speed, worst_accel, worst_path_accel, slowed, worst_duration, median(plan_ms), scenario_failures);
     std::fflush(stdout);
   }
   std::filesystem::remove(result_file);
   std::printf("%s\n", failed_plans == 0 ? "all checks passed" : "SOME CHECKS FAILED");
   return failed_plans == 0 ? 0 : 1;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {  // a bad scenario or map: one line, not a crash
+    std::fprintf(stderr, "soak_random_queries: %s\n", e.what());
+    return 2;
+  }
 }
