@@ -146,7 +146,7 @@ TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& en
 
 bool meetsLimits(const TrajectoryMetrics& m, const VehicleLimits& limits) {
   return m.collision_free && m.within_bounds && m.max_speed_mps <= limits.max_speed * (1 + kLimitRounding) &&
-         m.max_accel_mps2 <= limits.max_acceleration * (1 + kLimitRounding);
+         m.max_accel_mps2 <= limits.max_acceleration;
 }
 
 }  // namespace arena

@@ -124,7 +124,7 @@ void PlanResult::Rejections::count(const TrajectoryMetrics& metrics, const Vehic
   collision += !metrics.collision_free;
   bounds += !metrics.within_bounds;
   speed += metrics.max_speed_mps > limits.max_speed * (1 + kLimitRounding);
-  if (metrics.max_accel_mps2 > limits.max_acceleration * (1 + kLimitRounding)) {
+  if (metrics.max_accel_mps2 > limits.max_acceleration) {
     ++acceleration;
     worst_acceleration = std::max(worst_acceleration, metrics.max_accel_mps2);
   }

@@ -135,8 +135,12 @@ TEST(PlanRejections, CountsEachLimitAFailedCheckBreaks) {
   EXPECT_EQ(why.speed, 1);
   EXPECT_EQ(why.acceleration, 2);
   EXPECT_EQ(why.worst_acceleration, limits.max_acceleration * 1.5);
-  EXPECT_TRUE(meetsLimits({0, 0, 0, 1, 1, limits.max_speed, limits.max_acceleration * (1 + 1e-10), true, true}, limits));
-  EXPECT_FALSE(meetsLimits({0, 0, 0, 1, 1, limits.max_speed, limits.max_acceleration * (1 + 1e-8), true, true}, limits));
+  // Speed to rounding, acceleration exactly.
+  EXPECT_TRUE(meetsLimits({0, 0, 0, 1, 1, limits.max_speed * (1 + 1e-10), limits.max_acceleration, true, true}, limits));
+  EXPECT_FALSE(meetsLimits({0, 0, 0, 1, 1, limits.max_speed * (1 + 1e-8), limits.max_acceleration, true, true}, limits));
+  EXPECT_FALSE(meetsLimits({0, 0, 0, 1, 1, limits.max_speed, limits.max_acceleration * (1 + 1e-12), true, true}, limits));
+  EXPECT_FALSE(meetsLimits({0, 0, 0, 1, 1, limits.max_speed, limits.max_acceleration, false, true}, limits));
+  EXPECT_FALSE(meetsLimits({0, 0, 0, 1, 1, limits.max_speed, limits.max_acceleration, true, false}, limits));
 }
 
 }  // namespace

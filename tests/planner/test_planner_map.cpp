@@ -101,9 +101,9 @@ TEST_P(PlannerOnMap, FeasibleNonDominatedFrontThatPassesAnIndependentDenseCheck)
   for (std::size_t i = 0; i < r.pareto.size(); ++i) {
     expectDenselyValid(r.pareto[i].trajectory, p, std::string(q.name) + " #" + std::to_string(i));
     EXPECT_TRUE(r.pareto[i].evaluation.feasible());
-    // The planner's own dense check, whose acceleration search locates the peaks: the hard limits hold to
-    // rounding, not to a tolerance (checkDensely slows a member found just above a_max).
-    EXPECT_LE(r.pareto[i].metrics.max_accel_mps2, p.limits.max_acceleration * (1 + kLimitRounding)) << q.name;
+    // The planner's own dense check, whose acceleration search locates the peaks: the hard limits hold without
+    // a tolerance (checkDensely slows a member found just above a_max).
+    EXPECT_LE(r.pareto[i].metrics.max_accel_mps2, p.limits.max_acceleration) << q.name;
     EXPECT_LE(r.pareto[i].metrics.max_speed_mps, p.limits.max_speed * (1 + kLimitRounding)) << q.name;
     for (std::size_t k = 0; k < r.pareto.size(); ++k) {
       if (k == i) continue;

@@ -24,11 +24,13 @@ struct TrajectoryMetrics {
 TrajectoryMetrics denseCheck(const Trajectory& trajectory, const Environment& env, const EnergyModel& energy,
                              const VehicleLimits& limits, int samples = 2000);
 
-/// Relative allowance for rounding in meetsLimits's comparisons with v_max and a_max.
+/// Relative allowance for rounding in meetsLimits's comparison with v_max (the speeds along the curve are convex
+/// combinations of control speeds within v_max, so only rounding can exceed it).
 constexpr double kLimitRounding = 1e-9;
 
 /// Whether a dense check's metrics meet the hard limits, what every returned trajectory must: certified
-/// collision-free, inside the bounds, speed <= v_max and |a| <= a_max (both to kLimitRounding).
+/// collision-free, inside the bounds, speed <= v_max (to kLimitRounding) and max |a| <= a_max, the maximum as the
+/// dense check locates it (to rounding from 0.7 a_max up).
 bool meetsLimits(const TrajectoryMetrics& metrics, const VehicleLimits& limits);
 
 }  // namespace arena
