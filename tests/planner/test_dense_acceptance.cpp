@@ -19,13 +19,13 @@ struct Curved {
   TrajectoryMetrics metrics;  ///< denseCheck of `design` with the problem's limits
 };
 
-/// An S-shaped curve through an empty 60 x 20 x 20 m world, from rest to rest, its interior speeds between 1.2 and
-/// 2 m/s (so that both the tangential and the normal acceleration matter).
-Curved curved() {
+/// An S-shaped curve through an empty 60 x 20 x 20 m world, from `end_speed` (rest by default) to it, its interior
+/// speeds between 1.2 and 2 m/s (so that both the tangential and the normal acceleration matter).
+Curved curved(double end_speed = 0.0) {
   Curved c;
   c.problem.environment = test::voxelWorld({Vec3(0, 0, 0), Vec3(60, 20, 20)}, {Index3(59, 19, 0)}, 0.5);
-  c.problem.start = {Vec3(5, 10, 10), 0.0};
-  c.problem.goal = {Vec3(55, 10, 10), 0.0};
+  c.problem.start = {Vec3(5, 10, 10), end_speed};
+  c.problem.goal = {Vec3(55, 10, 10), end_speed};
   c.problem.energy.quadric = QuadricPowerModel::fromAxisPowers({3102, 3102, 3102, 3102, 3475, 3080});
   const std::vector<Vec3> nodes = {Vec3(5, 10, 10),  Vec3(12, 14, 10), Vec3(20, 6, 11), Vec3(28, 14, 10),
                                    Vec3(36, 6, 9),   Vec3(44, 14, 10), Vec3(55, 10, 10)};
@@ -33,7 +33,7 @@ Curved curved() {
   std::vector<ControlPoint> points;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const bool end = i == 0 || i + 1 == nodes.size();
-    points.push_back({nodes[i], end ? 0.0 : 1.2 + 0.8 * static_cast<double>(i % 2), 1.0 + 0.1 * static_cast<double>(i)});
+    points.push_back({nodes[i], end ? end_speed : 1.2 + 0.8 * static_cast<double>(i % 2), 1.0 + 0.1 * static_cast<double>(i)});
   }
   c.design = c.evaluator->layout().encode(points);
   c.metrics = denseCheck(c.evaluator->trajectory(c.design.data()), *c.problem.environment, c.problem.energy,
@@ -95,6 +95,22 @@ TEST(CheckDensely, SlowsATrajectoryJustAboveTheAccelerationLimitToMeetIt) {
   EXPECT_GT(after.time, before.time);
   EXPECT_LE(after.time, before.time / factor * (1 + 1e-12));
   EXPECT_EQ(after.safety, before.safety);
+}
+
+// With moving ends (fixed speeds, not decision variables) the scaling is not exact near them, so the check decides,
+// within three rounds; here the first suffices. The end speeds stay.
+TEST(CheckDensely, SlowsAMemberWithMovingEndsAndKeepsTheirSpeeds) {
+  const Curved c = curved(1.5);
+  ASSERT_TRUE(c.metrics.collision_free && c.metrics.within_bounds);
+  const VehicleLimits limits = limitsBelow(c, 1.005);
+  const DenselyChecked checked =
+      checkDensely(*c.evaluator, c.design, *c.problem.environment, c.problem.energy, limits, 2000);
+  EXPECT_TRUE(checked.slowed);
+  EXPECT_TRUE(checked.passes) << checked.metrics.max_accel_mps2 << " against " << limits.max_acceleration;
+  EXPECT_EQ(checked.passes, meetsLimits(checked.metrics, limits));
+  const Trajectory t = c.evaluator->trajectory(checked.design.data());
+  EXPECT_EQ(t.controlPoints().front().speed, 1.5);
+  EXPECT_EQ(t.controlPoints().back().speed, 1.5);
 }
 
 // More than 1 % above a_max is a gap of the optimiser's acceleration search, not rounding: rejected as it is.
