@@ -98,7 +98,7 @@ TEST(CheckDensely, SlowsATrajectoryJustAboveTheAccelerationLimitToMeetIt) {
 }
 
 // With moving ends (fixed speeds, not decision variables) the scaling is not exact near them, so the check decides,
-// within three rounds; here the first suffices. The end speeds stay.
+// within three rounds. The end speeds stay.
 TEST(CheckDensely, SlowsAMemberWithMovingEndsAndKeepsTheirSpeeds) {
   const Curved c = curved(1.5);
   ASSERT_TRUE(c.metrics.collision_free && c.metrics.within_bounds);
