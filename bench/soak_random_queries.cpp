@@ -13,7 +13,8 @@
 // --random-speeds) has random end speeds. --degree, --nurbs-samples, --node-spacing and --generations override
 // the scenarios' planner settings (p, N_nurbs, δ_rope, N_gen), --optimizer the engine (nsga2, pagmo-nsga2, ...).
 // Risks are random. Prints one line per plan and a summary per scenario; exits 1 if any check failed.
-// With --keep, the result JSON of every plan that failed a check is written there.
+// With --keep, the result JSON of every plan that failed a check, or had a front member rejected by the dense
+// check, is written there.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -203,7 +204,8 @@ int run(int argc, char** argv) {
       }
       for (const auto& f : c.failures) std::printf("  FAILED: %s\n", f.c_str());
       if (!c.failures.empty()) ++scenario_failures;
-      if (!c.failures.empty() && !keep.empty()) {
+      // Kept too: a plan whose every front member the dense check rejected (a gap of the optimiser's search).
+      if ((!c.failures.empty() || result.rejected_by_dense_check > 0) && !keep.empty()) {
         std::ofstream(keep + "/" + base.name + "-query-" + std::to_string(q) + ".json") << text;
       }
     }

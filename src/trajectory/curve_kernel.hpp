@@ -356,6 +356,8 @@ constexpr double kRefineFraction = 0.7;
 constexpr double kFeasibilityRefineFraction = 0.9;
 // kSlopeFraction for AccelerationPurpose::feasibility: a peak between rows below 0.7 a_max that reaches a_max
 // needs the overshoot (1 / 0.7 = 1.43) that one between rows below 0.5 a_max needs to reach kRefineFraction.
+// Degrees 1-3 only: at degree 5 the optimiser found a peak of 2.85 m/s² between resolved rows reading 1.52 and
+// 0.70 (a_max 2.2; env4, tests/data/acceleration), an overshoot of 1.9; from degree 4 on, kSlopeFraction.
 constexpr double kFeasibilitySlopeFraction = 0.7;
 
 /// What AccelerationSearch is for.
@@ -561,8 +563,9 @@ class AccelerationSearch {
         a_max2_(a_max * a_max),
         refine_above2_(squared(a_max * (purpose == AccelerationPurpose::feasibility ? kFeasibilityRefineFraction
                                                                                      : kRefineFraction))),
-        slope_above2_(squared(a_max * (purpose == AccelerationPurpose::feasibility ? kFeasibilitySlopeFraction
-                                                                                    : kSlopeFraction))),
+        slope_above2_(squared(a_max * (purpose == AccelerationPurpose::feasibility && rows.table->degree() <= 3
+                                           ? kFeasibilitySlopeFraction
+                                           : kSlopeFraction))),
         purpose_(purpose),
         peak_precision_(purpose == AccelerationPurpose::maximum ? PeakPrecision{1e-12, 1e-9, kPrecisePeakIterations}
                                                                  : PeakPrecision{}),

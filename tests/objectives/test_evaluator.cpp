@@ -392,6 +392,7 @@ TEST(Evaluator, AccelerationMaximumMatchesABruteForceScan) {
   def.start.speed = def.goal.speed = 0.0;
   // 2.2 by default, so that about half the random curves are within it.
   def.limits.max_acceleration = fromEnvironment("ARENA_ACCELERATION_LIMIT", 2.2);
+  def.degree = static_cast<int>(fromEnvironment("ARENA_ACCELERATION_DEGREE", 3));
   const int trials = static_cast<int>(fromEnvironment("ARENA_ACCELERATION_TRIALS", 200));
   const TrajectoryEvaluator ev(def);
   std::mt19937_64 rng(7);
@@ -570,6 +571,65 @@ TEST(Evaluator, AccelerationPeaksTheOptimiserOnceHidBetweenRows) {
     expectAccelerationFound(ev, ev.layout().encode(pts), *env, "curve " + std::to_string(c));
     EXPECT_FALSE(ev.evaluate(ev.layout().encode(pts)).feasible());
   }
+}
+
+// A degree-5 curve the optimiser found on examples/env4 (soak_random_queries --degree 5 --seed 9195, query 0;
+// end speeds 0.55 and 0.57 m/s): a peak of 2.85 m/s² at u = 0.0258, between resolved rows reading 1.52 and 0.70
+// (a_max 2.2), an overshoot of 1.9 that the feasibility search's slope threshold (0.7 a_max) let through at
+// degree 5. The plan's whole front was then rejected by the dense check. From degree 4 on the feasibility search
+// computes slopes from 0.5 a_max, as the maximum search does.
+TEST(Evaluator, AccelerationPeakTheOptimiserHidAtDegreeFive) {
+  const std::vector<ControlPoint> pts = {
+      {Vec3(118.24626752473037, 8.3601084722852903, 36.112888903033038), 0.54915204869596745, 1.0013249253502721},
+      {Vec3(117.98459669530148, 8.9984736404760159, 35.592047004658419), 1.999999673597775, 0.98843397801807553},
+      {Vec3(115.03442780166172, 7.9252949913890101, 35.406578943810359), 1.9999999999791216, 1.0022554091246851},
+      {Vec3(119.30241486039975, 10.321832997790665, 35.342190225315157), 1.9999999942364506, 0.964137637212789},
+      {Vec3(99.589508312985018, 9.1695406164633955, 34.339660370650193), 2, 0.76908132137029583},
+      {Vec3(92.679735898900859, 12.371765108572284, 32.975298180845371), 1.9999996601945058, 1.9044881361565544},
+      {Vec3(88.114427029596925, 12.286942422265565, 32.78181007680778), 2, 1.4357541395079192},
+      {Vec3(84.030724095662379, 13.330316831359294, 32.139120125036712), 1.9999999992180937, 1.3740105923239461},
+      {Vec3(78.822409056115461, 13.733079278098961, 31.793214838101651), 2, 1.167665935455436},
+      {Vec3(74.38874653007494, 14.513334883117412, 31.206760012619778), 2, 1.1000801983367772},
+      {Vec3(69.190853642293078, 15.127085124528524, 30.776623284432045), 2, 1.1684123682560101},
+      {Vec3(64.280362591965172, 15.835264525000728, 30.213617566867509), 1.9999997897181738, 1.1377434002407634},
+      {Vec3(59.822081196755342, 16.439833439906334, 29.787671836317799), 2, 1.1336230511902616},
+      {Vec3(54.283697317208315, 17.177378054736117, 29.217404471584931), 1.9999999594300095, 0.9271314887759482},
+      {Vec3(49.720192386699175, 17.845523158585955, 28.740423675310357), 1.9999999633077612, 1.0207130689216179},
+      {Vec3(43.399013578583272, 18.644829731753291, 28.099992355879042), 1.9999998655010134, 0.94320667230597388},
+      {Vec3(40.010462823956992, 19.187120675409634, 27.694263168547415), 1.9999987608496204, 0.92395159153280604},
+      {Vec3(35.247933048801208, 19.742089961675365, 27.252328017483993), 1.9999996015427344, 0.98779535502730775},
+      {Vec3(29.694235439065061, 20.577354706673216, 26.576884620503812), 1.9999999999989266, 1.1749036833580015},
+      {Vec3(24.778434871597987, 21.178552890291932, 26.156277466227845), 1.9999999776956137, 0.95658902489432518},
+      {Vec3(20.54780392359298, 21.895223304342309, 25.54485996250488), 2, 0.97962842146330231},
+      {Vec3(12.685841736835709, 22.745848391808664, 24.838853448153387), 2, 1.1662863901232017},
+      {Vec3(10.862599463982253, 23.423342792232528, 24.39189183076537), 2, 1.0527765340609005},
+      {Vec3(-14.999999992323879, 26.340325625523722, 21.900847374455441), 2, 1.4646171957527003},
+      {Vec3(-8.7114889363707899, 26.316170409813246, 22.17160556497306), 1.9999999997815838, 0.65522010523106411},
+      {Vec3(-12.691994955348326, 26.12030904537751, 22.051744709362733), 1.9999991717472039, 1.1597903717502409},
+      {Vec3(-13.414912460661654, 26.486208742151252, 21.813530409627059), 1.9999994427810295, 1.0956592566803089},
+      {Vec3(-13.934807027748818, 26.661865813507184, 21.870889976803106), 0.56667149454917531, 1.1152293049665079},
+  };
+  VoxelMap map;
+  map.resolution = 1.0;
+  map.occupied.push_back(Index3(-20, 0, 0));
+  EnvironmentSettings settings;
+  settings.bounds = {Vec3(-20, 0, 0), Vec3(125, 35, 45)};
+  settings.robot_radius = 0.5;
+  settings.field_resolution = 1.0;
+  settings.field_max_distance = 3.0;
+  const auto env = std::make_shared<const Environment>(map, settings);
+  TrajectoryProblemDefinition def;
+  def.environment = env;
+  def.degree = 5;
+  def.start = {pts.front().position, pts.front().speed};
+  def.goal = {pts.back().position, pts.back().speed};
+  def.interior_points = static_cast<int>(pts.size()) - 2;
+  const TrajectoryEvaluator ev(def);
+  const std::vector<double> z = ev.layout().encode(pts);
+  const auto quick = ev.evaluate(z.data(), EvaluationDepth::until_infeasible);
+  EXPECT_GT(quick.acceleration_violation, 0.25) << "the optimiser's search: max " << quick.max_acceleration;
+  EXPECT_NEAR(ev.evaluate(z).max_acceleration, 2.8545, 1e-3);
+  expectAccelerationFound(ev, z, *env, "env4 degree 5");
 }
 
 TEST(Evaluator, CertifiedFeasibleMeansDenselyCollisionFree) {
