@@ -413,6 +413,27 @@ TEST(Evaluator, AccelerationMaximumMatchesABruteForceScan) {
   EXPECT_GT(within, 10);  // the within-limit case is exercised
 }
 
+/// The problem of a curve found in a plan, in an empty world of 1 m voxels over `bounds` (one occupied voxel at
+/// its lower corner): start, goal and the number of control points from the curve.
+TrajectoryProblemDefinition savedCurveProblem(const std::vector<ControlPoint>& pts, const Box3& bounds, int degree = 3) {
+  VoxelMap map;
+  map.resolution = 1.0;
+  map.occupied.push_back(Index3(static_cast<int>(std::floor(bounds.min.x())), static_cast<int>(std::floor(bounds.min.y())),
+                                static_cast<int>(std::floor(bounds.min.z()))));
+  EnvironmentSettings settings;
+  settings.bounds = bounds;
+  settings.robot_radius = 0.5;
+  settings.field_resolution = 1.0;
+  settings.field_max_distance = 3.0;
+  TrajectoryProblemDefinition def;
+  def.environment = std::make_shared<const Environment>(map, settings);
+  def.degree = degree;
+  def.start = {pts.front().position, pts.front().speed};
+  def.goal = {pts.back().position, pts.back().speed};
+  def.interior_points = static_cast<int>(pts.size()) - 2;
+  return def;
+}
+
 // Curves the optimiser found on examples/env2 and env6 (seeds 1 and 5, paper defaults) whose acceleration
 // peaks the rows of an earlier evaluator missed: a near-cusp 1.3 % before the goal (3.74 m/s² between rows
 // at 0.98 and 0.99) and a peak followed by a dip within two rows (2.44 m/s² with the rows rising through it).
@@ -553,20 +574,8 @@ TEST(Evaluator, AccelerationPeaksTheOptimiserOnceHidBetweenRows) {
   };
   for (std::size_t c = 0; c < curves.size(); ++c) {
     const auto& pts = curves[c];
-    VoxelMap map;
-    map.resolution = 1.0;
-    map.occupied.push_back(Index3(0, -40, 0));
-    EnvironmentSettings s;
-    s.bounds = {Vec3(0, -40, 0), Vec3(100, 65, 50)};
-    s.robot_radius = 0.5;
-    s.field_resolution = 1.0;
-    s.field_max_distance = 3.0;
-    const auto env = std::make_shared<const Environment>(map, s);
-    TrajectoryProblemDefinition def;
-    def.environment = env;
-    def.start = {pts.front().position, pts.front().speed};
-    def.goal = {pts.back().position, pts.back().speed};
-    def.interior_points = static_cast<int>(pts.size()) - 2;
+    const TrajectoryProblemDefinition def = savedCurveProblem(pts, {Vec3(0, -40, 0), Vec3(100, 65, 50)});
+    const auto& env = def.environment;
     const TrajectoryEvaluator ev(def);
     expectAccelerationFound(ev, ev.layout().encode(pts), *env, "curve " + std::to_string(c));
     EXPECT_FALSE(ev.evaluate(ev.layout().encode(pts)).feasible());
@@ -609,21 +618,8 @@ TEST(Evaluator, AccelerationPeakTheOptimiserHidAtDegreeFive) {
       {Vec3(-13.414912460661654, 26.486208742151252, 21.813530409627059), 1.9999994427810295, 1.0956592566803089},
       {Vec3(-13.934807027748818, 26.661865813507184, 21.870889976803106), 0.56667149454917531, 1.1152293049665079},
   };
-  VoxelMap map;
-  map.resolution = 1.0;
-  map.occupied.push_back(Index3(-20, 0, 0));
-  EnvironmentSettings settings;
-  settings.bounds = {Vec3(-20, 0, 0), Vec3(125, 35, 45)};
-  settings.robot_radius = 0.5;
-  settings.field_resolution = 1.0;
-  settings.field_max_distance = 3.0;
-  const auto env = std::make_shared<const Environment>(map, settings);
-  TrajectoryProblemDefinition def;
-  def.environment = env;
-  def.degree = 5;
-  def.start = {pts.front().position, pts.front().speed};
-  def.goal = {pts.back().position, pts.back().speed};
-  def.interior_points = static_cast<int>(pts.size()) - 2;
+  const TrajectoryProblemDefinition def = savedCurveProblem(pts, {Vec3(-20, 0, 0), Vec3(125, 35, 45)}, 5);
+  const auto& env = def.environment;
   const TrajectoryEvaluator ev(def);
   const std::vector<double> z = ev.layout().encode(pts);
   const auto quick = ev.evaluate(z.data(), EvaluationDepth::until_infeasible);
