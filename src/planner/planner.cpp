@@ -93,12 +93,6 @@ void validateSettings(const PlannerSettings& s) {
           "expected nsga2, pagmo-nsga2, pagmo-moead, pagmo-nspso or pagmo-maco");
 }
 
-/// Whether a's objectives dominate b's (minimisation: no worse in all three, better in one).
-bool dominates(const TrajectoryEvaluation& a, const TrajectoryEvaluation& b) {
-  return a.time <= b.time && a.safety <= b.safety && a.energy <= b.energy &&
-         (a.time < b.time || a.safety < b.safety || a.energy < b.energy);
-}
-
 /// Whether the speed ladder immigrates (at generation min(seed_speed_generation, generations)) rather than
 /// going into the initial population: only with generations to enter, g >= 1 and a feasible rope individual.
 /// The one rule initialPopulation and setSpeedLadderImmigration share, so that the ladder enters exactly once.
@@ -137,13 +131,11 @@ DenselyChecked checkDensely(const TrajectoryEvaluator& evaluator, std::vector<do
   checked.passes = meetsLimits(checked.metrics, limits);
   const DesignVectorLayout& layout = evaluator.layout();
   const std::vector<double>& lower = evaluator.lowerBounds();
-  for (int attempt = 0; attempt < 3 && !checked.passes; ++attempt) {
-    const TrajectoryMetrics& m = checked.metrics;
-    const bool acceleration_alone = m.collision_free && m.within_bounds &&
-                                    m.max_speed_mps <= limits.max_speed * (1 + kLimitRounding) &&
-                                    m.max_accel_mps2 <= limits.max_acceleration * (1 + kAccelerationSlowingRange);
-    if (!acceleration_alone) break;
-    const double scale = (1 - 1e-7) * std::sqrt(limits.max_acceleration / m.max_accel_mps2);
+  // What may be slowed: a trajectory that fails on acceleration alone, by at most kAccelerationSlowingRange.
+  VehicleLimits slowable = limits;
+  slowable.max_acceleration *= 1 + kAccelerationSlowingRange;
+  for (int attempt = 0; attempt < 3 && !checked.passes && meetsLimits(checked.metrics, slowable); ++attempt) {
+    const double scale = (1 - 1e-7) * std::sqrt(limits.max_acceleration / checked.metrics.max_accel_mps2);
     for (int i = 1; i <= layout.interiorPoints(); ++i) {
       const std::size_t speed = layout.interiorIndex(i) + 3;
       design[speed] = std::max(design[speed] * scale, lower[speed]);
@@ -618,12 +610,12 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   }
   // A slowed member takes a little longer (and, with it, more energy): keep the front mutually non-dominated.
   if (result.slowed_to_acceleration_limit > 0) {
-    std::vector<PlannedTrajectory> kept;
-    for (const auto& member : result.pareto) {
-      bool dominated = false;
-      for (const auto& other : result.pareto) dominated = dominated || dominates(other.evaluation, member.evaluation);
-      if (!dominated) kept.push_back(member);
-    }
+    std::vector<Individual> members_now;
+    for (const auto& member : result.pareto)
+      members_now.push_back(
+          {member.design, {member.evaluation.time, member.evaluation.safety, member.evaluation.energy}, 0.0});
+    std::vector<PlannedTrajectory> kept;  // paretoFront keeps the order
+    for (const std::size_t k : paretoFront(members_now)) kept.push_back(std::move(result.pareto[k]));
     result.pareto = std::move(kept);
   }
   // Order by time, for stable output.

@@ -357,7 +357,8 @@ constexpr double kFeasibilityRefineFraction = 0.9;
 // kSlopeFraction for AccelerationPurpose::feasibility: a peak between rows below 0.7 a_max that reaches a_max
 // needs the overshoot (1 / 0.7 = 1.43) that one between rows below 0.5 a_max needs to reach kRefineFraction.
 // Degrees 1-3 only: at degree 5 the optimiser found a peak of 2.85 m/s² between resolved rows reading 1.52 and
-// 0.70 (a_max 2.2; env4, tests/data/acceleration), an overshoot of 1.9; from degree 4 on, kSlopeFraction.
+// 0.70 (a_max 2.2; env4, Evaluator.AccelerationPeakTheOptimiserHidAtDegreeFive), an overshoot of 1.9; from
+// degree 4 on, kSlopeFraction.
 constexpr double kFeasibilitySlopeFraction = 0.7;
 
 /// What AccelerationSearch is for.
@@ -469,9 +470,9 @@ inline HermiteExtrema hermiteExtrema(double f0, double f1, double d0, double d1,
 /// one end, as from a zero slope at a standing start, would otherwise creep), and replaces the end on the
 /// far side of the peak by it. It stops as `precision` says (by default when the model predicts the value to
 /// 1e-4 and the slope there is flat, |s| h <= 1e-3 f, or after kPeakIterations steps). With `settle_below` (the
-/// feasibility search's a_max²)
-/// it stops earlier where the model predicts the value to 1 % and the peak stays 2 % under settle_below: the
-/// question is then only whether the peak exceeds it. Returns the largest value evaluated.
+/// feasibility search's a_max²) it stops earlier where the model predicts the value to 1 % and the peak stays
+/// 2 % under settle_below: the question is then only whether the peak exceeds it. Returns the largest value
+/// evaluated.
 template <class F>
 double hermitePeakSearch(const F& value_and_slope, double lo, double flo, double slo, double hi, double fhi,
                          double shi, double settle_below = 0.0, const PeakPrecision& precision = {}) {
