@@ -15,22 +15,21 @@
 
 #include "arena/core/error.hpp"
 #include "arena/environment/octomap_io.hpp"
+#include "support/scratch.hpp"
 
 namespace arena {
 namespace {
 
 const std::string kMap = std::string(ARENA_TEST_DATA_DIR) + "/map_test_3.bt";
 
-/// A scratch file path unique to this test binary, removed by the fixture.
+/// Scratch files private to this test process (tests/support/scratch.hpp), removed by the fixture.
 class OctomapIo : public ::testing::Test {
  protected:
   void TearDown() override {
     for (const auto& p : created_) std::filesystem::remove(p);
   }
   std::string scratch(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("arena_test_octomap_io_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    const std::string path = (dir / name).string();
+    const std::string path = arena::test::scratchPath(name);
     created_.push_back(path);
     return path;
   }
