@@ -42,8 +42,6 @@ namespace {
 
 /// Node counts accepted (4 GiB of floats).
 constexpr double kMaxNodes = 1073741824.0;
-/// Largest max_distance / h: squared distances in node steps stay below 2^24, exact in float.
-constexpr double kMaxStepsToMaxDistance = 4000.0;
 
 inline int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
@@ -223,8 +221,9 @@ DistanceField::DistanceField(const OccupancyGrid& occupancy, const Box3& region,
   h_ = voxel / k;  // exactly a divisor of the voxel, so that voxel corners are nodes
   inv_h_ = 1.0 / h_;
   require(threads >= 1, "threads", threads, "must be at least 1");
-  require(max_distance * inv_h_ <= kMaxStepsToMaxDistance, "max_distance", max_distance,
-          "must be at most 4000 field nodes (resolution " + describe(h_) + " m)");
+  require(max_distance * inv_h_ <= kMaxNodesToMaxDistance, "max_distance", max_distance,
+          "must be at most " + describe(kMaxNodesToMaxDistance) + " field nodes (" +
+              describe(kMaxNodesToMaxDistance * h_) + " m at resolution " + describe(h_) + " m)");
   if (!region.min.allFinite() || !region.max.allFinite() || !region.valid()) {
     throw InvalidInput("field region = " + toString(region) + ": must be finite with min < max on every axis");
   }

@@ -47,6 +47,11 @@ const EnvironmentSettings& checked(const VoxelMap& map, const EnvironmentSetting
   for (std::size_t i = 0; i < zones.size(); ++i) zones[i].validate("zones[" + std::to_string(i) + "]");
   require(voxelFraction(map.resolution, s.field_resolution) > 0, "field_resolution", s.field_resolution,
           "must be the map resolution " + describe(map.resolution) + " divided by an integer from 1 to 1024");
+  // Before the occupancy grid, whose region it grows: a huge reach would otherwise fail there, unnamed.
+  const double reach_limit = DistanceField::kMaxNodesToMaxDistance * s.field_resolution;
+  require(s.field_max_distance <= reach_limit, "field_max_distance", s.field_max_distance,
+          "must be at most " + describe(DistanceField::kMaxNodesToMaxDistance) + " field nodes (" +
+              describe(reach_limit) + " m at field_resolution " + describe(s.field_resolution) + " m)");
   return s;
 }
 

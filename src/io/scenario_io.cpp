@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "arena/core/error.hpp"
+#include "arena/environment/distance_field.hpp"
 #include "arena/environment/octomap_io.hpp"
 #include "arena/io/vehicle_profile_io.hpp"
 
@@ -200,7 +201,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
   if (top.has("distance_field")) {
     Fields f(top.node("distance_field"), "distance_field", file);
     s.field_resolution = f.number("resolution", s.field_resolution);
-    positive(f, "resolution", s.field_resolution);
+    if (f.has("resolution")) positive(f, "resolution", s.field_resolution);  // left out: taken from the map
     s.field_max_distance = f.number("max_distance", -1.0);
     if (f.has("max_distance")) positive(f, "max_distance", s.field_max_distance);
     f.rejectUnknown();
@@ -222,7 +223,9 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
     }
   } catch (const InvalidInput& e) {
     const std::string what = e.what();
-    throw InvalidInput(what.rfind(file, 0) == 0 ? what : file + ": vehicle: " + what);
+    // Messages that already name the file, or the field ("vehicle = ..."), get only what they lack.
+    if (what.rfind(file, 0) == 0) throw;
+    throw InvalidInput(file + (what.rfind("vehicle", 0) == 0 ? ": " : ": vehicle: ") + what);
   }
   s.limits.max_speed = s.vehicle.max_speed;
   s.limits.max_acceleration = s.vehicle.max_acceleration;
@@ -263,7 +266,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
     else if (agg == "sum") o.zone_aggregation = ZoneAggregation::sum;
     else f.fail("objectives.zone_aggregation", "'" + agg + "'", "expected nearest or sum");
     positive(f, "sdf_radius_min", o.sdf_radius_min);
-    if (!(o.sdf_radius_max > o.sdf_radius_min)) f.fail("objectives.sdf_radius_max", describe(o.sdf_radius_max), "must exceed sdf_radius_min");
+    if (!(o.sdf_radius_max > o.sdf_radius_min)) f.fail("objectives.sdf_radius_max", describe(o.sdf_radius_max), "must exceed objectives.sdf_radius_min = " + describe(o.sdf_radius_min));
     positive(f, "zone_radius", o.zone_radius);
     if (o.sdf_weight < 0) f.fail("objectives.sdf_weight", describe(o.sdf_weight), "must be >= 0");
     if (o.zone_weight < 0) f.fail("objectives.zone_weight", describe(o.zone_weight), "must be >= 0");
@@ -435,6 +438,12 @@ LoadedEnvironment buildEnvironment(const Scenario& s, int threads) {
   }
   es.field_resolution = s.field_resolution > 0 ? s.field_resolution : defaultFieldResolution(voxel);
   es.field_max_distance = s.field_max_distance;
+  if (const double limit = DistanceField::kMaxNodesToMaxDistance * es.field_resolution; es.field_max_distance > limit) {
+    throw InvalidInput(s.file + ": distance_field.max_distance = " + describe(es.field_max_distance) +
+                       ": must be at most " + describe(DistanceField::kMaxNodesToMaxDistance) + " field nodes (" +
+                       describe(limit) + " m at resolution " + describe(es.field_resolution) +
+                       " m; left out, it is objectives.sdf_radius_max + 1)");
+  }
   es.unknown_space = s.unknown_space;
   es.threads = std::max(1, threads > 0 ? threads : s.planner.threads);
   try {

@@ -1,10 +1,11 @@
-// The scenario file's distance-field resolution: the default taken from the map, and the error for one the
-// map cannot have.
+// The scenario file's distance field: the resolution's default taken from the map, the error for one the map
+// cannot have and for a reach the field cannot hold; the errors of the vehicle and the safety radii.
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "arena/core/error.hpp"
+#include "arena/environment/environment.hpp"
 #include "arena/io/scenario_io.hpp"
 
 namespace arena {
@@ -37,6 +38,14 @@ TEST(ScenarioIo, FieldResolutionComesFromTheMapWhenLeftOut) {
   EXPECT_DOUBLE_EQ(loaded.environment->field().resolution(), loaded.environment->settings().field_resolution);
 }
 
+TEST(ScenarioIo, AReachAloneLeavesTheResolutionToTheMap) {
+  // A distance_field block without a resolution used to fail as "distance_field.resolution = 0: must be positive".
+  const Scenario s = parseScenario(scenarioText("distance_field: {max_distance: 7}\n"), "/tmp/reach-only.yaml");
+  const LoadedEnvironment loaded = buildEnvironment(s, 2);
+  EXPECT_DOUBLE_EQ(loaded.environment->settings().field_resolution, 0.5);  // map_test_3's 1 m voxels halved
+  EXPECT_DOUBLE_EQ(loaded.environment->field().maxDistance(), 7.0);
+}
+
 TEST(ScenarioIo, AFieldResolutionTheMapCannotHaveNamesTheFieldAndTheChoices) {
   const Scenario s = parseScenario(scenarioText("distance_field: {resolution: 0.3}\n"), "/tmp/bad-field.yaml");
   try {
@@ -51,6 +60,53 @@ TEST(ScenarioIo, AFieldResolutionTheMapCannotHaveNamesTheFieldAndTheChoices) {
         << what;
     EXPECT_NE(what.find("leave it out for 0.5"), std::string::npos) << what;
   }
+}
+
+/// The message of the InvalidInput that `act` throws ("" if none).
+template <typename Act>
+std::string errorOf(Act act) {
+  try {
+    act();
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioIo, AReachTheFieldCannotHoldNamesTheFieldBeforeAnyGridIsBuilt) {
+  // 1e9 m used to fail in the occupancy grid as "occupancy region = ...: too far from the origin", naming no field.
+  for (const char* reach : {"1e9", "2000.5"}) {
+    const Scenario s =
+        parseScenario(scenarioText("distance_field: {max_distance: " + std::string(reach) + "}\n"), "/tmp/far.yaml");
+    const std::string what = errorOf([&] { buildEnvironment(s, 1); });
+    EXPECT_EQ(what.rfind("/tmp/far.yaml: distance_field.max_distance = ", 0), 0u) << what;
+    EXPECT_NE(what.find(": must be at most 4000 field nodes (2000 m at resolution 0.5 m;"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+  // The library's own check, before the grid: 2000.5 m is 4001 nodes of 0.5 m (an empty map, so any later
+  // step would fail otherwise).
+  EnvironmentSettings es;
+  es.bounds = Box3{Vec3(0, 0, 0), Vec3(1, 1, 1)};
+  es.field_resolution = 0.5;
+  es.field_max_distance = 2000.5;
+  VoxelMap tiny;
+  tiny.resolution = 1.0;
+  const std::string library = errorOf([&] { Environment(tiny, es, {}); });
+  EXPECT_EQ(library.rfind("field_max_distance = 2000.5: must be at most 4000 field nodes (2000 m", 0), 0u) << library;
+}
+
+TEST(ScenarioIo, AnUnknownVehicleNamesTheFieldOnce) {
+  const std::string what =
+      errorOf([&] { parseScenario(scenarioText("vehicle: nope\n"), "/tmp/vehicle.yaml"); });
+  EXPECT_EQ(what.rfind("/tmp/vehicle.yaml: vehicle = \"nope\": no profile of that name in ", 0), 0u) << what;
+  EXPECT_NE(what.find("linedrone"), std::string::npos) << what;
+}
+
+TEST(ScenarioIo, SafetyRadiiInTheWrongOrderNameBothValues) {
+  const std::string what = errorOf([&] {
+    parseScenario(scenarioText("objectives: {sdf_radius_min: 6, sdf_radius_max: 5}\n"), "/tmp/radii.yaml");
+  });
+  EXPECT_EQ(what, "/tmp/radii.yaml: objectives.sdf_radius_max = 5: must exceed objectives.sdf_radius_min = 6");
 }
 
 }  // namespace

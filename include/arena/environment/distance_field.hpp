@@ -19,9 +19,13 @@ int voxelFraction(double voxel_size, double resolution);
 /// the nearest node outside the occupied set. Between nodes the field is trilinear.
 class DistanceField {
  public:
+  /// The largest max_distance in field nodes (max_distance / resolution): squared distances in node steps
+  /// stay below 2^24, exact in float.
+  static constexpr double kMaxNodesToMaxDistance = 4000.0;
+
   /// Builds the field over `region` (grown to whole cells), the transform's lines on `threads` threads (the
   /// field is the same for any count). Throws InvalidInput unless `resolution` is voxel_size / k for an integer
-  /// k >= 1 (to 1e-9), or if `max_distance` <= 0.
+  /// k >= 1 (to 1e-9), or unless 0 < `max_distance` <= kMaxNodesToMaxDistance · resolution.
   DistanceField(const OccupancyGrid& occupancy, const Box3& region, double resolution, double max_distance,
                 int threads = 1);
 
