@@ -2,6 +2,7 @@
 // itself; here they are assembled, and every error becomes one line on stderr and a non-zero exit code.
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include "arena/core/error.hpp"
 #include "command_registry.hpp"
@@ -21,6 +22,9 @@ int main(int argc, char** argv) {
   } catch (const arena::InvalidInput& e) {
     std::cerr << "arena: error: " << e.what() << '\n';
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "arena: error: out of memory (a map, bounds, population or sample count too large for this machine)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "arena: error: " << e.what() << '\n';
     return 1;

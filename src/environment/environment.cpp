@@ -55,11 +55,21 @@ const EnvironmentSettings& checked(const VoxelMap& map, const EnvironmentSetting
   return s;
 }
 
+/// The occupancy grid over gridRegion(s); its errors say which settings grew the region.
+OccupancyGrid gridOver(const VoxelMap& map, const EnvironmentSettings& s) {
+  try {
+    return OccupancyGrid(map, gridRegion(s), s.unknown_space);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(std::string(e.what()) + " (bounds grown by max(field_max_distance, robot_radius) = " +
+                       describe(std::max(s.field_max_distance, s.robot_radius)) + " m)");
+  }
+}
+
 }  // namespace
 
 Environment::Environment(const VoxelMap& map, const EnvironmentSettings& settings, std::vector<OrientedBox> zones)
     : settings_(checked(map, settings, zones)),
-      occupancy_(map, gridRegion(settings_), settings_.unknown_space),
+      occupancy_(gridOver(map, settings_)),
       field_(occupancy_, gridRegion(settings_), settings_.field_resolution, settings_.field_max_distance,
              settings_.threads),
       zones_(std::move(zones)) {}

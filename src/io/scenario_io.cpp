@@ -100,9 +100,13 @@ class Fields {
   static std::string describeNode(const YAML::Node& n) {
     if (!n.IsDefined() || n.IsNull()) return "null";
     if (n.IsScalar()) return n.Scalar();
+    // Flow style on one line, however the file wrote it: a parsed node keeps its block style otherwise.
+    YAML::Node flow = YAML::Clone(n);
+    flow.SetStyle(YAML::EmitterStyle::Flow);
     YAML::Emitter out;
-    out << YAML::Flow << n;
+    out << flow;
     std::string s = out.c_str();
+    std::replace(s.begin(), s.end(), '\n', ' ');
     return s.size() > 60 ? s.substr(0, 57) + "..." : s;
   }
 
@@ -348,7 +352,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
     p.threads = f.integer("threads", p.threads);
     if (p.threads < 1) f.fail("planner.threads", std::to_string(p.threads), "must be at least 1");
     p.dense_samples = f.integer("dense_samples", p.dense_samples);
-    if (p.dense_samples < 1000) f.fail("planner.dense_samples", std::to_string(p.dense_samples), "must be at least 1000");
+    if (p.dense_samples < 1000 || p.dense_samples > 1000000)
+      f.fail("planner.dense_samples", std::to_string(p.dense_samples), "must be between 1000 and 1000000");
     f.rejectUnknown();
   }
   {
@@ -357,6 +362,11 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
     if (nsga && (p.population < 8 || p.population % 4 != 0))
       top.fail("planner.population", std::to_string(p.population), "NSGA-II needs a multiple of 4, at least 8");
     if (p.population < 2) top.fail("planner.population", std::to_string(p.population), "must be at least 2");
+    if (p.population > 100000)
+      top.fail("planner.population", std::to_string(p.population), "must be at most 100000");
+    if (p.seed_speed_levels > p.population)
+      top.fail("planner.seed_speed_levels", std::to_string(p.seed_speed_levels),
+               "must be at most planner.population (" + std::to_string(p.population) + ")");
     if (p.refinement_offspring > p.population)
       top.fail("planner.refinement_offspring", std::to_string(p.refinement_offspring),
                "must be at most planner.population (" + std::to_string(p.population) + ")");

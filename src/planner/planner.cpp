@@ -60,7 +60,8 @@ void validateSettings(const PlannerSettings& s) {
   require(s.position_sigma >= 0 && std::isfinite(s.position_sigma), "planner.position_sigma", s.position_sigma,
           "must be >= 0");
   require(std::isfinite(s.speed_sigma), "planner.speed_sigma", s.speed_sigma, "must be finite");
-  require(s.seed_speed_levels >= 0, "planner.seed_speed_levels", s.seed_speed_levels, "must be >= 0");
+  require(s.seed_speed_levels >= 0 && s.seed_speed_levels <= s.population, "planner.seed_speed_levels",
+          s.seed_speed_levels, "must be in [0, population " + std::to_string(s.population) + "]");
   require(s.seed_speed_generation >= 0, "planner.seed_speed_generation", s.seed_speed_generation, "must be >= 0");
   require(s.seed_clearing_rounds >= 0, "planner.seed_clearing_rounds", s.seed_clearing_rounds, "must be >= 0");
   require(s.seed_other_ropes >= 0, "planner.seed_other_ropes", s.seed_other_ropes, "must be >= 0");

@@ -95,6 +95,37 @@ TEST(ScenarioIo, AReachTheFieldCannotHoldNamesTheFieldBeforeAnyGridIsBuilt) {
   EXPECT_EQ(library.rfind("field_max_distance = 2000.5: must be at most 4000 field nodes (2000 m", 0), 0u) << library;
 }
 
+TEST(ScenarioIo, AValueWrittenAsABlockIsQuotedOnOneLine) {
+  // A block sequence used to be quoted as written, "'- 1\n- 2'": a message over two lines.
+  const std::string what =
+      errorOf([&] { parseScenario(scenarioText("robot_radius:\n  - 1\n  - 2\n"), "/tmp/block.yaml"); });
+  EXPECT_EQ(what, "/tmp/block.yaml: robot_radius = '[1, 2]': expected a number");
+}
+
+TEST(ScenarioIo, ARobotRadiusTooLargeForTheGridNamesIt) {
+  // The grid covers the bounds grown by the robot radius; 1e8 m used to fail naming the region alone.
+  const Scenario s = parseScenario(scenarioText("robot_radius: 1e8\n"), "/tmp/radius.yaml");
+  const std::string what = errorOf([&] { buildEnvironment(s, 1); });
+  EXPECT_EQ(what.rfind("/tmp/radius.yaml: occupancy region = ", 0), 0u) << what;
+  EXPECT_NE(what.find("(bounds grown by max(field_max_distance, robot_radius) = 100000000 m)"), std::string::npos)
+      << what;
+}
+
+TEST(ScenarioIo, CountsThatWouldExhaustMemoryAreRejectedByName) {
+  // Each of these used to run out of memory (std::bad_alloc under a 6 GB limit; the OOM killer without one).
+  const auto planner = [](const std::string& keys) {
+    return errorOf([&] { parseScenario(scenarioText("planner: {" + keys + "}\n"), "/tmp/counts.yaml"); });
+  };
+  EXPECT_EQ(planner("seed_speed_levels: 123456789"),
+            "/tmp/counts.yaml: planner.seed_speed_levels = 123456789: must be at most planner.population (40)");
+  EXPECT_EQ(planner("seed_speed_levels: 40"), "");
+  EXPECT_EQ(planner("dense_samples: 1000001"),
+            "/tmp/counts.yaml: planner.dense_samples = 1000001: must be between 1000 and 1000000");
+  EXPECT_EQ(planner("dense_samples: 1000000"), "");
+  EXPECT_EQ(planner("population: 100004"), "/tmp/counts.yaml: planner.population = 100004: must be at most 100000");
+  EXPECT_EQ(planner("population: 100000"), "");
+}
+
 TEST(ScenarioIo, AnUnknownVehicleNamesTheFieldOnce) {
   const std::string what =
       errorOf([&] { parseScenario(scenarioText("vehicle: nope\n"), "/tmp/vehicle.yaml"); });
