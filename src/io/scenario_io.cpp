@@ -401,7 +401,17 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
     f.rejectUnknown();
   }
   top.rejectUnknown();
-  if (s.field_max_distance < 0) s.field_max_distance = s.objectives.sdf_radius_max + 1.0;
+  if (s.field_max_distance < 0) {
+    s.field_max_distance = s.objectives.sdf_radius_max + 1.0;
+  } else {
+    // The field is capped at max_distance: below r_sdf_max the safety cost (eq. sdf_cost) would read every free
+    // sample as near an obstacle; at or below the robot radius every sample would collide.
+    if (s.field_max_distance < s.objectives.sdf_radius_max || s.field_max_distance <= s.robot_radius)
+      top.fail("distance_field.max_distance", describe(s.field_max_distance),
+               s.objectives.sdf_radius_max > s.robot_radius
+                   ? "must be at least objectives.sdf_radius_max = " + describe(s.objectives.sdf_radius_max)
+                   : "must exceed robot_radius = " + describe(s.robot_radius));
+  }
   return s;
 }
 

@@ -126,6 +126,20 @@ TEST(ScenarioIo, CountsThatWouldExhaustMemoryAreRejectedByName) {
   EXPECT_EQ(planner("population: 100000"), "");
 }
 
+TEST(ScenarioIo, AReachShortOfTheSafetyRadiusOrTheRobotIsRejected) {
+  // 3 m with r_sdf_max 5 m planned with a safety cost that never reached 0; 0.4 m with a robot radius of 0.5 m
+  // ended "no feasible trajectory after 1000 generations".
+  const auto with = [](const std::string& text) {
+    return errorOf([&] { parseScenario(scenarioText(text), "/tmp/reach.yaml"); });
+  };
+  EXPECT_EQ(with("distance_field: {max_distance: 3}\n"),
+            "/tmp/reach.yaml: distance_field.max_distance = 3: must be at least objectives.sdf_radius_max = 5");
+  EXPECT_EQ(with("distance_field: {max_distance: 5}\n"), "");
+  EXPECT_EQ(with("distance_field: {max_distance: 0.4}\nobjectives: {sdf_radius_min: 0.1, sdf_radius_max: 0.3}\n"),
+            "/tmp/reach.yaml: distance_field.max_distance = 0.4: must exceed robot_radius = 0.5");
+  EXPECT_EQ(with("distance_field: {max_distance: 0.6}\nobjectives: {sdf_radius_min: 0.1, sdf_radius_max: 0.3}\n"), "");
+}
+
 TEST(ScenarioIo, AnUnknownVehicleNamesTheFieldOnce) {
   const std::string what =
       errorOf([&] { parseScenario(scenarioText("vehicle: nope\n"), "/tmp/vehicle.yaml"); });
