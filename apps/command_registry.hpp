@@ -3,6 +3,7 @@
 //   static const arena::cli::RegisterCommand registered("power", [](CLI::App& app) { ... });
 // main() adds them in name order, runs the chosen one, and turns exceptions into a one-line error.
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <string>
@@ -27,5 +28,21 @@ struct CommandFailure {
   int code;
   std::string message;
 };
+
+/// Option checks whose messages read like the rest of the tool's ("--seed: -1: must be >= 0"), where CLI11's
+/// NonNegativeNumber and PositiveNumber print their range up to 1.8e308 digit by digit and let NaN through.
+inline CLI::Validator numberAtLeast(double minimum, bool inclusive) {
+  const std::string rule = std::string(inclusive ? ">= " : "> ") + CLI::detail::to_string(minimum);
+  return CLI::Validator(
+      [minimum, inclusive, rule](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value)) return text + ": expected a finite number";
+        if (inclusive ? value < minimum : value <= minimum) return text + ": must be " + rule;
+        return "";
+      },
+      "NUMBER " + rule);
+}
+inline const CLI::Validator kNonNegative = numberAtLeast(0.0, true);
+inline const CLI::Validator kPositive = numberAtLeast(0.0, false);
 
 }  // namespace arena::cli

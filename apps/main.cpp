@@ -14,8 +14,12 @@ int main(int argc, char** argv) {
   for (auto& [name, setup] : arena::cli::commandRegistry()) setup(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --help-all, --version
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // A bad command line is bad input, like a bad scenario: one line, exit 2.
+    std::cerr << "arena: error: " << e.what() << " (run with --help for the options)\n";
+    return 2;
   } catch (const arena::cli::CommandFailure& failure) {
     if (!failure.message.empty()) std::cerr << "arena: error: " << failure.message << '\n';
     return failure.code;

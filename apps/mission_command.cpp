@@ -129,22 +129,22 @@ const arena::cli::RegisterCommand mission_command("mission", [](CLI::App& app) {
   cmd->add_option("--telemetry", o->telemetry, "Telemetry CSV (columns in docs/mission.md)")->required();
   cmd->add_option("--out,-o", o->out, "Output folder (mission.json, flown.csv, result.json, report.html)")
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed (overrides the scenario's)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", o->seed, "Seed (overrides the scenario's)")->check(cli::kNonNegative);
   cmd->add_option("--generations", o->generations, "N_gen of the first plan (overrides the scenario's)")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::kPositive);
   cmd->add_option("--replan-generations", o->settings.replan_generations, "N_gen of a replan")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(cli::kPositive)->capture_default_str();
   cmd->add_option("--stall-generations", o->settings.stall_generations,
                   "Stop a replan when the front's extremes did not improve over this many generations (0 = never)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(cli::kNonNegative)->capture_default_str();
   cmd->add_option("--replan-period", o->settings.replan_period_s, "Replan every so many seconds (0 = only on risk changes)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(cli::kNonNegative)->capture_default_str();
   cmd->add_option("--risk-threshold", o->settings.risk_threshold, "Replan when a risk moved by more than this")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(cli::kPositive)->capture_default_str();
   cmd->add_option("--control-step", o->settings.control_step_s, "Simulated control step, s")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(cli::kPositive)->capture_default_str();
   cmd->add_option("--min-remaining", o->settings.min_remaining_m, "No replan closer than this to the goal, m")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(cli::kNonNegative)->capture_default_str();
   cmd->add_option("--base", o->base, "Base coefficients of the vote, e.g. time=0.3,safety=0.45,energy=0.25 "
                                      "(default: the scenario's)");
   cmd->add_option("--mapping", o->mappings, "Replace a risk mapping by a ramp, name=zero_at:one_at; repeatable");

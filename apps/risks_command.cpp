@@ -43,7 +43,7 @@ const arena::cli::RegisterCommand risks_command("risks", [](CLI::App& app) {
   cmd->add_option("--energy-needed", options->energy_needed,
                   "Energy still needed, J, for the battery margin (default: unknown, battery risk from the state "
                   "of charge alone)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::kNonNegative);
   cmd->callback([options] { runRisks(*options); });
 });
 

@@ -326,11 +326,11 @@ void addCommon(CLI::App* cmd, StudyOptions& o, bool benchmarks_option) {
   cmd->add_option("scenario", o.scenario, "Scenario file (YAML, docs/scenario-schema.md)")->required();
   cmd->add_option("--out,-o", o.out, "Output folder (default study-<kind>)");
   cmd->add_option("--seed", o.seed, "Study seed (default: the scenario's); each run's seed derives from it and the run's key")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--generations", o.generations, "N_gen (overrides the budget)")->check(CLI::PositiveNumber);
-  cmd->add_option("--population", o.population, "N_pop (overrides the budget; a multiple of 4)")->check(CLI::PositiveNumber);
-  cmd->add_option("--node-spacing", o.node_spacing, "δ_rope in m (overrides the budget)")->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", o.threads, "Runs in parallel (default: the machine's cores)")->check(CLI::PositiveNumber);
+      ->check(cli::kNonNegative);
+  cmd->add_option("--generations", o.generations, "N_gen (overrides the budget)")->check(cli::kPositive);
+  cmd->add_option("--population", o.population, "N_pop (overrides the budget; a multiple of 4)")->check(cli::kPositive);
+  cmd->add_option("--node-spacing", o.node_spacing, "δ_rope in m (overrides the budget)")->check(cli::kPositive);
+  cmd->add_option("--threads", o.threads, "Runs in parallel (default: the machine's cores)")->check(cli::kPositive);
   cmd->add_option("--shard", o.shard, "Only shard i of n (i/n, 0-based): writes runs-shard-i-of-n.jsonl, no analysis");
   cmd->add_flag("--resume", o.resume, "Keep the runs already in the output file and do the others");
   if (benchmarks_option)
@@ -345,7 +345,7 @@ const arena::cli::RegisterCommand study_command("study", [](CLI::App& app) {
   auto bench = std::make_shared<StudyOptions>();
   auto* b = study->add_subcommand("benchmark", "Single-objective benchmarks: each objective alone, best of R runs");
   addCommon(b, *bench, false);
-  b->add_option("--runs", bench->runs, "R, runs per objective (default 3; the paper 1000)")->check(CLI::PositiveNumber);
+  b->add_option("--runs", bench->runs, "R, runs per objective (default 3; the paper 1000)")->check(cli::kPositive);
   b->add_option("--objectives", bench->objectives, "Objectives to benchmark (default time,safety,energy)");
   b->add_option("--budget", bench->budget, "paper (δ_rope 2 m, N_gen 2500, N_pop 200) or scenario (the scenario's planner)");
   b->callback([bench] { runStudy(StudyKind::benchmark, *bench); });
@@ -353,14 +353,14 @@ const arena::cli::RegisterCommand study_command("study", [](CLI::App& app) {
   auto sens = std::make_shared<StudyOptions>();
   auto* s = study->add_subcommand("sensitivity", "Voting coefficients over the simplex k_T + k_S + k_E = 1 (paper Fig. 4)");
   addCommon(s, *sens, true);
-  s->add_option("--runs", sens->runs, "Plans per coefficient set (default 3, as the paper)")->check(CLI::PositiveNumber);
+  s->add_option("--runs", sens->runs, "Plans per coefficient set (default 3, as the paper)")->check(cli::kPositive);
   s->add_option("--step", sens->step, "Simplex step (default 0.1)");
   s->callback([sens] { runStudy(StudyKind::sensitivity, *sens); });
 
   auto risk = std::make_shared<StudyOptions>();
   auto* r = study->add_subcommand("risks", "Each risk from 0 to 1, the others 0 (paper Fig. 5)");
   addCommon(r, *risk, true);
-  r->add_option("--runs", risk->runs, "Plans per risk level (default 1)")->check(CLI::PositiveNumber);
+  r->add_option("--runs", risk->runs, "Plans per risk level (default 1)")->check(cli::kPositive);
   r->add_option("--step", risk->step, "Risk step (default 0.1)");
   r->add_option("--risks", risk->risks, "Risks to sweep (default wind,communication,localization,battery)");
   r->add_option("--base", risk->base,

@@ -2,6 +2,7 @@
 // the value, a non-zero exit and no result file; a good scenario gives a result that `arena vote` re-reads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -93,6 +94,30 @@ TEST(PlanCommand, BadInputIsOneLineNamingTheField) {
   no_map.replace(no_map.find("map_test_3.bt"), 13, "no_such_map.bt");
   write(dir / "nomap.yaml", no_map);
   expectOneLineError(run("plan " + (dir / "nomap.yaml").string() + " --out " + out.string()), "no_such_map.bt", out);
+}
+
+TEST(PlanCommand, BadOptionsAreOneLineNamingTheOption) {
+  // CLI11's own checks printed their range digit by digit up to 1.8e308 and exited 105; NaN passed them.
+  const fs::path dir = workDir("bad_options");
+  const fs::path out = dir / "out";
+  write(dir / "ok.yaml", scenario());
+  const std::string plan = "plan " + (dir / "ok.yaml").string() + " --out " + out.string() + " ";
+  const struct {
+    const char* options;
+    const char* expected;
+  } bad_options[] = {
+      {"--seed -1", "--seed: -1: must be >= 0"},
+      {"--time-limit -1", "--time-limit: -1: must be >= 0"},
+      {"--time-limit nan", "--time-limit: nan: expected a finite number"},
+      {"--threads 0", "--threads: 0: must be > 0"},
+      {"--generations abc", "--generations: abc: expected a finite number"},
+      {"--colour blue", "blue"},
+  };
+  for (const auto& bad : bad_options) {
+    const CommandRun r = run(plan + bad.options);
+    expectOneLineError(r, bad.expected, out);
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  }
 }
 
 TEST(PlanCommand, PlansAndVotes) {
