@@ -19,6 +19,8 @@ using SegmentFree = std::function<bool(const Vec3&, const Vec3&)>;
 constexpr double kRopeTolerance = 1e-3;
 /// Safety cap on rope passes per level; in practice the rope converges in a handful.
 constexpr int kMaxRopePasses = 200;
+/// The most nodes a rope's path is subdivided into at node_spacing.
+constexpr double kMaxRopeNodes = 1e5;
 /// Refinement levels halve the subdivision step down to node_spacing / kRefinement.
 constexpr double kRefinement = 8.0;
 /// On refinement levels a node looks for shortcuts at most this many (current) steps ahead.
@@ -269,6 +271,11 @@ void requireRopeInput(const std::vector<Vec3>& path, double node_spacing, const 
   require(std::isfinite(node_spacing) && node_spacing > 0.0, "node_spacing", node_spacing, "must be positive and finite");
   for (std::size_t i = 0; i < path.size(); ++i)
     require(path[i].allFinite(), "path[" + std::to_string(i) + "]", toString(path[i]), "must be finite");
+  // The subdivisions are counted in int and held in memory: 10^5 nodes bound both.
+  const double length = polylineLength(path);
+  require(length / node_spacing <= kMaxRopeNodes, "node_spacing", node_spacing,
+          "must be at least " + describe(length / kMaxRopeNodes) + " m, a " + describe(kMaxRopeNodes) +
+              "th of the path's " + describe(length) + " m");
   for (std::size_t i = 1; i < path.size(); ++i)
     require(segment_free(path[i - 1], path[i]), "path edge " + std::to_string(i - 1) + "-" + std::to_string(i),
             toString(path[i - 1]) + " -> " + toString(path[i]), "is not free");

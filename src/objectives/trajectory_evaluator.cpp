@@ -21,7 +21,7 @@ namespace {
 
 // Scratch on the stack, so that evaluate() neither allocates nor touches thread-local storage. The
 // constructor checks the problem fits.
-constexpr int kMaxControlPoints = 128;
+constexpr int kMaxControlPoints = TrajectoryEvaluator::kMaxControlPoints;
 constexpr int kMaxSamples = 512;
 constexpr int kMaxRows = 2 * kMaxSamples + 2 * kMaxControlPoints;
 // Zone culling by chunks of samples (zoneCosts).

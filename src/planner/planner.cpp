@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <random>
 
 #include "arena/core/error.hpp"
+#include "arena/core/geometry.hpp"
 #include "arena/core/parallel.hpp"
 #include "arena/init/seed_clearing.hpp"
 #include "arena/optimize/pagmo_bridge.hpp"
@@ -51,6 +53,21 @@ class TrajectoryProblem final : public MultiObjectiveProblem {
 /// z clipped to the design bounds [lower, upper], component by component.
 void clipToBounds(std::vector<double>& z, const std::vector<double>& lower, const std::vector<double>& upper) {
   for (std::size_t k = 0; k < z.size(); ++k) z[k] = std::clamp(z[k], lower[k], upper[k]);
+}
+
+/// `x` to 4 significant digits, for lengths in messages.
+std::string brief(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", x);
+  return text;
+}
+
+/// `x` rounded up to 3 significant digits: a lower limit a user can type and meet.
+std::string roundedUp(double x) {
+  if (!(x > 0) || !std::isfinite(x)) return describe(x);
+  const double unit = std::pow(10.0, std::floor(std::log10(x)) - 2);
+  const double digits = std::ceil(x / unit * (1 - 1e-12));
+  return describe(unit >= 1 ? digits * unit : digits / std::pow(10.0, 2 - std::floor(std::log10(x))));
 }
 
 void validateSettings(const PlannerSettings& s) {
@@ -428,6 +445,14 @@ TrajectoryProblemDefinition trajectoryProblemDefinition(const PlanningProblem& p
   def.max_weight = settings.max_weight;
   require(def.interior_points > settings.degree - 2, "planner.node_spacing", settings.node_spacing,
           "gives too few control points for degree " + std::to_string(settings.degree));
+  if (static_cast<int>(nodes.size()) > TrajectoryEvaluator::kMaxControlPoints) {
+    const double length = polylineLength(nodes);
+    const int most = TrajectoryEvaluator::kMaxControlPoints;
+    throw InvalidInput("planner.node_spacing = " + describe(settings.node_spacing) + ": gives the " +
+                       brief(length) + " m rope " + std::to_string(nodes.size()) + " nodes, more than the " +
+                       std::to_string(most) + " control points a trajectory holds; at least " +
+                       roundedUp(length / (most - 1)) + " m");
+  }
   return def;
 }
 
@@ -462,6 +487,13 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   validateSettings(settings);
   require(problem.environment != nullptr, "environment", "null", "a plan needs an environment");
   const Environment& env = *problem.environment;
+  // Every rope is at least the straight line long and gets a node every δ_rope: a spacing too fine for the
+  // trajectory's control points is refused before the seeding spends its time on it.
+  const double straight = (problem.goal.position - problem.start.position).norm();
+  const int most = TrajectoryEvaluator::kMaxControlPoints;
+  require(straight / settings.node_spacing <= most - 1, "planner.node_spacing", settings.node_spacing,
+          "must be at least " + roundedUp(straight / (most - 1)) + " m: the start and goal are " + brief(straight) +
+              " m apart, and a trajectory holds at most " + std::to_string(most) + " control points");
   PlanResult result;
 
   // 1. Seeding: RRT-Connect + rope, nodes every δ_rope (paper Sec. IV-B-1).

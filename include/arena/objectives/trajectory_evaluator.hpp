@@ -51,6 +51,10 @@ struct TrajectoryEvaluation {
 /// Thread-safe; evaluate() does not allocate after the first call on a thread.
 class TrajectoryEvaluator {
  public:
+  /// The most control points a trajectory can have (start and goal included): the evaluation's scratch is
+  /// on the stack.
+  static constexpr int kMaxControlPoints = 128;
+
   /// Validates the definition; throws InvalidInput naming the bad field (start/goal outside the bounds or in
   /// collision, a speed above v_max, a degree outside 2..5, degree >= number of control points, ...).
   explicit TrajectoryEvaluator(TrajectoryProblemDefinition definition);
