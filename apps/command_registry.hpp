@@ -42,6 +42,21 @@ inline CLI::Validator numberAtLeast(double minimum, bool inclusive) {
       },
       "NUMBER " + rule);
 }
+/// A finite number in [minimum, maximum].
+inline CLI::Validator numberIn(double minimum, double maximum) {
+  const std::string rule = "[" + CLI::detail::to_string(minimum) + ", " + CLI::detail::to_string(maximum) + "]";
+  return CLI::Validator(
+      [minimum, maximum, rule](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value)) return text + ": expected a finite number";
+        if (value < minimum || value > maximum) return text + ": must be in " + rule;
+        return "";
+      },
+      "NUMBER in " + rule);
+}
+/// Seeds a scenario file can hold (it stores numbers as doubles: integers to 2^53 are exact).
+inline const CLI::Validator kSeed = numberIn(0.0, 9e15);
+inline const CLI::Validator kFinite = numberIn(-1e300, 1e300);
 inline const CLI::Validator kNonNegative = numberAtLeast(0.0, true);
 inline const CLI::Validator kPositive = numberAtLeast(0.0, false);
 

@@ -129,7 +129,7 @@ const arena::cli::RegisterCommand mission_command("mission", [](CLI::App& app) {
   cmd->add_option("--telemetry", o->telemetry, "Telemetry CSV (columns in docs/mission.md)")->required();
   cmd->add_option("--out,-o", o->out, "Output folder (mission.json, flown.csv, result.json, report.html)")
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed (overrides the scenario's)")->check(cli::kNonNegative);
+  cmd->add_option("--seed", o->seed, "Seed (overrides the scenario's)")->check(cli::kSeed);
   cmd->add_option("--generations", o->generations, "N_gen of the first plan (overrides the scenario's)")
       ->check(cli::kPositive);
   cmd->add_option("--replan-generations", o->settings.replan_generations, "N_gen of a replan")

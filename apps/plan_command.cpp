@@ -127,7 +127,7 @@ const arena::cli::RegisterCommand plan_command("plan", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("plan", "Plan a Pareto front of trajectories for a scenario and vote on it");
   cmd->add_option("scenario", options->scenario, "Scenario file (YAML, docs/scenario-schema.md)")->required();
   cmd->add_option("--out,-o", options->out, "Output folder (result.json, trajectory.csv, report.html)");
-  cmd->add_option("--seed", options->seed, "Seed (overrides the scenario's)")->check(cli::kNonNegative);
+  cmd->add_option("--seed", options->seed, "Seed (overrides the scenario's)")->check(cli::kSeed);
   cmd->add_option("--risks", options->risks, "Mission risks, e.g. wind=0.8,battery=0.3");
   cmd->add_option("--time-limit", options->time_limit, "Anytime deadline in seconds (0 = none)")->check(cli::kNonNegative);
   cmd->add_option("--threads", options->threads, "Threads for the evaluations and the distance field")->check(cli::kPositive);

@@ -352,7 +352,7 @@ const arena::cli::RegisterCommand registered("power", [](CLI::App& app) {
       ->delimiter(',');
   synth->add_option("--directions", sa->directions, "paper42 or sphere (overrides the preset)");
   synth->add_option("--hover-flights", sa->hover_flights, "number of hover flights (overrides the preset)");
-  synth->add_option("--seed", sa->seed, "random seed")->capture_default_str();
+  synth->add_option("--seed", sa->seed, "random seed")->check(cli::kSeed)->capture_default_str();
   synth->add_option("--noise", sa->noise, "sigma of the noise on each flight's mean power, W")->capture_default_str();
   synth->add_option("-o,--output", sa->output, "flight table CSV (default: printed, unless a log is asked for)");
   synth->add_option("--log", sa->log, "also write the protocol flown as a time-series log CSV");

@@ -55,7 +55,7 @@ struct CommonArgs {
 };
 
 void addCommonOptions(CLI::App* cmd, CommonArgs& a) {
-  cmd->add_option("--seed", a.options.seed, "seed of every random choice")->capture_default_str();
+  cmd->add_option("--seed", a.options.seed, "seed of every random choice")->check(cli::kSeed)->capture_default_str();
   cmd->add_option("--resolution", a.options.resolution, "voxel size, m (0.25 .. 1)")->capture_default_str();
   cmd->add_option("--robot-radius", a.options.robot_radius, "robot radius written into the scenario, m")
       ->capture_default_str();
@@ -182,7 +182,8 @@ void setupConstruction(CLI::App* parent) {
   cmd->add_option("--crane-height", o.crane_height, "height of the crane's jib above the ground, m")
       ->capture_default_str();
   cmd->add_option("--jib-length", o.jib_length, "length of the jib, m")->capture_default_str();
-  cmd->add_option("--jib-yaw", o.jib_yaw_deg, "jib direction, degrees from +x (default: from the seed)");
+  cmd->add_option("--jib-yaw", o.jib_yaw_deg, "jib direction, degrees from +x (default: from the seed)")
+      ->check(cli::kFinite);
   cmd->add_flag("--fence,!--no-fence", o.fence, "a fence around the site")->capture_default_str();
   cmd->add_option("--stacks", o.stacks, "stacks of materials (containers, pallets)")->capture_default_str();
   cmd->callback([args]() {

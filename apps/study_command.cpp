@@ -326,7 +326,7 @@ void addCommon(CLI::App* cmd, StudyOptions& o, bool benchmarks_option) {
   cmd->add_option("scenario", o.scenario, "Scenario file (YAML, docs/scenario-schema.md)")->required();
   cmd->add_option("--out,-o", o.out, "Output folder (default study-<kind>)");
   cmd->add_option("--seed", o.seed, "Study seed (default: the scenario's); each run's seed derives from it and the run's key")
-      ->check(cli::kNonNegative);
+      ->check(cli::kSeed);
   cmd->add_option("--generations", o.generations, "N_gen (overrides the budget)")->check(cli::kPositive);
   cmd->add_option("--population", o.population, "N_pop (overrides the budget; a multiple of 4)")->check(cli::kPositive);
   cmd->add_option("--node-spacing", o.node_spacing, "δ_rope in m (overrides the budget)")->check(cli::kPositive);

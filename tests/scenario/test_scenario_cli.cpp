@@ -81,7 +81,10 @@ TEST_F(ScenarioCli, BadInputIsAOneLineErrorNamingTheOptionAndWritesNothing) {
                         Case{"scenario powerline --start 0,0,10", "arena: error: --start = (0, 0, 10): lies inside the non-insertion zone 'pylon-1'"},
                         Case{"scenario construction --start 1,2", "arena: error: --start = '1,2': must be three numbers"},
                         Case{"scenario construction --storeys 12", "arena: error: --storeys = 12:"},
-                        Case{"scenario construction --resolution 2", "arena: error: --resolution = 2:"}}) {
+                        Case{"scenario construction --resolution 2", "arena: error: --resolution = 2:"},
+                        // NaN read as "from the seed"; -1 wrapped to 2^64 - 1, a seed the scenario file cannot hold
+                        Case{"scenario construction --jib-yaw nan", "arena: error: --jib-yaw: nan: expected a finite number"},
+                        Case{"scenario powerline --seed -1", "arena: error: --seed: -1: must be in [0, 9e+15]"}}) {
     const CliRun r = run(c.arguments + " --out '" + out + "'");
     EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
     EXPECT_EQ(r.output.rfind(c.expected, 0), 0u) << c.arguments << "\n" << r.output;
