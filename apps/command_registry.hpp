@@ -4,6 +4,7 @@
 // main() adds them in name order, runs the chosen one, and turns exceptions into a one-line error.
 
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <map>
 #include <string>
@@ -54,6 +55,29 @@ inline CLI::Validator numberIn(double minimum, double maximum) {
       },
       "NUMBER in " + rule);
 }
+/// A whole number in [minimum, maximum] (CLI11's own conversion answers "1e30" for an int option with "At Most
+/// 1 required but received 2").
+inline CLI::Validator countIn(long long minimum, long long maximum) {
+  const std::string rule = "[" + std::to_string(minimum) + ", " + std::to_string(maximum) + "]";
+  return CLI::Validator(
+      [minimum, maximum, rule](std::string& text) -> std::string {
+        long long value = 0;
+        std::size_t used = 0;
+        try {
+          value = std::stoll(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != text.size()) return text + ": expected a whole number";
+        if (value < minimum || value > maximum) return text + ": must be in " + rule;
+        return "";
+      },
+      "INTEGER in " + rule);
+}
+/// Generation counts, and the threads a run may use (the scenario file's limits).
+inline const CLI::Validator kGenerations = countIn(1, 100000000);
+inline const CLI::Validator kThreads = countIn(1, 256);
+
 /// Seeds a scenario file can hold (it stores numbers as doubles: integers to 2^53 are exact).
 inline const CLI::Validator kSeed = numberIn(0.0, 9e15);
 inline const CLI::Validator kFinite = numberIn(-1e300, 1e300);

@@ -131,12 +131,12 @@ const arena::cli::RegisterCommand mission_command("mission", [](CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed (overrides the scenario's)")->check(cli::kSeed);
   cmd->add_option("--generations", o->generations, "N_gen of the first plan (overrides the scenario's)")
-      ->check(cli::kPositive);
+      ->check(cli::kGenerations);
   cmd->add_option("--replan-generations", o->settings.replan_generations, "N_gen of a replan")
-      ->check(cli::kPositive)->capture_default_str();
+      ->check(cli::kGenerations)->capture_default_str();
   cmd->add_option("--stall-generations", o->settings.stall_generations,
                   "Stop a replan when the front's extremes did not improve over this many generations (0 = never)")
-      ->check(cli::kNonNegative)->capture_default_str();
+      ->check(cli::countIn(0, 100000000))->capture_default_str();
   cmd->add_option("--replan-period", o->settings.replan_period_s, "Replan every so many seconds (0 = only on risk changes)")
       ->check(cli::kNonNegative)->capture_default_str();
   cmd->add_option("--risk-threshold", o->settings.risk_threshold, "Replan when a risk moved by more than this")

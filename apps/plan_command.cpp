@@ -130,8 +130,8 @@ const arena::cli::RegisterCommand plan_command("plan", [](CLI::App& app) {
   cmd->add_option("--seed", options->seed, "Seed (overrides the scenario's)")->check(cli::kSeed);
   cmd->add_option("--risks", options->risks, "Mission risks, e.g. wind=0.8,battery=0.3");
   cmd->add_option("--time-limit", options->time_limit, "Anytime deadline in seconds (0 = none)")->check(cli::kNonNegative);
-  cmd->add_option("--threads", options->threads, "Threads for the evaluations and the distance field")->check(cli::kPositive);
-  cmd->add_option("--generations", options->generations, "N_gen (overrides the scenario's)")->check(cli::kPositive);
+  cmd->add_option("--threads", options->threads, "Threads for the evaluations and the distance field")->check(cli::kThreads);
+  cmd->add_option("--generations", options->generations, "N_gen (overrides the scenario's)")->check(cli::kGenerations);
   cmd->add_flag("--no-report", options->no_report, "Do not write report.html");
   cmd->add_flag("--quiet,-q", options->quiet, "No progress on stderr");
   cmd->callback([options] {

@@ -5,6 +5,7 @@
 //   arena study merge RUNS.jsonl... --out DIR [--benchmarks RUNS.jsonl]
 //   arena study quality RESULT.json --benchmarks RUNS.jsonl [--out quality.json]
 // Common: --threads N (parallel runs), --shard i/n (this shard's runs only, no analysis), --resume, --out DIR.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -142,6 +143,8 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
   const std::uint64_t study_seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.planner.seed;
   PlannerSettings plan_settings = scenario.planner;
   if (o.generations > 0) plan_settings.generations = o.generations;
+  if (o.population % 4 != 0)  // the budget's settings would name the scenario's planner.population instead
+    throw InvalidInput("--population = " + std::to_string(o.population) + ": NSGA-II needs a multiple of 4");
   if (o.population > 0) plan_settings.population = o.population;
   if (o.node_spacing > 0) plan_settings.node_spacing = o.node_spacing;
   plan_settings.threads = 1;  // parallel over runs, not within one
@@ -151,6 +154,14 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
   if (o.population > 0) benchmark_settings.population = o.population;
   if (o.node_spacing > 0) benchmark_settings.node_spacing = o.node_spacing;
   benchmark_settings.threads = 1;
+  // A spacing too fine for the trajectory, refused before the map is loaded and the runs start.
+  for (const PlannerSettings* settings : {&plan_settings, &benchmark_settings}) {
+    try {
+      requireRopeSpacingFits(scenario.start.position, scenario.goal.position, settings->node_spacing);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput((o.node_spacing > 0 ? std::string("--node-spacing: ") : scenario.file + ": ") + e.what());
+    }
+  }
   const VotingCoefficients base =
       o.base.empty() ? scenario.base_coefficients : parseCoefficients(o.base, scenario.base_coefficients);
 
@@ -158,7 +169,11 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
   switch (kind) {
     case StudyKind::benchmark: {
       std::vector<Objective> objectives;
-      for (const auto& name : splitList(o.objectives)) objectives.push_back(parseObjective(name, "--objectives"));
+      for (const auto& name : splitList(o.objectives)) {
+        objectives.push_back(parseObjective(name, "--objectives"));
+        if (std::count(objectives.begin(), objectives.end(), objectives.back()) > 1)
+          throw InvalidInput("--objectives = '" + o.objectives + "': " + name + " is given twice");
+      }
       tasks = benchmarkTasks(o.runs > 0 ? o.runs : 3, study_seed, objectives, budgetTag(benchmark_settings));
       break;
     }
@@ -327,10 +342,10 @@ void addCommon(CLI::App* cmd, StudyOptions& o, bool benchmarks_option) {
   cmd->add_option("--out,-o", o.out, "Output folder (default study-<kind>)");
   cmd->add_option("--seed", o.seed, "Study seed (default: the scenario's); each run's seed derives from it and the run's key")
       ->check(cli::kSeed);
-  cmd->add_option("--generations", o.generations, "N_gen (overrides the budget)")->check(cli::kPositive);
-  cmd->add_option("--population", o.population, "N_pop (overrides the budget; a multiple of 4)")->check(cli::kPositive);
+  cmd->add_option("--generations", o.generations, "N_gen (overrides the budget)")->check(cli::kGenerations);
+  cmd->add_option("--population", o.population, "N_pop (overrides the budget; a multiple of 4)")->check(cli::countIn(8, 100000));
   cmd->add_option("--node-spacing", o.node_spacing, "δ_rope in m (overrides the budget)")->check(cli::kPositive);
-  cmd->add_option("--threads", o.threads, "Runs in parallel (default: the machine's cores)")->check(cli::kPositive);
+  cmd->add_option("--threads", o.threads, "Runs in parallel (default: the machine's cores)")->check(cli::kThreads);
   cmd->add_option("--shard", o.shard, "Only shard i of n (i/n, 0-based): writes runs-shard-i-of-n.jsonl, no analysis");
   cmd->add_flag("--resume", o.resume, "Keep the runs already in the output file and do the others");
   if (benchmarks_option)
@@ -345,7 +360,7 @@ const arena::cli::RegisterCommand study_command("study", [](CLI::App& app) {
   auto bench = std::make_shared<StudyOptions>();
   auto* b = study->add_subcommand("benchmark", "Single-objective benchmarks: each objective alone, best of R runs");
   addCommon(b, *bench, false);
-  b->add_option("--runs", bench->runs, "R, runs per objective (default 3; the paper 1000)")->check(cli::kPositive);
+  b->add_option("--runs", bench->runs, "R, runs per objective (default 3; the paper 1000)")->check(cli::countIn(1, 10000000));
   b->add_option("--objectives", bench->objectives, "Objectives to benchmark (default time,safety,energy)");
   b->add_option("--budget", bench->budget, "paper (δ_rope 2 m, N_gen 2500, N_pop 200) or scenario (the scenario's planner)");
   b->callback([bench] { runStudy(StudyKind::benchmark, *bench); });
@@ -353,14 +368,14 @@ const arena::cli::RegisterCommand study_command("study", [](CLI::App& app) {
   auto sens = std::make_shared<StudyOptions>();
   auto* s = study->add_subcommand("sensitivity", "Voting coefficients over the simplex k_T + k_S + k_E = 1 (paper Fig. 4)");
   addCommon(s, *sens, true);
-  s->add_option("--runs", sens->runs, "Plans per coefficient set (default 3, as the paper)")->check(cli::kPositive);
+  s->add_option("--runs", sens->runs, "Plans per coefficient set (default 3, as the paper)")->check(cli::countIn(1, 10000000));
   s->add_option("--step", sens->step, "Simplex step (default 0.1)");
   s->callback([sens] { runStudy(StudyKind::sensitivity, *sens); });
 
   auto risk = std::make_shared<StudyOptions>();
   auto* r = study->add_subcommand("risks", "Each risk from 0 to 1, the others 0 (paper Fig. 5)");
   addCommon(r, *risk, true);
-  r->add_option("--runs", risk->runs, "Plans per risk level (default 1)")->check(cli::kPositive);
+  r->add_option("--runs", risk->runs, "Plans per risk level (default 1)")->check(cli::countIn(1, 10000000));
   r->add_option("--step", risk->step, "Risk step (default 0.1)");
   r->add_option("--risks", risk->risks, "Risks to sweep (default wind,communication,localization,battery)");
   r->add_option("--base", risk->base,

@@ -77,6 +77,7 @@ void validateSettings(const PlannerSettings& s) {
   require(s.position_sigma >= 0 && std::isfinite(s.position_sigma), "planner.position_sigma", s.position_sigma,
           "must be >= 0");
   require(std::isfinite(s.speed_sigma), "planner.speed_sigma", s.speed_sigma, "must be finite");
+  require(s.population <= 100000, "planner.population", s.population, "must be at most 100000");
   require(s.seed_speed_levels >= 0 && s.seed_speed_levels <= s.population, "planner.seed_speed_levels",
           s.seed_speed_levels, "must be in [0, population " + std::to_string(s.population) + "]");
   require(s.seed_speed_generation >= 0, "planner.seed_speed_generation", s.seed_speed_generation, "must be >= 0");
@@ -429,6 +430,16 @@ Selection selectTrajectory(const std::vector<PlannedTrajectory>& pareto, const M
   return s;
 }
 
+void requireRopeSpacingFits(const Vec3& start, const Vec3& goal, double node_spacing) {
+  // Every rope is at least the straight line long and gets a node every δ_rope: a spacing too fine for the
+  // trajectory's control points is refused before the seeding spends its time on it.
+  const double straight = (goal - start).norm();
+  const int most = TrajectoryEvaluator::kMaxControlPoints;
+  require(straight / node_spacing <= most - 1, "planner.node_spacing", node_spacing,
+          "must be at least " + roundedUp(straight / (most - 1)) + " m: the start and goal are " + brief(straight) +
+              " m apart, and a trajectory holds at most " + std::to_string(most) + " control points");
+}
+
 TrajectoryProblemDefinition trajectoryProblemDefinition(const PlanningProblem& problem, const PlannerSettings& settings,
                                                        const std::vector<Vec3>& nodes) {
   TrajectoryProblemDefinition def;
@@ -487,13 +498,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   validateSettings(settings);
   require(problem.environment != nullptr, "environment", "null", "a plan needs an environment");
   const Environment& env = *problem.environment;
-  // Every rope is at least the straight line long and gets a node every δ_rope: a spacing too fine for the
-  // trajectory's control points is refused before the seeding spends its time on it.
-  const double straight = (problem.goal.position - problem.start.position).norm();
-  const int most = TrajectoryEvaluator::kMaxControlPoints;
-  require(straight / settings.node_spacing <= most - 1, "planner.node_spacing", settings.node_spacing,
-          "must be at least " + roundedUp(straight / (most - 1)) + " m: the start and goal are " + brief(straight) +
-              " m apart, and a trajectory holds at most " + std::to_string(most) + " control points");
+  requireRopeSpacingFits(problem.start.position, problem.goal.position, settings.node_spacing);
   PlanResult result;
 
   // 1. Seeding: RRT-Connect + rope, nodes every δ_rope (paper Sec. IV-B-1).

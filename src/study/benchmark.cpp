@@ -93,6 +93,7 @@ BenchmarkResult runSingleObjective(const PlanningProblem& problem, const Planner
   require(settings.threads >= 1, "planner.threads", settings.threads, "must be at least 1");
   require(settings.time_limit >= 0 && std::isfinite(settings.time_limit), "planner.time_limit", settings.time_limit,
           "must be >= 0");
+  requireRopeSpacingFits(problem.start.position, problem.goal.position, settings.node_spacing);
   const Environment& env = *problem.environment;
   BenchmarkResult result;
   result.objective = objective;

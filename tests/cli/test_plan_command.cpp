@@ -110,8 +110,9 @@ TEST(PlanCommand, BadOptionsAreOneLineNamingTheOption) {
       {"--seed 9000000000000001", "--seed: 9000000000000001: must be in [0, 9e+15]"},
       {"--time-limit -1", "--time-limit: -1: must be >= 0"},
       {"--time-limit nan", "--time-limit: nan: expected a finite number"},
-      {"--threads 0", "--threads: 0: must be > 0"},
-      {"--generations abc", "--generations: abc: expected a finite number"},
+      {"--threads 0", "--threads: 0: must be in [1, 256]"},
+      {"--generations abc", "--generations: abc: expected a whole number"},
+      {"--generations 1e30", "--generations: 1e30: expected a whole number"},
       {"--colour blue", "blue"},
   };
   for (const auto& bad : bad_options) {

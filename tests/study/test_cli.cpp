@@ -160,7 +160,21 @@ TEST(StudyCli, BadOptionsAreOneLineErrors) {
                         Case{"risks '" + kScenario + "' --risks wind,rain --out '" + dir + "'", "rain"},
                         Case{"risks '" + kScenario + "' --base safety=lots --out '" + dir + "'", "--base entry = 'safety=lots'"},
                         Case{"benchmark '" + kScenario + "' --objectives speed --out '" + dir + "'", "--objectives = 'speed'"},
-                        Case{"benchmark '" + kScenario + "' --budget huge --out '" + dir + "'", "--budget = 'huge'"}}) {
+                        Case{"benchmark '" + kScenario + "' --budget huge --out '" + dir + "'", "--budget = 'huge'"},
+                        // Ran time twice and then found no safety or energy benchmark.
+                        Case{"benchmark '" + kScenario + "' --objectives time,time --out '" + dir + "'",
+                             "--objectives = 'time,time': time is given twice"},
+                        // Named the scenario's planner.population; 10^6 ran out of memory.
+                        Case{"benchmark '" + kScenario + "' --population 10 --out '" + dir + "'",
+                             "--population = 10: NSGA-II needs a multiple of 4"},
+                        Case{"benchmark '" + kScenario + "' --population 1000000 --out '" + dir + "'",
+                             "--population: 1000000: must be in [8, 100000]"},
+                        // "At Most 1 required but received 2".
+                        Case{"benchmark '" + kScenario + "' --generations 1e30 --out '" + dir + "'",
+                             "--generations: 1e30: expected a whole number"},
+                        // Failed in the rope's own check, after the seeding, with the path's length to 16 digits.
+                        Case{"benchmark '" + kScenario + "' --node-spacing 1e-9 --runs 1 --out '" + dir + "'",
+                             "--node-spacing: planner.node_spacing = 1e-09: must be at least 0.533 m"}}) {
     EXPECT_EQ(run(c.args, log), 2) << c.args << "\n" << readAll(log);
     const std::string out = readAll(log);
     EXPECT_NE(out.find("arena: error: "), std::string::npos) << out;

@@ -184,8 +184,14 @@ struct DenselyChecked {
 DenselyChecked checkDensely(const TrajectoryEvaluator& evaluator, std::vector<double> design, const Environment& env,
                             const EnergyModel& energy, const VehicleLimits& limits, int samples);
 
+/// Throws InvalidInput (planner.node_spacing) when even the straight line from `start` to `goal` would get more
+/// rope nodes at `node_spacing` than a trajectory's TrajectoryEvaluator::kMaxControlPoints: plan(), the
+/// benchmarks and the studies call it before seeding.
+void requireRopeSpacingFits(const Vec3& start, const Vec3& goal, double node_spacing);
+
 /// The optimiser's problem for a rope of `nodes` (start and goal included): the nodes' count sets the
-/// interior control points. Throws InvalidInput (planner.node_spacing) when they are too few for the degree.
+/// interior control points. Throws InvalidInput (planner.node_spacing) when they are too few for the degree,
+/// or more than TrajectoryEvaluator::kMaxControlPoints.
 TrajectoryProblemDefinition trajectoryProblemDefinition(const PlanningProblem& problem, const PlannerSettings& settings,
                                                        const std::vector<Vec3>& nodes);
 
