@@ -30,30 +30,22 @@ struct CommandFailure {
   std::string message;
 };
 
-/// Option checks whose messages read like the rest of the tool's ("--seed: -1: must be >= 0"), where CLI11's
-/// NonNegativeNumber and PositiveNumber print their range up to 1.8e308 digit by digit and let NaN through.
-inline CLI::Validator numberAtLeast(double minimum, bool inclusive) {
-  const std::string rule = std::string(inclusive ? ">= " : "> ") + CLI::detail::to_string(minimum);
+/// Option checks whose messages read like the rest of the tool's ("--seed: -1: must be in [0, 9e+15]"), where
+/// CLI11's NonNegativeNumber and PositiveNumber print their range up to 1.8e308 digit by digit and let NaN
+/// through: a finite number for which `meets` holds, `rule` saying what it must be.
+inline CLI::Validator finiteNumber(std::function<bool(double)> meets, const std::string& rule) {
   return CLI::Validator(
-      [minimum, inclusive, rule](std::string& text) -> std::string {
+      [meets = std::move(meets), rule](std::string& text) -> std::string {
         double value = 0.0;
         if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value)) return text + ": expected a finite number";
-        if (inclusive ? value < minimum : value <= minimum) return text + ": must be " + rule;
-        return "";
+        return meets(value) ? "" : text + ": must be " + rule;
       },
       "NUMBER " + rule);
 }
 /// A finite number in [minimum, maximum].
 inline CLI::Validator numberIn(double minimum, double maximum) {
-  const std::string rule = "[" + CLI::detail::to_string(minimum) + ", " + CLI::detail::to_string(maximum) + "]";
-  return CLI::Validator(
-      [minimum, maximum, rule](std::string& text) -> std::string {
-        double value = 0.0;
-        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value)) return text + ": expected a finite number";
-        if (value < minimum || value > maximum) return text + ": must be in " + rule;
-        return "";
-      },
-      "NUMBER in " + rule);
+  return finiteNumber([minimum, maximum](double v) { return v >= minimum && v <= maximum; },
+                      "in [" + CLI::detail::to_string(minimum) + ", " + CLI::detail::to_string(maximum) + "]");
 }
 /// A whole number in [minimum, maximum] (CLI11's own conversion answers "1e30" for an int option with "At Most
 /// 1 required but received 2").
@@ -79,9 +71,9 @@ inline const CLI::Validator kGenerations = countIn(1, 100000000);
 inline const CLI::Validator kThreads = countIn(1, 256);
 
 /// Seeds a scenario file can hold (it stores numbers as doubles: integers to 2^53 are exact).
-inline const CLI::Validator kSeed = numberIn(0.0, 9e15);
+inline const CLI::Validator kSeed = countIn(0, 9000000000000000);
 inline const CLI::Validator kFinite = numberIn(-1e300, 1e300);
-inline const CLI::Validator kNonNegative = numberAtLeast(0.0, true);
-inline const CLI::Validator kPositive = numberAtLeast(0.0, false);
+inline const CLI::Validator kNonNegative = finiteNumber([](double v) { return v >= 0; }, ">= 0");
+inline const CLI::Validator kPositive = finiteNumber([](double v) { return v > 0; }, "> 0");
 
 }  // namespace arena::cli

@@ -106,8 +106,8 @@ TEST(PlanCommand, BadOptionsAreOneLineNamingTheOption) {
     const char* options;
     const char* expected;
   } bad_options[] = {
-      {"--seed -1", "--seed: -1: must be in [0, 9e+15]"},
-      {"--seed 9000000000000001", "--seed: 9000000000000001: must be in [0, 9e+15]"},
+      {"--seed -1", "--seed: -1: must be in [0, 9000000000000000]"},
+      {"--seed 9000000000000001", "--seed: 9000000000000001: must be in [0, 9000000000000000]"},
       {"--time-limit -1", "--time-limit: -1: must be >= 0"},
       {"--time-limit nan", "--time-limit: nan: expected a finite number"},
       {"--threads 0", "--threads: 0: must be in [1, 256]"},

@@ -84,7 +84,7 @@ TEST_F(ScenarioCli, BadInputIsAOneLineErrorNamingTheOptionAndWritesNothing) {
                         Case{"scenario construction --resolution 2", "arena: error: --resolution = 2:"},
                         // NaN read as "from the seed"; -1 wrapped to 2^64 - 1, a seed the scenario file cannot hold
                         Case{"scenario construction --jib-yaw nan", "arena: error: --jib-yaw: nan: expected a finite number"},
-                        Case{"scenario powerline --seed -1", "arena: error: --seed: -1: must be in [0, 9e+15]"}}) {
+                        Case{"scenario powerline --seed -1", "arena: error: --seed: -1: must be in [0, 9000000000000000]"}}) {
     const CliRun r = run(c.arguments + " --out '" + out + "'");
     EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
     EXPECT_EQ(r.output.rfind(c.expected, 0), 0u) << c.arguments << "\n" << r.output;
