@@ -104,7 +104,8 @@ struct VoteOptions {
 };
 
 int runVote(const VoteOptions& o) {
-  const SavedFront front = readSavedFront(o.result);
+  // The whole result, NURBS blocks included: a vote on a corrupt front would write a corrupt result.
+  const SavedFront front = readSavedResult(o.result).front;
   if (front.objectives.empty()) throw InvalidInput(o.result + ": pareto: empty, there is nothing to vote on");
   const MissionRisks risks = o.risks.empty() ? front.risks : parseRisks(o.risks, MissionRisks{});
   const VotingCoefficients base = o.base.empty() ? front.base_coefficients : parseCoefficients(o.base, front.base_coefficients);

@@ -206,6 +206,12 @@ TrajectoryCheck checkTrajectory(const SavedNurbs& c, const SavedResult& r, const
     }
   }
   t.duration_s = time.back();
+  for (const auto& [point, waypoint] : {std::pair{S.front(), r.start}, std::pair{S.back(), r.goal}}) {
+    t.end_position_gap_m = std::max(t.end_position_gap_m, std::hypot(point[0] - waypoint.position.x(),
+                                                                     point[1] - waypoint.position.y(),
+                                                                     point[2] - waypoint.position.z()));
+    t.end_speed_gap_mps = std::max(t.end_speed_gap_mps, std::abs(point[3] - waypoint.speed));
+  }
   // The acceleration of the motion the timestamps describe: second differences of the positions on the
   // non-uniform time grid.
   for (int j = 1; j + 1 < count; ++j) {
@@ -244,6 +250,11 @@ ResultCheck checkResult(const SavedResult& r, const VoxelMap& map, int samples) 
       out.failures.push_back(name + "malformed nurbs (degree, knots or a weight that is not positive)");
       continue;
     }
+    if (!(t.end_position_gap_m <= kCheckEndTolerance))
+      out.failures.push_back(name + format("an end lies %.3g m from the start or the goal", t.end_position_gap_m));
+    if (!(t.end_speed_gap_mps <= kCheckEndTolerance))
+      out.failures.push_back(name + format("an end's speed differs by %.3g m/s from the start's or the goal's",
+                                           t.end_speed_gap_mps));
     if (!t.within_bounds) out.failures.push_back(name + "leaves the bounds");
     if (t.min_clearance_m < r.robot_radius)
       out.failures.push_back(name +

@@ -1,8 +1,10 @@
 #include "arena/io/result_io.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -82,17 +84,25 @@ json trajectoryJson(const PlannedTrajectory& t, const std::array<int, 3>& ranks,
 }
 
 json readJson(const std::string& path) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) throw InvalidInput(path + ": is a directory, not a result file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidInput(path + ": cannot read the result file (missing or unreadable)");
   try {
     return json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::out_of_range& e) {  // a number beyond the double range, e.g. 1e400
+    throw InvalidInput(path + ": a number out of range (" + std::string(e.what()) + ")");
+  } catch (const json::exception& e) {
     throw InvalidInput(path + ": not valid JSON (" + std::string(e.what()) + ")");
   }
 }
 
 const json& field(const json& j, const char* key, const std::string& file, const std::string& where) {
-  if (!j.is_object() || !j.contains(key)) throw InvalidInput(file + ": " + where + key + ": missing");
+  if (!j.is_object()) {
+    const std::string what = where.empty() ? std::string("the document") : where.substr(0, where.size() - 1);
+    throw InvalidInput(file + ": " + what + " = " + j.dump().substr(0, 60) + ": expected an object");
+  }
+  if (!j.contains(key)) throw InvalidInput(file + ": " + where + key + ": missing");
   return j[key];
 }
 
@@ -101,6 +111,18 @@ double number(const json& j, const char* key, const std::string& file, const std
   if (!v.is_number()) throw InvalidInput(file + ": " + where + key + " = " + v.dump() + ": expected a number");
   return v.get<double>();
 }
+
+/// number(), held to [minimum, maximum] (finite).
+double numberIn(const json& j, const char* key, const std::string& file, const std::string& where, double minimum,
+                double maximum) {
+  const double v = number(j, key, file, where);
+  if (!(v >= minimum && v <= maximum))
+    throw InvalidInput(file + ": " + where + key + " = " + j[key].dump() + ": must be in [" + describe(minimum) + ", " +
+                       describe(maximum) + "]");
+  return v;
+}
+
+constexpr double kLargest = std::numeric_limits<double>::max();
 
 }  // namespace
 
@@ -246,18 +268,32 @@ SavedFront savedFront(const json& doc, const std::string& path) {
                        std::to_string(kResultSchemaVersion));
   const json& pareto = field(doc, "pareto", path, "");
   if (!pareto.is_array()) throw InvalidInput(path + ": pareto: expected an array");
+  const json& status = field(doc, "status", path, "");
+  if (!status.is_string() || (status != "ok" && status != "time_limit" && status != "no_path" &&
+                              status != "no_feasible_trajectory"))
+    throw InvalidInput(path + ": status = " + status.dump() + ": expected ok, time_limit, no_path or no_feasible_trajectory");
+  if (!pareto.empty() && (status == "no_path" || status == "no_feasible_trajectory"))
+    throw InvalidInput(path + ": status = " + status.dump() + ": a result with a front is ok or time_limit");
   for (std::size_t i = 0; i < pareto.size(); ++i) {
     const std::string where = "pareto[" + std::to_string(i) + "].objectives.";
     const json& o = field(pareto[i], "objectives", path, "pareto[" + std::to_string(i) + "].");
-    f.objectives.push_back({number(o, "time", path, where), number(o, "safety", path, where), number(o, "energy", path, where)});
+    // All three costs are >= 0 (time and energy sums of positive terms, safety of costs in [0, 1]).
+    f.objectives.push_back({numberIn(o, "time", path, where, 0, kLargest), numberIn(o, "safety", path, where, 0, kLargest),
+                            numberIn(o, "energy", path, where, 0, kLargest)});
   }
   const json& r = field(doc, "risks", path, "");
-  f.risks = {number(r, "wind", path, "risks."), number(r, "communication", path, "risks."),
-             number(r, "localization", path, "risks."), number(r, "battery", path, "risks.")};
+  f.risks = {numberIn(r, "wind", path, "risks.", 0, 1), numberIn(r, "communication", path, "risks.", 0, 1),
+             numberIn(r, "localization", path, "risks.", 0, 1), numberIn(r, "battery", path, "risks.", 0, 1)};
   const json& b = field(doc, "base_coefficients", path, "");
-  f.base_coefficients = {number(b, "time", path, "base_coefficients."), number(b, "safety", path, "base_coefficients."),
-                         number(b, "energy", path, "base_coefficients.")};
-  f.selected = static_cast<int>(number(doc, "selected", path, ""));
+  f.base_coefficients = {numberIn(b, "time", path, "base_coefficients.", 0, kLargest),
+                         numberIn(b, "safety", path, "base_coefficients.", 0, kLargest),
+                         numberIn(b, "energy", path, "base_coefficients.", 0, kLargest)};
+  const double count = static_cast<double>(pareto.size());
+  const double selected = pareto.empty() ? numberIn(doc, "selected", path, "", -1, -1)
+                                         : numberIn(doc, "selected", path, "", 0, count - 1);
+  if (selected != std::floor(selected))
+    throw InvalidInput(path + ": selected = " + doc["selected"].dump() + ": expected an index into pareto");
+  f.selected = static_cast<int>(selected);
   return f;
 }
 
@@ -273,7 +309,16 @@ SavedResult readSavedResult(const std::string& path) {
   const json& map_file = field(map, "file", path, "map.");
   if (!map_file.is_string()) throw InvalidInput(path + ": map.file = " + map_file.dump() + ": expected a string");
   out.map_file = map_file.get<std::string>();
-  out.robot_radius = number(doc, "robot_radius", path, "");
+  out.robot_radius = numberIn(doc, "robot_radius", path, "", std::numeric_limits<double>::min(), 1e6);
+  for (const char* end : {"start", "goal"}) {
+    const json& w = field(doc, end, path, "");
+    const json& p = field(w, "position", path, std::string(end) + ".");
+    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
+      throw InvalidInput(path + ": " + end + ".position = " + p.dump() + ": expected [x, y, z]");
+    Waypoint& waypoint = std::string(end) == "start" ? out.start : out.goal;
+    waypoint.position = Vec3(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    waypoint.speed = numberIn(w, "speed", path, std::string(end) + ".", 0, kLargest);
+  }
   const json& bounds = field(doc, "bounds", path, "");
   for (const char* end : {"min", "max"}) {
     const json& v = field(bounds, end, path, "bounds.");
@@ -283,9 +328,11 @@ SavedResult readSavedResult(const std::string& path) {
     corner = Vec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
   }
   const json& limits = field(field(doc, "parameters", path, ""), "limits", path, "parameters.");
-  out.max_speed = number(limits, "max_speed", path, "parameters.limits.");
-  out.max_acceleration = number(limits, "max_acceleration", path, "parameters.limits.");
-  out.min_speed = number(limits, "min_speed", path, "parameters.limits.");
+  // Limits a vehicle can have: a checker that accepted 1e308 m/s would certify anything.
+  out.max_speed = numberIn(limits, "max_speed", path, "parameters.limits.", std::numeric_limits<double>::min(), 1e3);
+  out.max_acceleration =
+      numberIn(limits, "max_acceleration", path, "parameters.limits.", std::numeric_limits<double>::min(), 1e4);
+  out.min_speed = numberIn(limits, "min_speed", path, "parameters.limits.", std::numeric_limits<double>::min(), out.max_speed);
   const json& k = field(doc, "coefficients", path, "");
   out.coefficients = {number(k, "time", path, "coefficients."), number(k, "safety", path, "coefficients."),
                       number(k, "energy", path, "coefficients.")};
@@ -294,7 +341,10 @@ SavedResult readSavedResult(const std::string& path) {
     const std::string where = "pareto[" + std::to_string(i) + "].nurbs.";
     const json& n = field(pareto[i], "nurbs", path, "pareto[" + std::to_string(i) + "].");
     SavedNurbs nurbs;
-    nurbs.degree = static_cast<int>(number(n, "degree", path, where));
+    const double degree = numberIn(n, "degree", path, where, 1, 16);
+    if (degree != std::floor(degree))
+      throw InvalidInput(path + ": " + where + "degree = " + n["degree"].dump() + ": expected an integer");
+    nurbs.degree = static_cast<int>(degree);
     const json& knots = field(n, "knots", path, where);
     const json& points = field(n, "control_points", path, where);
     if (!knots.is_array()) throw InvalidInput(path + ": " + where + "knots: expected an array");

@@ -141,6 +141,64 @@ TEST(ResultCheck, EachKindOfBadResultFailsNamingTheCheck) {
   }), "the vote gives"));
   EXPECT_TRUE(mentions(checkEdited("coefficients", [&](json& d) { d["coefficients"]["time"] = 0.9; }),
                        "coefficients differ"));
+  // A member that does not reach the goal, or reaches it at another speed (the check used to pass both).
+  EXPECT_TRUE(mentions(checkEdited("short", [&](json& d) {
+    json& last = d["pareto"][1]["nurbs"]["control_points"].back();
+    last[0] = last[0].get<double>() + 0.01;
+  }), "pareto[1]: an end lies 0.01 m from the start or the goal"));
+  EXPECT_TRUE(mentions(checkEdited("end_speed", [&](json& d) { d["pareto"][1]["nurbs"]["control_points"][0][3] = 0.5; }),
+                       "pareto[1]: an end's speed differs by 0.5 m/s"));
+}
+
+TEST(ResultCheck, NonsenseInTheFileIsBadInputNamingTheField) {
+  // Each used to pass the check, or to be voted on.
+  const auto errorOf = [](const std::string& name, const std::function<void(json&)>& edit) {
+    try {
+      checkEdited(name, edit);
+    } catch (const InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const auto names = [&](const std::string& name, const std::function<void(json&)>& edit, const std::string& needle) {
+    const std::string what = errorOf(name, edit);
+    EXPECT_NE(what.find(name + ".json: " + needle), std::string::npos) << what;
+  };
+  names("status", [](json& d) { d["status"] = "nonsense"; }, "status = \"nonsense\": expected ok, time_limit");
+  names("status_no_path", [](json& d) { d["status"] = "no_path"; }, "status = \"no_path\": a result with a front");
+  names("robot_radius", [](json& d) { d["robot_radius"] = 1e308; }, "robot_radius = 1e+308: must be in");
+  names("radius_zero", [](json& d) { d["robot_radius"] = 0; }, "robot_radius = 0: must be in");
+  names("max_speed", [](json& d) { d["parameters"]["limits"]["max_speed"] = 1e308; },
+        "parameters.limits.max_speed = 1e+308: must be in");
+  names("min_speed", [](json& d) { d["parameters"]["limits"]["min_speed"] = -1; },
+        "parameters.limits.min_speed = -1: must be in");
+  names("degree", [](json& d) { d["pareto"][0]["nurbs"]["degree"] = 3.5; }, "pareto[0].nurbs.degree = 3.5: expected an integer");
+  names("risk", [](json& d) { d["risks"]["wind"] = -3; }, "risks.wind = -3: must be in [0, 1]");
+  names("base", [](json& d) { d["base_coefficients"]["time"] = -0.5; }, "base_coefficients.time = -0.5: must be in");
+  names("base_string", [](json& d) { d["base_coefficients"] = "x"; }, "base_coefficients = \"x\": expected an object");
+  names("objective", [](json& d) { d["pareto"][0]["objectives"]["time"] = -1; }, "pareto[0].objectives.time = -1: must be in");
+  names("selected_low", [](json& d) { d["selected"] = -5; }, "selected = -5: must be in [0, ");
+  names("selected_high", [](json& d) { d["selected"] = 9223372036854775807LL; }, "selected = 9223372036854775807: must be in [0, ");
+  names("goal", [](json& d) { d.erase("goal"); }, "goal: missing");
+  names("start_speed", [](json& d) { d["start"]["speed"] = -1; }, "start.speed = -1: must be in");
+  // Numbers beyond the double range, and a directory, named by file.
+  const fs::path dir = fs::path(ARENA_BINARY_DIR) / "tests" / "check_work";
+  std::string text = planned().doc.dump();
+  text.replace(text.find("\"robot_radius\":") + 15, 0, "1e400, \"x\": ");
+  std::ofstream(dir / "overflow.json") << text;
+  try {
+    readSavedResult((dir / "overflow.json").string());
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("overflow.json: a number out of range"), std::string::npos) << e.what();
+  }
+  fs::create_directories(dir / "a_directory.json");
+  try {
+    readSavedResult((dir / "a_directory.json").string());
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("a_directory.json: is a directory"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ResultCheck, AMissingFieldNamesIt) {

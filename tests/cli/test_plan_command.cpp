@@ -166,7 +166,14 @@ TEST(PlanCommand, PlansAndVotes) {
   std::string edited = result.str();
   const std::size_t at = edited.find("\"selected\": ");
   ASSERT_NE(at, std::string::npos);
-  edited.replace(at, std::string("\"selected\": ").size(), "\"selected\": 1");  // "selected": 1<digit>: another index
+  // Another member: the next index (an index beyond the front is bad input, exit 2).
+  std::size_t members = 0;
+  for (std::size_t p = edited.find("\"nurbs\""); p != std::string::npos; p = edited.find("\"nurbs\"", p + 1)) ++members;
+  ASSERT_GE(members, 2u);
+  const std::size_t value_at = at + std::string("\"selected\": ").size();
+  std::size_t digits = 0;
+  const int selected = std::stoi(edited.substr(value_at), &digits);
+  edited.replace(value_at, digits, std::to_string((selected + 1) % static_cast<int>(members)));
   write(dir / "edited.json", edited);
   const CommandRun refused = run("check " + (dir / "edited.json").string() + " --samples 2000");
   EXPECT_EQ(refused.code, 1) << refused.out;

@@ -22,6 +22,9 @@ struct TrajectoryCheck {
   /// each sampled peak above 0.5 max_acceleration (0 for degree 1, whose curvature is not a function)
   double max_path_accel_mps2 = 0;
   double duration_s = 0;       ///< by the time rule (docs/algorithms.md)
+  /// The larger distance of the curve's first and last points from the result's start and goal (m), and of
+  /// their speeds from the start's and the goal's (m/s): a trajectory must join them.
+  double end_position_gap_m = 0, end_speed_gap_mps = 0;
   bool well_formed = false;    ///< degree, knot count and order, positive weights
   bool within_bounds = false;
 };
@@ -33,6 +36,8 @@ struct ResultCheck {
   bool passed() const { return failures.empty(); }
 };
 
+/// How far a trajectory's ends may lie from the start and the goal, in position (m) and speed (m/s): rounding.
+constexpr double kCheckEndTolerance = 1e-6;
 /// The limits the check applies: clearance >= robot radius, speed <= v_max (1e-9), acceleration <= a_max and
 /// this tolerance (the 5 %; second differences are no exact derivative).
 constexpr double kCheckAccelerationTolerance = 0.05;
@@ -40,7 +45,8 @@ constexpr double kCheckAccelerationTolerance = 0.05;
 /// within a_max to 1e-9, docs/algorithms.md, "The dense check's acceleration").
 constexpr double kCheckPathAccelerationTolerance = 1e-9;
 
-/// Checks every trajectory of `result` (clearance, bounds, speed, acceleration), the front (mutually
+/// Checks every trajectory of `result` (its ends at the start and the goal, clearance, bounds, speed,
+/// acceleration), the front (mutually
 /// non-dominated and distinct objectives) and the vote (the coefficients from eq.
 /// coefficient_adjustment_functions and the selection from eq. voting_equation). `samples` >= 1000.
 ResultCheck checkResult(const SavedResult& result, const VoxelMap& map, int samples = 20000);

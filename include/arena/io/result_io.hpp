@@ -72,6 +72,7 @@ struct SavedResult {
   SavedFront front;
   std::string map_file;            ///< `map.file`, as written (absolute)
   double robot_radius = 0;
+  Waypoint start, goal;            ///< the query: every trajectory must join them at their speeds
   Box3 bounds;
   double max_speed = 0, max_acceleration = 0, min_speed = 0;  ///< `parameters.limits`
   VotingCoefficients coefficients;                            ///< as written
