@@ -289,6 +289,8 @@ int runMerge(const MergeOptions& o) {
     auto records = readRecords(f);
     all.insert(all.end(), records.begin(), records.end());
   }
+  if (all.empty())  // an empty runs.jsonl and exit 0 would look like a merged study
+    throw InvalidInput((o.files.size() == 1 ? o.files.front() : "files") + std::string(": no study records to merge"));
   const auto merged = mergeRecords(all);
   const fs::path out(o.out);
   std::error_code ec;

@@ -186,6 +186,10 @@ TrajectoryCheck checkTrajectory(const SavedNurbs& c, const SavedResult& r, const
   t.well_formed = c.degree >= 1 && n > c.degree && static_cast<int>(c.knots.size()) == n + c.degree + 1 &&
                   std::is_sorted(c.knots.begin(), c.knots.end()) && c.knots[n] > c.knots[c.degree];
   for (const auto& q : c.control_points) t.well_formed = t.well_formed && q[4] > 0.0;
+  // Clamped (docs/result-schema.md): degree + 1 equal knots at each end, so that the curve's range is
+  // [U_p, U_n] with no empty end span to hide a piece of curve from the samples.
+  for (int i = 1; t.well_formed && i <= c.degree; ++i)
+    t.well_formed = c.knots[i] == c.knots[0] && c.knots[n + c.degree - i] == c.knots[n + c.degree];
   if (!t.well_formed) return t;
   const double u0 = c.knots[c.degree], u1 = c.knots[n];
   const RationalCurve curve(c);

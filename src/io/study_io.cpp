@@ -45,7 +45,11 @@ long long integer(const json& j, const char* key, const std::string& where) {
   return v.get<long long>();
 }
 VotingCoefficients parseCoefficients(const json& j, const std::string& where) {
-  return {number(j, "time", where), number(j, "safety", where), number(j, "energy", where)};
+  VotingCoefficients k{number(j, "time", where), number(j, "safety", where), number(j, "energy", where)};
+  for (const double v : {k.time, k.safety, k.energy})
+    if (!(v >= 0 && std::isfinite(v)))  // null reads as NaN
+      throw InvalidInput(where + " = " + j.dump() + ": coefficients are finite and >= 0");
+  return k;
 }
 
 json statsJson(const Stats& s) {
@@ -176,7 +180,9 @@ StudyRecord parseRecord(const std::string& line, const std::string& where) {
   json j;
   try {
     j = json::parse(line);
-  } catch (const json::parse_error& e) {
+  } catch (const json::out_of_range& e) {  // a number beyond the double range, e.g. 1e400
+    throw InvalidInput(where + ": a number out of range (" + std::string(e.what()) + ")");
+  } catch (const json::exception& e) {
     throw InvalidInput(where + ": not valid JSON (" + std::string(e.what()) + ")");
   }
   if (!j.is_object()) throw InvalidInput(where + ": expected a JSON object per line");
@@ -187,6 +193,7 @@ StudyRecord parseRecord(const std::string& line, const std::string& where) {
   StudyRecord r;
   r.task.kind = parseStudyKind(text(j, "study", where), where + ": study");
   r.scenario = text(j, "scenario", where);
+  if (r.scenario.empty()) throw InvalidInput(where + ": scenario = \"\": expected the scenario's name");
   r.task.key = text(j, "key", where);
   r.task.run = static_cast<int>(integer(j, "run", where));
   const json& seed = field(j, "seed", where);
@@ -197,15 +204,27 @@ StudyRecord parseRecord(const std::string& line, const std::string& where) {
   if (r.task.kind == StudyKind::sensitivity) r.task.coefficients = parseCoefficients(field(j, "point", where), where + ": point");
   if (r.task.kind == StudyKind::risks) {
     r.task.risk = text(j, "risk", where);
-    parseRisks(r.task.risk + "=0");
+    try {
+      parseRisks(r.task.risk + "=0");
+    } catch (const InvalidInput&) {  // its message speaks of --risks
+      throw InvalidInput(where + ": risk = \"" + r.task.risk +
+                         "\": expected wind, communication, localization or battery");
+    }
     r.task.level = number(j, "level", where);
+    if (!(r.task.level >= 0 && r.task.level <= 1))
+      throw InvalidInput(where + ": level = " + j["level"].dump() + ": a risk level is in [0, 1]");
   }
   r.status = text(j, "status", where);
+  if (r.status != "ok" && r.status != "time_limit" && r.status != "no_path" && r.status != "no_feasible_trajectory")
+    throw InvalidInput(where + ": status = \"" + r.status + "\": expected ok, time_limit, no_path or no_feasible_trajectory");
   r.reason = text(j, "reason", where);
   const json& budget = field(j, "budget", where);
   r.node_spacing = number(budget, "node_spacing", where + ": budget");
   r.generations = static_cast<int>(integer(budget, "generations", where + ": budget"));
   r.population = static_cast<int>(integer(budget, "population", where + ": budget"));
+  if (!(r.node_spacing > 0) || r.generations < 1 || r.population < 2)
+    throw InvalidInput(where + ": budget = " + budget.dump() +
+                       ": node_spacing must be positive, generations at least 1, population at least 2");
   r.generations_run = static_cast<int>(integer(j, "generations_run", where));
   r.evaluations = static_cast<std::size_t>(integer(j, "evaluations", where));
   r.rejected_by_dense_check = static_cast<int>(integer(j, "rejected_by_dense_check", where));
@@ -231,11 +250,17 @@ StudyRecord parseRecord(const std::string& line, const std::string& where) {
       else throw InvalidInput(where + ": front[" + std::to_string(i) + "][" + std::to_string(c) + "] = " +
                               row[c].dump() + ": expected a number");
     }
+    for (std::size_t c = 0; c < 3; ++c)  // the objectives: costs >= 0, as every plan writes them
+      if (!(v[c] >= 0 && std::isfinite(v[c])))
+        throw InvalidInput(where + ": front[" + std::to_string(i) + "][" + std::to_string(c) + "] = " + row[c].dump() +
+                           ": the " + kObjectives[c] + " cost is finite and >= 0");
     r.front.push_back({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]});
   }
-  if (r.selected >= static_cast<int>(r.front.size()))
-    throw InvalidInput(where + ": selected = " + std::to_string(r.selected) + ": beyond the front of " +
+  if (r.selected >= static_cast<int>(r.front.size()) || (r.task.kind != StudyKind::benchmark && r.selected < 0 && !r.front.empty()) || r.selected < -1)
+    throw InvalidInput(where + ": selected = " + std::to_string(r.selected) + ": not an index into the front of " +
                        std::to_string(r.front.size()));
+  if (!r.front.empty() && (r.status == "no_path" || r.status == "no_feasible_trajectory"))
+    throw InvalidInput(where + ": status = \"" + r.status + "\": a run with a front is ok or time_limit");
   return r;
 }
 
@@ -249,6 +274,7 @@ std::vector<StudyRecord> readRecords(const std::string& path) {
     ++number_of_line;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     records.push_back(parseRecord(line, path + ":" + std::to_string(number_of_line)));
+    records.back().source = path + ":" + std::to_string(number_of_line);
   }
   return records;
 }
@@ -267,7 +293,7 @@ std::vector<StudyRecord> mergeRecords(const std::vector<StudyRecord>& records) {
     const StudyRecord& first = out[it->second];
     if (first.task.seed != r.task.seed || first.generations != r.generations || first.population != r.population ||
         first.node_spacing != r.node_spacing)
-      throw InvalidInput("run '" + r.task.key + "' of the " + toString(r.task.kind) + " study of '" + r.scenario +
+      throw InvalidInput((r.source.empty() ? std::string() : r.source + ": ") + "run '" + r.task.key + "' of the " + toString(r.task.kind) + " study of '" + r.scenario +
                          "': seed = " + std::to_string(r.task.seed) + ": differs from another record of it (seed " +
                          std::to_string(first.task.seed) + ", or its budget): different study seeds or budgets");
   }

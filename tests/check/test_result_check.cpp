@@ -129,6 +129,9 @@ TEST(ResultCheck, EachKindOfBadResultFailsNamingTheCheck) {
                        "pareto[1]: malformed"));
   EXPECT_TRUE(mentions(checkEdited("knots", [&](json& d) { d["pareto"][1]["nurbs"]["knots"].erase(0); }),
                        "pareto[1]: malformed"));
+  // The last knot moved to 1e308: the uniform samples all fell in the last span and the check passed.
+  EXPECT_TRUE(mentions(checkEdited("unclamped", [&](json& d) { d["pareto"][1]["nurbs"]["knots"].back() = 1e308; }),
+                       "pareto[1]: malformed"));
   EXPECT_TRUE(mentions(checkEdited("dominated", [&](json& d) {
     json& o = d["pareto"][1]["objectives"];
     for (const char* k : {"time", "safety", "energy"}) o[k] = d["pareto"][0]["objectives"][k].get<double>() + 1.0;

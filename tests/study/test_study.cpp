@@ -213,6 +213,38 @@ TEST(Records, BadLinesNameTheField) {
   std::string bad_study = line;
   bad_study.replace(bad_study.find("\"sensitivity\""), 13, "\"sensitivty\"");
   EXPECT_NE(message(bad_study).find("sensitivty"), std::string::npos);
+  // Nonsense that used to be analysed (exit 0), or blamed on a command-line option.
+  const auto edited = [&](const std::string& from, const std::string& to) {
+    std::string text = line;
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+  };
+  EXPECT_EQ(message(edited("\"status\":\"ok\"", "\"status\":\"nonsense\"")),
+            "f.jsonl:3: status = \"nonsense\": expected ok, time_limit, no_path or no_feasible_trajectory");
+  EXPECT_EQ(message(edited("\"status\":\"ok\"", "\"status\":\"no_path\"")),
+            "f.jsonl:3: status = \"no_path\": a run with a front is ok or time_limit");
+  EXPECT_EQ(message(edited("\"selected\":1", "\"selected\":-1")), "f.jsonl:3: selected = -1: not an index into the front of 2");
+  EXPECT_EQ(message(edited("[12.5,", "[-12.5,")), "f.jsonl:3: front[0][0] = -12.5: the time cost is finite and >= 0");
+  EXPECT_EQ(message(edited("\"total_ms\":1234.5", "\"total_ms\":1e400")).rfind("f.jsonl:3: a number out of range", 0), 0u);
+  EXPECT_EQ(message(edited("\"population\":40", "\"population\":-1")).rfind("f.jsonl:3: budget = ", 0), 0u);
+  EXPECT_EQ(message(edited("\"scenario\":\"env1-powerline\"", "\"scenario\":\"\"")),
+            "f.jsonl:3: scenario = \"\": expected the scenario's name");
+  StudyRecord negative = sampleRecord();
+  negative.task.coefficients.time = -4;
+  const std::string point = recordJson(negative);
+  EXPECT_NE(message(point).find("f.jsonl:3: point = "), std::string::npos) << message(point);
+  EXPECT_NE(message(point).find(": coefficients are finite and >= 0"), std::string::npos) << message(point);
+  StudyRecord risk = sampleRecord();
+  risk.task = riskTasks(1, 0.5, {"wind"}, 5)[1];
+  const std::string risk_line = recordJson(risk);
+  std::string bad_risk = risk_line;
+  bad_risk.replace(bad_risk.find("\"risk\":\"wind\""), 13, "\"risk\":\"rain\"");
+  EXPECT_EQ(message(bad_risk), "f.jsonl:3: risk = \"rain\": expected wind, communication, localization or battery");
+  std::string bad_level = risk_line;
+  bad_level.replace(bad_level.find("\"level\":"), 8, "\"level\":-7,\"x\":");
+  EXPECT_NE(message(bad_level).find("f.jsonl:3: level = -7: a risk level is in [0, 1]"), std::string::npos)
+      << message(bad_level);
 }
 
 TEST(Merge, ShardsInAnyOrderGiveTheSameFile) {

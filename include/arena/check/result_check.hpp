@@ -25,7 +25,7 @@ struct TrajectoryCheck {
   /// The larger distance of the curve's first and last points from the result's start and goal (m), and of
   /// their speeds from the start's and the goal's (m/s): a trajectory must join them.
   double end_position_gap_m = 0, end_speed_gap_mps = 0;
-  bool well_formed = false;    ///< degree, knot count and order, positive weights
+  bool well_formed = false;    ///< degree, knot count and order, clamped ends, positive weights
   bool within_bounds = false;
 };
 

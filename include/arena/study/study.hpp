@@ -55,6 +55,7 @@ struct StudyRecord {
   std::size_t evaluations = 0;
   int rejected_by_dense_check = 0;
   double total_ms = 0;                   ///< wall time of the plan (without map and field)
+  std::string source;                    ///< "FILE:LINE" it was read from (readRecords), for messages
 };
 
 /// splitmix64 of the study seed and the FNV-1a hash of the key.
