@@ -60,6 +60,18 @@ std::string extractionNote(const FlightLog& log, const std::vector<SteadyFlight>
          " steady segments (" + std::to_string(hover) + " hover)";
 }
 
+/// Runs `fit`, its errors naming `file`: the fits speak of flights, not of the file they came from.
+template <typename Fit>
+auto fromFile(const std::string& file, Fit fit) {
+  try {
+    return fit();
+  } catch (const InvalidInput& e) {
+    const std::string what = e.what();
+    if (what.rfind(file, 0) == 0) throw;
+    throw InvalidInput(file + ": " + what);
+  }
+}
+
 // ---------------------------------------------------------------------------------------------- fit
 struct FitArgs {
   std::string input, output, name = "fitted", description;
@@ -106,7 +118,7 @@ void runFit(const FitArgs& a) {
                        describe(groups[main].speed) + " m/s)");
   const SpeedGroup& cruise = groups[main];
   options.axes_only = a.axes_only;
-  const QuadricFit fit = fitQuadric(cruise.flights, options);
+  const QuadricFit fit = fromFile(a.input, [&] { return fitQuadric(cruise.flights, options); });
 
   VehicleProfile profile;
   profile.name = a.name;
@@ -118,7 +130,8 @@ void runFit(const FitArgs& a) {
   if (speed_dependent) {
     std::optional<double> hover;
     if (a.hover_power > 0.0) hover = a.hover_power;
-    profile.speed_dependent = fitSpeedDependentPowerModel(flights, hover, options);
+    profile.speed_dependent =
+        fromFile(a.input, [&] { return fitSpeedDependentPowerModel(flights, hover, options); });
   }
   profile.max_speed = a.max_speed > 0.0 ? a.max_speed : speed_dependent ? groups.back().speed : 2.0;
   std::ostringstream description;
@@ -162,9 +175,9 @@ void runValidate(const ValidateArgs& a) {
     std::vector<SteadyFlight> moving;
     for (const auto& f : flights)
       if (!f.isHover()) moving.push_back(f);
-    const std::vector<SteadyFlight> axes = selectAxisFlights(moving);
+    const std::vector<SteadyFlight> axes = fromFile(a.input, [&] { return selectAxisFlights(moving); });
     profile.name = "axis-fit";
-    profile.power_model = fitQuadric(axes).model;
+    profile.power_model = fromFile(a.input, [&] { return fitQuadric(axes).model; });
     profile.cruise_speed = axes.front().speed();
     model_name = "closed form on the six axis flights of " + a.input;
   }
@@ -179,7 +192,7 @@ void runValidate(const ValidateArgs& a) {
                   << " m/s and ignores speed\n";
         break;
       }
-  const PowerValidation v = validateVehicleProfile(profile, moving, !a.include_axes);
+  const PowerValidation v = fromFile(a.input, [&] { return validateVehicleProfile(profile, moving, !a.include_axes); });
   std::cout << "model: " << model_name << "\nflights: " << a.input << "\n" << validationSummary(v);
 
   std::error_code ec;
@@ -205,7 +218,7 @@ void runValidate(const ValidateArgs& a) {
 
   if (!a.log.empty()) {
     const FlightLog log = readFlightLog(a.log);
-    const TrajectoryComparison c = compareAlongLog(profile, log);
+    const TrajectoryComparison c = fromFile(a.log, [&] { return compareAlongLog(profile, log); });
     std::ostringstream summary;
     summary << "trajectory log:                " << a.log << " (" << log.samples.size() << " samples)\n"
             << "mean difference (meas-model):  " << fixed(c.mean_difference) << " W\n"

@@ -32,6 +32,10 @@ FlightLog fromTable(const CsvTable& table) {
       throw InvalidInput(table.where(r, "t") + ": t = " + table.text(r, "t") +
                          " s does not increase (previous sample at " + describe(log.samples.back().t) + " s)");
     s.velocity = Vec3(table.number(r, "vx"), table.number(r, "vy"), table.number(r, "vz"));
+    // Beyond any multirotor's log: larger values overflow the comparison's sums into inf and NaN.
+    for (const char* axis : {"vx", "vy", "vz"})
+      if (std::fabs(table.number(r, axis)) > 1e3)
+        throw InvalidInput(table.where(r, axis) + ": " + table.text(r, axis) + " m/s: beyond 1000 m/s, no flight");
     if (has_power) {
       s.power = table.number(r, "power");
       if (s.power < 0.0)
@@ -48,6 +52,9 @@ FlightLog fromTable(const CsvTable& table) {
                            " A: a negative current (charging) gives a negative power, which the model does not have");
       s.power = voltage * current;
     }
+    if (!(s.power <= 1e8))
+      throw InvalidInput(table.where(r, has_power ? "power" : "current") + ": " + describe(s.power) +
+                         " W: beyond 1e8 W, no multirotor's electrical power");
     log.samples.push_back(s);
     log.lines.push_back(table.lineOf(r));
   }

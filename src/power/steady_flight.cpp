@@ -10,6 +10,10 @@
 namespace arena {
 namespace {
 
+// Beyond any multirotor's flights: values above these overflow the fit's sums into inf and NaN statistics.
+constexpr double kMaxFlightSpeed = 1e3;   // m/s
+constexpr double kMaxFlightPower = 1e8;   // W
+
 std::vector<SteadyFlight> fromTable(const CsvTable& table) {
   table.requireColumns({"vx", "vy", "vz", "power"});
   if (table.rowCount() == 0) throw InvalidInput(table.source() + ": no flights (the file has only a header)");
@@ -21,6 +25,10 @@ std::vector<SteadyFlight> fromTable(const CsvTable& table) {
   for (std::size_t r = 0; r < table.rowCount(); ++r) {
     SteadyFlight f;
     f.velocity = Vec3(table.number(r, "vx"), table.number(r, "vy"), table.number(r, "vz"));
+    for (const char* axis : {"vx", "vy", "vz"})
+      if (std::fabs(table.number(r, axis)) > kMaxFlightSpeed)
+        throw InvalidInput(table.where(r, axis) + ": " + table.text(r, axis) + " m/s: beyond " +
+                           describe(kMaxFlightSpeed) + " m/s, no flight");
     if (has_speed) {
       const double speed = table.number(r, "speed");
       if (speed < 0.0)
@@ -33,9 +41,9 @@ std::vector<SteadyFlight> fromTable(const CsvTable& table) {
       if (norm > 0.0 && std::fabs(speed - norm) > 1e-12 * std::max(1.0, norm)) f.velocity *= speed / norm;
     }
     f.power = table.number(r, "power");
-    if (!(f.power > 0.0))
+    if (!(f.power > 0.0 && f.power <= kMaxFlightPower))
       throw InvalidInput(table.where(r, "power") + ": " + table.text(r, "power") +
-                         " W: a steady electrical power must be positive");
+                         " W: a steady electrical power must be positive and at most " + describe(kMaxFlightPower) + " W");
     if (has_duration) {
       f.duration = table.number(r, "duration");
       if (f.duration < 0.0)

@@ -140,6 +140,13 @@ TEST_F(PowerCli, BadInputsGiveOneLineErrorsAndExitCodeTwo) {
   const CliRun r = run("power fit no_descent.csv --mass 2 -o keep.yaml");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("no flight along -z (descent)"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.rfind("arena: error: no_descent.csv: ", 0), 0u) << r.err;  // the fit's errors named no file
+  write("two.csv", "vx,vy,vz,power\n2,0,0,1\n-2,0,0,1\n");
+  expectError(run("power fit two.csv --mass 2 -o never.yaml"),
+              "two.csv: flights = 2: the quadric has six coefficients and needs at least six moving flights");
+  const CliRun two = run("power validate two.csv --out out-two");
+  EXPECT_EQ(two.code, 2) << two.err;
+  EXPECT_EQ(two.err.rfind("arena: error: two.csv: no flight along ", 0), 0u) << two.err;
   EXPECT_EQ(slurp(path("keep.yaml")), "precious");
   for (const auto& entry : fs::directory_iterator(dir_))
     EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();

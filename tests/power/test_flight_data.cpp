@@ -73,9 +73,14 @@ TEST(FlightTable, BadInputNamesFileLineAndColumn) {
   EXPECT_EQ(tableError("vx,vy,vz,power\n2,0,0,100\n0,NaN,0,100\n"),
             "flights.csv:3:2 (column \"vy\"): \"NaN\" is not a finite number");
   EXPECT_EQ(tableError("vx,vy,vz,power\n2,0,0,-100\n"),
-            "flights.csv:2:4 (column \"power\"): -100 W: a steady electrical power must be positive");
+            "flights.csv:2:4 (column \"power\"): -100 W: a steady electrical power must be positive and at most 100000000 W");
   EXPECT_EQ(tableError("vx,vy,vz,power\n2,0,0,0\n"),
-            "flights.csv:2:4 (column \"power\"): 0 W: a steady electrical power must be positive");
+            "flights.csv:2:4 (column \"power\"): 0 W: a steady electrical power must be positive and at most 100000000 W");
+  // Finite but beyond any flight: the validation's statistics came out inf and NaN, exit 0.
+  EXPECT_EQ(tableError("vx,vy,vz,power\n2,0,0,1e308\n"),
+            "flights.csv:2:4 (column \"power\"): 1e308 W: a steady electrical power must be positive and at most 100000000 W");
+  EXPECT_EQ(tableError("vx,vy,vz,power\n2,0,1e308,100\n"),
+            "flights.csv:2:3 (column \"vz\"): 1e308 m/s: beyond 1000 m/s, no flight");
   EXPECT_EQ(tableError("vx,vy,vz,power,duration\n2,0,0,1,-3\n"),
             "flights.csv:2:5 (column \"duration\"): -3 s: a duration cannot be negative (0 means unknown)");
   EXPECT_EQ(tableError("vx,vy,vz,speed,power\n0,0,0,2,1\n"),
@@ -117,6 +122,10 @@ TEST(FlightLog, BadInputNamesFileLineAndColumn) {
             "log.csv:3:3 (column \"vy\"): \"inf\" is not a finite number");
   EXPECT_EQ(logError("t,vx,vy,vz,power\n0,0,0,0,1\n0.1,0,x1,0,1\n"),
             "log.csv:3:3 (column \"vy\"): \"x1\" is not a number");
+  // Finite cells whose product overflows, or speeds beyond any flight: inf and NaN statistics, exit 0.
+  EXPECT_EQ(logError("t,vx,vy,vz,voltage,current\n0,0,0,0,1e308,10\n"),
+            "log.csv:2:6 (column \"current\"): inf W: beyond 1e8 W, no multirotor's electrical power");
+  EXPECT_EQ(logError("t,vx,vy,vz,power\n0,-2000,0,0,1\n"), "log.csv:2:2 (column \"vx\"): -2000 m/s: beyond 1000 m/s, no flight");
 }
 
 TEST(FlightLog, LogWrittenWithVoltageAndCurrentReadsBack) {
