@@ -15,6 +15,7 @@
 #include "arena/environment/occupancy_grid.hpp"
 #include "arena/environment/octomap_io.hpp"
 #include "arena/io/csv.hpp"
+#include "arena/io/result_io.hpp"
 #include "arena/trajectory/nurbs_curve.hpp"
 #include "arena/trajectory/trajectory.hpp"
 
@@ -306,7 +307,12 @@ std::string findReportWebDir() {
                      "registry the first time; rebuild once they are there, or set ARENA_WEB_DIR (docs/report.md)");
 }
 
-void validateResultFile(const std::string& result_path) { readResult(result_path); }
+void validateResultFile(const std::string& result_path) {
+  readResult(result_path);
+  // Then the checks of arena check and arena vote (limits, coefficients, ...), which the report's own reading
+  // does not all make.
+  readSavedResult(result_path);
+}
 
 std::string buildReportHtml(const std::string& result_path, const ReportOptions& options, ReportSummary* summary) {
   require(options.profile_samples >= 2, "profile_samples", options.profile_samples, "need at least 2 samples");
@@ -314,6 +320,7 @@ std::string buildReportHtml(const std::string& result_path, const ReportOptions&
   const std::string template_path = (fs::path(web_dir) / kTemplateFile).string();
   std::string page = readWholeFile(template_path, "the report page template (rebuild web/, docs/report.md)");
 
+  validateResultFile(result_path);
   CheckedResult result = readResult(result_path);
   const json& doc = result.doc;
   const Checker c(result_path);

@@ -116,9 +116,16 @@ double number(const json& j, const char* key, const std::string& file, const std
 double numberIn(const json& j, const char* key, const std::string& file, const std::string& where, double minimum,
                 double maximum) {
   const double v = number(j, key, file, where);
-  if (!(v >= minimum && v <= maximum))
-    throw InvalidInput(file + ": " + where + key + " = " + j[key].dump() + ": must be in [" + describe(minimum) + ", " +
-                       describe(maximum) + "]");
+  if (!(v >= minimum && v <= maximum)) {
+    // Readable bounds: the smallest positive double reads "> 0", the largest reads as no bound.
+    const std::string lower = minimum == std::numeric_limits<double>::min() ? "> 0" : ">= " + describe(minimum);
+    const bool unbounded = maximum == std::numeric_limits<double>::max();
+    const std::string rule = unbounded ? lower
+                             : minimum == std::numeric_limits<double>::min()
+                                 ? "> 0 and at most " + describe(maximum)
+                                 : "in [" + describe(minimum) + ", " + describe(maximum) + "]";
+    throw InvalidInput(file + ": " + where + key + " = " + j[key].dump() + ": must be " + rule);
+  }
   return v;
 }
 

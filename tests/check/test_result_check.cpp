@@ -169,21 +169,21 @@ TEST(ResultCheck, NonsenseInTheFileIsBadInputNamingTheField) {
   };
   names("status", [](json& d) { d["status"] = "nonsense"; }, "status = \"nonsense\": expected ok, time_limit");
   names("status_no_path", [](json& d) { d["status"] = "no_path"; }, "status = \"no_path\": a result with a front");
-  names("robot_radius", [](json& d) { d["robot_radius"] = 1e308; }, "robot_radius = 1e+308: must be in");
-  names("radius_zero", [](json& d) { d["robot_radius"] = 0; }, "robot_radius = 0: must be in");
+  names("robot_radius", [](json& d) { d["robot_radius"] = 1e308; }, "robot_radius = 1e+308: must be > 0 and at most 1000000");
+  names("radius_zero", [](json& d) { d["robot_radius"] = 0; }, "robot_radius = 0: must be > 0 and at most");
   names("max_speed", [](json& d) { d["parameters"]["limits"]["max_speed"] = 1e308; },
-        "parameters.limits.max_speed = 1e+308: must be in");
+        "parameters.limits.max_speed = 1e+308: must be > 0 and at most 1000");
   names("min_speed", [](json& d) { d["parameters"]["limits"]["min_speed"] = -1; },
-        "parameters.limits.min_speed = -1: must be in");
+        "parameters.limits.min_speed = -1: must be > 0 and at most 2");
   names("degree", [](json& d) { d["pareto"][0]["nurbs"]["degree"] = 3.5; }, "pareto[0].nurbs.degree = 3.5: expected an integer");
   names("risk", [](json& d) { d["risks"]["wind"] = -3; }, "risks.wind = -3: must be in [0, 1]");
-  names("base", [](json& d) { d["base_coefficients"]["time"] = -0.5; }, "base_coefficients.time = -0.5: must be in");
+  names("base", [](json& d) { d["base_coefficients"]["time"] = -0.5; }, "base_coefficients.time = -0.5: must be >= 0");
   names("base_string", [](json& d) { d["base_coefficients"] = "x"; }, "base_coefficients = \"x\": expected an object");
-  names("objective", [](json& d) { d["pareto"][0]["objectives"]["time"] = -1; }, "pareto[0].objectives.time = -1: must be in");
+  names("objective", [](json& d) { d["pareto"][0]["objectives"]["time"] = -1; }, "pareto[0].objectives.time = -1: must be >= 0");
   names("selected_low", [](json& d) { d["selected"] = -5; }, "selected = -5: must be in [0, ");
   names("selected_high", [](json& d) { d["selected"] = 9223372036854775807LL; }, "selected = 9223372036854775807: must be in [0, ");
   names("goal", [](json& d) { d.erase("goal"); }, "goal: missing");
-  names("start_speed", [](json& d) { d["start"]["speed"] = -1; }, "start.speed = -1: must be in");
+  names("start_speed", [](json& d) { d["start"]["speed"] = -1; }, "start.speed = -1: must be >= 0");
   // Numbers beyond the double range, and a directory, named by file.
   const fs::path dir = fs::path(ARENA_BINARY_DIR) / "tests" / "check_work";
   std::string text = planned().doc.dump();

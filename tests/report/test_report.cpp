@@ -189,6 +189,9 @@ TEST_F(Report, BadResultsNameTheFileAndTheFieldOnOneLine) {
       {"seed.json", "seed: must be an integer, not string", [](json& d) { d["seed"] = "1"; }},
       {"map.json", "map.file: ", [](json& d) { d["map"]["file"] = "/nonexistent/map.bt"; }},
       {"resolution.json", "map.resolution = 0.5 but", [](json& d) { d["map"]["resolution"] = 0.5; }},
+      // Refused by arena check and arena vote, drawn by the report before.
+      {"limit.json", "parameters.limits.max_speed = -2: must be > 0", [](json& d) { d["parameters"]["limits"]["max_speed"] = -2; }},
+      {"base.json", "base_coefficients.time = -0.5: must be >= 0", [](json& d) { d["base_coefficients"]["time"] = -0.5; }},
   };
   for (const Case& c : cases) {
     const std::string path = variant(c.name, c.edit);
