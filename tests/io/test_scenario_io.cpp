@@ -7,6 +7,7 @@
 #include "arena/core/error.hpp"
 #include "arena/environment/environment.hpp"
 #include "arena/io/scenario_io.hpp"
+#include "support/error_of.hpp"
 
 namespace arena {
 namespace {
@@ -62,15 +63,11 @@ TEST(ScenarioIo, AFieldResolutionTheMapCannotHaveNamesTheFieldAndTheChoices) {
   }
 }
 
-/// The message of the InvalidInput that `act` throws ("" if none).
-template <typename Act>
-std::string errorOf(Act act) {
-  try {
-    act();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "";
+using test::errorOf;
+
+/// The error of parsing scenarioText(`extra`) as `file` ("" if none).
+std::string parseError(const std::string& extra, const std::string& file) {
+  return errorOf([&] { parseScenario(scenarioText(extra), file); });
 }
 
 TEST(ScenarioIo, AReachTheFieldCannotHoldNamesTheFieldBeforeAnyGridIsBuilt) {
@@ -97,8 +94,7 @@ TEST(ScenarioIo, AReachTheFieldCannotHoldNamesTheFieldBeforeAnyGridIsBuilt) {
 
 TEST(ScenarioIo, AValueWrittenAsABlockIsQuotedOnOneLine) {
   // A block sequence used to be quoted as written, "'- 1\n- 2'": a message over two lines.
-  const std::string what =
-      errorOf([&] { parseScenario(scenarioText("robot_radius:\n  - 1\n  - 2\n"), "/tmp/block.yaml"); });
+  const std::string what = parseError("robot_radius:\n  - 1\n  - 2\n", "/tmp/block.yaml");
   EXPECT_EQ(what, "/tmp/block.yaml: robot_radius = '[1, 2]': expected a number");
 }
 
@@ -113,9 +109,7 @@ TEST(ScenarioIo, ARobotRadiusTooLargeForTheGridNamesIt) {
 
 TEST(ScenarioIo, CountsThatWouldExhaustMemoryAreRejectedByName) {
   // Each of these used to run out of memory (std::bad_alloc under a 6 GB limit; the OOM killer without one).
-  const auto planner = [](const std::string& keys) {
-    return errorOf([&] { parseScenario(scenarioText("planner: {" + keys + "}\n"), "/tmp/counts.yaml"); });
-  };
+  const auto planner = [](const std::string& keys) { return parseError("planner: {" + keys + "}\n", "/tmp/counts.yaml"); };
   EXPECT_EQ(planner("seed_speed_levels: 123456789"),
             "/tmp/counts.yaml: planner.seed_speed_levels = 123456789: must be at most planner.population (40)");
   EXPECT_EQ(planner("seed_speed_levels: 40"), "");
@@ -129,9 +123,7 @@ TEST(ScenarioIo, CountsThatWouldExhaustMemoryAreRejectedByName) {
 TEST(ScenarioIo, AReachShortOfTheSafetyRadiusOrTheRobotIsRejected) {
   // 3 m with r_sdf_max 5 m planned with a safety cost that never reached 0; 0.4 m with a robot radius of 0.5 m
   // ended "no feasible trajectory after 1000 generations".
-  const auto with = [](const std::string& text) {
-    return errorOf([&] { parseScenario(scenarioText(text), "/tmp/reach.yaml"); });
-  };
+  const auto with = [](const std::string& text) { return parseError(text, "/tmp/reach.yaml"); };
   EXPECT_EQ(with("distance_field: {max_distance: 3}\n"),
             "/tmp/reach.yaml: distance_field.max_distance = 3: must be at least objectives.sdf_radius_max = 5");
   EXPECT_EQ(with("distance_field: {max_distance: 5}\n"), "");
@@ -141,16 +133,13 @@ TEST(ScenarioIo, AReachShortOfTheSafetyRadiusOrTheRobotIsRejected) {
 }
 
 TEST(ScenarioIo, AnUnknownVehicleNamesTheFieldOnce) {
-  const std::string what =
-      errorOf([&] { parseScenario(scenarioText("vehicle: nope\n"), "/tmp/vehicle.yaml"); });
+  const std::string what = parseError("vehicle: nope\n", "/tmp/vehicle.yaml");
   EXPECT_EQ(what.rfind("/tmp/vehicle.yaml: vehicle = \"nope\": no profile of that name in ", 0), 0u) << what;
   EXPECT_NE(what.find("linedrone"), std::string::npos) << what;
 }
 
 TEST(ScenarioIo, SafetyRadiiInTheWrongOrderNameBothValues) {
-  const std::string what = errorOf([&] {
-    parseScenario(scenarioText("objectives: {sdf_radius_min: 6, sdf_radius_max: 5}\n"), "/tmp/radii.yaml");
-  });
+  const std::string what = parseError("objectives: {sdf_radius_min: 6, sdf_radius_max: 5}\n", "/tmp/radii.yaml");
   EXPECT_EQ(what, "/tmp/radii.yaml: objectives.sdf_radius_max = 5: must exceed objectives.sdf_radius_min = 6");
 }
 

@@ -8,20 +8,13 @@
 
 #include "arena/core/error.hpp"
 #include "arena/planner/planner.hpp"
+#include "support/error_of.hpp"
 #include "support/voxel_world.hpp"
 
 namespace arena {
 namespace {
 
-template <typename Act>
-std::string errorOf(Act act) {
-  try {
-    act();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorOf;
 
 PlanningProblem openWorld() {
   PlanningProblem problem;
