@@ -152,8 +152,7 @@ CheckedResult readResult(const std::string& file) {
                                  ": this arena reads schema version 1 (docs/result-schema.md); re-run `arena plan`");
   c.string(d, "", "arena_version");
   const std::string status = c.string(d, "", "status");
-  if (status != "ok" && status != "time_limit" && status != "no_path" && status != "no_feasible_trajectory")
-    c.fail("status", "= \"" + status + "\": expected ok, time_limit, no_path or no_feasible_trajectory");
+  if (!parsePlanStatus(status)) c.fail("status", "= \"" + status + "\": expected " + kPlanStatusNames);
   c.string(d, "", "reason");
   c.string(c.object(d, "", "scenario"), "scenario", "file");
   c.string(c.object(d, "", "scenario"), "scenario", "name");

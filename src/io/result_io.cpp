@@ -275,12 +275,12 @@ SavedFront savedFront(const json& doc, const std::string& path) {
                        std::to_string(kResultSchemaVersion));
   const json& pareto = field(doc, "pareto", path, "");
   if (!pareto.is_array()) throw InvalidInput(path + ": pareto: expected an array");
-  const json& status = field(doc, "status", path, "");
-  if (!status.is_string() || (status != "ok" && status != "time_limit" && status != "no_path" &&
-                              status != "no_feasible_trajectory"))
-    throw InvalidInput(path + ": status = " + status.dump() + ": expected ok, time_limit, no_path or no_feasible_trajectory");
-  if (!pareto.empty() && (status == "no_path" || status == "no_feasible_trajectory"))
-    throw InvalidInput(path + ": status = " + status.dump() + ": a result with a front is ok or time_limit");
+  const json& status_name = field(doc, "status", path, "");
+  const std::optional<PlanStatus> status =
+      status_name.is_string() ? parsePlanStatus(status_name.get<std::string>()) : std::nullopt;
+  if (!status) throw InvalidInput(path + ": status = " + status_name.dump() + ": expected " + kPlanStatusNames);
+  if (!pareto.empty() && (*status == PlanStatus::no_path || *status == PlanStatus::no_feasible_trajectory))
+    throw InvalidInput(path + ": status = " + status_name.dump() + ": a result with a front is ok or time_limit");
   for (std::size_t i = 0; i < pareto.size(); ++i) {
     const std::string where = "pareto[" + std::to_string(i) + "].objectives.";
     const json& o = field(pareto[i], "objectives", path, "pareto[" + std::to_string(i) + "].");

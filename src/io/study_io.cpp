@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arena/core/error.hpp"
+#include "arena/planner/planner.hpp"
 
 namespace arena::study {
 namespace {
@@ -215,8 +216,8 @@ StudyRecord parseRecord(const std::string& line, const std::string& where) {
       throw InvalidInput(where + ": level = " + j["level"].dump() + ": a risk level is in [0, 1]");
   }
   r.status = text(j, "status", where);
-  if (r.status != "ok" && r.status != "time_limit" && r.status != "no_path" && r.status != "no_feasible_trajectory")
-    throw InvalidInput(where + ": status = \"" + r.status + "\": expected ok, time_limit, no_path or no_feasible_trajectory");
+  const std::optional<PlanStatus> status = parsePlanStatus(r.status);
+  if (!status) throw InvalidInput(where + ": status = \"" + r.status + "\": expected " + kPlanStatusNames);
   r.reason = text(j, "reason", where);
   const json& budget = field(j, "budget", where);
   r.node_spacing = number(budget, "node_spacing", where + ": budget");
@@ -259,7 +260,7 @@ StudyRecord parseRecord(const std::string& line, const std::string& where) {
   if (r.selected >= static_cast<int>(r.front.size()) || (r.task.kind != StudyKind::benchmark && r.selected < 0 && !r.front.empty()) || r.selected < -1)
     throw InvalidInput(where + ": selected = " + std::to_string(r.selected) + ": not an index into the front of " +
                        std::to_string(r.front.size()));
-  if (!r.front.empty() && (r.status == "no_path" || r.status == "no_feasible_trajectory"))
+  if (!r.front.empty() && (*status == PlanStatus::no_path || *status == PlanStatus::no_feasible_trajectory))
     throw InvalidInput(where + ": status = \"" + r.status + "\": a run with a front is ok or time_limit");
   return r;
 }

@@ -133,6 +133,12 @@ const char* toString(PlanStatus status) {
   return "unknown";
 }
 
+std::optional<PlanStatus> parsePlanStatus(const std::string& text) {
+  for (const PlanStatus s : {PlanStatus::ok, PlanStatus::time_limit, PlanStatus::no_path, PlanStatus::no_feasible_trajectory})
+    if (text == toString(s)) return s;
+  return std::nullopt;
+}
+
 void PlanResult::Rejections::count(const TrajectoryMetrics& metrics, const VehicleLimits& limits) {
   collision += !metrics.collision_free;
   bounds += !metrics.within_bounds;

@@ -5,6 +5,7 @@
 
 #include "arena/core/error.hpp"
 #include "arena/io/csv.hpp"
+#include "arena/power/steady_flight.hpp"
 
 namespace arena {
 namespace {
@@ -32,10 +33,10 @@ FlightLog fromTable(const CsvTable& table) {
       throw InvalidInput(table.where(r, "t") + ": t = " + table.text(r, "t") +
                          " s does not increase (previous sample at " + describe(log.samples.back().t) + " s)");
     s.velocity = Vec3(table.number(r, "vx"), table.number(r, "vy"), table.number(r, "vz"));
-    // Beyond any multirotor's log: larger values overflow the comparison's sums into inf and NaN.
     for (const char* axis : {"vx", "vy", "vz"})
-      if (std::fabs(table.number(r, axis)) > 1e3)
-        throw InvalidInput(table.where(r, axis) + ": " + table.text(r, axis) + " m/s: beyond 1000 m/s, no flight");
+      if (std::fabs(table.number(r, axis)) > kMaxFlightSpeed)
+        throw InvalidInput(table.where(r, axis) + ": " + table.text(r, axis) + " m/s: beyond " +
+                           describe(kMaxFlightSpeed) + " m/s, no flight");
     if (has_power) {
       s.power = table.number(r, "power");
       if (s.power < 0.0)
@@ -52,7 +53,7 @@ FlightLog fromTable(const CsvTable& table) {
                            " A: a negative current (charging) gives a negative power, which the model does not have");
       s.power = voltage * current;
     }
-    if (!(s.power <= 1e8))
+    if (!(s.power <= kMaxFlightPower))  // the message writes kMaxFlightPower as 1e8
       throw InvalidInput(table.where(r, has_power ? "power" : "current") + ": " + describe(s.power) +
                          " W: beyond 1e8 W, no multirotor's electrical power");
     log.samples.push_back(s);

@@ -10,10 +10,6 @@
 namespace arena {
 namespace {
 
-// Beyond any multirotor's flights: values above these overflow the fit's sums into inf and NaN statistics.
-constexpr double kMaxFlightSpeed = 1e3;   // m/s
-constexpr double kMaxFlightPower = 1e8;   // W
-
 std::vector<SteadyFlight> fromTable(const CsvTable& table) {
   table.requireColumns({"vx", "vy", "vz", "power"});
   if (table.rowCount() == 0) throw InvalidInput(table.source() + ": no flights (the file has only a header)");

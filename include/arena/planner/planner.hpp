@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -113,6 +114,10 @@ enum class PlanStatus {
   no_feasible_trajectory,  ///< the optimiser ended without a trajectory passing the dense check
 };
 const char* toString(PlanStatus status);
+/// The status toString names `text`, or nullopt: what readers of saved results accept.
+std::optional<PlanStatus> parsePlanStatus(const std::string& text);
+/// The names parsePlanStatus accepts, for messages.
+inline constexpr const char* kPlanStatusNames = "ok, time_limit, no_path or no_feasible_trajectory";
 
 struct PlannedTrajectory {
   std::vector<double> design;      ///< decision vector z

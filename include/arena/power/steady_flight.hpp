@@ -35,6 +35,11 @@ struct SteadyFlight {
 /// Reads a flight table. Throws InvalidInput naming file, line and column for an empty or malformed file,
 /// a missing column, a non-numeric/NaN cell, a non-positive power, a negative duration, or no row at all.
 std::vector<SteadyFlight> readFlightTable(const std::string& path);
+
+/// Beyond any multirotor's flights: flight tables and logs refuse speeds (each axis) and powers above these,
+/// which overflow the fits' and the validation's sums into inf and NaN.
+inline constexpr double kMaxFlightSpeed = 1e3;  // m/s
+inline constexpr double kMaxFlightPower = 1e8;  // W
 /// Same, from text; `source_name` prefixes the errors.
 std::vector<SteadyFlight> parseFlightTable(const std::string& csv_text, const std::string& source_name);
 
