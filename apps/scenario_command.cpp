@@ -16,11 +16,8 @@
 
 #include "arena/core/error.hpp"
 #include "arena/environment/octomap_io.hpp"
-#include <fstream>
-
-#include <nlohmann/json.hpp>
-
 #include "arena/io/csv.hpp"
+#include "arena/io/result_io.hpp"
 #include "arena/io/scenario_io.hpp"
 #include "arena/io/scenario_writer.hpp"
 #include "arena/scenario/construction.hpp"
@@ -199,25 +196,16 @@ struct ViewArgs {
   int width = 900;
 };
 
-/// The trajectories of a result.json (its `samples` rows [t, x, y, z, speed]) and the selected index.
+/// The trajectories of a result.json (its `samples` rows) and the selected index.
 void addResultPaths(const std::string& path, Overlay& overlay) {
-  std::ifstream in(path);
-  if (!in) throw InvalidInput("--result = '" + path + "': cannot be opened");
-  nlohmann::json result;
+  SavedSamplePaths saved;
   try {
-    result = nlohmann::json::parse(in);
-    for (const auto& trajectory : result.at("pareto")) {
-      std::vector<Vec3> points;
-      for (const auto& row : trajectory.at("samples")) {
-        points.emplace_back(row.at(1).get<double>(), row.at(2).get<double>(), row.at(3).get<double>());
-      }
-      overlay.paths.push_back(std::move(points));
-    }
-    const int selected = result.at("selected").get<int>();
-    if (selected >= 0) overlay.selected_path = static_cast<std::size_t>(selected);
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidInput("--result = '" + path + "': not a result file of arena plan (" + e.what() + ")");
+    saved = readSavedSamplePaths(path);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(std::string("--result: ") + e.what());
   }
+  overlay.paths = std::move(saved.paths);
+  if (saved.selected >= 0) overlay.selected_path = static_cast<std::size_t>(saved.selected);
 }
 
 void setupView(CLI::App* parent) {

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arena/core/error.hpp"
+#include "json_document.hpp"
 #include "arena/environment/occupancy_grid.hpp"
 #include "arena/environment/octomap_io.hpp"
 #include "arena/io/csv.hpp"
@@ -138,12 +139,7 @@ struct CheckedResult {
 CheckedResult readResult(const std::string& file) {
   const Checker c(file);
   CheckedResult out;
-  const std::string text = readWholeFile(file, "the result file");
-  try {
-    out.doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InvalidInput(file + ": not a JSON document (" + std::string(e.what()) + ")");
-  }
+  out.doc = readJsonFile(file, "the result file");
   const json& d = out.doc;
   if (!d.is_object()) c.fail("(document)", "must be a JSON object, not " + Checker::typeName(d));
   const long long version = c.integer(d, "", "schema_version");
@@ -319,8 +315,8 @@ std::string buildReportHtml(const std::string& result_path, const ReportOptions&
   const std::string template_path = (fs::path(web_dir) / kTemplateFile).string();
   std::string page = readWholeFile(template_path, "the report page template (rebuild web/, docs/report.md)");
 
-  validateResultFile(result_path);
   CheckedResult result = readResult(result_path);
+  readSavedResult(result_path);  // the checks of validateResultFile that the report's own reading does not make
   const json& doc = result.doc;
   const Checker c(result_path);
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arena/core/error.hpp"
+#include "json_document.hpp"
 
 namespace arena {
 namespace {
@@ -83,19 +84,7 @@ json trajectoryJson(const PlannedTrajectory& t, const std::array<int, 3>& ranks,
   };
 }
 
-json readJson(const std::string& path) {
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw InvalidInput(path + ": is a directory, not a result file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput(path + ": cannot read the result file (missing or unreadable)");
-  try {
-    return json::parse(in);
-  } catch (const json::out_of_range& e) {  // a number beyond the double range, e.g. 1e400
-    throw InvalidInput(path + ": a number out of range (" + std::string(e.what()) + ")");
-  } catch (const json::exception& e) {
-    throw InvalidInput(path + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
-}
+json readJson(const std::string& path) { return readJsonFile(path, "the result file"); }
 
 const json& field(const json& j, const char* key, const std::string& file, const std::string& where) {
   if (!j.is_object()) {
@@ -296,8 +285,9 @@ SavedFront savedFront(const json& doc, const std::string& path) {
                          numberIn(b, "safety", path, "base_coefficients.", 0, kLargest),
                          numberIn(b, "energy", path, "base_coefficients.", 0, kLargest)};
   const double count = static_cast<double>(pareto.size());
-  const double selected = pareto.empty() ? numberIn(doc, "selected", path, "", -1, -1)
-                                         : numberIn(doc, "selected", path, "", 0, count - 1);
+  if (pareto.empty() && number(doc, "selected", path, "") != -1)
+    throw InvalidInput(path + ": selected = " + doc["selected"].dump() + ": a result without a front selects -1");
+  const double selected = pareto.empty() ? -1.0 : numberIn(doc, "selected", path, "", 0, count - 1);
   if (selected != std::floor(selected))
     throw InvalidInput(path + ": selected = " + doc["selected"].dump() + ": expected an index into pareto");
   f.selected = static_cast<int>(selected);
@@ -376,6 +366,30 @@ SavedResult readSavedResult(const std::string& path) {
       nurbs.control_points.push_back(q);
     }
     out.nurbs.push_back(std::move(nurbs));
+  }
+  return out;
+}
+
+SavedSamplePaths readSavedSamplePaths(const std::string& path) {
+  const json doc = readJson(path);
+  SavedSamplePaths out;
+  out.selected = savedFront(doc, path).selected;
+  const json& pareto = doc["pareto"];  // savedFront checked it
+  for (std::size_t i = 0; i < pareto.size(); ++i) {
+    const std::string where = "pareto[" + std::to_string(i) + "].";
+    const json& samples = field(pareto[i], "samples", path, where);
+    if (!samples.is_array()) throw InvalidInput(path + ": " + where + "samples: expected an array");
+    std::vector<Vec3> points;
+    for (std::size_t j = 0; j < samples.size(); ++j) {
+      const json& row = samples[j];
+      bool ok = row.is_array() && row.size() == 5;
+      for (std::size_t c = 0; ok && c < 5; ++c) ok = row[c].is_number();
+      if (!ok)
+        throw InvalidInput(path + ": " + where + "samples[" + std::to_string(j) + "] = " + row.dump().substr(0, 60) +
+                           ": expected [t, x, y, z, speed]");
+      points.emplace_back(row[1].get<double>(), row[2].get<double>(), row[3].get<double>());
+    }
+    out.paths.push_back(std::move(points));
   }
   return out;
 }

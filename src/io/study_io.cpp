@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arena/core/error.hpp"
+#include "json_document.hpp"
 #include "arena/planner/planner.hpp"
 
 namespace arena::study {
@@ -178,14 +179,7 @@ std::string recordJson(const StudyRecord& r) {
 }
 
 StudyRecord parseRecord(const std::string& line, const std::string& where) {
-  json j;
-  try {
-    j = json::parse(line);
-  } catch (const json::out_of_range& e) {  // a number beyond the double range, e.g. 1e400
-    throw InvalidInput(where + ": a number out of range (" + std::string(e.what()) + ")");
-  } catch (const json::exception& e) {
-    throw InvalidInput(where + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
+  const json j = parseJsonLine(line, where);
   if (!j.is_object()) throw InvalidInput(where + ": expected a JSON object per line");
   const long long version = integer(j, "schema_version", where);
   if (version != kStudySchemaVersion)
@@ -433,14 +427,7 @@ std::string risksMarkdown(const RiskSummary& s) {
 }
 
 std::vector<FrontMember> readResultFront(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput(path + ": cannot read the result file (missing or unreadable)");
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InvalidInput(path + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
+  const json doc = readJsonFile(path, "the result file");
   const json& pareto = field(doc, "pareto", path);
   if (!pareto.is_array()) throw InvalidInput(path + ": pareto: expected an array");
   std::vector<FrontMember> front;

@@ -183,6 +183,9 @@ TEST(ResultCheck, NonsenseInTheFileIsBadInputNamingTheField) {
   names("selected_low", [](json& d) { d["selected"] = -5; }, "selected = -5: must be in [0, ");
   names("selected_high", [](json& d) { d["selected"] = 9223372036854775807LL; }, "selected = 9223372036854775807: must be in [0, ");
   names("goal", [](json& d) { d.erase("goal"); }, "goal: missing");
+  // A result without a front (it used to say "selected = 0: must be in [-1, -1]").
+  names("selected_no_front", [](json& d) { d["pareto"] = json::array(); d["status"] = "no_path"; },
+        "selected = 0: a result without a front selects -1");
   names("start_speed", [](json& d) { d["start"]["speed"] = -1; }, "start.speed = -1: must be >= 0");
   // Numbers beyond the double range, and a directory, named by file.
   const fs::path dir = fs::path(ARENA_BINARY_DIR) / "tests" / "check_work";
@@ -193,7 +196,9 @@ TEST(ResultCheck, NonsenseInTheFileIsBadInputNamingTheField) {
     readSavedResult((dir / "overflow.json").string());
     ADD_FAILURE() << "no error";
   } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("overflow.json: a number out of range"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("overflow.json: a number out of range: number overflow parsing '1e400'"),
+              std::string::npos)
+        << e.what();
   }
   fs::create_directories(dir / "a_directory.json");
   try {

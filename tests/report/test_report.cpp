@@ -205,7 +205,15 @@ TEST_F(Report, BadResultsNameTheFileAndTheFieldOnOneLine) {
     }
   }
   std::ofstream(dir_ / "garbage.json") << "{\"schema_version\": 1,";
-  EXPECT_NE(errorOf((dir_ / "garbage.json").string()).find("garbage.json: not a JSON document"), std::string::npos);
+  const std::string garbage = (dir_ / "garbage.json").string();
+  EXPECT_EQ(errorOf(garbage), garbage + ": not valid JSON at line 1, column 22: syntax error while parsing object key - "
+                                        "unexpected end of input; expected string literal");
+  // A number beyond the double range used to escape as "[json.exception.out_of_range.406] ...", without the file.
+  std::ofstream(dir_ / "overflow.json") << "{\"schema_version\": 1e400}";
+  const std::string overflow = (dir_ / "overflow.json").string();
+  EXPECT_EQ(errorOf(overflow), overflow + ": a number out of range: number overflow parsing '1e400'");
+  fs::create_directories(dir_ / "folder.json");
+  EXPECT_EQ(errorOf((dir_ / "folder.json").string()), (dir_ / "folder.json").string() + ": is a directory, not the result file");
   EXPECT_NE(errorOf((dir_ / "absent.json").string()).find("absent.json: cannot read the result file"), std::string::npos);
   std::ofstream(dir_ / "array.json") << "[1, 2]";
   EXPECT_NE(errorOf((dir_ / "array.json").string()).find("must be a JSON object, not array"), std::string::npos);

@@ -109,7 +109,34 @@ TEST_F(ScenarioCli, ViewDrawsAnyScenarioWithItsZones) {
   const CliRun missing = run("scenario view '" + std::string(ARENA_SOURCE_DIR) + "/examples/env1/scenario.yaml' --images '" +
                           prefix + "' --result /nonexistent/result.json");
   EXPECT_EQ(missing.code, 2);
-  EXPECT_NE(missing.output.find("--result = '/nonexistent/result.json'"), std::string::npos) << missing.output;
+  EXPECT_EQ(missing.output,
+            "arena: error: --result: /nonexistent/result.json: cannot read the result file (missing or unreadable)\n");
+  // A file that is not a result of arena plan: the file, the field and the value, without nlohmann's tags (it
+  // used to say "not a result file of arena plan ([json.exception.type_error.302] ...)").
+  const auto viewOf = [&](const std::string& name, const std::string& text) {
+    const std::string path = temp(name);
+    std::ofstream(path) << text;
+    const CliRun r = run("scenario view '" + std::string(ARENA_SOURCE_DIR) + "/examples/env1/scenario.yaml' --images '" +
+                         prefix + "' --result '" + path + "'");
+    EXPECT_EQ(r.code, 2) << name;
+    EXPECT_FALSE(fs::exists(prefix + "-top.png")) << name;
+    fs::remove(path);
+    return r.output.substr(0, r.output.find(path)) + "FILE" + r.output.substr(r.output.find(path) + path.size());
+  };
+  EXPECT_EQ(viewOf("nan.json", "{\"pareto\": NaN}"),
+            "arena: error: --result: FILE: not valid JSON at line 1, column 12: syntax error while parsing value - "
+            "invalid literal; last read: '\"pareto\": N'\n");
+  const std::string one_member =
+      "{\"schema_version\": 1, \"status\": \"ok\", \"selected\": 0, \"risks\": {\"wind\": 0, \"communication\": 0, \"localization\": 0, "
+      "\"battery\": 0}, \"base_coefficients\": {\"time\": 0.25, \"safety\": 0.5, \"energy\": 0.25}, \"pareto\": "
+      "[{\"objectives\": {\"time\": 30, \"safety\": 1, \"energy\": 9e4}, \"samples\": SAMPLES}]}";
+  const auto withSamples = [&](const std::string& samples) {
+    std::string text = one_member;
+    return text.replace(text.find("SAMPLES"), 7, samples);
+  };
+  EXPECT_EQ(viewOf("row.json", withSamples("[[0, 1, 2, 3, 0], [1, 2, \"x\", 3, 1]]")),
+            "arena: error: --result: FILE: pareto[0].samples[1] = [1,2,\"x\",3,1]: expected [t, x, y, z, speed]\n");
+  EXPECT_EQ(viewOf("rows.json", withSamples("{}")), "arena: error: --result: FILE: pareto[0].samples: expected an array\n");
 }
 
 }  // namespace

@@ -203,7 +203,9 @@ TEST(Records, BadLinesNameTheField) {
     }
     return std::string("accepted");
   };
-  EXPECT_NE(message("{").find("f.jsonl:3: not valid JSON"), std::string::npos);
+  // The column within the line, without nlohmann's "[json.exception.parse_error.101]" tag or its "line 1".
+  EXPECT_EQ(message("{"), "f.jsonl:3: not valid JSON at column 2: syntax error while parsing object key - unexpected "
+                          "end of input; expected string literal");
   std::string no_seed = line;
   no_seed.replace(no_seed.find("\"seed\""), 6, "\"sead\"");
   EXPECT_NE(message(no_seed).find("f.jsonl:3: seed: missing"), std::string::npos) << message(no_seed);
@@ -226,7 +228,8 @@ TEST(Records, BadLinesNameTheField) {
             "f.jsonl:3: status = \"no_path\": a run with a front is ok or time_limit");
   EXPECT_EQ(message(edited("\"selected\":1", "\"selected\":-1")), "f.jsonl:3: selected = -1: not an index into the front of 2");
   EXPECT_EQ(message(edited("[12.5,", "[-12.5,")), "f.jsonl:3: front[0][0] = -12.5: the time cost is finite and >= 0");
-  EXPECT_EQ(message(edited("\"total_ms\":1234.5", "\"total_ms\":1e400")).rfind("f.jsonl:3: a number out of range", 0), 0u);
+  EXPECT_EQ(message(edited("\"total_ms\":1234.5", "\"total_ms\":1e400")),
+            "f.jsonl:3: a number out of range: number overflow parsing '1e400'");
   EXPECT_EQ(message(edited("\"population\":40", "\"population\":-1")).rfind("f.jsonl:3: budget = ", 0), 0u);
   EXPECT_EQ(message(edited("\"scenario\":\"env1-powerline\"", "\"scenario\":\"\"")),
             "f.jsonl:3: scenario = \"\": expected the scenario's name");

@@ -82,6 +82,15 @@ struct SavedResult {
 /// Reads a result file for checking; errors name the file and the missing or bad field.
 SavedResult readSavedResult(const std::string& path);
 
+/// The sampled positions of a saved front, for drawing it: the x, y, z of each pareto entry's `samples` rows.
+struct SavedSamplePaths {
+  std::vector<std::vector<Vec3>> paths;  ///< per pareto entry
+  int selected = -1;                     ///< `selected`, -1 without a front
+};
+
+/// Reads a result file's sampled paths; errors name the file and the missing or bad field.
+SavedSamplePaths readSavedSamplePaths(const std::string& path);
+
 /// The result file with `risks`, `coefficients`, `selected` and the per-trajectory `vote_score` replaced.
 std::string revoteResultJson(const std::string& path, const MissionRisks& risks, const Selection& selection);
 
