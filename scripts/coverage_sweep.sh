@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The coverage measurement of docs/RESULTS.md (shared fronts, base (0.25, 0.5, 0.25)) with planner overrides,
+# against the benchmark runs kept in docs/data (sessions 10, 13, 14 and 15, merged): what a change to the plans'
+# budget or δ_rope does to the coverage, without rerunning the benchmarks (about 15-90 s per scenario at the
+# paper's budget, one core).
+#
+#   scripts/coverage_sweep.sh ARENA OUT SCENARIO [arena study risks options...]
+#   e.g. scripts/coverage_sweep.sh build/arena /tmp/g3000 env7 --generations 3000
+#
+# SCENARIO is powerline or envN. Writes OUT/SCENARIO/bench (the merged benchmarks), OUT/SCENARIO/risks.md and
+# risks.json (the sweep: 132 fronts, each voted at the 44 risk levels), time.txt and study.log (the files it
+# wrote); prints the coverage table.
+set -euo pipefail
+[ $# -ge 3 ] || { sed -n 2,12p "$0" >&2; exit 2; }
+A=$1; OUT=$2; name=$3; shift 3
+ROOT="$(cd "$(dirname "$0")/.." && pwd)"
+if [ "$name" = powerline ]; then S=$ROOT/examples/powerline.yaml; else S=$ROOT/examples/$name/scenario.yaml; fi
+[ -f "$S" ] || { echo "coverage_sweep.sh: no scenario $S" >&2; exit 2; }
+R=$OUT/$name; C=$R/bench
+mkdir -p "$C"
+# The kept runs, their keys prefixed by session so that equal keys of different sessions stay distinct.
+python3 -c 'import json,sys
+for tag, path in zip(("s10", "s13", "s14", "s15"), sys.argv[1:]):
+    for l in open(path): d = json.loads(l); d["key"] = tag + "/" + d["key"]; print(json.dumps(d))' \
+  "$ROOT"/docs/data/study-s1{0,3,4,5}/"$name"/benchmark-runs.jsonl > "$C/in.jsonl"
+"$A" study merge "$C/in.jsonl" --out "$C" > /dev/null
+/usr/bin/time -f "%U user %S sys %e wall" -o "$R/time.txt" "$A" study risks "$S" --runs 132 --shared-fronts \
+  --threads 1 --base time=0.25,safety=0.5,energy=0.25 --benchmarks "$C/runs.jsonl" --out "$R" --resume -q "$@" > "$R/study.log"
+sed -n '/| metric of the selected trajectory/,/^$/p' "$R/risks.md"
