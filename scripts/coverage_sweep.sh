@@ -7,11 +7,15 @@
 #   scripts/coverage_sweep.sh ARENA OUT SCENARIO [arena study risks options...]
 #   e.g. scripts/coverage_sweep.sh build/arena /tmp/g3000 env7 --generations 3000
 #
+# EXTRA_BENCHMARKS (optional): more benchmark runs (JSON lines of `arena study benchmark`, space-separated files)
+# to merge with the kept ones, their keys prefixed extra1/, extra2/, ...; rerun with the same OUT, the sweep's
+# plans are kept (--resume) and only the analysis changes.
+#
 # SCENARIO is powerline or envN. Writes OUT/SCENARIO/bench (the merged benchmarks), OUT/SCENARIO/risks.md and
-# risks.json (the sweep: 132 fronts, each voted at the 44 risk levels), time.txt and study.log (the files it
-# wrote); prints the coverage table.
+# risks.json (the sweep: 132 fronts, each voted at the 44 risk levels), time.txt (appended) and study.log (the
+# files it wrote); prints the coverage table.
 set -euo pipefail
-[ $# -ge 3 ] || { sed -n 2,12p "$0" >&2; exit 2; }
+[ $# -ge 3 ] || { sed -n 2,16p "$0" >&2; exit 2; }
 A=$1; OUT=$2; name=$3; shift 3
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 if [ "$name" = powerline ]; then S=$ROOT/examples/powerline.yaml; else S=$ROOT/examples/$name/scenario.yaml; fi
@@ -23,7 +27,15 @@ python3 -c 'import json,sys
 for tag, path in zip(("s10", "s13", "s14", "s15"), sys.argv[1:]):
     for l in open(path): d = json.loads(l); d["key"] = tag + "/" + d["key"]; print(json.dumps(d))' \
   "$ROOT"/docs/data/study-s1{0,3,4,5}/"$name"/benchmark-runs.jsonl > "$C/in.jsonl"
+i=0
+for extra in ${EXTRA_BENCHMARKS:-}; do
+  i=$((i + 1))
+  python3 -c 'import json,sys
+for l in open(sys.argv[2]): d = json.loads(l); d["key"] = sys.argv[1] + "/" + d["key"]; print(json.dumps(d))' \
+    "extra$i" "$extra" >> "$C/in.jsonl"
+done
 "$A" study merge "$C/in.jsonl" --out "$C" > /dev/null
-/usr/bin/time -f "%U user %S sys %e wall" -o "$R/time.txt" "$A" study risks "$S" --runs 132 --shared-fronts \
-  --threads 1 --base time=0.25,safety=0.5,energy=0.25 --benchmarks "$C/runs.jsonl" --out "$R" --resume -q "$@" > "$R/study.log"
+/usr/bin/time -a -f "%U user %S sys %e wall" -o "$R/time.txt" "$A" study risks "$S" --runs 132 --shared-fronts \
+  --threads 1 --base time=0.25,safety=0.5,energy=0.25 --benchmarks "$C/runs.jsonl" --out "$R" --resume -q "$@" \
+  > "$R/study.log"
 sed -n '/| metric of the selected trajectory/,/^$/p' "$R/risks.md"
