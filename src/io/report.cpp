@@ -12,13 +12,13 @@
 #include <nlohmann/json.hpp>
 
 #include "arena/core/error.hpp"
-#include "json_document.hpp"
 #include "arena/environment/occupancy_grid.hpp"
 #include "arena/environment/octomap_io.hpp"
 #include "arena/io/csv.hpp"
 #include "arena/io/result_io.hpp"
 #include "arena/trajectory/nurbs_curve.hpp"
 #include "arena/trajectory/trajectory.hpp"
+#include "json_document.hpp"
 
 namespace arena {
 namespace {

@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "arena/core/error.hpp"
-#include "json_document.hpp"
 #include "arena/planner/planner.hpp"
+#include "json_document.hpp"
 
 namespace arena::study {
 namespace {
