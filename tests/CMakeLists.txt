@@ -51,3 +51,13 @@ if(ARENA_TEST_NODE AND TARGET arena_cli)
   set_tests_properties(report_js report_browser PROPERTIES LABELS report)
   set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
+
+# The analysis scripts' own tests (Python 3 standard library).
+find_program(ARENA_TEST_PYTHON NAMES python3)
+if(ARENA_TEST_PYTHON)
+  add_test(NAME scripts_benchmark_ties
+    COMMAND ${ARENA_TEST_PYTHON} -m unittest -v test_benchmark_ties
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+  # No __pycache__ in the source tree.
+  set_tests_properties(scripts_benchmark_ties PROPERTIES LABELS scripts ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+endif()
