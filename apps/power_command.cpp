@@ -44,12 +44,12 @@ std::string padded(std::string label) {
 
 // Options of the steady-segment extraction, shared by `fit --log` and `extract`.
 void addExtractionOptions(CLI::App* cmd, SteadySegmentOptions& o) {
-  cmd->add_option("--min-duration", o.min_duration, "steady segment: minimum duration after trimming, s")
+  cmd->add_option("--min-duration", o.min_duration, "Steady segment: minimum duration after trimming, s")
       ->capture_default_str();
-  cmd->add_option("--trim", o.trim, "steady segment: seconds dropped at each end")->capture_default_str();
-  cmd->add_option("--speed-tolerance", o.speed_tolerance, "steady segment: speed tolerance, m/s")
+  cmd->add_option("--trim", o.trim, "Steady segment: seconds dropped at each end")->capture_default_str();
+  cmd->add_option("--speed-tolerance", o.speed_tolerance, "Steady segment: speed tolerance, m/s")
       ->capture_default_str();
-  cmd->add_option("--angle-tolerance", o.angle_tolerance_deg, "steady segment: direction tolerance, degrees")
+  cmd->add_option("--angle-tolerance", o.angle_tolerance_deg, "Steady segment: direction tolerance, degrees")
       ->capture_default_str();
 }
 
@@ -329,63 +329,63 @@ const arena::cli::RegisterCommand registered("power", [](CLI::App& app) {
 
   auto fa = std::make_shared<FitArgs>();
   CLI::App* fit = power->add_subcommand("fit", "Fit a vehicle profile (YAML, printed) from a steady-flight table");
-  fit->add_option("FLIGHTS", fa->input, "flight table CSV (or a time-series log with --log)")->required();
-  fit->add_option("-o,--output", fa->output, "write the vehicle YAML to this file too");
-  fit->add_option("--name", fa->name, "profile name")->capture_default_str();
-  fit->add_option("--description", fa->description, "description text (the fit is described after it)");
-  fit->add_option("--mass", fa->mass, "vehicle mass, kg (required)");
+  fit->add_option("FLIGHTS", fa->input, "Flight table CSV (or a time-series log with --log)")->required();
+  fit->add_option("-o,--output", fa->output, "Write the vehicle YAML to this file too");
+  fit->add_option("--name", fa->name, "Profile name")->capture_default_str();
+  fit->add_option("--description", fa->description, "Description text (the fit is described after it)");
+  fit->add_option("--mass", fa->mass, "Vehicle mass, kg (required)");
   fit->add_option("--max-speed", fa->max_speed,
                   "v_max, m/s (default: highest flown speed with several speeds, else the paper's 2.0)");
   fit->add_option("--max-acceleration", fa->max_acceleration, "a_max, m/s^2")->capture_default_str();
-  fit->add_option("--cruise-speed", fa->cruise_speed, "speed of the flights for the paper's quadric, m/s");
-  fit->add_flag("--axes-only", fa->axes_only, "closed form on the six axis flights only (the paper's protocol)");
-  fit->add_option("--residual", fa->residual, "least squares on \"power\" (W) or \"algebraic\" residuals")
+  fit->add_option("--cruise-speed", fa->cruise_speed, "Speed of the flights for the paper's quadric, m/s");
+  fit->add_flag("--axes-only", fa->axes_only, "Closed form on the six axis flights only (the paper's protocol)");
+  fit->add_option("--residual", fa->residual, "Least squares on \"power\" (W) or \"algebraic\" residuals")
       ->capture_default_str();
-  fit->add_flag("--no-speed-dependent", fa->no_speed_dependent, "only the paper's quadric, even with several speeds");
-  fit->add_option("--hover-power", fa->hover_power, "hover power, W (default: the table's hover flights)");
+  fit->add_flag("--no-speed-dependent", fa->no_speed_dependent, "Only the paper's quadric, even with several speeds");
+  fit->add_option("--hover-power", fa->hover_power, "Hover power, W (default: the table's hover flights)");
   fit->add_flag("--log", fa->from_log, "FLIGHTS is a time-series log: extract the steady segments first");
   addExtractionOptions(fit, fa->extraction);
   fit->callback([fa] { runFit(*fa); });
 
   auto va = std::make_shared<ValidateArgs>();
   CLI::App* validate = power->add_subcommand("validate", "Validation statistics and plots of a power model");
-  validate->add_option("FLIGHTS", va->input, "flight table CSV")->required();
+  validate->add_option("FLIGHTS", va->input, "Flight table CSV")->required();
   validate->add_option("--vehicle", va->vehicle,
-                       "profile name or .yaml path (default: fit the six axis flights of FLIGHTS, as the paper)");
-  validate->add_option("--out", va->out, "directory for the HTML plots")->capture_default_str();
-  validate->add_option("--log", va->log, "time-series log of a flown trajectory: model versus measurement plot");
-  validate->add_flag("--include-axes", va->include_axes, "keep the six axis flights in the statistics");
+                       "Profile name or .yaml path (default: fit the six axis flights of FLIGHTS, as the paper)");
+  validate->add_option("--out", va->out, "Directory for the HTML plots")->capture_default_str();
+  validate->add_option("--log", va->log, "Time-series log of a flown trajectory: model versus measurement plot");
+  validate->add_flag("--include-axes", va->include_axes, "Keep the six axis flights in the statistics");
   validate->callback([va] { runValidate(*va); });
 
   auto sa = std::make_shared<SynthArgs>();
   CLI::App* synth = power->add_subcommand("synth", "Synthetic flight tests (Zeng et al. 2019 model + noise)");
-  synth->add_option("--preset", sa->preset, "paper42 (42 directions at 2 m/s) or speeds (42 x 11 speeds + hover)")
+  synth->add_option("--preset", sa->preset, "Preset: paper42 (42 directions at 2 m/s) or speeds (42 x 11 speeds + hover)")
       ->capture_default_str();
-  synth->add_option("--speeds", sa->speeds, "speeds to fly every direction at, m/s (overrides the preset)")
+  synth->add_option("--speeds", sa->speeds, "Speeds to fly every direction at, m/s (overrides the preset)")
       ->delimiter(',');
-  synth->add_option("--directions", sa->directions, "paper42 or sphere (overrides the preset)");
-  synth->add_option("--hover-flights", sa->hover_flights, "number of hover flights (overrides the preset)");
-  synth->add_option("--seed", sa->seed, "random seed")->check(cli::kSeed)->capture_default_str();
-  synth->add_option("--noise", sa->noise, "sigma of the noise on each flight's mean power, W")->capture_default_str();
-  synth->add_option("-o,--output", sa->output, "flight table CSV (default: printed, unless a log is asked for)");
-  synth->add_option("--log", sa->log, "also write the protocol flown as a time-series log CSV");
-  synth->add_option("--trajectory", sa->trajectory, "also write a log of an inspection-like flight");
-  synth->add_option("--sample-noise", sa->sample_noise, "sigma of the noise on each log sample's power, W")
+  synth->add_option("--directions", sa->directions, "Directions: paper42 or sphere (overrides the preset)");
+  synth->add_option("--hover-flights", sa->hover_flights, "Number of hover flights (overrides the preset)");
+  synth->add_option("--seed", sa->seed, "Random seed")->check(cli::kSeed)->capture_default_str();
+  synth->add_option("--noise", sa->noise, "Sigma of the noise on each flight's mean power, W")->capture_default_str();
+  synth->add_option("-o,--output", sa->output, "Flight table CSV (default: printed, unless a log is asked for)");
+  synth->add_option("--log", sa->log, "Also write the protocol flown as a time-series log CSV");
+  synth->add_option("--trajectory", sa->trajectory, "Also write a log of an inspection-like flight");
+  synth->add_option("--sample-noise", sa->sample_noise, "Sigma of the noise on each log sample's power, W")
       ->capture_default_str();
-  synth->add_option("--velocity-noise", sa->velocity_noise, "sigma of the velocity noise in logs, m/s")
+  synth->add_option("--velocity-noise", sa->velocity_noise, "Sigma of the velocity noise in logs, m/s")
       ->capture_default_str();
-  synth->add_option("--rate", sa->rate, "log sampling rate, Hz")->capture_default_str();
-  synth->add_option("--log-power", sa->log_power, "log power columns: voltage-current or power")
+  synth->add_option("--rate", sa->rate, "Log sampling rate, Hz")->capture_default_str();
+  synth->add_option("--log-power", sa->log_power, "Log power columns: voltage-current or power")
       ->capture_default_str();
   synth->add_option("--descent-recovery", sa->descent_recovery,
-                    "fraction of the ideal momentum-theory descent reduction recovered")
+                    "Fraction of the ideal momentum-theory descent reduction recovered")
       ->capture_default_str();
   synth->callback([sa] { runSynth(*sa); });
 
   auto ea = std::make_shared<ExtractArgs>();
   CLI::App* extract = power->add_subcommand("extract", "Steady segments of a time-series log, as a flight table");
-  extract->add_option("LOG", ea->input, "flight log CSV: t, vx, vy, vz, power (or voltage, current)")->required();
-  extract->add_option("-o,--output", ea->output, "flight table CSV (default: printed)");
+  extract->add_option("LOG", ea->input, "Flight log CSV: t, vx, vy, vz, power (or voltage, current)")->required();
+  extract->add_option("-o,--output", ea->output, "Flight table CSV (default: printed)");
   addExtractionOptions(extract, ea->extraction);
   extract->callback([ea] { runExtract(*ea); });
 });

@@ -52,19 +52,19 @@ struct CommonArgs {
 };
 
 void addCommonOptions(CLI::App* cmd, CommonArgs& a) {
-  cmd->add_option("--seed", a.options.seed, "seed of every random choice")->check(cli::kSeed)->capture_default_str();
-  cmd->add_option("--resolution", a.options.resolution, "voxel size, m (0.25 .. 1)")->capture_default_str();
-  cmd->add_option("--robot-radius", a.options.robot_radius, "robot radius written into the scenario, m")
+  cmd->add_option("--seed", a.options.seed, "Seed of every random choice")->check(cli::kSeed)->capture_default_str();
+  cmd->add_option("--resolution", a.options.resolution, "Voxel size, m (0.25 .. 1)")->capture_default_str();
+  cmd->add_option("--robot-radius", a.options.robot_radius, "Robot radius written into the scenario, m")
       ->capture_default_str();
-  cmd->add_option("--clearance", a.options.clearance, "clearance of the generated start and goal, m")
+  cmd->add_option("--clearance", a.options.clearance, "Clearance of the generated start and goal, m")
       ->capture_default_str();
-  cmd->add_option("--zone-margin", a.options.zone_margin, "free space between an object and its zone's faces, m")
+  cmd->add_option("--zone-margin", a.options.zone_margin, "Free space between an object and its zone's faces, m")
       ->capture_default_str();
-  cmd->add_option("--start", a.start, "start position x,y,z (m) instead of the generated one");
-  cmd->add_option("--goal", a.goal, "goal position x,y,z (m) instead of the generated one");
-  cmd->add_option("--name", a.options.name, "scenario name (default: <kind>-seed-<N>)");
-  cmd->add_option("--out", a.out, "output directory (map.bt, scenario.yaml)")->required();
-  cmd->add_option("--images", a.images, "also write PREFIX-top.png and PREFIX-side.png");
+  cmd->add_option("--start", a.start, "Start position x,y,z (m) instead of the generated one");
+  cmd->add_option("--goal", a.goal, "Goal position x,y,z (m) instead of the generated one");
+  cmd->add_option("--name", a.options.name, "Scenario name (default: <kind>-seed-<N>)");
+  cmd->add_option("--out", a.out, "Output directory (map.bt, scenario.yaml)")->required();
+  cmd->add_option("--images", a.images, "Also write PREFIX-top.png and PREFIX-side.png");
 }
 
 void resolvePoints(CommonArgs& a) {
@@ -130,25 +130,25 @@ struct PowerlineArgs {
 
 void setupPowerline(CLI::App* parent) {
   auto args = std::make_shared<PowerlineArgs>();
-  CLI::App* cmd = parent->add_subcommand("powerline", "a power-line corridor: lattice pylons, catenary conductors");
+  CLI::App* cmd = parent->add_subcommand("powerline", "A power-line corridor: lattice pylons, catenary conductors");
   addCommonOptions(cmd, args->common);
   PowerlineOptions& o = args->options;
-  cmd->add_option("--spans", o.spans, "number of spans (pylons = spans + 1)")->capture_default_str();
-  cmd->add_option("--span-length", o.span_length, "mean span length, m")->capture_default_str();
-  cmd->add_option("--pylon-height", o.pylon_height, "pylon height, m")->capture_default_str();
+  cmd->add_option("--spans", o.spans, "Number of spans (pylons = spans + 1)")->capture_default_str();
+  cmd->add_option("--span-length", o.span_length, "Mean span length, m")->capture_default_str();
+  cmd->add_option("--pylon-height", o.pylon_height, "Pylon height, m")->capture_default_str();
   cmd->add_option("--circuits", o.circuits, "1 (three phases) or 2 (six phases)")->capture_default_str();
-  cmd->add_option("--sag", o.sag, "mid-span sag of the conductors, m")->capture_default_str();
-  cmd->add_flag("--ground-wire,!--no-ground-wire", o.ground_wire, "a ground wire between the pylon peaks")
+  cmd->add_option("--sag", o.sag, "Mid-span sag of the conductors, m")->capture_default_str();
+  cmd->add_flag("--ground-wire,!--no-ground-wire", o.ground_wire, "A ground wire between the pylon peaks")
       ->capture_default_str();
-  cmd->add_option("--trees", o.trees, "number of trees beside the right-of-way")->capture_default_str();
-  cmd->add_option("--terrain", o.terrain, "amplitude of the rolling ground, m")->capture_default_str();
-  cmd->add_option("--turn", o.turn_deg, "line angle at every intermediate pylon, degrees")->capture_default_str();
-  cmd->add_option("--corridor-width", o.corridor_width, "width of the mapped corridor, m")->capture_default_str();
-  cmd->add_option("--insulator-length", o.insulator_length, "length of the insulator strings, m")
+  cmd->add_option("--trees", o.trees, "Number of trees beside the right-of-way")->capture_default_str();
+  cmd->add_option("--terrain", o.terrain, "Amplitude of the rolling ground, m")->capture_default_str();
+  cmd->add_option("--turn", o.turn_deg, "Line angle at every intermediate pylon, degrees")->capture_default_str();
+  cmd->add_option("--corridor-width", o.corridor_width, "Width of the mapped corridor, m")->capture_default_str();
+  cmd->add_option("--insulator-length", o.insulator_length, "Length of the insulator strings, m")
       ->capture_default_str();
-  cmd->add_option("--jitter", o.jitter, "relative random variation of spans, heights and sags")
+  cmd->add_option("--jitter", o.jitter, "Relative random variation of spans, heights and sags")
       ->capture_default_str();
-  cmd->add_option("--zone-grouping", o.zone_grouping, "conductor (a zone per conductor span) or span")
+  cmd->add_option("--zone-grouping", o.zone_grouping, "Conductor (a zone per conductor span) or span")
       ->capture_default_str();
   cmd->callback([args]() {
     resolvePoints(args->common);
@@ -165,24 +165,24 @@ struct ConstructionArgs {
 
 void setupConstruction(CLI::App* parent) {
   auto args = std::make_shared<ConstructionArgs>();
-  CLI::App* cmd = parent->add_subcommand("construction", "a construction site: buildings, tower crane, scaffolding");
+  CLI::App* cmd = parent->add_subcommand("construction", "A construction site: buildings, tower crane, scaffolding");
   addCommonOptions(cmd, args->common);
   ConstructionOptions& o = args->options;
-  cmd->add_option("--site-length", o.site_length, "site extent along x, m")->capture_default_str();
-  cmd->add_option("--site-width", o.site_width, "site extent along y, m")->capture_default_str();
-  cmd->add_option("--buildings", o.buildings, "number of closed buildings")->capture_default_str();
-  cmd->add_option("--storeys", o.storeys, "storeys of the building under construction (0: none)")
+  cmd->add_option("--site-length", o.site_length, "Site extent along x, m")->capture_default_str();
+  cmd->add_option("--site-width", o.site_width, "Site extent along y, m")->capture_default_str();
+  cmd->add_option("--buildings", o.buildings, "Number of closed buildings")->capture_default_str();
+  cmd->add_option("--storeys", o.storeys, "Storeys of the building under construction (0: none)")
       ->capture_default_str();
-  cmd->add_option("--scaffolds", o.scaffolds, "faces of that building with scaffolding (0..4)")
+  cmd->add_option("--scaffolds", o.scaffolds, "Faces of that building with scaffolding (0..4)")
       ->capture_default_str();
-  cmd->add_flag("--crane,!--no-crane", o.crane, "a tower crane")->capture_default_str();
-  cmd->add_option("--crane-height", o.crane_height, "height of the crane's jib above the ground, m")
+  cmd->add_flag("--crane,!--no-crane", o.crane, "A tower crane")->capture_default_str();
+  cmd->add_option("--crane-height", o.crane_height, "Height of the crane's jib above the ground, m")
       ->capture_default_str();
-  cmd->add_option("--jib-length", o.jib_length, "length of the jib, m")->capture_default_str();
-  cmd->add_option("--jib-yaw", o.jib_yaw_deg, "jib direction, degrees from +x (default: from the seed)")
+  cmd->add_option("--jib-length", o.jib_length, "Length of the jib, m")->capture_default_str();
+  cmd->add_option("--jib-yaw", o.jib_yaw_deg, "Jib direction, degrees from +x (default: from the seed)")
       ->check(cli::kFinite);
-  cmd->add_flag("--fence,!--no-fence", o.fence, "a fence around the site")->capture_default_str();
-  cmd->add_option("--stacks", o.stacks, "stacks of materials (containers, pallets)")->capture_default_str();
+  cmd->add_flag("--fence,!--no-fence", o.fence, "A fence around the site")->capture_default_str();
+  cmd->add_option("--stacks", o.stacks, "Stacks of materials (containers, pallets)")->capture_default_str();
   cmd->callback([args]() {
     resolvePoints(args->common);
     args->options.common = args->common.options;
@@ -210,11 +210,11 @@ void addResultPaths(const std::string& path, Overlay& overlay) {
 
 void setupView(CLI::App* parent) {
   auto args = std::make_shared<ViewArgs>();
-  CLI::App* cmd = parent->add_subcommand("view", "top and side views (PNG) of a scenario, with a planned front");
-  cmd->add_option("scenario", args->scenario, "scenario file (YAML)")->required();
-  cmd->add_option("--images", args->images, "write PREFIX-top.png and PREFIX-side.png")->required();
-  cmd->add_option("--result", args->result, "draw the front of this result.json (selected: thick, black)");
-  cmd->add_option("--width", args->width, "picture width in pixels (about)")->capture_default_str();
+  CLI::App* cmd = parent->add_subcommand("view", "Top and side views (PNG) of a scenario, with a planned front");
+  cmd->add_option("scenario", args->scenario, "Scenario file (YAML)")->required();
+  cmd->add_option("--images", args->images, "Write PREFIX-top.png and PREFIX-side.png")->required();
+  cmd->add_option("--result", args->result, "Draw the front of this result.json (selected: thick, black)");
+  cmd->add_option("--width", args->width, "Picture width in pixels (about)")->capture_default_str();
   cmd->callback([args]() {
     require(args->width >= 100 && args->width <= 8000, "--width", args->width, "must lie in [100, 8000] pixels");
     const Scenario scenario = loadScenario(args->scenario);
@@ -232,7 +232,7 @@ void setupView(CLI::App* parent) {
 }
 
 const arena::cli::RegisterCommand registered("scenario", [](CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("scenario", "generate a scene (Octomap) and its scenario file");
+  CLI::App* cmd = app.add_subcommand("scenario", "Generate a scene (Octomap) and its scenario file");
   cmd->require_subcommand(1);
   setupPowerline(cmd);
   setupConstruction(cmd);
