@@ -53,11 +53,11 @@ const arena::cli::RegisterCommand registered("check", [](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "check", "Re-check a result file from its NURBS alone: clearance to the raw voxels, bounds, speed, "
                "acceleration, non-dominance, the vote");
-  cmd->add_option("result", args->result, "result file written by `arena plan` (docs/result-schema.md)")->required();
+  cmd->add_option("result", args->result, "Result file written by `arena plan` (docs/result-schema.md)")->required();
   cmd->add_option("--map", args->map, "Octomap to check against (default: the result's map.file)");
-  cmd->add_option("--samples", args->samples, "parameters per trajectory")
+  cmd->add_option("--samples", args->samples, "Parameters per trajectory")
       ->capture_default_str()
-      ->check(CLI::Range(1000, 10000000));
+      ->check(arena::cli::countIn(1000, 10000000));
   cmd->callback([args] {
     const int code = runCheck(*args);
     if (code != 0) throw arena::cli::CommandFailure{code, ""};

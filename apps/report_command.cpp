@@ -27,11 +27,11 @@ const arena::cli::RegisterCommand registered("report", [](CLI::App& app) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* cmd = app.add_subcommand(
       "report", "Write the interactive report of a result file: one self-contained HTML page (map, front, vote, profiles)");
-  cmd->add_option("result", args->result, "result file written by `arena plan` (docs/result-schema.md)")->required();
+  cmd->add_option("result", args->result, "Result file written by `arena plan` (docs/result-schema.md)")->required();
   cmd->add_option("-o,--output", args->output, "HTML file to write (default: the result's name with .html)");
-  cmd->add_option("--profile-samples", args->profile_samples, "dense samples per trajectory for the profiles")
+  cmd->add_option("--profile-samples", args->profile_samples, "Dense samples per trajectory for the profiles")
       ->capture_default_str()
-      ->check(CLI::Range(2, 100000));
+      ->check(arena::cli::countIn(2, 100000));
   cmd->callback([args]() {
     const std::string output = args->output.empty() ? defaultOutput(args->result) : args->output;
     arena::ReportOptions options;

@@ -364,7 +364,7 @@ const arena::cli::RegisterCommand study_command("study", [](CLI::App& app) {
   addCommon(b, *bench, false);
   b->add_option("--runs", bench->runs, "R, runs per objective (default 3; the paper 1000)")->check(cli::countIn(1, 10000000));
   b->add_option("--objectives", bench->objectives, "Objectives to benchmark (default time,safety,energy)");
-  b->add_option("--budget", bench->budget, "paper (δ_rope 2 m, N_gen 2500, N_pop 200) or scenario (the scenario's planner)");
+  b->add_option("--budget", bench->budget, "Budget: paper (δ_rope 2 m, N_gen 2500, N_pop 200) or scenario (the scenario's planner)");
   b->callback([bench] { runStudy(StudyKind::benchmark, *bench); });
 
   auto sens = std::make_shared<StudyOptions>();

@@ -120,6 +120,22 @@ TEST(PlanCommand, BadOptionsAreOneLineNamingTheOption) {
     expectOneLineError(r, bad.expected, out);
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   }
+  // check's and report's counts, in the same words (they said "Value 1.5 not in range 1000 to 10000000").
+  const std::string result = (dir / "absent.json").string() + " ";
+  const struct {
+    std::string arguments;
+    const char* expected;
+  } bad_counts[] = {
+      {"check " + result + "--samples 1.5", "arena: error: --samples: 1.5: expected a whole number"},
+      {"check " + result + "--samples 5", "arena: error: --samples: 5: must be in [1000, 10000000]"},
+      {"report " + result + "--profile-samples 1", "arena: error: --profile-samples: 1: must be in [2, 100000]"},
+  };
+  for (const auto& bad : bad_counts) {
+    const CommandRun r = run(bad.arguments);
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(r.out.rfind(bad.expected, 0), 0u) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  }
 }
 
 TEST(PlanCommand, PlansAndVotes) {
