@@ -120,6 +120,14 @@ double numberIn(const json& j, const char* key, const std::string& file, const s
 
 constexpr double kLargest = std::numeric_limits<double>::max();
 
+/// Whether `v` is an array of `size` numbers (a position [x, y, z], a control point, a sample row).
+bool isNumberArray(const json& v, std::size_t size) {
+  if (!v.is_array() || v.size() != size) return false;
+  for (const json& x : v)
+    if (!x.is_number()) return false;
+  return true;
+}
+
 }  // namespace
 
 PlanRecord planRecord(const Scenario& scenario, const LoadedEnvironment& loaded, const PlanResult& result) {
@@ -268,7 +276,7 @@ SavedFront savedFront(const json& doc, const std::string& path) {
   const std::optional<PlanStatus> status =
       status_name.is_string() ? parsePlanStatus(status_name.get<std::string>()) : std::nullopt;
   if (!status) throw InvalidInput(path + ": status = " + status_name.dump() + ": expected " + kPlanStatusNames);
-  if (!pareto.empty() && (*status == PlanStatus::no_path || *status == PlanStatus::no_feasible_trajectory))
+  if (!pareto.empty() && !statusHoldsFront(*status))
     throw InvalidInput(path + ": status = " + status_name.dump() + ": a result with a front is ok or time_limit");
   for (std::size_t i = 0; i < pareto.size(); ++i) {
     const std::string where = "pareto[" + std::to_string(i) + "].objectives.";
@@ -310,7 +318,7 @@ SavedResult readSavedResult(const std::string& path) {
   for (const char* end : {"start", "goal"}) {
     const json& w = field(doc, end, path, "");
     const json& p = field(w, "position", path, std::string(end) + ".");
-    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
+    if (!isNumberArray(p, 3))
       throw InvalidInput(path + ": " + end + ".position = " + p.dump() + ": expected [x, y, z]");
     Waypoint& waypoint = std::string(end) == "start" ? out.start : out.goal;
     waypoint.position = Vec3(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
@@ -319,7 +327,7 @@ SavedResult readSavedResult(const std::string& path) {
   const json& bounds = field(doc, "bounds", path, "");
   for (const char* end : {"min", "max"}) {
     const json& v = field(bounds, end, path, "bounds.");
-    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+    if (!isNumberArray(v, 3))
       throw InvalidInput(path + ": bounds." + end + " = " + v.dump() + ": expected [x, y, z]");
     Vec3& corner = std::string(end) == "min" ? out.bounds.min : out.bounds.max;
     corner = Vec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
@@ -354,16 +362,10 @@ SavedResult readSavedResult(const std::string& path) {
     }
     for (std::size_t j = 0; j < points.size(); ++j) {
       const json& row = points[j];
-      std::array<double, 5> q{};
-      bool ok = row.is_array() && row.size() == 5;
-      for (std::size_t c = 0; ok && c < 5; ++c) {
-        ok = row[c].is_number();
-        if (ok) q[c] = row[c].get<double>();
-      }
-      if (!ok)
+      if (!isNumberArray(row, 5))
         throw InvalidInput(path + ": " + where + "control_points[" + std::to_string(j) + "] = " + row.dump() +
                            ": expected [x, y, z, v, w]");
-      nurbs.control_points.push_back(q);
+      nurbs.control_points.push_back(row.get<std::array<double, 5>>());
     }
     out.nurbs.push_back(std::move(nurbs));
   }
@@ -382,9 +384,7 @@ SavedSamplePaths readSavedSamplePaths(const std::string& path) {
     std::vector<Vec3> points;
     for (std::size_t j = 0; j < samples.size(); ++j) {
       const json& row = samples[j];
-      bool ok = row.is_array() && row.size() == 5;
-      for (std::size_t c = 0; ok && c < 5; ++c) ok = row[c].is_number();
-      if (!ok)
+      if (!isNumberArray(row, 5))
         throw InvalidInput(path + ": " + where + "samples[" + std::to_string(j) + "] = " + row.dump().substr(0, 60) +
                            ": expected [t, x, y, z, speed]");
       points.emplace_back(row[1].get<double>(), row[2].get<double>(), row[3].get<double>());

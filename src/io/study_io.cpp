@@ -254,7 +254,7 @@ StudyRecord parseRecord(const std::string& line, const std::string& where) {
   if (r.selected >= static_cast<int>(r.front.size()) || (r.task.kind != StudyKind::benchmark && r.selected < 0 && !r.front.empty()) || r.selected < -1)
     throw InvalidInput(where + ": selected = " + std::to_string(r.selected) + ": not an index into the front of " +
                        std::to_string(r.front.size()));
-  if (!r.front.empty() && (*status == PlanStatus::no_path || *status == PlanStatus::no_feasible_trajectory))
+  if (!r.front.empty() && !statusHoldsFront(*status))
     throw InvalidInput(where + ": status = \"" + r.status + "\": a run with a front is ok or time_limit");
   return r;
 }

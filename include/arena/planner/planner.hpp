@@ -118,6 +118,10 @@ const char* toString(PlanStatus status);
 std::optional<PlanStatus> parsePlanStatus(const std::string& text);
 /// The names parsePlanStatus accepts, for messages.
 inline constexpr const char* kPlanStatusNames = "ok, time_limit, no_path or no_feasible_trajectory";
+/// Whether a plan that ended with `status` can hold a front (ok and time_limit can; the failures cannot).
+inline constexpr bool statusHoldsFront(PlanStatus status) {
+  return status == PlanStatus::ok || status == PlanStatus::time_limit;
+}
 
 struct PlannedTrajectory {
   std::vector<double> design;      ///< decision vector z
