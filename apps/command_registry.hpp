@@ -76,4 +76,18 @@ inline const CLI::Validator kFinite = numberIn(-1e300, 1e300);
 inline const CLI::Validator kNonNegative = finiteNumber([](double v) { return v >= 0; }, ">= 0");
 inline const CLI::Validator kPositive = finiteNumber([](double v) { return v > 0; }, "> 0");
 
+/// The selection rules (--selection): "arena" (the default) or "paper".
+inline const CLI::Validator kSelection = CLI::Validator(
+    [](std::string& text) -> std::string {
+      return text == "arena" || text == "paper" ? "" : text + ": expected arena or paper";
+    },
+    "arena|paper");
+/// The --selection option of every command that selects a trajectory.
+inline void addSelectionOption(CLI::App* cmd, std::string& selection, const std::string& fallback) {
+  cmd->add_option("--selection", selection,
+                  "Which rule picks the trajectory: arena (risk response monotone by construction) or paper (the "
+                  "paper's rank vote); default: " + fallback)
+      ->check(kSelection);
+}
+
 }  // namespace arena::cli

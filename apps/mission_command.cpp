@@ -30,6 +30,7 @@ struct MissionOptions {
   int generations = 0;
   std::vector<std::string> mappings;
   std::string base;
+  std::string selection;
   MissionSettings settings;
   bool cold = false;
   bool no_report = false;
@@ -44,6 +45,7 @@ int runMission(MissionOptions o) {
   for (const auto& m : o.mappings) setRiskRamp(settings.risks, m);
   settings.warm_start = !o.cold;
   settings.base_coefficients = o.base.empty() ? scenario.base_coefficients : parseCoefficients(o.base, scenario.base_coefficients);
+  settings.selection = o.selection.empty() ? scenario.selection : *parseSelectionMethod(o.selection);
   const std::vector<TelemetrySample> telemetry = readTelemetry(o.telemetry);
 
   std::error_code ec;
@@ -67,6 +69,7 @@ int runMission(MissionOptions o) {
   Scenario voted = scenario;
   if (!mission.replans.empty()) voted.risks = mission.replans.front().risks;
   voted.base_coefficients = settings.base_coefficients;
+  voted.selection = settings.selection;
   PlanRecord first = planRecord(voted, loaded, mission.first_plan);
   first.selection = mission.first_selection;
   MissionRecord record;
@@ -100,22 +103,31 @@ int runMission(MissionOptions o) {
   std::printf("%s: %s after %.1f s, %.1f m, %.0f J flown; %d replans (%d adopted), median replan %.1f ms\n",
               (out / "mission.json").c_str(), s.arrived ? "arrived" : "not arrived", s.duration_s, s.length_m,
               s.energy_J, s.replans, s.adopted, s.median_replan_ms);
-  std::printf("  %-6s %-22s %-27s %-23s %8s %8s %8s %8s\n", "t (s)", "trigger", "risks W/C/L/B",
-              "k time/safety/energy", "dur (s)", "E (kJ)", "clear(m)", "plan ms");
+  const bool arena = settings.selection == SelectionMethod::arena;
+  std::printf("  selection %s\n", toString(settings.selection));
+  std::printf("  %-6s %-15s %-27s %-24s %8s %8s %9s %13s %8s\n", "t (s)", "trigger", "risks W/C/L/B",
+              arena ? "k time/safe/energy/clear" : "k time/safety/energy", "dur (s)", "E (kJ)", "min cl(m)",
+              "front cl (m)", "plan ms");
   for (const auto& r : mission.replans) {
-    char risks[64], coefficients[64];
+    char risks[64], coefficients[64], spread[64];
     std::snprintf(risks, sizeof risks, "%.2f/%.2f/%.2f/%.2f", r.risks.wind, r.risks.communication,
                   r.risks.localization, r.risks.battery);
-    std::snprintf(coefficients, sizeof coefficients, "%.2f/%.2f/%.2f", r.coefficients.time, r.coefficients.safety,
-                  r.coefficients.energy);
-    if (r.chosen)
-      std::printf("  %6.1f %-22s %-27s %-23s %8.1f %8.1f %8.2f %8.1f\n", r.t, r.trigger.c_str(), risks, coefficients,
-                  r.chosen->metrics.duration_s, r.chosen->metrics.energy_J / 1000, r.chosen->metrics.mean_clearance_m,
-                  r.timing.total_ms);
+    if (arena)
+      std::snprintf(coefficients, sizeof coefficients, "%.2f/%.2f/%.2f/%.2f", r.coefficients.time,
+                    r.coefficients.safety, r.coefficients.energy, r.coefficients.clearance);
     else
-      std::printf("  %6.1f %-22s %-27s not adopted: %s (%s)\n", r.t, r.trigger.c_str(), risks, toString(r.status),
+      std::snprintf(coefficients, sizeof coefficients, "%.2f/%.2f/%.2f", r.coefficients.time, r.coefficients.safety,
+                    r.coefficients.energy);
+    std::snprintf(spread, sizeof spread, "%.2f-%.2f", r.front_min_clearance_m[0], r.front_min_clearance_m[1]);
+    if (r.chosen)
+      std::printf("  %6.1f %-15s %-27s %-24s %8.1f %8.1f %9.2f %13s %8.1f\n", r.t, r.trigger.c_str(), risks,
+                  coefficients, r.chosen->metrics.duration_s, r.chosen->metrics.energy_J / 1000,
+                  r.chosen->metrics.min_clearance_m, spread, r.timing.total_ms);
+    else
+      std::printf("  %6.1f %-15s %-27s not adopted: %s (%s)\n", r.t, r.trigger.c_str(), risks, toString(r.status),
                   r.reason.c_str());
   }
+  std::printf("  flown path: clearance min %.2f m, mean %.2f m\n", s.min_clearance_m, s.mean_clearance_m);
   std::printf("  flown path: largest step %.3f m (%.2f of v_max x step), largest turn between steps %.1f deg\n",
               s.max_step_m, s.max_step_ratio, s.max_direction_change_deg);
   std::printf("  wrote %s, result.json, flown.csv%s\n", (out / "mission.json").c_str(), report_note.c_str());
@@ -147,6 +159,7 @@ const arena::cli::RegisterCommand mission_command("mission", [](CLI::App& app) {
       ->check(cli::kNonNegative)->capture_default_str();
   cmd->add_option("--base", o->base, "Base coefficients of the vote, e.g. time=0.3,safety=0.45,energy=0.25 "
                                      "(default: the scenario's)");
+  cli::addSelectionOption(cmd, o->selection, "the scenario's selection (arena)");
   cmd->add_option("--mapping", o->mappings, "Replace a risk mapping by a ramp, name=zero_at:one_at; repeatable");
   cmd->add_flag("--cold", o->cold, "Replans without the warm start (RRT-Rope and the Gaussian filter only)");
   cmd->add_flag("--no-report", o->no_report, "Do not write report.html");

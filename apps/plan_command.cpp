@@ -24,6 +24,7 @@ struct PlanOptions {
   double time_limit = -1;
   int threads = 0;
   int generations = 0;
+  std::string selection;
   bool no_report = false;
   bool quiet = false;
 };
@@ -35,6 +36,7 @@ int runPlan(const PlanOptions& o) {
   if (o.time_limit >= 0) scenario.planner.time_limit = o.time_limit;
   if (o.threads > 0) scenario.planner.threads = o.threads;
   if (o.generations > 0) scenario.planner.generations = o.generations;
+  if (!o.selection.empty()) scenario.selection = *parseSelectionMethod(o.selection);
 
   std::error_code ec;
   fs::create_directories(o.out, ec);
@@ -60,7 +62,7 @@ int runPlan(const PlanOptions& o) {
   }
   const auto t_vote = std::chrono::steady_clock::now();
   PlanRecord record = planRecord(scenario, loaded, result);
-  if (!result.pareto.empty()) record.selection = selectTrajectory(result.pareto, scenario.risks, scenario.base_coefficients);
+  if (!result.pareto.empty()) record.selection = selectTrajectory(result.pareto, scenario.risks, scenario.base_coefficients, scenario.selection);
   record.vote_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_vote).count();
 
   const std::string result_path = (fs::path(o.out) / "result.json").string();
@@ -87,8 +89,11 @@ int runPlan(const PlanOptions& o) {
     const auto& m = result.pareto[record.selection.index].metrics;
     std::printf(" (%.1f s, %.1f m, %.0f J, min clearance %.2f m)", m.duration_s, m.length_m, m.energy_J, m.min_clearance_m);
   }
-  std::printf("\n  coefficients: time %.3f, safety %.3f, energy %.3f\n", record.selection.coefficients.time,
-              record.selection.coefficients.safety, record.selection.coefficients.energy);
+  const VotingCoefficients& k = record.selection.coefficients;
+  std::printf("\n  selection %s: time %.3f, safety %.3f, energy %.3f", toString(scenario.selection), k.time, k.safety,
+              k.energy);
+  if (scenario.selection == SelectionMethod::arena) std::printf(", clearance %.3f", k.clearance);
+  std::printf("\n");
   std::printf("  timing: map %.0f ms, field %.0f ms, seeding %.1f ms, optimisation %.1f ms, verification %.1f ms\n",
               loaded.map_load_ms, loaded.distance_field_ms, result.timing.seeding_ms, result.timing.optimisation_ms,
               result.timing.verification_ms);
@@ -100,6 +105,7 @@ struct VoteOptions {
   std::string result;
   std::string risks;
   std::string base;
+  std::string selection;
   std::string out;
 };
 
@@ -110,15 +116,18 @@ int runVote(const VoteOptions& o) {
   const MissionRisks risks = o.risks.empty() ? front.risks : parseRisks(o.risks, MissionRisks{});
   const VotingCoefficients base = o.base.empty() ? front.base_coefficients : parseCoefficients(o.base, front.base_coefficients);
   Selection s;
-  s.coefficients = coefficientsFromRisks(risks, base);
-  s.index = vote(front.objectives, s.coefficients, &s.scores);
-  const auto& chosen = front.objectives[s.index];
-  std::printf("selected %zu of %zu: time %.3f, safety %.4f, energy %.1f\n", s.index, front.objectives.size(), chosen[0],
-              chosen[1], chosen[2]);
+  s.method = o.selection.empty() ? front.selection : *parseSelectionMethod(o.selection);
+  s.index = selectMember(s.method, front.members, risks, base, &s.coefficients, &s.scores);
+  const VoteCandidate& chosen = front.members[s.index];
+  std::printf("selected %zu of %zu: time %.3f, safety %.4f, energy %.1f, min clearance %.2f m\n", s.index,
+              front.members.size(), chosen.objectives[0], chosen.objectives[1], chosen.objectives[2],
+              chosen.min_clearance_m);
   std::printf("risks: wind %.3f, communication %.3f, localization %.3f, battery %.3f\n", risks.wind,
               risks.communication, risks.localization, risks.battery);
-  std::printf("coefficients: time %.6f, safety %.6f, energy %.6f\n", s.coefficients.time, s.coefficients.safety,
-              s.coefficients.energy);
+  std::printf("selection %s: time %.6f, safety %.6f, energy %.6f", toString(s.method), s.coefficients.time,
+              s.coefficients.safety, s.coefficients.energy);
+  if (s.method == SelectionMethod::arena) std::printf(", clearance %.6f", s.coefficients.clearance);
+  std::printf("\n");
   if (!o.out.empty()) writeFileAtomically(o.out, revoteResultJson(o.result, risks, s));
   return 0;
 }
@@ -133,6 +142,7 @@ const arena::cli::RegisterCommand plan_command("plan", [](CLI::App& app) {
   cmd->add_option("--time-limit", options->time_limit, "Anytime deadline in seconds (0 = none)")->check(cli::kNonNegative);
   cmd->add_option("--threads", options->threads, "Threads for the evaluations and the distance field")->check(cli::kThreads);
   cmd->add_option("--generations", options->generations, "N_gen (overrides the scenario's)")->check(cli::kGenerations);
+  cli::addSelectionOption(cmd, options->selection, "the scenario's selection (arena)");
   cmd->add_flag("--no-report", options->no_report, "Do not write report.html");
   cmd->add_flag("--quiet,-q", options->quiet, "No progress on stderr");
   cmd->callback([options] {
@@ -147,6 +157,7 @@ const arena::cli::RegisterCommand vote_command("vote", [](CLI::App& app) {
   cmd->add_option("result", options->result, "Result file written by arena plan")->required();
   cmd->add_option("--risks", options->risks, "Mission risks, e.g. wind=0.8,battery=0.3 (unnamed risks are 0)");
   cmd->add_option("--base", options->base, "Base coefficients, e.g. time=0.2,safety=0.5,energy=0.3");
+  cli::addSelectionOption(cmd, options->selection, "the result's selection");
   cmd->add_option("--out,-o", options->out, "Write the result with the new selection to this file");
   cmd->callback([options] { runVote(*options); });
 });

@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
     std::printf("the first plan found no trajectory: %s\n", first.reason.c_str());
     return 1;
   }
-  const std::size_t chosen = selectTrajectory(first.pareto, {}, scenario.base_coefficients).index;
+  const std::size_t chosen = selectTrajectory(first.pareto, {}, scenario.base_coefficients, scenario.selection).index;
   const Trajectory& flying = first.pareto[chosen].trajectory;
   const SampledTrajectory timed = flying.sample(2000, scenario.limits.min_speed);
   std::size_t j = 0;

@@ -176,7 +176,7 @@ int run(int argc, char** argv) {
       const arena::PlanResult result = arena::plan(arena::planningProblem(s, loaded.environment), s.planner);
       arena::PlanRecord record = arena::planRecord(s, loaded, result);
       if (!result.pareto.empty())
-        record.selection = arena::selectTrajectory(result.pareto, s.risks, s.base_coefficients);
+        record.selection = arena::selectTrajectory(result.pareto, s.risks, s.base_coefficients, s.selection);
       const std::string text = arena::resultJson(record);
       arena::writeFileAtomically(result_file, text);
       const PlanCheck c = checkPlan(result_file, result, loaded.map, samples);

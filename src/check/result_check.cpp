@@ -239,6 +239,73 @@ std::string format(const char* pattern, double a, double b = 0.0) {
   return text;
 }
 
+// The arena selection (docs/algorithms.md, "Selection"), from the result's own metrics, which are first held to
+// the check's measurements: the weights, then the weighted sum of each member's place in the front's range of
+// duration (energy breaking ties), safety, energy and minimum clearance (mean clearance breaking ties).
+template <class CheckCoefficients>
+void checkArenaSelection(const SavedResult& r, ResultCheck& out, const CheckCoefficients& checkCoefficients) {
+  const MissionRisks& q = r.front.risks;
+  const VotingCoefficients& b = r.front.base_coefficients;
+  const double base_sum = b.time + b.safety + b.energy;
+  const double raw[4] = {b.time / base_sum + 4.0 * q.battery, b.safety / base_sum, b.energy / base_sum,
+                         4.0 * (q.wind / 2 + q.communication / 4 + q.localization / 4)};
+  const double total = raw[0] + raw[1] + raw[2] + raw[3];
+  const double k[4] = {raw[0] / total, raw[1] / total, raw[2] / total, raw[3] / total};
+  checkCoefficients(k, "the arena selection's weights");
+  const std::vector<VoteCandidate>& m = r.front.members;
+  for (std::size_t i = 0; i < m.size() && i < out.trajectories.size(); ++i) {
+    const TrajectoryCheck& t = out.trajectories[i];
+    if (!t.well_formed) continue;
+    // The check caps its clearance at radius + 1 m; below that the result's metric must agree.
+    const double cap = r.robot_radius + 1.0;
+    if (std::min(m[i].min_clearance_m, cap) - t.min_clearance_m > 0.05 ||
+        t.min_clearance_m - std::min(m[i].min_clearance_m, cap) > 0.05)
+      out.failures.push_back("pareto[" + std::to_string(i) + "]: " +
+                             format("metrics.min_clearance_m %.4g m, the check measures %.4g m", m[i].min_clearance_m,
+                                    t.min_clearance_m));
+    if (!(std::abs(m[i].duration_s - t.duration_s) <= 1e-3 * t.duration_s))
+      out.failures.push_back("pareto[" + std::to_string(i) + "]: " +
+                             format("metrics.duration_s %.6g s, the check measures %.6g s", m[i].duration_s,
+                                    t.duration_s));
+  }
+  // Place in the range: 0 best, 1 worst; all 0 when the values are equal.
+  const auto place = [&](auto value, bool larger_is_better) {
+    double lo = 0, hi = 0;
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      lo = i == 0 ? value(m[i]) : std::min(lo, value(m[i]));
+      hi = i == 0 ? value(m[i]) : std::max(hi, value(m[i]));
+    }
+    std::vector<double> p(m.size(), 0.0);
+    if (hi > lo)
+      for (std::size_t i = 0; i < m.size(); ++i)
+        p[i] = larger_is_better ? (hi - value(m[i])) / (hi - lo) : (value(m[i]) - lo) / (hi - lo);
+    return p;
+  };
+  // primary + epsilon secondary, epsilon half the smallest gap between distinct primaries (1 without any).
+  const auto lexicographic = [](const std::vector<double>& primary, const std::vector<double>& secondary) {
+    double gap = 2.0;
+    for (double a : primary)
+      for (double c : primary)
+        if (c > a) gap = std::min(gap, c - a);
+    std::vector<double> out(primary.size());
+    for (std::size_t i = 0; i < primary.size(); ++i) out[i] = primary[i] + 0.5 * gap * secondary[i];
+    return out;
+  };
+  const std::vector<double> energy = place([](const VoteCandidate& x) { return x.energy_J; }, false);
+  const std::vector<double> time = lexicographic(place([](const VoteCandidate& x) { return x.duration_s; }, false), energy);
+  const std::vector<double> safety = place([](const VoteCandidate& x) { return x.objectives[1]; }, false);
+  const std::vector<double> clearance = lexicographic(place([](const VoteCandidate& x) { return x.min_clearance_m; }, true),
+                                                      place([](const VoteCandidate& x) { return x.mean_clearance_m; }, true));
+  double best_score = 0;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const double score = k[0] * time[i] + k[1] * safety[i] + k[2] * energy[i] + k[3] * clearance[i];
+    if (i == 0 || score < best_score) {
+      out.expected_selection = static_cast<int>(i);
+      best_score = score;
+    }
+  }
+}
+
 }  // namespace
 
 ResultCheck checkResult(const SavedResult& r, const VoxelMap& map, int samples) {
@@ -282,33 +349,39 @@ ResultCheck checkResult(const SavedResult& r, const VoxelMap& map, int samples) 
         out.failures.push_back("pareto[" + std::to_string(k) + "] and pareto[" + std::to_string(i) +
                                "] have equal objectives");
     }
-  // The paper's eq. coefficient_adjustment_functions, then eq. voting_equation: rank 1 + the number of members
-  // strictly better, the smallest weighted sum wins, the first of equal sums.
   const MissionRisks& q = r.front.risks;
   const VotingCoefficients& base = r.front.base_coefficients;
-  const double s = q.wind / 2 + q.communication / 4 + q.localization / 4 - q.battery;
-  const double kS = base.safety * (1 + s), kT = base.time * (1 - s);
-  const double kE = base.energy * (1 + q.wind / 2 + q.battery / 2);
-  const double k[3] = {kT / (kS + kT + kE), kS / (kS + kT + kE), kE / (kS + kT + kE)};
-  const double written[3] = {r.coefficients.time, r.coefficients.safety, r.coefficients.energy};
-  for (int o = 0; o < 3; ++o)
-    if (!(std::abs(written[o] - k[o]) <= 1e-12)) {
-      out.failures.push_back(format("coefficients differ from eq. coefficient_adjustment_functions (by %.3g)",
-                                    written[o] - k[o]));
-      break;
+  const double written[4] = {r.coefficients.time, r.coefficients.safety, r.coefficients.energy, r.coefficients.clearance};
+  const auto checkCoefficients = [&](const double (&k)[4], const std::string& rule) {
+    for (int o = 0; o < 4; ++o)
+      if (!(std::abs(written[o] - k[o]) <= 1e-12)) {
+        out.failures.push_back("coefficients differ from " + rule + format(" (by %.3g)", written[o] - k[o]));
+        break;
+      }
+  };
+  if (r.front.selection == SelectionMethod::paper) {
+    // The paper's eq. coefficient_adjustment_functions, then eq. voting_equation: rank 1 + the number of members
+    // strictly better, the smallest weighted sum wins, the first of equal sums.
+    const double s = q.wind / 2 + q.communication / 4 + q.localization / 4 - q.battery;
+    const double kS = base.safety * (1 + s), kT = base.time * (1 - s);
+    const double kE = base.energy * (1 + q.wind / 2 + q.battery / 2);
+    const double k[4] = {kT / (kS + kT + kE), kS / (kS + kT + kE), kE / (kS + kT + kE), 0.0};
+    checkCoefficients(k, "eq. coefficient_adjustment_functions");
+    double best_score = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      double score = 0;
+      for (int o = 0; o < 3; ++o) {
+        int rank = 1;
+        for (const auto& g : f) rank += g[o] < f[i][o];
+        score += k[o] * rank;
+      }
+      if (i == 0 || score < best_score) {
+        out.expected_selection = static_cast<int>(i);
+        best_score = score;
+      }
     }
-  double best_score = 0;
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    double score = 0;
-    for (int o = 0; o < 3; ++o) {
-      int rank = 1;
-      for (const auto& g : f) rank += g[o] < f[i][o];
-      score += k[o] * rank;
-    }
-    if (i == 0 || score < best_score) {
-      out.expected_selection = static_cast<int>(i);
-      best_score = score;
-    }
+  } else {
+    checkArenaSelection(r, out, checkCoefficients);
   }
   if (r.front.selected != out.expected_selection)
     out.failures.push_back("selected " + std::to_string(r.front.selected) + ", the vote gives " +

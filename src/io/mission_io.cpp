@@ -18,6 +18,11 @@ json risksJson(const MissionRisks& r) {
 json coefficientsJson(const VotingCoefficients& k) {
   return {{"time", k.time}, {"safety", k.safety}, {"energy", k.energy}};
 }
+json selectionCoefficientsJson(const VotingCoefficients& k, SelectionMethod method) {
+  json out = coefficientsJson(k);
+  if (method == SelectionMethod::arena) out["clearance"] = k.clearance;
+  return out;
+}
 json metricsJson(const TrajectoryMetrics& m) {
   return {{"duration_s", m.duration_s}, {"length_m", m.length_m}, {"energy_J", m.energy_J},
           {"min_clearance_m", m.min_clearance_m}, {"mean_clearance_m", m.mean_clearance_m},
@@ -48,20 +53,22 @@ json missionObject(const MissionRecord& rec) {
         {"packet_loss", mappingJson(m.packet_loss)}, {"gps_satellites", mappingJson(m.gps_satellites)},
         {"hdop", mappingJson(m.hdop)}, {"battery_soc", mappingJson(m.battery_soc)},
         {"energy_ratio", mappingJson(m.energy_margin)}}},
-      {"base_coefficients", coefficientsJson(s.base_coefficients)}};
+      {"base_coefficients", coefficientsJson(s.base_coefficients)},
+      {"selection", toString(s.selection)}};
   const MissionSummary& sum = r.summary;
   doc["summary"] = {{"arrived", sum.arrived}, {"duration_s", sum.duration_s}, {"length_m", sum.length_m},
                     {"energy_J", sum.energy_J}, {"replans", sum.replans}, {"adopted", sum.adopted},
                     {"max_step_m", sum.max_step_m}, {"max_step_ratio", sum.max_step_ratio},
                     {"max_direction_change_deg", sum.max_direction_change_deg},
-                    {"return_home_J", sum.return_home_J}, {"mean_planning_ms", sum.mean_planning_ms},
+                    {"return_home_J", sum.return_home_J}, {"min_clearance_m", sum.min_clearance_m},
+                    {"mean_clearance_m", sum.mean_clearance_m}, {"mean_planning_ms", sum.mean_planning_ms},
                     {"median_replan_ms", sum.median_replan_ms}};
   json replans = json::array();
   for (const auto& p : r.replans) {
     json j = {{"t", p.t},
               {"trigger", p.trigger},
               {"risks", risksJson(p.risks)},
-              {"coefficients", coefficientsJson(p.coefficients)},
+              {"coefficients", selectionCoefficientsJson(p.coefficients, s.selection)},
               {"start", {{"position", vec(p.start.position)}, {"speed", p.start.speed}}},
               {"start_direction", vec(p.start_direction)},
               {"status", toString(p.status)},
@@ -70,6 +77,9 @@ json missionObject(const MissionRecord& rec) {
               {"warm", p.warm},
               {"warm_designs", p.warm_designs},
               {"front_size", p.front_size},
+              {"front_spread",
+               {{"min_clearance_m", {p.front_min_clearance_m[0], p.front_min_clearance_m[1]}},
+                {"duration_s", {p.front_duration_s[0], p.front_duration_s[1]}}}},
               {"generations_run", p.generations_run},
               {"planning_ms", p.timing.total_ms},
               {"timing_ms",

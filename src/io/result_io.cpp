@@ -20,6 +20,12 @@ using nlohmann::json;
 json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 json waypoint(const Waypoint& w) { return {{"position", vec(w.position)}, {"speed", w.speed}}; }
 json coefficients(const VotingCoefficients& k) { return {{"time", k.time}, {"safety", k.safety}, {"energy", k.energy}}; }
+// The coefficients a selection used: the arena selection's carry its clearance weight.
+json selectionCoefficients(const VotingCoefficients& k, SelectionMethod method) {
+  json out = coefficients(k);
+  if (method == SelectionMethod::arena) out["clearance"] = k.clearance;
+  return out;
+}
 json risks(const MissionRisks& r) {
   return {{"wind", r.wind}, {"communication", r.communication}, {"localization", r.localization}, {"battery", r.battery}};
 }
@@ -54,6 +60,9 @@ json parameters(const Scenario& s, double field_resolution) {
         {"min_speed", s.limits.min_speed}}},
       {"distance_field", {{"resolution", field_resolution}, {"max_distance", s.field_max_distance}}},
       {"map", {{"unknown_space", s.unknown_space == UnknownSpace::free ? "free" : "occupied"}}},
+      {"selection",
+       {{"method", toString(s.selection)},
+        {"risk_gain", s.selection == SelectionMethod::arena ? json(kArenaRiskGain) : json(nullptr)}}},
   };
 }
 
@@ -186,8 +195,10 @@ std::string resultJson(const PlanRecord& rec) {
   doc["goal"] = waypoint(s.goal);
   doc["risks"] = risks(s.risks);
   doc["base_coefficients"] = coefficients(s.base_coefficients);
-  doc["coefficients"] = coefficients(r.pareto.empty() ? coefficientsFromRisks(s.risks, s.base_coefficients)
-                                                      : rec.selection.coefficients);
+  doc["selection"] = toString(s.selection);
+  doc["coefficients"] = selectionCoefficients(
+      r.pareto.empty() ? selectionCoefficients(s.selection, s.risks, s.base_coefficients) : rec.selection.coefficients,
+      s.selection);
   doc["selected"] = r.pareto.empty() ? -1 : static_cast<int>(rec.selection.index);
   doc["timing_ms"] = {{"map_load", rec.map_load_ms},         {"distance_field", rec.distance_field_ms},
                       {"seeding", r.timing.seeding_ms},      {"optimisation", r.timing.optimisation_ms},
@@ -292,6 +303,29 @@ SavedFront savedFront(const json& doc, const std::string& path) {
   f.base_coefficients = {numberIn(b, "time", path, "base_coefficients.", 0, kLargest),
                          numberIn(b, "safety", path, "base_coefficients.", 0, kLargest),
                          numberIn(b, "energy", path, "base_coefficients.", 0, kLargest)};
+  // Results written before the arena selection existed carry no `selection`: they were voted the paper's way.
+  if (doc.contains("selection")) {
+    const json& method = doc["selection"];
+    const std::optional<SelectionMethod> parsed =
+        method.is_string() ? parseSelectionMethod(method.get<std::string>()) : std::nullopt;
+    if (!parsed) throw InvalidInput(path + ": selection = " + method.dump() + ": expected \"arena\" or \"paper\"");
+    f.selection = *parsed;
+  } else {
+    f.selection = SelectionMethod::paper;
+  }
+  for (std::size_t i = 0; i < pareto.size(); ++i) {
+    VoteCandidate m;
+    m.objectives = f.objectives[i];
+    const std::string where = "pareto[" + std::to_string(i) + "].metrics.";
+    if (pareto[i].contains("metrics") || f.selection == SelectionMethod::arena) {
+      const json& metrics = field(pareto[i], "metrics", path, "pareto[" + std::to_string(i) + "].");
+      m.duration_s = numberIn(metrics, "duration_s", path, where, 0, kLargest);
+      m.energy_J = numberIn(metrics, "energy_J", path, where, 0, kLargest);
+      m.min_clearance_m = numberIn(metrics, "min_clearance_m", path, where, -kLargest, kLargest);
+      m.mean_clearance_m = numberIn(metrics, "mean_clearance_m", path, where, -kLargest, kLargest);
+    }
+    f.members.push_back(m);
+  }
   const double count = static_cast<double>(pareto.size());
   if (pareto.empty() && number(doc, "selected", path, "") != -1)
     throw InvalidInput(path + ": selected = " + doc["selected"].dump() + ": a result without a front selects -1");
@@ -340,7 +374,8 @@ SavedResult readSavedResult(const std::string& path) {
   out.min_speed = numberIn(limits, "min_speed", path, "parameters.limits.", std::numeric_limits<double>::min(), out.max_speed);
   const json& k = field(doc, "coefficients", path, "");
   out.coefficients = {number(k, "time", path, "coefficients."), number(k, "safety", path, "coefficients."),
-                      number(k, "energy", path, "coefficients.")};
+                      number(k, "energy", path, "coefficients."),
+                      out.front.selection == SelectionMethod::arena ? number(k, "clearance", path, "coefficients.") : 0.0};
   const json& pareto = doc["pareto"];  // savedFront checked it
   for (std::size_t i = 0; i < pareto.size(); ++i) {
     const std::string where = "pareto[" + std::to_string(i) + "].nurbs.";
@@ -397,7 +432,8 @@ SavedSamplePaths readSavedSamplePaths(const std::string& path) {
 std::string revoteResultJson(const std::string& path, const MissionRisks& r, const Selection& selection) {
   json doc = readJson(path);
   doc["risks"] = risks(r);
-  doc["coefficients"] = coefficients(selection.coefficients);
+  doc["selection"] = toString(selection.method);
+  doc["coefficients"] = selectionCoefficients(selection.coefficients, selection.method);
   doc["selected"] = static_cast<int>(selection.index);
   for (std::size_t i = 0; i < doc["pareto"].size() && i < selection.scores.size(); ++i)
     doc["pareto"][i]["vote_score"] = selection.scores[i];

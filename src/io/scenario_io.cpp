@@ -389,6 +389,12 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
       throw InvalidInput(file + ": " + e.what());
     }
   }
+  if (top.has("selection")) {
+    const std::string method = top.text("selection", "arena");
+    const auto parsed = parseSelectionMethod(method);
+    if (!parsed) top.fail("selection", "'" + method + "'", "expected arena or paper");
+    s.selection = *parsed;
+  }
   if (top.has("base_coefficients")) {
     Fields f(top.node("base_coefficients"), "base_coefficients", file);
     s.base_coefficients.time = f.number("time", s.base_coefficients.time);

@@ -135,6 +135,23 @@ double polylineEnergy(const std::vector<Vec3>& points, const EnergyModel& energy
   return e;
 }
 
+namespace {
+
+void recordSpread(const std::vector<PlannedTrajectory>& front, MissionReplan& r) {
+  for (std::size_t i = 0; i < front.size(); ++i) {
+    const TrajectoryMetrics& m = front[i].metrics;
+    if (i == 0) {
+      r.front_min_clearance_m = {m.min_clearance_m, m.min_clearance_m};
+      r.front_duration_s = {m.duration_s, m.duration_s};
+    }
+    r.front_min_clearance_m = {std::min(r.front_min_clearance_m[0], m.min_clearance_m),
+                               std::max(r.front_min_clearance_m[1], m.min_clearance_m)};
+    r.front_duration_s = {std::min(r.front_duration_s[0], m.duration_s), std::max(r.front_duration_s[1], m.duration_s)};
+  }
+}
+
+}  // namespace
+
 MissionResult flyMission(const PlanningProblem& problem, const PlannerSettings& first,
                          const std::vector<TelemetrySample>& telemetry, const MissionSettings& settings) {
   validate(settings);
@@ -176,16 +193,17 @@ MissionResult flyMission(const PlanningProblem& problem, const PlannerSettings& 
     out.first_plan = std::move(result);
     return out;
   }
-  Selection sel = selectTrajectory(result.pareto, start.risks, settings.base_coefficients);
+  Selection sel = selectTrajectory(result.pareto, start.risks, settings.base_coefficients, settings.selection);
   start.risks = estimateRisks(sample0, settings.risks,
                               result.pareto[sel.index].metrics.energy_J + out.summary.return_home_J);
-  sel = selectTrajectory(result.pareto, start.risks, settings.base_coefficients);
+  sel = selectTrajectory(result.pareto, start.risks, settings.base_coefficients, settings.selection);
   start.adopted = true;
   start.selected = sel.index;
   start.coefficients = sel.coefficients;
   start.chosen = result.pareto[sel.index];
   out.first_selection = sel;
-  start.calm_choice = result.pareto[selectTrajectory(result.pareto, {}, settings.base_coefficients).index].metrics;
+  recordSpread(result.pareto, start);
+  start.calm_choice = result.pareto[selectTrajectory(result.pareto, {}, settings.base_coefficients, settings.selection).index].metrics;
   out.replans.push_back(start);
 
   out.first_plan = result;
@@ -267,13 +285,14 @@ MissionResult flyMission(const PlanningProblem& problem, const PlannerSettings& 
       r.timing = replanned.timing;
       r.front_size = replanned.pareto.size();
       if (!replanned.pareto.empty()) {
-        const Selection vote = selectTrajectory(replanned.pareto, risks, settings.base_coefficients);
+        const Selection vote = selectTrajectory(replanned.pareto, risks, settings.base_coefficients, settings.selection);
         r.adopted = true;
         r.selected = vote.index;
         r.coefficients = vote.coefficients;
         r.chosen = replanned.pareto[vote.index];
+        recordSpread(replanned.pareto, r);
         r.calm_choice =
-            replanned.pareto[selectTrajectory(replanned.pareto, {}, settings.base_coefficients).index].metrics;
+            replanned.pareto[selectTrajectory(replanned.pareto, {}, settings.base_coefficients, settings.selection).index].metrics;
         front = std::move(replanned.pareto);
         chosen = vote.index;
         flying = std::make_unique<TimedTrajectory>(front[chosen].trajectory, floor, problem.energy);
@@ -303,6 +322,15 @@ MissionResult flyMission(const PlanningProblem& problem, const PlannerSettings& 
   }
   m.mean_planning_ms = all_ms / out.replans.size();
   m.median_replan_ms = median(replan_ms);
+  const double cap = problem.environment->settings().field_max_distance;
+  m.min_clearance_m = cap;
+  for (const FlownState& f : out.flown) m.mean_clearance_m += problem.environment->exactClearance(f.position, cap);
+  m.mean_clearance_m /= static_cast<double>(out.flown.size());
+  for (std::size_t k = 1; k < out.flown.size(); ++k) {
+    m.min_clearance_m = std::min(m.min_clearance_m, problem.environment->exactSegmentClearance(
+                                                        out.flown[k - 1].position, out.flown[k].position, cap));
+  }
+  if (out.flown.size() == 1) m.min_clearance_m = problem.environment->exactClearance(out.flown[0].position, cap);
   for (std::size_t k = 1; k < out.flown.size(); ++k) {
     const FlownState& a = out.flown[k - 1];
     const FlownState& b = out.flown[k];

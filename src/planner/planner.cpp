@@ -426,13 +426,23 @@ std::vector<ControlPoint> resamplePath(const std::vector<ControlPoint>& path, in
   return out;
 }
 
+std::vector<VoteCandidate> voteCandidates(const std::vector<PlannedTrajectory>& pareto) {
+  std::vector<VoteCandidate> members;
+  members.reserve(pareto.size());
+  for (const auto& t : pareto)
+    members.push_back({{t.evaluation.time, t.evaluation.safety, t.evaluation.energy},
+                       t.metrics.duration_s,
+                       t.metrics.energy_J,
+                       t.metrics.min_clearance_m,
+                       t.metrics.mean_clearance_m});
+  return members;
+}
+
 Selection selectTrajectory(const std::vector<PlannedTrajectory>& pareto, const MissionRisks& risks,
-                           const VotingCoefficients& base) {
+                           const VotingCoefficients& base, SelectionMethod method) {
   Selection s;
-  s.coefficients = coefficientsFromRisks(risks, base);
-  std::vector<std::array<double, 3>> objectives;
-  for (const auto& t : pareto) objectives.push_back({t.evaluation.time, t.evaluation.safety, t.evaluation.energy});
-  s.index = vote(objectives, s.coefficients, &s.scores);
+  s.method = method;
+  s.index = selectMember(method, voteCandidates(pareto), risks, base, &s.coefficients, &s.scores);
   return s;
 }
 

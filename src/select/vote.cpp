@@ -1,11 +1,20 @@
 #include "arena/select/vote.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "arena/core/error.hpp"
 
 namespace arena {
+
+const char* toString(SelectionMethod method) { return method == SelectionMethod::paper ? "paper" : "arena"; }
+
+std::optional<SelectionMethod> parseSelectionMethod(const std::string& text) {
+  if (text == "paper") return SelectionMethod::paper;
+  if (text == "arena") return SelectionMethod::arena;
+  return std::nullopt;
+}
 
 void validateRisks(const MissionRisks& r) {
   const auto check = [](double v, const char* name) {
@@ -71,14 +80,22 @@ VotingCoefficients parseCoefficients(const std::string& text, VotingCoefficients
   return base;
 }
 
-VotingCoefficients coefficientsFromRisks(const MissionRisks& r, const VotingCoefficients& base) {
-  validateRisks(r);
+namespace {
+
+void validateBase(const VotingCoefficients& base) {
   const auto check = [](double v, const char* name) {
     require(std::isfinite(v) && v >= 0.0, std::string("base_coefficients.") + name, v, "must be finite and >= 0");
   };
   check(base.time, "time");
   check(base.safety, "safety");
   check(base.energy, "energy");
+}
+
+}  // namespace
+
+VotingCoefficients coefficientsFromRisks(const MissionRisks& r, const VotingCoefficients& base) {
+  validateRisks(r);
+  validateBase(base);
   const double s = 0.5 * r.wind + 0.25 * r.communication + 0.25 * r.localization - r.battery;
   const double k_safety = base.safety * (1.0 + s);
   const double k_time = base.time * (1.0 - s);
@@ -120,6 +137,91 @@ std::size_t vote(const std::vector<std::array<double, 3>>& objectives, const Vot
     }
   }
   return best;
+}
+
+VotingCoefficients arenaCoefficients(const MissionRisks& r, const VotingCoefficients& base) {
+  validateRisks(r);
+  validateBase(base);
+  const double base_sum = base.time + base.safety + base.energy;
+  require(base_sum > 0.0, "base_coefficients", base_sum, "at least one coefficient must be positive");
+  const double demand = 0.5 * r.wind + 0.25 * r.communication + 0.25 * r.localization;
+  const double time = base.time / base_sum + kArenaRiskGain * r.battery;
+  const double safety = base.safety / base_sum;
+  const double energy = base.energy / base_sum;
+  const double clearance = kArenaRiskGain * demand;
+  const double total = time + safety + energy + clearance;
+  return {time / total, safety / total, energy / total, clearance / total};
+}
+
+std::vector<double> normalisedCosts(const std::vector<double>& values, bool larger_is_better) {
+  std::vector<double> out(values.size(), 0.0);
+  if (values.empty()) return out;
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  const double range = *hi - *lo;
+  if (!(range > 0.0)) return out;
+  for (std::size_t i = 0; i < values.size(); ++i)
+    out[i] = larger_is_better ? (*hi - values[i]) / range : (values[i] - *lo) / range;
+  return out;
+}
+
+std::vector<double> lexicographicCosts(const std::vector<double>& primary, const std::vector<double>& secondary) {
+  std::vector<double> sorted = primary;
+  std::sort(sorted.begin(), sorted.end());
+  double gap = 2.0;  // no two distinct values: the secondary alone decides (epsilon 1)
+  for (std::size_t i = 1; i < sorted.size(); ++i)
+    if (sorted[i] > sorted[i - 1]) gap = std::min(gap, sorted[i] - sorted[i - 1]);
+  const double epsilon = 0.5 * gap;
+  std::vector<double> out(primary.size());
+  for (std::size_t i = 0; i < primary.size(); ++i) out[i] = primary[i] + epsilon * secondary[i];
+  return out;
+}
+
+std::size_t arenaVote(const std::vector<VoteCandidate>& members, const VotingCoefficients& k, std::vector<double>* scores) {
+  require(!members.empty(), "pareto", "empty", "there is nothing to vote on");
+  const std::size_t n = members.size();
+  std::vector<double> duration(n), safety(n), energy(n), min_clearance(n), mean_clearance(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    duration[i] = members[i].duration_s;
+    safety[i] = members[i].objectives[1];
+    energy[i] = members[i].energy_J;
+    min_clearance[i] = members[i].min_clearance_m;
+    mean_clearance[i] = members[i].mean_clearance_m;
+  }
+  const std::vector<double> energy_cost = normalisedCosts(energy, false);
+  const std::vector<double> time_cost = lexicographicCosts(normalisedCosts(duration, false), energy_cost);
+  const std::vector<double> safety_cost = normalisedCosts(safety, false);
+  const std::vector<double> clearance_cost =
+      lexicographicCosts(normalisedCosts(min_clearance, true), normalisedCosts(mean_clearance, true));
+  std::size_t best = 0;
+  double best_score = 0.0;
+  if (scores) scores->assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    // The same order of operations as the report's JavaScript (web/src/vote.js).
+    const double score =
+        k.time * time_cost[i] + k.safety * safety_cost[i] + k.energy * energy_cost[i] + k.clearance * clearance_cost[i];
+    if (scores) (*scores)[i] = score;
+    if (i == 0 || score < best_score) {
+      best = i;
+      best_score = score;
+    }
+  }
+  return best;
+}
+
+VotingCoefficients selectionCoefficients(SelectionMethod method, const MissionRisks& risks,
+                                         const VotingCoefficients& base) {
+  return method == SelectionMethod::paper ? coefficientsFromRisks(risks, base) : arenaCoefficients(risks, base);
+}
+
+std::size_t selectMember(SelectionMethod method, const std::vector<VoteCandidate>& members, const MissionRisks& risks,
+                         const VotingCoefficients& base, VotingCoefficients* coefficients, std::vector<double>* scores) {
+  const VotingCoefficients k = selectionCoefficients(method, risks, base);
+  if (coefficients) *coefficients = k;
+  if (method == SelectionMethod::arena) return arenaVote(members, k, scores);
+  std::vector<std::array<double, 3>> objectives;
+  objectives.reserve(members.size());
+  for (const VoteCandidate& m : members) objectives.push_back(m.objectives);
+  return vote(objectives, k, scores);
 }
 
 }  // namespace arena

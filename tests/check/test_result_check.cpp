@@ -34,7 +34,7 @@ const Planned& planned() {
     const LoadedEnvironment loaded = buildEnvironment(s, 2);
     const PlanResult result = plan(planningProblem(s, loaded.environment), s.planner);
     PlanRecord record = planRecord(s, loaded, result);
-    record.selection = selectTrajectory(result.pareto, s.risks, s.base_coefficients);
+    record.selection = selectTrajectory(result.pareto, s.risks, s.base_coefficients, s.selection);
     return Planned{loaded.map, json::parse(resultJson(record))};
   }();
   return p;
@@ -184,7 +184,7 @@ TEST(ResultCheck, NonsenseInTheFileIsBadInputNamingTheField) {
   names("selected_high", [](json& d) { d["selected"] = 9223372036854775807LL; }, "selected = 9223372036854775807: must be in [0, ");
   names("goal", [](json& d) { d.erase("goal"); }, "goal: missing");
   // A result without a front (it used to say "selected = 0: must be in [-1, -1]").
-  names("selected_no_front", [](json& d) { d["pareto"] = json::array(); d["status"] = "no_path"; },
+  names("selected_no_front", [](json& d) { d["pareto"] = json::array(); d["status"] = "no_path"; d["selected"] = 0; },
         "selected = 0: a result without a front selects -1");
   names("start_speed", [](json& d) { d["start"]["speed"] = -1; }, "start.speed = -1: must be >= 0");
   // Numbers beyond the double range, and a directory, named by file.

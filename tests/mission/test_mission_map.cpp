@@ -26,11 +26,13 @@ const Example& example() {
   return *e;
 }
 
-MissionResult fly(const std::string& telemetry, const VotingCoefficients& base) {
+MissionResult fly(const std::string& telemetry, const VotingCoefficients& base,
+                  SelectionMethod selection = SelectionMethod::arena) {
   const Example& e = example();
   MissionSettings s;
   s.replan_generations = 150;
   s.base_coefficients = base;
+  s.selection = selection;
   return flyMission(e.problem, e.scenario.planner,
                     readTelemetry(std::string(ARENA_SOURCE_DIR) + "/examples/telemetry/" + telemetry), s);
 }
@@ -92,10 +94,10 @@ TEST(MissionOnMap, CalmFlightIsContinuousAndEveryFlownTrajectoryPassesTheDenseCh
   EXPECT_LE(m.summary.max_step_ratio, 1.01);
 }
 
-// On these fronts time and energy ranks coincide and the safety ranks are their reverse (docs/mission.md), so
+// The paper's vote (selection: paper). On these fronts time and energy ranks coincide and the safety ranks are their reverse (docs/mission.md), so
 // the vote picks an end of the front; base coefficients near the tipping point show both directions.
 TEST(MissionOnMap, RisingWindChoosesMoreClearanceThanTheCalmVote) {
-  const MissionResult m = fly("wind_rising.csv", {0.30, 0.45, 0.25});
+  const MissionResult m = fly("wind_rising.csv", {0.30, 0.45, 0.25}, SelectionMethod::paper);
   ASSERT_TRUE(m.summary.arrived);
   int windy = 0;
   double chosen_sum = 0, calm_sum = 0;
@@ -116,7 +118,7 @@ TEST(MissionOnMap, RisingWindChoosesMoreClearanceThanTheCalmVote) {
 }
 
 TEST(MissionOnMap, DrainingBatteryChoosesShorterAndCheaperTrajectories) {
-  const MissionResult m = fly("battery_draining.csv", {0.25, 0.55, 0.20});
+  const MissionResult m = fly("battery_draining.csv", {0.25, 0.55, 0.20}, SelectionMethod::paper);
   ASSERT_TRUE(m.summary.arrived);
   int drained = 0;
   for (const MissionReplan& r : m.replans) {
@@ -137,7 +139,7 @@ TEST(MissionOnMap, DrainingBatteryChoosesShorterAndCheaperTrajectories) {
 }
 
 TEST(MissionOnMap, GpsDegradationRaisesTheLocalizationRiskAndTheSafetyCoefficient) {
-  const MissionResult m = fly("gps_degradation.csv", {1.0 / 3, 1.0 / 3, 1.0 / 3});
+  const MissionResult m = fly("gps_degradation.csv", {1.0 / 3, 1.0 / 3, 1.0 / 3}, SelectionMethod::paper);
   ASSERT_TRUE(m.summary.arrived);
   ASSERT_GE(m.replans.size(), 4u);
   double previous = -1;

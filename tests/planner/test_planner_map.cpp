@@ -127,7 +127,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Query{"high_to_low", Vec3(20, 50, 40), Vec3(-20, -25, 5)}),
     [](const auto& info) { return std::string(info.param.name); });
 
-TEST(PlannerOnMap, VoteFollowsTheRisks) {
+TEST(PlannerOnMap, PaperVoteFollowsTheRisksWithASafetyLeaningBase) {
   const PlanningProblem p = problem(Vec3(95.367, 15.637, 6.376), Vec3(59.367, -26.573, 44.997));
   PlannerSettings s;
   s.seed = 3;
@@ -137,7 +137,9 @@ TEST(PlannerOnMap, VoteFollowsTheRisks) {
   // direction), so with equal base coefficients k_T + k_E outweighs k_S for every risk and the fastest
   // always wins. A safety-leaning base, as the paper's flight test (k_S 0.5), lets the risks move the choice.
   const VotingCoefficients base{0.2, 0.5, 0.3};
-  const auto pick = [&](MissionRisks risks) { return r.pareto[selectTrajectory(r.pareto, risks, base).index].evaluation; };
+  const auto pick = [&](MissionRisks risks) {
+    return r.pareto[selectTrajectory(r.pareto, risks, base, SelectionMethod::paper).index].evaluation;
+  };
   double previous_safety = 1e9, previous_time = 1e9;
   for (double level : {0.0, 0.5, 1.0}) {
     const auto windy = pick({level, 0, 0, 0});
@@ -153,6 +155,43 @@ TEST(PlannerOnMap, VoteFollowsTheRisks) {
   EXPECT_LE(windy.safety, low_battery.safety);
   EXPECT_LE(low_battery.time, windy.time);
   EXPECT_TRUE(windy.safety < low_battery.safety || low_battery.time < windy.time) << "the risks changed nothing";
+}
+
+TEST(PlannerOnMap, ArenaSelectionAnswersEachRiskWithTheDefaultBase) {
+  const PlanningProblem p = problem(Vec3(95.367, 15.637, 6.376), Vec3(59.367, -26.573, 44.997));
+  PlannerSettings s;
+  s.seed = 3;
+  const PlanResult r = plan(p, s);
+  ASSERT_GE(r.pareto.size(), 3u);
+  const VotingCoefficients base;  // 1/3 each: where the paper's vote keeps the fastest member at every risk
+  const auto pick = [&](MissionRisks risks) {
+    return r.pareto[selectTrajectory(r.pareto, risks, base, SelectionMethod::arena).index].metrics;
+  };
+  double front_max_clearance = 0, front_min_duration = 1e9;
+  for (const auto& t : r.pareto) {
+    front_max_clearance = std::max(front_max_clearance, t.metrics.min_clearance_m);
+    front_min_duration = std::min(front_min_duration, t.metrics.duration_s);
+  }
+  const TrajectoryMetrics calm = pick({});
+  for (int risk = 0; risk < 4; ++risk) {
+    TrajectoryMetrics previous = calm;
+    for (int step = 1; step <= 10; ++step) {
+      MissionRisks q;
+      (risk == 0 ? q.wind : risk == 1 ? q.communication : risk == 2 ? q.localization : q.battery) = 0.1 * step;
+      const TrajectoryMetrics m = pick(q);
+      if (risk < 3)
+        EXPECT_GE(m.min_clearance_m, previous.min_clearance_m) << "risk " << risk << " level " << 0.1 * step;
+      else
+        EXPECT_LE(m.duration_s, previous.duration_s) << "battery " << 0.1 * step;
+      previous = m;
+    }
+  }
+  // Full wind flies the front's safest member or close to it; full battery risk its fastest or close to it.
+  const TrajectoryMetrics windy = pick({1, 0, 0, 0}), low_battery = pick({0, 0, 0, 1});
+  EXPECT_GT(windy.min_clearance_m, calm.min_clearance_m + 1.0);
+  EXPECT_GE(windy.min_clearance_m, 0.9 * front_max_clearance);
+  EXPECT_LT(low_battery.duration_s, calm.duration_s);
+  EXPECT_LE(low_battery.duration_s, front_min_duration * 1.001);
 }
 
 TEST(PlannerOnMap, SameSeedSameFrontAndThreadsDoNotChangeIt) {

@@ -52,6 +52,8 @@ std::string trajectoryCsv(const SampledTrajectory& samples);
 struct SavedFront {
   std::string file;
   std::vector<std::array<double, 3>> objectives;  ///< {time, safety, energy} per pareto entry
+  std::vector<VoteCandidate> members;  ///< objectives and metrics per pareto entry
+  SelectionMethod selection = SelectionMethod::paper;  ///< `selection` (absent in older results: paper)
   MissionRisks risks;
   VotingCoefficients base_coefficients;
   int selected = -1;
@@ -91,7 +93,8 @@ struct SavedSamplePaths {
 /// Reads a result file's sampled paths; errors name the file and the missing or bad field.
 SavedSamplePaths readSavedSamplePaths(const std::string& path);
 
-/// The result file with `risks`, `coefficients`, `selected` and the per-trajectory `vote_score` replaced.
+/// The result file with `risks`, `selection`, `coefficients`, `selected` and the per-trajectory `vote_score`
+/// replaced.
 std::string revoteResultJson(const std::string& path, const MissionRisks& risks, const Selection& selection);
 
 }  // namespace arena

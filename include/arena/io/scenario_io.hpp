@@ -30,6 +30,7 @@ struct Scenario {
   PlannerSettings planner;
   MissionRisks risks;
   VotingCoefficients base_coefficients;
+  SelectionMethod selection = SelectionMethod::arena;  ///< `selection`: which rule picks the flown trajectory
 };
 
 /// Reads a scenario. Every error is an InvalidInput "<file>: <field> = <value>: <reason>" (unknown keys,

@@ -5,6 +5,7 @@
 /// than `risk_threshold`, each replan warm-started from the previous front shifted to the current state and
 /// voted with the current risks.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,7 @@ struct MissionSettings {
   double return_speed = 0.0;     ///< m/s of the return home in the energy still needed; <= 0: max_speed
   RiskEstimatorSettings risks;
   VotingCoefficients base_coefficients;
+  SelectionMethod selection = SelectionMethod::arena;  ///< the rule that picks each plan's trajectory
 };
 
 /// The vehicle at one control step.
@@ -58,6 +60,8 @@ struct MissionReplan {
   std::optional<PlannedTrajectory> chosen;  ///< set when adopted
   /// The same front voted with zero risks: what a planner without risk estimation would have flown.
   TrajectoryMetrics calm_choice;
+  /// The front's range of minimum clearance (m) and duration (s): the alternatives the selection had.
+  std::array<double, 2> front_min_clearance_m{}, front_duration_s{};
   int generations_run = 0;
   PlanTiming timing;               ///< of the plan (planning time: timing.total_ms)
 };
@@ -71,6 +75,9 @@ struct MissionSummary {
   /// Largest turn of the velocity between two consecutive states both faster than v_max / 4.
   double max_direction_change_deg = 0;
   double return_home_J = 0;      ///< energy of the return home (goal -> start) in the energy still needed
+  /// The flown path's exact distance to the nearest occupied voxel: its minimum over the path's segments and its
+  /// mean over the states, each capped at the distance field's max_distance.
+  double min_clearance_m = 0, mean_clearance_m = 0;
   double mean_planning_ms = 0, median_replan_ms = 0;
 };
 

@@ -277,13 +277,17 @@ void setExtremeRefinement(Nsga2Settings& ns, const DesignVectorLayout& layout, c
 /// linearly along it, weights 1. Throws InvalidInput on an empty path.
 std::vector<ControlPoint> resamplePath(const std::vector<ControlPoint>& path, int count);
 
-/// The vote over a front (eq. voting_equation with eq. coefficient_adjustment_functions).
+/// The selection over a front: the paper's vote (eq. voting_equation with eq. coefficient_adjustment_functions)
+/// or the arena selection (select/vote.hpp).
 struct Selection {
+  SelectionMethod method = SelectionMethod::arena;
   std::size_t index = 0;
   VotingCoefficients coefficients;
   std::vector<double> scores;
 };
+/// What the selections read of each member: its objectives and its dense check's metrics.
+std::vector<VoteCandidate> voteCandidates(const std::vector<PlannedTrajectory>& pareto);
 Selection selectTrajectory(const std::vector<PlannedTrajectory>& pareto, const MissionRisks& risks,
-                           const VotingCoefficients& base);
+                           const VotingCoefficients& base, SelectionMethod method);
 
 }  // namespace arena

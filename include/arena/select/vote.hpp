@@ -1,8 +1,10 @@
 #pragma once
-/// @file The risk-aware voting of the paper (Sec. IV-B-2): eq. voting_equation and
-/// eq. coefficient_adjustment_functions.
+/// @file Picking the flown trajectory from the Pareto front under the mission risks: the paper's rank vote
+/// (Sec. IV-B-2: eq. voting_equation with eq. coefficient_adjustment_functions) and this project's selection,
+/// the default, whose response to each risk is monotone by construction (docs/algorithms.md, "Selection").
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,11 +18,30 @@ struct MissionRisks {
   double battery = 0.0;
 };
 
-/// Rank coefficients k_T, k_S, k_E (and the base coefficients k_T0, k_S0, k_E0).
+/// Rank coefficients k_T, k_S, k_E (and the base coefficients k_T0, k_S0, k_E0). `clearance` is the arena
+/// selection's weight on clearance (arenaCoefficients); it is 0 in base coefficients and under the paper's vote.
 struct VotingCoefficients {
   double time = 1.0 / 3.0;
   double safety = 1.0 / 3.0;
   double energy = 1.0 / 3.0;
+  double clearance = 0.0;
+};
+
+/// The rule that picks one trajectory of the front.
+enum class SelectionMethod {
+  paper,  ///< the paper's rank vote, exactly (vote, coefficientsFromRisks)
+  arena,  ///< this project's selection (arenaVote, arenaCoefficients): the default
+};
+const char* toString(SelectionMethod method);
+/// "paper" or "arena", or nullopt.
+std::optional<SelectionMethod> parseSelectionMethod(const std::string& text);
+
+/// What a selection reads of one member of the front: the optimiser's objectives (the paper's vote ranks these)
+/// and the dense check's metrics of the trajectory as flown (the arena selection reads these and the safety
+/// objective, which alone accounts for the non-insertion zones).
+struct VoteCandidate {
+  std::array<double, 3> objectives{};  ///< {time, safety, energy}
+  double duration_s = 0, energy_J = 0, min_clearance_m = 0, mean_clearance_m = 0;
 };
 
 /// Throws InvalidInput naming the risk unless each is finite and in [0, 1].
@@ -47,5 +68,44 @@ std::vector<int> objectiveRanks(const std::vector<double>& values);
 /// R_final (ties: the smallest index). `objectives[i]` = {time, safety, energy}. Throws on an empty set.
 std::size_t vote(const std::vector<std::array<double, 3>>& objectives, const VotingCoefficients& coefficients,
                  std::vector<double>* scores = nullptr);
+
+/// The arena selection's gain G: how strongly a risk moves weight onto the quantity it threatens.
+constexpr double kArenaRiskGain = 4.0;
+
+/// The arena selection's weights. With the base normalised (k_T0 + k_S0 + k_E0 = 1), the safety demand
+/// d = WR/2 + CR/4 + LR/4 (the paper's s without its battery term) and G = kArenaRiskGain:
+///   time ∝ k_T0 + G BR,  safety ∝ k_S0,  energy ∝ k_E0,  clearance ∝ G d,  normalised to sum 1.
+/// Each risk adds weight to one criterion only, which is what makes the response monotone (arenaVote).
+/// Throws InvalidInput as coefficientsFromRisks does on bad risks or base coefficients.
+VotingCoefficients arenaCoefficients(const MissionRisks& risks, const VotingCoefficients& base);
+
+/// Each value's place in the front's range, 0 for the best and 1 for the worst: (v - best) / (worst - best),
+/// 0 for all when the values are equal. `larger_is_better` for clearances.
+std::vector<double> normalisedCosts(const std::vector<double>& values, bool larger_is_better);
+
+/// A lexicographic criterion as one number: primary + ε secondary (both normalisedCosts), ε half the smallest
+/// gap between distinct primary values (1 when they are all equal), so that the order of the primary is kept
+/// and the secondary decides only among equal primaries.
+std::vector<double> lexicographicCosts(const std::vector<double>& primary, const std::vector<double>& secondary);
+
+/// The arena selection: score = k.time c_T + k.safety c_S + k.energy c_E + k.clearance c_C, the smallest wins
+/// (ties: the smallest index), with
+///   c_T: lexicographicCosts(duration, energy)         c_S: normalisedCosts(safety objective)
+///   c_E: normalisedCosts(energy)                      c_C: lexicographicCosts(-min clearance, -mean clearance)
+/// A risk raises one weight alone (arenaCoefficients), so, with the other risks fixed, the selected member's
+/// c_C cannot rise as d rises and its c_T cannot rise as BR rises: its minimum clearance is non-decreasing in
+/// wind, communication and localization risk and its duration non-increasing in battery risk, on any front
+/// (whatever the objectives' correlation). Throws on an empty set.
+std::size_t arenaVote(const std::vector<VoteCandidate>& members, const VotingCoefficients& coefficients,
+                      std::vector<double>* scores = nullptr);
+
+/// The coefficients of `method` for these risks (coefficientsFromRisks or arenaCoefficients).
+VotingCoefficients selectionCoefficients(SelectionMethod method, const MissionRisks& risks,
+                                         const VotingCoefficients& base);
+
+/// The selection of `method` over the front: its index; the coefficients and scores when asked.
+std::size_t selectMember(SelectionMethod method, const std::vector<VoteCandidate>& members, const MissionRisks& risks,
+                         const VotingCoefficients& base, VotingCoefficients* coefficients = nullptr,
+                         std::vector<double>* scores = nullptr);
 
 }  // namespace arena
