@@ -247,8 +247,8 @@ void checkArenaSelection(const SavedResult& r, ResultCheck& out, const CheckCoef
   const MissionRisks& q = r.front.risks;
   const VotingCoefficients& b = r.front.base_coefficients;
   const double base_sum = b.time + b.safety + b.energy;
-  const double raw[4] = {b.time / base_sum + 4.0 * q.battery, b.safety / base_sum, b.energy / base_sum,
-                         4.0 * (q.wind / 2 + q.communication / 4 + q.localization / 4)};
+  const double raw[4] = {b.time / base_sum + 8.0 * q.battery, b.safety / base_sum, b.energy / base_sum,
+                         8.0 * (q.wind / 2 + q.communication / 4 + q.localization / 4)};
   const double total = raw[0] + raw[1] + raw[2] + raw[3];
   const double k[4] = {raw[0] / total, raw[1] / total, raw[2] / total, raw[3] / total};
   checkCoefficients(k, "the arena selection's weights");

@@ -534,11 +534,13 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   const TrajectoryEvaluator evaluator(def);
   const auto& layout = evaluator.layout();
   std::vector<double> lower = evaluator.lowerBounds(), upper = evaluator.upperBounds();
+  std::optional<Vec3> pinned_second;
   if (problem.start_direction.squaredNorm() > 0) {
     // A pinned start tangent (replanning): P_1 on the ray from the start along the current velocity.
     for (int a = 0; a < 3; ++a) requireFinite(problem.start_direction[a], "start_direction");
     const double length = settings.start_tangent_length > 0 ? settings.start_tangent_length : 0.5 * settings.node_spacing;
     const Vec3 p1 = problem.start.position + length * problem.start_direction.normalized();
+    pinned_second = p1;
     const std::size_t b = layout.interiorIndex(1);
     for (int a = 0; a < 3; ++a) lower[b + a] = upper[b + a] = std::clamp(p1[a], lower[b + a], upper[b + a]);
   }
@@ -563,7 +565,13 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   // Warm start: the guide paths replace the last Gaussian individuals.
   const std::size_t warm = std::min(settings.warm_start.size(), initial.size() - 1);
   for (std::size_t k = 0; k < warm; ++k) {
-    std::vector<ControlPoint> points = resamplePath(settings.warm_start[k], layout.controlPointCount());
+    // A dense guide (a sampled trajectory: the mission's shifted front) is fitted, which keeps its speed profile
+    // (an equal-arc-length resampling slows a 32 s continuation to 36 s); a sparse one is resampled.
+    const std::vector<ControlPoint>& guide = settings.warm_start[k];
+    const int count = layout.controlPointCount();
+    std::vector<ControlPoint> points = guide.size() >= static_cast<std::size_t>(kDenseGuideFactor * count)
+                                           ? fitControlPoints(guide, settings.degree, count, pinned_second)
+                                           : resamplePath(guide, count);
     for (auto& p : points) p.speed = std::clamp(p.speed, problem.limits.min_speed, problem.limits.max_speed);
     std::vector<double> z = layout.encode(points);
     clip(z);

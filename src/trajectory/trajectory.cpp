@@ -3,6 +3,7 @@
 #include <string>
 
 #include "arena/core/error.hpp"
+#include "arena/trajectory/basis.hpp"
 #include "arena/trajectory/time_parametrisation.hpp"
 
 namespace arena {
@@ -69,6 +70,46 @@ SampledTrajectory Trajectory::sample(int count, double speed_floor) const {
       b.t = a.t + segmentDuration((b.position - a.position).norm(), a.speed, b.speed, speed_floor);
     }
   }
+  return out;
+}
+
+std::vector<ControlPoint> fitControlPoints(const std::vector<ControlPoint>& points, int degree, int count,
+                                           const std::optional<Vec3>& second) {
+  require(count >= 2 && degree >= 1 && degree < count, "fit degree", degree, "needs 1 <= degree < control points");
+  require(points.size() >= 2 * static_cast<std::size_t>(count), "fit points", points.size(),
+          "a fit needs at least twice as many points as control points (" + std::to_string(count) + ")");
+  const std::vector<double> knots = clampedUniformKnots(count, degree);
+  const std::size_t K = points.size();
+  // Basis values at the points' parameters, u_k = k / (K - 1).
+  Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(K), count);
+  std::vector<double> N(degree + 1);
+  for (std::size_t k = 0; k < K; ++k) {
+    const double u = static_cast<double>(k) / static_cast<double>(K - 1);
+    const int span = findSpan(count - 1, degree, u, knots.data());
+    basisFunctions(span, u, degree, knots.data(), N.data());
+    for (int j = 0; j <= degree; ++j) basis(static_cast<Eigen::Index>(k), span - degree + j) = N[j];
+  }
+  Eigen::MatrixXd target(static_cast<Eigen::Index>(K), 4);
+  for (std::size_t k = 0; k < K; ++k)
+    target.row(static_cast<Eigen::Index>(k)) << points[k].position.transpose(), points[k].speed;
+  // The solution, fixed rows first: the ends (the curve is clamped) and the pinned second position.
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(count, 4);
+  Q.row(0) = target.row(0);
+  Q.row(count - 1) = target.row(static_cast<Eigen::Index>(K) - 1);
+  if (second) Q.block<1, 3>(1, 0) = second->transpose();
+  // Columns 0-2 (position) and 3 (speed) separately: a pinned second point has a fixed position, a free speed.
+  const auto solve = [&](int column, int columns, int first_free) {
+    const int free = count - 1 - first_free;
+    if (free <= 0) return;
+    const Eigen::MatrixXd rhs =
+        target.middleCols(column, columns) - basis.leftCols(first_free) * Q.block(0, column, first_free, columns) -
+        basis.col(count - 1) * Q.block(count - 1, column, 1, columns);
+    Q.block(first_free, column, free, columns) = basis.middleCols(first_free, free).colPivHouseholderQr().solve(rhs);
+  };
+  solve(0, 3, second ? 2 : 1);
+  solve(3, 1, 1);
+  std::vector<ControlPoint> out(count);
+  for (int i = 0; i < count; ++i) out[i] = {Q.block<1, 3>(i, 0).transpose(), Q(i, 3), 1.0};
   return out;
 }
 

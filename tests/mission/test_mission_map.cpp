@@ -150,3 +150,36 @@ TEST(MissionOnMap, GpsDegradationRaisesTheLocalizationRiskAndTheSafetyCoefficien
   EXPECT_GT(m.replans.back().risks.localization, 0.8);
   EXPECT_GT(m.replans.back().coefficients.safety, m.replans.front().coefficients.safety);
 }
+
+// The arena selection (the default) in `arena mission` as a user runs it: the example at its own budgets
+// (1000 generations, replans of 400 with the early stop), the four example telemetry files. Rising wind and
+// degrading GPS fly at least the calm flight's minimum clearance, a draining battery no longer than it.
+TEST(MissionOnMap, ArenaSelectionFliesSaferInWindAndGpsLossAndNoLongerOnALowBattery) {
+  static const std::unique_ptr<Example> full = arena::test::loadExample("examples/powerline.yaml", 1000);
+  const auto flyFull = [&](const std::string& telemetry) {
+    MissionSettings s;  // the CLI's defaults: arena selection, replans of 400 generations
+    return flyMission(full->problem, full->scenario.planner,
+                      readTelemetry(std::string(ARENA_SOURCE_DIR) + "/examples/telemetry/" + telemetry), s);
+  };
+  const MissionResult calm = flyFull("calm.csv"), wind = flyFull("wind_rising.csv"),
+                      gps = flyFull("gps_degradation.csv"), battery = flyFull("battery_draining.csv");
+  for (const MissionResult* m : {&calm, &wind, &gps, &battery}) ASSERT_TRUE(m->summary.arrived);
+  EXPECT_GE(wind.summary.min_clearance_m, calm.summary.min_clearance_m);
+  EXPECT_GE(gps.summary.min_clearance_m, calm.summary.min_clearance_m);
+  EXPECT_LE(battery.summary.duration_s, calm.summary.duration_s);
+  // Each replan under a risk selects, on its own front, at least its calm choice's clearance (wind, GPS) or
+  // at most its duration (battery): the selection's guarantee, seen in flight.
+  for (const MissionReplan& r : wind.replans)
+    if (r.adopted) EXPECT_GE(r.chosen->metrics.min_clearance_m, r.calm_choice.min_clearance_m) << "t " << r.t;
+  for (const MissionReplan& r : gps.replans)
+    if (r.adopted) EXPECT_GE(r.chosen->metrics.min_clearance_m, r.calm_choice.min_clearance_m) << "t " << r.t;
+  for (const MissionReplan& r : battery.replans)
+    if (r.adopted) EXPECT_LE(r.chosen->metrics.duration_s, r.calm_choice.duration_s) << "t " << r.t;
+  // The flown clearance is the path's own: no flown state is closer to an occupied voxel than the minimum.
+  for (const FlownState& f : wind.flown)
+    EXPECT_GE(full->loaded.environment->exactClearance(f.position, 10.0), wind.summary.min_clearance_m - 1e-9);
+  // The replans keep alternatives: under rising wind most fronts span at least a metre of clearance.
+  int spread = 0;
+  for (const MissionReplan& r : wind.replans) spread += r.front_min_clearance_m[1] - r.front_min_clearance_m[0] >= 1.0;
+  EXPECT_GE(spread, static_cast<int>(wind.replans.size()) / 2);
+}

@@ -170,3 +170,44 @@ TEST(TrajectoryInput, RejectsNegativeSpeedsAndWrongDimension) {
 
 }  // namespace
 }  // namespace arena
+
+namespace arena {
+namespace {
+
+// fitControlPoints: samples of a curve with weights 1 and the fit's own knot vector are reproduced exactly
+// (least squares recovers a curve of its own space), with or without the pinned second point; a weighted
+// curve's samples are approximated closely; bad input is refused.
+TEST(FitControlPoints, RecoversACurveOfItsOwnSpace) {
+  std::vector<ControlPoint> truth = wavyPoints(9, 12);
+  for (auto& p : truth) p.weight = 1.0;
+  const Trajectory curve = Trajectory::fromControlPoints(3, truth);
+  std::vector<ControlPoint> samples;
+  for (const auto& s : curve.sample(200, 0.1).samples) samples.push_back({s.position, s.speed, 1.0});
+  for (const bool pinned : {false, true}) {
+    const std::vector<ControlPoint> fit =
+        fitControlPoints(samples, 3, 12, pinned ? std::optional<Vec3>(truth[1].position) : std::nullopt);
+    ASSERT_EQ(fit.size(), truth.size());
+    for (std::size_t i = 0; i < fit.size(); ++i) {
+      EXPECT_LT((fit[i].position - truth[i].position).norm(), 1e-9) << i;
+      EXPECT_NEAR(fit[i].speed, truth[i].speed, 1e-9) << i;
+      EXPECT_EQ(fit[i].weight, 1.0);
+    }
+  }
+}
+
+TEST(FitControlPoints, ApproximatesAWeightedCurveAndRefusesTooFewPoints) {
+  const Trajectory curve = Trajectory::fromControlPoints(3, wavyPoints(4, 15));
+  std::vector<ControlPoint> samples;
+  for (const auto& s : curve.sample(400, 0.1).samples) samples.push_back({s.position, s.speed, 1.0});
+  const Trajectory fitted = Trajectory::fromControlPoints(3, fitControlPoints(samples, 3, 15));
+  double worst = 0;
+  for (int k = 0; k <= 100; ++k) worst = std::max(worst, (fitted.state(k / 100.0).position - curve.state(k / 100.0).position).norm());
+  EXPECT_LT(worst, 1.0);  // weights in [0.5, 2] on a 70 m curve: close (0.52 m), not exact
+  EXPECT_LT((fitted.state(0).position - curve.state(0).position).norm(), 1e-12);  // the ends are kept
+  EXPECT_LT((fitted.state(1).position - curve.state(1).position).norm(), 1e-12);
+  EXPECT_THROW(fitControlPoints(std::vector<ControlPoint>(20), 3, 12), InvalidInput);  // 20 < 2 x 12
+  EXPECT_THROW(fitControlPoints(std::vector<ControlPoint>(40), 12, 12), InvalidInput);
+}
+
+}  // namespace
+}  // namespace arena

@@ -32,6 +32,9 @@ struct PlanningProblem {
 };
 
 /// Hyperparameters (paper Table I and Sec. V defaults).
+/// Guide points per control point from which a warm-start guide is fitted rather than resampled.
+constexpr int kDenseGuideFactor = 4;
+
 struct PlannerSettings {
   int degree = 3;                ///< p
   double node_spacing = 5.0;     ///< δ_rope (m)
@@ -94,10 +97,12 @@ struct PlannerSettings {
   std::uint64_t seed = 1;
 
   // Beyond the paper, for replanning in flight (docs/mission.md); the defaults leave a plan as above.
-  /// Warm start: guide paths (points with speeds, from near the start to near the goal). Each is resampled at
-  /// equal arc length to the control-point count (ends replaced by start and goal, interior weights 1), and
-  /// the resamplings replace the last members of the initial population (at most N_pop - 1 of them; the
-  /// RRT-Rope individual stays first).
+  /// Warm start: guide paths (points with speeds, from near the start to near the goal). A dense guide (at
+  /// least kDenseGuideFactor points per control point: a sampled trajectory, uniform in its curve parameter) is
+  /// fitted by least squares (fitControlPoints, the pinned start tangent kept); a sparser one is resampled at
+  /// equal arc length to the control-point count (ends replaced by start and goal, interior weights 1). They
+  /// replace the last members of the initial population (at most N_pop - 1 of them; the RRT-Rope individual
+  /// stays first).
   std::vector<std::vector<ControlPoint>> warm_start;
   /// Early stop: every `stall_generations` generations, stop if no objective's best feasible value improved
   /// by more than `stall_tolerance` (relative) since the previous check. 0 = never.

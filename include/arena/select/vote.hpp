@@ -70,7 +70,7 @@ std::size_t vote(const std::vector<std::array<double, 3>>& objectives, const Vot
                  std::vector<double>* scores = nullptr);
 
 /// The arena selection's gain G: how strongly a risk moves weight onto the quantity it threatens.
-constexpr double kArenaRiskGain = 4.0;
+constexpr double kArenaRiskGain = 8.0;
 
 /// The arena selection's weights. With the base normalised (k_T0 + k_S0 + k_E0 = 1), the safety demand
 /// d = WR/2 + CR/4 + LR/4 (the paper's s without its battery term) and G = kArenaRiskGain:

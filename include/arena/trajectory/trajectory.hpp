@@ -1,6 +1,7 @@
 #pragma once
 /// @file The 4D NURBS trajectory of the paper (Sec. IV-A): control points (x, y, z, v) with weights.
 
+#include <optional>
 #include <vector>
 
 #include "arena/core/geometry.hpp"
@@ -56,5 +57,14 @@ class Trajectory {
  private:
   NurbsCurve curve_;
 };
+
+/// A least-squares fit (The NURBS Book, Sec. 9.4.1): `count` control points, weights 1, of degree p on the clamped
+/// uniform knot vector, whose curve starts and ends at the first and last of `points` and is otherwise nearest to
+/// them in x, y, z and speed, at parameters uniform in their index (the spacing Trajectory::sample gives, so a
+/// sampled trajectory keeps its speed profile). `second`, when given, pins the second control point's position
+/// (a pinned start tangent). Throws InvalidInput unless there are at least 2 count points and
+/// 1 <= degree < count.
+std::vector<ControlPoint> fitControlPoints(const std::vector<ControlPoint>& points, int degree, int count,
+                                           const std::optional<Vec3>& second = std::nullopt);
 
 }  // namespace arena
