@@ -1,5 +1,5 @@
 // `arena report`: the interactive HTML report of a result file (docs/report.md).
-//   arena report RESULT.json [-o report.html]
+//   arena report RESULT.json [-o report.html] [--selection arena|paper]
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -12,7 +12,7 @@
 namespace {
 
 struct ReportArgs {
-  std::string result, output;
+  std::string result, output, selection;
   int profile_samples = 600;
 };
 
@@ -32,12 +32,16 @@ const arena::cli::RegisterCommand registered("report", [](CLI::App& app) {
   cmd->add_option("--profile-samples", args->profile_samples, "Dense samples per trajectory for the profiles")
       ->capture_default_str()
       ->check(arena::cli::countIn(2, 100000));
+  arena::cli::addSelectionOption(cmd, args->selection,
+                                 "the result's own (given: the page starts with it, the front re-selected at the result's risks)");
   cmd->callback([args]() {
     const std::string output = args->output.empty() ? defaultOutput(args->result) : args->output;
     arena::ReportOptions options;
     options.profile_samples = args->profile_samples;
+    if (!args->selection.empty()) options.selection = arena::parseSelectionMethod(args->selection);
     const arena::ReportSummary s = arena::writeReport(args->result, output, options);
-    std::cerr << "arena report: " << s.trajectories << " trajectories (selected " << s.selected << "), " << s.voxels
+    std::cerr << "arena report: " << s.trajectories << " trajectories (selected " << s.selected << ", "
+              << arena::toString(s.selection) << " selection), " << s.voxels
               << " of " << s.map_voxels << " occupied voxels, " << (s.bytes + 512) / 1024 << " KiB\n";
     std::cout << output << '\n';
   });

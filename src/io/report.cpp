@@ -6,7 +6,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -108,6 +110,13 @@ class Checker {
   std::string file_;
 };
 
+// A selection rule: "arena" or "paper".
+SelectionMethod selectionMethodOf(const Checker& c, const json& v, const std::string& field) {
+  const std::optional<SelectionMethod> method = v.is_string() ? parseSelectionMethod(v.get<std::string>()) : std::nullopt;
+  if (!method) c.fail(field, "= " + v.dump() + ": expected \"arena\" or \"paper\"");
+  return *method;
+}
+
 Trajectory trajectoryOf(const Checker& c, const json& nurbs, const std::string& path) {
   const long long degree = c.integer(nurbs, path, "degree");
   const json& knots_json = c.array(nurbs, path, "knots");
@@ -199,7 +208,23 @@ CheckedResult readResult(const std::string& file) {
     if (r < 0.0 || r > 1.0) c.fail(std::string("risks.") + name, "= " + describe(r) + ": a risk must be in [0, 1]");
   }
   c.namedNumbers(d, "", "base_coefficients", {"time", "safety", "energy"});
-  c.namedNumbers(d, "", "coefficients", {"time", "safety", "energy"});
+  // The selection rule (absent in results written before the arena selection: the paper's vote); the arena
+  // selection's coefficients carry its clearance weight.
+  const SelectionMethod method =
+      d.contains("selection") ? selectionMethodOf(c, d["selection"], "selection") : SelectionMethod::paper;
+  if (method == SelectionMethod::arena)
+    c.namedNumbers(d, "", "coefficients", {"time", "safety", "energy", "clearance"});
+  else
+    c.namedNumbers(d, "", "coefficients", {"time", "safety", "energy"});
+  if (parameters.contains("selection")) {  // {method, risk_gain}: how the plan was set up (absent in older results)
+    const json& setup = c.object(parameters, "parameters", "selection");
+    const SelectionMethod planned =
+        selectionMethodOf(c, c.member(setup, "parameters.selection", "method"), "parameters.selection.method");
+    const json& gain = c.member(setup, "parameters.selection", "risk_gain");
+    if (planned == SelectionMethod::arena || !gain.is_null())
+      if (!(c.number(gain, "parameters.selection.risk_gain") > 0.0))
+        c.fail("parameters.selection.risk_gain", "must be positive");
+  }
   const long long selected = c.integer(d, "", "selected");
   c.object(d, "", "timing_ms");
   c.integer(d, "", "generations_run");
@@ -316,9 +341,29 @@ std::string buildReportHtml(const std::string& result_path, const ReportOptions&
   std::string page = readWholeFile(template_path, "the report page template (rebuild web/, docs/report.md)");
 
   CheckedResult result = readResult(result_path);
-  readSavedResult(result_path);  // the checks of validateResultFile that the report's own reading does not make
-  const json& doc = result.doc;
+  // The checks of validateResultFile that the report's own reading does not make; the front as the selections
+  // read it.
+  const SavedFront front = readSavedResult(result_path).front;
+  json& doc = result.doc;
   const Checker c(result_path);
+
+  // The selection the page starts with: the result's own, or options.selection, re-selected at the result's
+  // risks and base coefficients as `arena vote --selection` does (revoteResultJson).
+  const SelectionMethod method = options.selection.value_or(front.selection);
+  if (options.selection) {
+    VotingCoefficients k;
+    std::vector<double> scores;
+    long selected = -1;
+    if (front.members.empty())
+      k = selectionCoefficients(method, front.risks, front.base_coefficients);
+    else
+      selected = static_cast<long>(selectMember(method, front.members, front.risks, front.base_coefficients, &k, &scores));
+    doc["selection"] = toString(method);
+    doc["coefficients"] = {{"time", k.time}, {"safety", k.safety}, {"energy", k.energy}};
+    if (method == SelectionMethod::arena) doc["coefficients"]["clearance"] = k.clearance;
+    doc["selected"] = selected;
+    for (std::size_t i = 0; i < doc["pareto"].size() && i < scores.size(); ++i) doc["pareto"][i]["vote_score"] = scores[i];
+  }
 
   // The map: map.file, absolute or relative to the result file's folder.
   fs::path map_path = doc["map"]["file"].get<std::string>();
@@ -397,6 +442,7 @@ std::string buildReportHtml(const std::string& result_path, const ReportOptions&
       {"profile_samples", options.profile_samples},
       {"clearance_cap", cap},
       {"clearance", clearance},
+      {"selection", {{"method", toString(method)}, {"result", toString(front.selection)}}},
   };
   const json data = {{"result", doc}, {"report", report}};
   std::string text = data.dump(-1, ' ', false, json::error_handler_t::replace);
@@ -419,6 +465,7 @@ std::string buildReportHtml(const std::string& result_path, const ReportOptions&
   if (summary) {
     summary->trajectories = result.trajectories.size();
     summary->selected = doc["selected"].get<long>();
+    summary->selection = method;
     summary->voxels = shown.size();
     summary->map_voxels = map.occupied.size();
     summary->bytes = page.size();

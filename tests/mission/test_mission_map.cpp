@@ -170,11 +170,17 @@ TEST(MissionOnMap, ArenaSelectionFliesSaferInWindAndGpsLossAndNoLongerOnALowBatt
   // Each replan under a risk selects, on its own front, at least its calm choice's clearance (wind, GPS) or
   // at most its duration (battery): the selection's guarantee, seen in flight.
   for (const MissionReplan& r : wind.replans)
-    if (r.adopted) EXPECT_GE(r.chosen->metrics.min_clearance_m, r.calm_choice.min_clearance_m) << "t " << r.t;
+    if (r.adopted) {
+      EXPECT_GE(r.chosen->metrics.min_clearance_m, r.calm_choice.min_clearance_m) << "t " << r.t;
+    }
   for (const MissionReplan& r : gps.replans)
-    if (r.adopted) EXPECT_GE(r.chosen->metrics.min_clearance_m, r.calm_choice.min_clearance_m) << "t " << r.t;
+    if (r.adopted) {
+      EXPECT_GE(r.chosen->metrics.min_clearance_m, r.calm_choice.min_clearance_m) << "t " << r.t;
+    }
   for (const MissionReplan& r : battery.replans)
-    if (r.adopted) EXPECT_LE(r.chosen->metrics.duration_s, r.calm_choice.duration_s) << "t " << r.t;
+    if (r.adopted) {
+      EXPECT_LE(r.chosen->metrics.duration_s, r.calm_choice.duration_s) << "t " << r.t;
+    }
   // The flown clearance is the path's own: no flown state is closer to an occupied voxel than the minimum.
   for (const FlownState& f : wind.flown)
     EXPECT_GE(full->loaded.environment->exactClearance(f.position, 10.0), wind.summary.min_clearance_m - 1e-9);

@@ -6,11 +6,17 @@
 //    then `arena report RESULT.json -o DIR/report.html`;
 // 2. the page loads with no console error, no page error and no request but the file:// of the report;
 // 3. the 3D canvas is not blank (pixel statistics of a screenshot of it);
-// 4. the page's vote on the shared test vectors (tests/data/vote_vectors.json) is the C++ one, exactly;
-// 5. for each risk setting (battery risk 1 first), the risk sliders set as `arena vote --risks` reads it
+// 4. the page's selections on the shared test vectors (tests/data/vote_vectors.json: the paper's vote and the
+//    arena selection) are the C++ ones, exactly;
+// 5. the page shows the result's selection ("Selection: arena (...)" or "Selection: paper (...)", "paper" when
+//    the result has none) with no consistency warning, and the clearance weight under arena;
+// 6. with the wind slider at 1 (the other risks 0), the arena selection picks what `arena vote --risks wind=1
+//    --selection arena` picks, and the toggle to paper what `--selection paper` picks; Reset goes back;
+// 7. for each risk setting (battery risk 1 first), the risk sliders set as `arena vote --risks` reads it
 //    (risks not named are 0) select the trajectory that `arena vote RESULT.json --risks SETTING` selects;
 //    the settings must select at least two different trajectories, or the check would prove nothing;
-// 6. hover, click, profiles and the layer toggles do what they should.
+// 8. `arena report --selection` of the other rule starts the page with that rule and its selection;
+// 9. hover, click, profiles and the layer toggles do what they should.
 // Exit 0 on success, 1 on failure, 77 (ctest SKIP_RETURN_CODE) when chromium is not installed.
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
@@ -112,9 +118,10 @@ function pixelStats(png) {
   return { colours: counts.size, differing: differing / (width * height) };
 }
 
-// `arena vote RESULT --risks SETTING`: "selected N of M: ..." on its first line.
-function selectedBy(result, setting) {
-  const out = execFileSync(args.arena, ['vote', result, '--risks', setting], { encoding: 'utf8' });
+// `arena vote RESULT --risks SETTING [--selection METHOD]`: "selected N of M: ..." on its first line.
+function selectedBy(result, setting, selection) {
+  const extra = [...(setting === undefined ? [] : ['--risks', setting]), ...(selection ? ['--selection', selection] : [])];
+  const out = execFileSync(args.arena, ['vote', result, ...extra], { encoding: 'utf8' });
   const m = /^selected (\d+) of \d+/m.exec(out);
   if (!m) throw new Error(`arena vote: cannot read the selected index from: ${out}`);
   return Number(m[1]);
@@ -150,6 +157,19 @@ const trajectories = JSON.parse(readFileSync(result, 'utf8')).pareto.length;
 check(trajectories < 2 || new Set(expected).size >= 2,
   `the risk settings select different trajectories in the C++ vote (${settings.map((x, i) => `${x}: ${expected[i]}`).join('; ')})`);
 const vectors = JSON.parse(readFileSync(join(source, 'tests/data/vote_vectors.json'), 'utf8'));
+const resultSelection = JSON.parse(readFileSync(result, 'utf8')).selection ?? 'paper';
+const otherSelection = resultSelection === 'arena' ? 'paper' : 'arena';
+const windExpected = { arena: selectedBy(result, 'wind=1', 'arena'), paper: selectedBy(result, 'wind=1', 'paper') };
+const otherExpected = selectedBy(result, undefined, otherSelection); // at the result's own risks
+const activeText = {
+  arena: 'Selection: arena (risk response monotone by construction)',
+  paper: "Selection: paper (the paper's rank vote)",
+};
+// The same page started with the other rule (arena report --selection).
+const otherHtml = join(resolve(args.work), `report-${otherSelection}.html`);
+rmSync(otherHtml, { force: true });
+execFileSync(args.arena, ['report', result, '-o', otherHtml, '--selection', otherSelection], { stdio: 'inherit' });
+check(existsSync(otherHtml), `arena report --selection ${otherSelection} wrote ${otherHtml}`);
 
 const tStart = Date.now();
 const stamp = (what) => console.log(`  [${((Date.now() - tStart) / 1000).toFixed(1)} s] ${what}`);
@@ -168,12 +188,13 @@ try {
   const problems = [];
   const requests = [];
   const url = pathToFileURL(html).href;
+  const otherUrl = pathToFileURL(otherHtml).href;
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
   await context.route('**/*', (route) => {
     const u = route.request().url();
     requests.push(u);
-    return u === url ? route.continue() : route.abort();
+    return u === url || u === otherUrl ? route.continue() : route.abort();
   });
   page.on('request', (r) => requests.push(r.url()));
   const t0 = Date.now();
@@ -205,9 +226,41 @@ try {
     return bad;
   }, vectors.cases);
   check(mismatches.length === 0, `the page's vote equals the C++ vote on ${vectors.cases.length} shared vectors${mismatches.length ? ` (cases ${mismatches.join(', ')} differ)` : ''}`);
+  const arenaMismatches = await page.evaluate((cases) => {
+    const bad = [];
+    cases.forEach((c, n) => {
+      const members = c.members.map((m) => ({
+        objectives: [m.objectives.time, m.objectives.safety, m.objectives.energy], duration_s: m.metrics.duration_s,
+        energy_J: m.metrics.energy_J, min_clearance_m: m.metrics.min_clearance_m, mean_clearance_m: m.metrics.mean_clearance_m,
+      }));
+      const s = window.arenaReport.selectMember('arena', members, c.risks, c.base_coefficients);
+      const same = ['time', 'safety', 'energy', 'clearance'].every((o) => s.coefficients[o] === c.coefficients[o]) &&
+        s.index === c.selected && s.scores.length === c.scores.length && s.scores.every((x, i) => x === c.scores[i]);
+      if (!same) bad.push(n);
+    });
+    return bad;
+  }, vectors.arena_cases);
+  check(arenaMismatches.length === 0, `the page's arena selection equals the C++ one on ${vectors.arena_cases.length} shared vectors${arenaMismatches.length ? ` (cases ${arenaMismatches.join(', ')} differ)` : ''}`);
+
+  // The active selection, as the page shows it.
+  const shown = () => page.evaluate(() => ({
+    text: document.getElementById('selection-active').textContent,
+    method: window.arenaReport.selection(),
+    checked: document.querySelector('input[name="selection"]:checked')?.value,
+    weights: [...document.querySelectorAll('#coefficients .kbar span')].map((e) => e.dataset.weight),
+    values: document.querySelector('#coefficients .kvalues')?.textContent || '',
+    selected: Number(document.getElementById('vote-selected').dataset.index),
+    warning: document.getElementById('warning').hidden ? '' : document.getElementById('warning').textContent,
+  }));
+  const atLoad = await shown();
+  check(atLoad.text === activeText[resultSelection] && atLoad.method === resultSelection && atLoad.checked === resultSelection,
+    `the page shows the result's selection: "${atLoad.text}" (toggle at ${atLoad.checked})`);
+  check(atLoad.warning === '', `no consistency warning for the result's own risks and rule${atLoad.warning ? `: ${atLoad.warning}` : ''}`);
+  const clearanceShown = (state) => state.weights.includes('clearance') && state.values.includes('k_C');
+  check(clearanceShown(atLoad) === (resultSelection === 'arena'),
+    `the coefficients show the clearance weight under arena only (${atLoad.weights.join(', ')}: ${atLoad.values})`);
 
   stamp('vectors checked');
-  const before = Number(await page.getAttribute('#vote-selected', 'data-index'));
   const setRisks = (risks) => page.evaluate((r) => {
     for (const [name, value] of Object.entries(r)) {
       const input = document.querySelector(`input[name="${name}"][data-group="risk"]`);
@@ -215,13 +268,36 @@ try {
       input.dispatchEvent(new Event('input', { bubbles: true }));
     }
   }, risks);
-  let after = before;
+  // Wind 1 (the other risks 0) under each rule, switched with the toggle.
+  const toggle = (method) => page.locator('#selection label').filter({ hasText: method }).click();
+  await toggle('arena');
+  await setRisks(risksOf('wind=1'));
+  const windArena = await shown();
+  check(windArena.method === 'arena' && windArena.text === activeText.arena && clearanceShown(windArena),
+    `the toggle selects arena: "${windArena.text}" (${windArena.values})`);
+  check(windArena.selected === windExpected.arena,
+    `wind = 1 under arena selects trajectory ${windArena.selected} in the page; arena vote --risks wind=1 --selection arena selects ${windExpected.arena}`);
+  await toggle('paper');
+  const windPaper = await shown();
+  check(windPaper.method === 'paper' && windPaper.text === activeText.paper && windPaper.checked === 'paper' && !clearanceShown(windPaper),
+    `the toggle selects paper: "${windPaper.text}" (${windPaper.values})`);
+  check(windPaper.selected === windExpected.paper,
+    `wind = 1 under paper selects trajectory ${windPaper.selected} in the page; arena vote --risks wind=1 --selection paper selects ${windExpected.paper}`);
+  check(windExpected.arena !== windExpected.paper || trajectories < 2,
+    `the two rules select different trajectories at wind = 1 (arena ${windExpected.arena}, paper ${windExpected.paper}), so that the toggle is seen to act`);
+  await page.locator('#reset').click();
+  const reset = await shown();
+  check(reset.method === resultSelection && reset.selected === Number(JSON.parse(readFileSync(result, 'utf8')).selected),
+    `Reset returns to the result's rule and selection (${reset.method}, trajectory ${reset.selected})`);
+
+  let after = Number(await page.getAttribute('#vote-selected', 'data-index'));
   for (const [n, setting] of settings.entries()) {
     await setRisks(risksOf(setting));
     after = Number(await page.getAttribute('#vote-selected', 'data-index'));
     check(after === expected[n], `risks ${setting} (others 0) select trajectory ${after} in the page; arena vote --risks ${setting} selects ${expected[n]}`);
   }
   stamp('risk sliders moved');
+
   const dots = page.locator('#projections svg circle.pt');
   if ((await dots.count()) > 1) {
     const target = after === 0 ? 1 : 0;
@@ -261,6 +337,16 @@ try {
     await page.screenshot({ path: args.screenshot, fullPage: false });
     console.log(`screenshot: ${args.screenshot}`);
   }
+  // The page written with `arena report --selection` of the other rule starts with that rule.
+  await page.goto(otherUrl, { waitUntil: 'load' });
+  await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 60000 });
+  const other = await shown();
+  check(other.method === otherSelection && other.text === activeText[otherSelection] && other.checked === otherSelection,
+    `arena report --selection ${otherSelection}: the page starts with "${other.text}"`);
+  check(other.selected === otherExpected && other.warning === '',
+    `arena report --selection ${otherSelection}: trajectory ${other.selected} selected, as arena vote --selection ${otherSelection} (${otherExpected}), no warning${other.warning ? `: ${other.warning}` : ''}`);
+  check(problems.length === 0, `no console or page error on the page of --selection ${otherSelection}${problems.length ? `: ${problems.join(' | ')}` : ''}`);
+
   stamp('interactions done');
 } finally {
   await context.close();

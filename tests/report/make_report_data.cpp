@@ -1,9 +1,10 @@
 // Generates the report's shared test data (not a test itself; run by hand, output committed):
 //   make_report_data vote-vectors OUT.json   tests/data/vote_vectors.json: random (front, risks, base
-//                                            coefficients) cases with the C++ vote's answer
+//                                            coefficients) cases with the answers of the C++ paper vote
+//                                            ("cases") and of the C++ arena selection ("arena_cases")
 //   make_report_data fixture MAP.bt OUT.json  tests/data/report/fixture_result.json: a small real plan on
-//                                            map_test_3 (RRT-Rope + NSGA-II, dense check, vote) in the
-//                                            format of docs/result-schema.md
+//                                            map_test_3 (RRT-Rope + NSGA-II, dense check, the arena
+//                                            selection) in the format of docs/result-schema.md
 // Deterministic: every draw comes from std::mt19937_64 with a fixed seed and a portable mapping to [0, 1).
 #include <algorithm>
 #include <array>
@@ -53,12 +54,145 @@ double drawRisk(Draw& d) {
   return d.unit();
 }
 
+json risksJson(const MissionRisks& r) {
+  return {{"wind", r.wind}, {"communication", r.communication}, {"localization", r.localization},
+          {"battery", r.battery}};
+}
+
+json baseJson(const VotingCoefficients& b) { return {{"time", b.time}, {"safety", b.safety}, {"energy", b.energy}}; }
+
+// The arena selection's cases ("arena_cases"): fronts of members with the optimiser's objectives and the
+// dense check's metrics, of several kinds, each with the C++ answer (arenaCoefficients, the four cost
+// vectors of arenaVote, its scores and its selection). Drawn from their own seed, after the paper cases.
+json arenaVoteCases() {
+  Draw d(20251225);
+  // The kinds, in order, with how many cases of each.
+  const std::vector<std::pair<std::string, int>> kinds = {
+      {"random", 60},                  // continuous metrics, fronts of 1 to 14
+      {"quantised", 30},               // every quantity on a coarse grid: ties everywhere
+      {"min_clearance_ties", 30},      // members share the minimum clearance: the mean clearance decides
+      {"duration_ties", 15},           // members share the duration: the energy decides c_T
+      {"time_energy_together", 15},    // energy rises with duration (constant power): c_T and c_E agree
+      {"all_equal", 8},                // every member the same: all costs 0, the first member wins
+      {"single", 8},                   // one member
+      {"risk_extremes", 24},           // each risk at 0 or 1 (all 0, all 1, one at 1, the others at 0, ...)
+  };
+  json cases = json::array();
+  for (const auto& [kind, count] : kinds) {
+    for (int c = 0; c < count; ++c) {
+      const int n = kind == "single" ? 1 : kind == "all_equal" ? d.integer(2, 9) : c < 2 ? 2 + c : d.integer(2, 14);
+      std::vector<VoteCandidate> front(static_cast<std::size_t>(n));
+      const auto grid = [&](double lo, double hi, int steps) { return lo + (hi - lo) * d.integer(0, steps) / steps; };
+      const auto draw = [&](VoteCandidate& m, bool quantised) {
+        m.objectives = quantised ? std::array<double, 3>{grid(40, 120, 3), grid(0.05, 0.6, 3), grid(1e5, 4e5, 3)}
+                                 : std::array<double, 3>{40 + 80 * d.unit(), 0.05 + 0.55 * d.unit(), 1e5 + 3e5 * d.unit()};
+        m.duration_s = quantised ? grid(40, 120, 3) : 40 + 80 * d.unit();
+        m.energy_J = quantised ? grid(1e5, 4e5, 3) : 1e5 + 3e5 * d.unit();
+        m.min_clearance_m = quantised ? grid(0.5, 4.5, 4) : 0.5 + 4 * d.unit();
+        m.mean_clearance_m = m.min_clearance_m + (quantised ? grid(0.5, 3.5, 3) : 0.5 + 3 * d.unit());
+      };
+      for (VoteCandidate& m : front) draw(m, kind == "quantised");
+      if (kind == "min_clearance_ties") {
+        // Two to four shared minimum clearances; the means stay distinct (drawn).
+        const int levels = d.integer(1, std::min(3, n - 1));
+        std::vector<double> shared(static_cast<std::size_t>(levels));
+        for (double& v : shared) v = 0.5 + 4 * d.unit();
+        for (VoteCandidate& m : front) {
+          m.min_clearance_m = shared[static_cast<std::size_t>(d.integer(0, levels - 1))];
+          m.mean_clearance_m = m.min_clearance_m + 0.5 + 3 * d.unit();
+        }
+      } else if (kind == "duration_ties") {
+        const double a = 40 + 80 * d.unit(), b = 40 + 80 * d.unit();
+        for (VoteCandidate& m : front) m.duration_s = d.unit() < 0.5 ? a : b;
+      } else if (kind == "time_energy_together") {
+        const double power = 2000 + 2000 * d.unit();
+        for (VoteCandidate& m : front) {
+          m.energy_J = power * m.duration_s;
+          m.objectives[0] = m.duration_s;
+          m.objectives[2] = m.energy_J;
+        }
+      } else if (kind == "all_equal") {
+        for (VoteCandidate& m : front) m = front[0];
+      }
+      // Now and then a member is an exact copy of another: a tie in the score, the smaller index wins.
+      if (n >= 3 && kind != "all_equal" && d.unit() < 0.2) front[static_cast<std::size_t>(n - 1)] = front[1];
+
+      MissionRisks risks;
+      VotingCoefficients base, k;
+      for (;;) {
+        if (kind == "risk_extremes") {
+          // c = 0..15: the 16 corners of the risk cube, in binary (wind the lowest bit); then 8 drawn corners.
+          const int corner = c < 16 ? c : d.integer(0, 15);
+          risks = {double(corner & 1), double((corner >> 1) & 1), double((corner >> 2) & 1), double((corner >> 3) & 1)};
+        } else {
+          risks = {drawRisk(d), drawRisk(d), drawRisk(d), drawRisk(d)};
+        }
+        const double pick = d.unit();
+        if (pick < 0.25) {
+          base = {1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0};
+        } else {
+          base = {d.unit(), d.unit(), d.unit()};
+          if (pick < 0.4) (c % 3 == 0 ? base.time : c % 3 == 1 ? base.safety : base.energy) = 0.0;
+        }
+        try {
+          k = arenaCoefficients(risks, base);
+          break;
+        } catch (const InvalidInput&) {
+          // cannot happen with a drawn base (one coefficient at most is zeroed), kept for safety: draw again
+        }
+      }
+      std::vector<double> duration, safety, energy, min_clearance, mean_clearance;
+      for (const VoteCandidate& m : front) {
+        duration.push_back(m.duration_s);
+        safety.push_back(m.objectives[1]);
+        energy.push_back(m.energy_J);
+        min_clearance.push_back(m.min_clearance_m);
+        mean_clearance.push_back(m.mean_clearance_m);
+      }
+      const std::vector<double> energy_cost = normalisedCosts(energy, false);
+      const std::vector<double> time_cost = lexicographicCosts(normalisedCosts(duration, false), energy_cost);
+      const std::vector<double> safety_cost = normalisedCosts(safety, false);
+      const std::vector<double> clearance_cost =
+          lexicographicCosts(normalisedCosts(min_clearance, true), normalisedCosts(mean_clearance, true));
+      std::vector<double> scores;
+      const std::size_t selected = arenaVote(front, k, &scores);
+      json members = json::array();
+      for (const VoteCandidate& m : front)
+        members.push_back({{"objectives", {{"time", m.objectives[0]}, {"safety", m.objectives[1]}, {"energy", m.objectives[2]}}},
+                           {"metrics", {{"duration_s", m.duration_s}, {"energy_J", m.energy_J},
+                                        {"min_clearance_m", m.min_clearance_m}, {"mean_clearance_m", m.mean_clearance_m}}}});
+      cases.push_back({
+          {"kind", kind},
+          {"members", members},
+          {"risks", risksJson(risks)},
+          {"base_coefficients", baseJson(base)},
+          {"coefficients", {{"time", k.time}, {"safety", k.safety}, {"energy", k.energy}, {"clearance", k.clearance}}},
+          {"costs", {{"time", time_cost}, {"safety", safety_cost}, {"energy", energy_cost}, {"clearance", clearance_cost}}},
+          {"scores", scores},
+          {"selected", selected},
+      });
+    }
+  }
+  return cases;
+}
+
 void writeVoteVectors(const std::string& path) {
   Draw d(20250611);
   std::ofstream out(path);
-  out << "{\"description\": \"Random (front, risks, base coefficients) cases and the C++ vote's answer "
-         "(src/select/vote.cpp), written by tests/report/make_report_data.cpp; checked by "
-         "tests/report/test_vote_vectors.cpp and web/test/vote.test.js\",\n\"cases\": [\n";
+  out << "{\"description\": \"Shared test vectors of the two selections (src/select/vote.cpp), written by "
+         "tests/report/make_report_data.cpp; checked by tests/report/test_vote_vectors.cpp, web/test/vote.test.js "
+         "and tests/report/browser_test.mjs. 'cases': the paper's rank vote (coefficientsFromRisks, vote): per case "
+         "front (rows [time, safety, energy]), risks, base_coefficients and the C++ answer: coefficients {time, "
+         "safety, energy}, ranks, scores, selected. 'arena_cases': the arena selection (arenaCoefficients, "
+         "arenaVote): per case kind (random, quantised, min_clearance_ties, duration_ties, time_energy_together, "
+         "all_equal, single, risk_extremes), members (each {objectives: {time, safety, energy}, metrics: "
+         "{duration_s, energy_J, min_clearance_m, mean_clearance_m}}, as in result.json's pareto), risks, "
+         "base_coefficients and the C++ answer: coefficients {time, safety, energy, clearance}, costs {time: "
+         "lexicographicCosts(normalisedCosts(duration), costs.energy), safety: normalisedCosts(objectives.safety), "
+         "energy: normalisedCosts(energy_J), clearance: lexicographicCosts(normalisedCosts(min_clearance, larger "
+         "is better), normalisedCosts(mean_clearance, larger is better))}, scores, selected. 'arena_risk_gain': "
+         "the gain G of arenaCoefficients (kArenaRiskGain) the arena cases were written with\",\n"
+      << "\"arena_risk_gain\": " << json(kArenaRiskGain).dump() << ",\n\"cases\": [\n";
   const int count = 160;
   for (int c = 0; c < count; ++c) {
     const int n = c < 4 ? 1 + c : d.integer(1, 14);
@@ -118,6 +252,9 @@ void writeVoteVectors(const std::string& path) {
     };
     out << item.dump() << (c + 1 < count ? ",\n" : "\n");
   }
+  out << "],\n\"arena_cases\": [\n";
+  const json arena = arenaVoteCases();
+  for (std::size_t c = 0; c < arena.size(); ++c) out << arena[c].dump() << (c + 1 < arena.size() ? ",\n" : "\n");
   out << "]}\n";
   if (!out) throw InvalidInput(path + ": cannot write");
 }
@@ -224,11 +361,17 @@ void writeFixture(const std::string& map_path, const std::string& path) {
 
   const MissionRisks risks{0.9, 0.5, 0.8, 0.0};  // a windy, poorly localised mission: the safe end wins
   const VotingCoefficients base{1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0};
-  const VotingCoefficients k = coefficientsFromRisks(risks, base);
+  const SelectionMethod method = SelectionMethod::arena;  // arena plan's default
   std::vector<std::array<double, 3>> objectives;
-  for (const auto& m : pareto) objectives.push_back({m.evaluation.time, m.evaluation.safety, m.evaluation.energy});
+  std::vector<VoteCandidate> candidates;
+  for (const auto& m : pareto) {
+    objectives.push_back({m.evaluation.time, m.evaluation.safety, m.evaluation.energy});
+    candidates.push_back({objectives.back(), m.metrics.duration_s, m.metrics.energy_J, m.metrics.min_clearance_m,
+                          m.metrics.mean_clearance_m});
+  }
+  VotingCoefficients k;
   std::vector<double> scores;
-  const std::size_t selected = vote(objectives, k, &scores);
+  const std::size_t selected = selectMember(method, candidates, risks, base, &k, &scores);
   std::array<std::vector<int>, 3> ranks;
   for (int o = 0; o < 3; ++o) {
     std::vector<double> column;
@@ -289,7 +432,8 @@ void writeFixture(const std::string& map_path, const std::string& path) {
                         {"zone_weight", def.objectives.zone_weight}, {"zone_aggregation", "nearest"}}},
         {"limits", {{"max_speed", def.limits.max_speed}, {"max_acceleration", def.limits.max_acceleration},
                     {"min_speed", def.limits.min_speed}}},
-        {"distance_field", {{"resolution", es.field_resolution}, {"max_distance", es.field_max_distance}}}}},
+        {"distance_field", {{"resolution", es.field_resolution}, {"max_distance", es.field_max_distance}}},
+        {"selection", {{"method", toString(method)}, {"risk_gain", kArenaRiskGain}}}}},
       {"bounds", {{"min", vec(es.bounds.min)}, {"max", vec(es.bounds.max)}}},
       {"robot_radius", es.robot_radius},
       {"vehicle", {{"name", "linedrone"}, {"mass_kg", 20.0},
@@ -300,7 +444,8 @@ void writeFixture(const std::string& map_path, const std::string& path) {
       {"risks", {{"wind", risks.wind}, {"communication", risks.communication}, {"localization", risks.localization},
                  {"battery", risks.battery}}},
       {"base_coefficients", {{"time", base.time}, {"safety", base.safety}, {"energy", base.energy}}},
-      {"coefficients", {{"time", k.time}, {"safety", k.safety}, {"energy", k.energy}}},
+      {"selection", toString(method)},
+      {"coefficients", {{"time", k.time}, {"safety", k.safety}, {"energy", k.energy}, {"clearance", k.clearance}}},
       {"selected", selected},
       {"timing_ms", {{"map_load", ms(t0, t_map)}, {"distance_field", ms(t_map, t_field)}, {"seeding", ms(t_field, t_seed)},
                      {"optimisation", ms(t_seed, t_opt)}, {"verification", ms(t_opt, t_check)},

@@ -18,6 +18,7 @@
 #include "arena/core/error.hpp"
 #include "arena/environment/octomap_io.hpp"
 #include "arena/io/report.hpp"
+#include "arena/select/vote.hpp"
 #include "arena/trajectory/nurbs_curve.hpp"
 #include "arena/trajectory/trajectory.hpp"
 
@@ -192,6 +193,22 @@ TEST_F(Report, BadResultsNameTheFileAndTheFieldOnOneLine) {
       // Refused by arena check and arena vote, drawn by the report before.
       {"limit.json", "parameters.limits.max_speed = -2: must be > 0", [](json& d) { d["parameters"]["limits"]["max_speed"] = -2; }},
       {"base.json", "base_coefficients.time = -0.5: must be >= 0", [](json& d) { d["base_coefficients"]["time"] = -0.5; }},
+      // The selection's fields (absent from older results, checked when present).
+      {"selection.json", "selection = \"fast\": expected \"arena\" or \"paper\"", [](json& d) { d["selection"] = "fast"; }},
+      {"selnum.json", "selection = 1: expected \"arena\" or \"paper\"", [](json& d) { d["selection"] = 1; }},
+      {"clearance.json", "coefficients.clearance: missing", [](json& d) { d["coefficients"].erase("clearance"); }},
+      {"clearnull.json", "coefficients.clearance: must be a number, not null",
+       [](json& d) { d["coefficients"]["clearance"] = nullptr; }},
+      {"setup.json", "parameters.selection: must be an object, not string",
+       [](json& d) { d["parameters"]["selection"] = "arena"; }},
+      {"setupmethod.json", "parameters.selection.method = \"best\": expected \"arena\" or \"paper\"",
+       [](json& d) { d["parameters"]["selection"]["method"] = "best"; }},
+      {"gain.json", "parameters.selection.risk_gain: must be a number, not null",
+       [](json& d) { d["parameters"]["selection"]["risk_gain"] = nullptr; }},
+      {"gainzero.json", "parameters.selection.risk_gain: must be positive",
+       [](json& d) { d["parameters"]["selection"]["risk_gain"] = 0.0; }},
+      {"nogain.json", "parameters.selection.risk_gain: missing",
+       [](json& d) { d["parameters"]["selection"].erase("risk_gain"); }},
   };
   for (const Case& c : cases) {
     const std::string path = variant(c.name, c.edit);
@@ -219,6 +236,81 @@ TEST_F(Report, BadResultsNameTheFileAndTheFieldOnOneLine) {
   EXPECT_NE(errorOf((dir_ / "array.json").string()).find("must be a JSON object, not array"), std::string::npos);
 }
 
+// The fixture's front as the selections read it.
+std::vector<VoteCandidate> membersOf(const json& doc) {
+  std::vector<VoteCandidate> members;
+  for (const json& p : doc["pareto"])
+    members.push_back({{p["objectives"]["time"].get<double>(), p["objectives"]["safety"].get<double>(),
+                        p["objectives"]["energy"].get<double>()},
+                       p["metrics"]["duration_s"].get<double>(), p["metrics"]["energy_J"].get<double>(),
+                       p["metrics"]["min_clearance_m"].get<double>(), p["metrics"]["mean_clearance_m"].get<double>()});
+  return members;
+}
+
+TEST_F(Report, TheSelectionOptionReselectsTheFrontBeforeItIsEmbedded) {
+  ASSERT_EQ(fixture_["selection"], "arena");  // the fixture is an arena result
+  const MissionRisks risks{fixture_["risks"]["wind"].get<double>(), fixture_["risks"]["communication"].get<double>(),
+                           fixture_["risks"]["localization"].get<double>(), fixture_["risks"]["battery"].get<double>()};
+  const VotingCoefficients base{fixture_["base_coefficients"]["time"].get<double>(),
+                                fixture_["base_coefficients"]["safety"].get<double>(),
+                                fixture_["base_coefficients"]["energy"].get<double>()};
+  // Without the option, and with the result's own rule: the result as it is.
+  ReportSummary s;
+  json data = embedded(buildReportHtml(kFixture, options_, &s));
+  EXPECT_EQ(s.selection, SelectionMethod::arena);
+  EXPECT_EQ(data["report"]["selection"], json({{"method", "arena"}, {"result", "arena"}}));
+  options_.selection = SelectionMethod::arena;
+  data = embedded(buildReportHtml(kFixture, options_, &s));
+  EXPECT_EQ(data["result"], fixture_);
+  EXPECT_EQ(s.selected, fixture_["selected"].get<long>());
+
+  // --selection paper: the paper's vote at the result's own risks, as `arena vote --selection paper` writes it.
+  options_.selection = SelectionMethod::paper;
+  data = embedded(buildReportHtml(kFixture, options_, &s));
+  VotingCoefficients k;
+  std::vector<double> scores;
+  const std::size_t paper = selectMember(SelectionMethod::paper, membersOf(fixture_), risks, base, &k, &scores);
+  EXPECT_NE(paper, fixture_["selected"].get<std::size_t>());  // the rules differ here, so the test can fail
+  const json& r = data["result"];
+  EXPECT_EQ(r["selection"], "paper");
+  EXPECT_EQ(r["selected"].get<std::size_t>(), paper);
+  EXPECT_EQ(s.selected, static_cast<long>(paper));
+  EXPECT_EQ(s.selection, SelectionMethod::paper);
+  EXPECT_EQ(r["coefficients"], json({{"time", k.time}, {"safety", k.safety}, {"energy", k.energy}}));
+  for (std::size_t i = 0; i < scores.size(); ++i) EXPECT_EQ(r["pareto"][i]["vote_score"].get<double>(), scores[i]) << i;
+  EXPECT_EQ(data["report"]["selection"], json({{"method", "paper"}, {"result", "arena"}}));
+  // Nothing else changes (parameters.selection still says how the plan was set up).
+  json rest = r, original = fixture_;
+  for (json* doc : {&rest, &original}) {
+    for (const char* key : {"selection", "selected", "coefficients"}) doc->erase(key);
+    for (json& p : (*doc)["pareto"]) p.erase("vote_score");
+  }
+  EXPECT_EQ(rest, original);
+
+  // A result written before the arena selection (no selection field, the paper's coefficients): the paper's,
+  // embedded unchanged; --selection arena re-selects it with the clearance weight.
+  const std::string old = variant("old.json", [&](json& d) {
+    d.erase("selection");
+    d["parameters"].erase("selection");
+    std::vector<double> paper_scores;
+    VotingCoefficients pk;
+    d["selected"] = selectMember(SelectionMethod::paper, membersOf(d), risks, base, &pk, &paper_scores);
+    d["coefficients"] = {{"time", pk.time}, {"safety", pk.safety}, {"energy", pk.energy}};
+    for (std::size_t i = 0; i < paper_scores.size(); ++i) d["pareto"][i]["vote_score"] = paper_scores[i];
+  });
+  options_.selection.reset();
+  data = embedded(buildReportHtml(old, options_, &s));
+  EXPECT_EQ(s.selection, SelectionMethod::paper);
+  EXPECT_FALSE(data["result"].contains("selection"));
+  EXPECT_EQ(data["report"]["selection"], json({{"method", "paper"}, {"result", "paper"}}));
+  options_.selection = SelectionMethod::arena;
+  data = embedded(buildReportHtml(old, options_, &s));
+  EXPECT_EQ(data["result"]["selection"], "arena");
+  EXPECT_EQ(data["result"]["selected"], fixture_["selected"]);
+  EXPECT_EQ(data["result"]["coefficients"], fixture_["coefficients"]);
+  EXPECT_EQ(data["report"]["selection"], json({{"method", "arena"}, {"result", "paper"}}));
+}
+
 TEST_F(Report, AResultWithoutTrajectoriesStillMakesAPage) {
   const std::string path = variant("nopath.json", [](json& d) {
     d["status"] = "no_path";
@@ -232,6 +324,12 @@ TEST_F(Report, AResultWithoutTrajectoriesStillMakesAPage) {
   EXPECT_EQ(s.selected, -1);
   EXPECT_TRUE(data["report"]["clearance"].empty());
   EXPECT_EQ(data["report"]["voxels"]["count"].get<std::size_t>(), s.map_voxels);
+  // Re-selected with the other rule: its coefficients, still nothing selected.
+  options_.selection = SelectionMethod::paper;
+  const json paper = embedded(buildReportHtml(path, options_, &s))["result"];
+  EXPECT_EQ(paper["selection"], "paper");
+  EXPECT_EQ(paper["selected"], -1);
+  EXPECT_FALSE(paper["coefficients"].contains("clearance"));
 }
 
 TEST_F(Report, AcceptsAnyUnsignedSeedAndExtraFields) {
@@ -313,6 +411,19 @@ TEST_F(Report, CommandFailsCleanlyOnBadInput) {
             0);
   EXPECT_TRUE(fs::exists(out));
   EXPECT_EQ(readText(stdout_path), out + "\n");
+
+  // --selection: the rule the page starts with, named in the summary; a bad one is refused.
+  EXPECT_EQ(std::system((env + "'" + cli + "' report '" + kFixture + "' -o '" + out + "' --selection paper >'" +
+                         stdout_path + "' 2>'" + err + "'").c_str()),
+            0);
+  EXPECT_NE(readText(err).find("paper selection"), std::string::npos) << readText(err);
+  EXPECT_NE(embedded(readText(out))["result"]["selection"], fixture_["selection"]);
+  fs::remove(out);
+  EXPECT_NE(std::system((env + "'" + cli + "' report '" + kFixture + "' -o '" + out + "' --selection best 2>'" + err +
+                         "'").c_str()),
+            0);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_NE(readText(err).find("--selection: best: expected arena or paper"), std::string::npos) << readText(err);
 }
 
 }  // namespace

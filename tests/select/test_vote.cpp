@@ -228,12 +228,15 @@ TEST(ArenaVote, EachRiskMovesTheSelectionMonotonically) {
           const VoteCandidate& chosen = front[arenaVote(front, arenaCoefficients(q, base))];
           if (previous && risk < 3) {
             ASSERT_GE(chosen.min_clearance_m, previous->min_clearance_m) << "risk " << risk << " step " << step;
-            if (chosen.min_clearance_m == previous->min_clearance_m)
+            if (chosen.min_clearance_m == previous->min_clearance_m) {
               ASSERT_GE(chosen.mean_clearance_m, previous->mean_clearance_m) << "risk " << risk << " step " << step;
+            }
           }
           if (previous && risk == 3) {
             ASSERT_LE(chosen.duration_s, previous->duration_s) << "step " << step;
-            if (chosen.duration_s == previous->duration_s) ASSERT_LE(chosen.energy_J, previous->energy_J);
+            if (chosen.duration_s == previous->duration_s) {
+              ASSERT_LE(chosen.energy_J, previous->energy_J);
+            }
           }
           if (step == 50 && !others) {
             const VoteCandidate& calm = front[arenaVote(front, arenaCoefficients({}, base))];

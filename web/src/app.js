@@ -1,6 +1,10 @@
 // The arena report page: reads the embedded data (<script id="arena-data">: {result, report}), builds the
-// 3D scene, the front panel, the risk panel with the live vote, the profiles and the trajectory table.
-import { coefficientsFromRisks, vote, RISK_NAMES, OBJECTIVE_NAMES } from './vote.js';
+// 3D scene, the front panel, the risk panel with the live selection (the result's rule, arena or paper, with a
+// toggle between them), the profiles and the trajectory table.
+import {
+  coefficientsFromRisks, vote, arenaCoefficients, arenaVote, selectMember, selectionCoefficients, parseSelection, RISK_NAMES,
+  OBJECTIVE_NAMES, SELECTION_METHODS,
+} from './vote.js';
 import { paretoColors, css, speedColor } from './colors.js';
 import { trajectoryProfile, nearestSample } from './profiles.js';
 import { el, frame, range, polyline } from './plots.js';
@@ -10,6 +14,16 @@ import { FrontPanel } from './front.js';
 const $ = (id) => document.getElementById(id);
 const fmt = (v, d = 2) => (Number.isFinite(v) ? v.toFixed(d) : '–');
 const fmtEnergy = (j) => `${fmt(j / 1000, 1)} kJ`;
+
+// What each selection is, as the page names it.
+const SELECTION_TEXT = {
+  arena: 'risk response monotone by construction',
+  paper: "the paper's rank vote",
+};
+// The name of a member's score under each selection.
+const SCORE_NAME = { arena: 'score', paper: 'R_final' };
+// The weights the page shows, with their colours: the arena selection's carries a clearance weight.
+const WEIGHTS = [['time', 'T', '#d62728'], ['safety', 'S', '#2ca02c'], ['energy', 'E', '#1f5fd6'], ['clearance', 'C', '#9467bd']];
 
 function html(tag, attrs = {}, text = '') {
   const e = document.createElement(tag);
@@ -25,6 +39,17 @@ class Report {
     const r = this.result;
     this.pareto = r.pareto;
     this.objectives = this.pareto.map((p) => [p.objectives.time, p.objectives.safety, p.objectives.energy]);
+    // What the selections read of each member (src/select/vote.cpp, VoteCandidate).
+    this.members = this.pareto.map((p, i) => ({
+      objectives: this.objectives[i],
+      duration_s: p.metrics.duration_s,
+      energy_J: p.metrics.energy_J,
+      min_clearance_m: p.metrics.min_clearance_m,
+      mean_clearance_m: p.metrics.mean_clearance_m,
+    }));
+    // The result's rule (absent in results written before the arena selection: the paper's vote).
+    this.resultSelection = parseSelection(r.selection);
+    this.selection = this.resultSelection;
     this.colors = paretoColors(this.objectives);
     const floor = r.parameters.limits.min_speed;
     this.profiles = this.pareto.map((p, i) => trajectoryProfile(p.nurbs, this.report.profile_samples, floor, this.report.clearance[i]));
@@ -37,6 +62,7 @@ class Report {
 
   start() {
     this.header();
+    this.selectionToggle();
     this.riskPanel();
     this.recompute();
     this.checkAgainstResult();
@@ -122,9 +148,36 @@ class Report {
       this.base = { ...this.result.base_coefficients };
       for (const name of RISK_NAMES) this.setInput(name, this.risks[name]);
       for (const name of OBJECTIVE_NAMES) this.setInput(`base_${name}`, this.base[name]);
-      this.recompute();
-      this.refresh();
+      this.setSelection(this.resultSelection);
     });
+  }
+
+  /** The active selection and the toggle between the two rules. */
+  selectionToggle() {
+    const box = $('selection');
+    const toggle = html('div', { class: 'toggle', role: 'radiogroup', 'aria-label': 'selection rule' });
+    this.selectionInputs = {};
+    for (const method of SELECTION_METHODS) {
+      const label = html('label', { title: `${method}: ${SELECTION_TEXT[method]}` });
+      const input = html('input', { type: 'radio', name: 'selection', value: method });
+      input.checked = method === this.selection;
+      input.addEventListener('change', () => { if (input.checked) this.setSelection(method); });
+      label.append(input, html('span', {}, method));
+      toggle.append(label);
+      this.selectionInputs[method] = input;
+    }
+    box.append(html('p', { id: 'selection-active' }), toggle);
+    const started = this.report.selection;
+    if (started && started.result !== started.method) {
+      box.append(html('p', { class: 'note' }, `The result file was selected with ${started.result}; arena report --selection ${started.method} re-selected it at the same risks.`));
+    }
+  }
+
+  setSelection(method) {
+    this.selection = method;
+    for (const [m, input] of Object.entries(this.selectionInputs)) input.checked = m === method;
+    this.recompute();
+    this.refresh();
   }
 
   setInput(key, value) {
@@ -132,31 +185,39 @@ class Report {
     this.inputs[key].out.textContent = fmt(value);
   }
 
-  /** eq. coefficient_adjustment_functions and eq. voting_equation, as src/select/vote.cpp. */
+  /**
+   * The active selection at the sliders' risks and base coefficients, as src/select/vote.cpp (selectMember):
+   * the paper's eq. coefficient_adjustment_functions and eq. voting_equation, or the arena selection.
+   */
   recompute() {
+    const s = this.select(this.selection, this.risks, this.base);
+    this.coefficients = s.coefficients;
+    this.voteError = s.error;
+    this.selected = s.index;
+    this.scores = s.scores;
+  }
+
+  /** {coefficients (null on bad input), error, index (-1 without a front), scores} of `method`. */
+  select(method, risks, base) {
     try {
-      this.coefficients = coefficientsFromRisks(this.risks, this.base);
-      this.voteError = '';
+      if (this.members.length === 0) return { coefficients: selectionCoefficients(method, risks, base), error: '', index: -1, scores: [] };
+      const v = selectMember(method, this.members, risks, base);
+      return { coefficients: v.coefficients, error: '', index: v.index, scores: v.scores };
     } catch (e) {
-      this.coefficients = null;
-      this.voteError = e.message;
-    }
-    if (this.coefficients && this.objectives.length > 0) {
-      const v = vote(this.objectives, this.coefficients);
-      this.selected = v.index;
-      this.scores = v.scores;
-    } else {
-      this.selected = -1;
-      this.scores = [];
+      return { coefficients: null, error: e.message, index: -1, scores: [] };
     }
   }
 
+  /** The page's selection for the result's own risks, base coefficients and rule must be the result's. */
   checkAgainstResult() {
     const r = this.result;
-    const k = this.coefficients;
-    const same = k && OBJECTIVE_NAMES.every((o) => k[o] === r.coefficients[o]);
-    if (this.selected !== r.selected || (this.objectives.length > 0 && !same)) {
-      const msg = `The page's vote (trajectory ${this.selected}) differs from the result's (trajectory ${r.selected}) for the result's own risks: the result was written by another version of the vote.`;
+    const method = this.resultSelection;
+    const own = this.select(method, r.risks, r.base_coefficients);
+    const k = own.coefficients;
+    const names = method === 'arena' ? [...OBJECTIVE_NAMES, 'clearance'] : OBJECTIVE_NAMES;
+    const same = k && names.every((o) => k[o] === r.coefficients[o]);
+    if (own.index !== r.selected || (this.members.length > 0 && !same)) {
+      const msg = `The page's ${method} selection (trajectory ${own.index}) differs from the result's (trajectory ${r.selected}) for the result's own risks: the result was written by another version of the selection.`;
       $('warning').textContent = msg;
       $('warning').hidden = false;
       console.warn(msg);
@@ -171,15 +232,21 @@ class Report {
 
   refresh() {
     const k = this.coefficients;
+    const method = this.selection;
+    const active = $('selection-active');
+    active.dataset.method = method;
+    active.textContent = `Selection: ${method} (${SELECTION_TEXT[method]})`;
+    document.body.dataset.selection = method;
     const kbox = $('coefficients');
     kbox.replaceChildren();
     if (k) {
+      const weights = WEIGHTS.filter(([o]) => method === 'arena' || o !== 'clearance');
       const bar = html('div', { class: 'kbar' });
-      for (const [o, color] of [['time', '#d62728'], ['safety', '#2ca02c'], ['energy', '#1f5fd6']]) {
-        const seg = html('span', { style: `width:${(100 * k[o]).toFixed(3)}%;background:${color}`, title: `k_${o[0].toUpperCase()} = ${k[o]}` });
+      for (const [o, letter, color] of weights) {
+        const seg = html('span', { style: `width:${(100 * k[o]).toFixed(3)}%;background:${color}`, title: `k_${letter} (${o}) = ${k[o]}`, 'data-weight': o });
         bar.append(seg);
       }
-      kbox.append(bar, html('div', { class: 'kvalues' }, `k_T = ${fmt(k.time, 3)}   k_S = ${fmt(k.safety, 3)}   k_E = ${fmt(k.energy, 3)}`));
+      kbox.append(bar, html('div', { class: 'kvalues' }, weights.map(([o, letter]) => `k_${letter} = ${fmt(k[o], 3)}`).join('   ')));
     } else {
       kbox.append(html('div', { class: 'error' }, this.voteError));
     }
@@ -188,7 +255,7 @@ class Report {
     document.body.dataset.selected = String(this.selected);
     if (this.selected >= 0) {
       const p = this.pareto[this.selected];
-      sel.textContent = `Selected: trajectory ${this.selected}, R_final = ${fmt(this.scores[this.selected], 3)} — ${fmt(p.metrics.duration_s, 1)} s, ${fmtEnergy(p.metrics.energy_J)}, min clearance ${fmt(p.metrics.min_clearance_m)} m`;
+      sel.textContent = `Selected: trajectory ${this.selected}, ${SCORE_NAME[method]} = ${fmt(this.scores[this.selected], 3)} — ${fmt(p.metrics.duration_s, 1)} s, ${fmtEnergy(p.metrics.energy_J)}, min clearance ${fmt(p.metrics.min_clearance_m)} m`;
       sel.style.borderColor = css(this.colors[this.selected]);
     } else {
       sel.textContent = this.pareto.length ? 'No selection' : `No trajectory (${this.result.status})`;
@@ -250,7 +317,7 @@ class Report {
     tip.append(html('b', {}, `trajectory ${i}${i === this.selected ? ' (selected)' : ''}`));
     const lines = [
       `time ${fmt(p.objectives.time, 2)} s · safety ${fmt(p.objectives.safety, 4)} · energy ${fmtEnergy(p.objectives.energy)}`,
-      `ranks T ${p.ranks.time} · S ${p.ranks.safety} · E ${p.ranks.energy} · R_final ${fmt(this.scores[i], 3)}`,
+      `ranks T ${p.ranks.time} · S ${p.ranks.safety} · E ${p.ranks.energy} · ${SCORE_NAME[this.selection]} ${fmt(this.scores[i], 3)}`,
       `duration ${fmt(m.duration_s, 1)} s · length ${fmt(m.length_m, 1)} m · energy ${fmtEnergy(m.energy_J)}`,
       `clearance min ${fmt(m.min_clearance_m)} m, mean ${fmt(m.mean_clearance_m)} m`,
       `max speed ${fmt(m.max_speed_mps)} m/s · max accel ${fmt(m.max_accel_mps2)} m/s²`,
@@ -327,6 +394,7 @@ class Report {
     const head = html('tr');
     for (const c of ['#', 'time (s)', 'safety', 'energy (kJ)', 'ranks T/S/E', 'R_final', 'duration (s)', 'length (m)', 'min clear. (m)', 'max accel (m/s²)'])
       head.append(html('th', {}, c));
+    this.scoreHeader = head.children[5];
     t.append(html('thead'));
     t.tHead.append(head);
     const body = html('tbody');
@@ -383,6 +451,7 @@ class Report {
   }
 
   updateTable() {
+    if (this.scoreHeader) this.scoreHeader.textContent = SCORE_NAME[this.selection];
     (this.rows || []).forEach(({ tr, score }, i) => {
       score.textContent = fmt(this.scores[i], 3);
       tr.classList.toggle('selected', i === this.selected);
@@ -412,6 +481,11 @@ function main() {
     report,
     vote,
     coefficientsFromRisks,
+    arenaVote,
+    arenaCoefficients,
+    selectMember,
+    selection: () => report.selection,
+    setSelection: (method) => report.setSelection(parseSelection(method)),
     selected: () => report.selected,
     highlighted: () => report.highlighted,
     rendered: () => (report.scene ? report.scene.rendered || 0 : 0),

@@ -5,7 +5,10 @@
 /// (web/, three.js vendored from npm at build time) and the data are inlined.
 
 #include <cstddef>
+#include <optional>
 #include <string>
+
+#include "arena/select/vote.hpp"
 
 namespace arena {
 
@@ -18,12 +21,17 @@ struct ReportOptions {
   int profile_samples = 600;
   /// Occupied voxels embedded at most (a map with more is thinned deterministically, and the page says so).
   std::size_t max_voxels = 400000;
+  /// The selection the page starts with. Set: the result is re-selected with this rule at its own risks and
+  /// base coefficients before it is embedded (`selection`, `coefficients`, `selected` and each `vote_score`
+  /// replaced, as `arena vote --selection` does); empty: the result's own (`selection`, "paper" when absent).
+  std::optional<SelectionMethod> selection;
 };
 
 /// What the written report holds, for the command's summary line.
 struct ReportSummary {
   std::size_t trajectories = 0;     ///< Pareto trajectories
-  long selected = -1;               ///< the result's selected index (-1 without trajectories)
+  long selected = -1;               ///< the page's starting selected index (-1 without trajectories)
+  SelectionMethod selection = SelectionMethod::paper;  ///< the rule the page starts with
   std::size_t voxels = 0;           ///< occupied voxels embedded
   std::size_t map_voxels = 0;       ///< occupied voxels in the map
   std::size_t bytes = 0;            ///< size of the page
@@ -40,7 +48,9 @@ std::string findReportWebDir();
 void validateResultFile(const std::string& result_path);
 
 /// The report page of `result_path` as HTML text. Loads the map named by the result's map.file (an
-/// absolute path, or relative to the result file's folder) and computes the clearance profiles. Throws
+/// absolute path, or relative to the result file's folder), computes the clearance profiles and, with
+/// options.selection, re-selects the front with that rule (the embedded `report.selection` then says
+/// {method: the page's starting rule, result: the file's own}). Throws
 /// InvalidInput as validateResultFile, or naming the map file or the missing page template.
 std::string buildReportHtml(const std::string& result_path, const ReportOptions& options = {},
                             ReportSummary* summary = nullptr);
