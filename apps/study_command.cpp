@@ -2,6 +2,7 @@
 //   arena study benchmark SCENARIO.yaml   [--runs R] [--budget paper|scenario] ...
 //   arena study sensitivity SCENARIO.yaml [--runs 3] [--step 0.1] [--benchmarks RUNS.jsonl] ...
 //   arena study risks SCENARIO.yaml       [--runs 1] [--step 0.1] [--risks wind,...] [--shared-fronts] [--base ...] ...
+//   (sensitivity and risks: --selection arena|paper, default the scenario's selection)
 //   arena study merge RUNS.jsonl... --out DIR [--benchmarks RUNS.jsonl]
 //   arena study quality RESULT.json --benchmarks RUNS.jsonl [--out quality.json]
 // Common: --threads N (parallel runs), --shard i/n (this shard's runs only, no analysis), --resume, --out DIR.
@@ -49,6 +50,7 @@ struct StudyOptions {
   std::string benchmarks;
   bool shared_fronts = false;
   std::string base;  // risks: base coefficients instead of the scenario's
+  std::string selection;  // sensitivity, risks: the rule of the votes (default: the scenario's)
   bool quiet = false;
 };
 
@@ -133,6 +135,8 @@ std::vector<std::string> analyse(const std::vector<StudyRecord>& records, const 
       written.push_back((out / "risks.json").string());
       written.push_back((out / "risks.md").string());
       writePlots(out, "risks", riskPlots(s), {"mean_clearance", "duration", "energy"}, written);
+      writeText(out / "risks-min_clearance.svg", riskMinClearancePlot(s).svg());
+      written.push_back((out / "risks-min_clearance.svg").string());
     }
   }
   return written;
@@ -164,6 +168,9 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
   }
   const VotingCoefficients base =
       o.base.empty() ? scenario.base_coefficients : parseCoefficients(o.base, scenario.base_coefficients);
+  // The rule of the votes; parameters.json records it (its `plans.selection`).
+  if (!o.selection.empty()) scenario.selection = *parseSelectionMethod(o.selection);
+  const SelectionMethod selection = scenario.selection;
 
   std::vector<StudyTask> tasks;
   switch (kind) {
@@ -206,6 +213,10 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
       if (it != seeds.end() && it->second != r.task.seed)
         throw InvalidInput(runs_path.string() + ": run '" + r.task.key + "' has seed " + std::to_string(r.task.seed) +
                            ", this study gives it " + std::to_string(it->second) + " (another --seed?)");
+      if (kind != StudyKind::benchmark && r.selection != selection)
+        throw InvalidInput(runs_path.string() + ": run '" + r.task.key + "' was voted with the " +
+                           toString(r.selection) + " selection, this study votes with " + toString(selection) +
+                           " (another --selection? use another --out)");
       done.insert(r.task.key);
     }
   } else {
@@ -218,9 +229,10 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
 
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (!o.quiet)
-    std::cerr << "arena: " << toString(kind) << " study of " << scenario.name << ": " << todo.size() << " runs to do ("
-              << tasks.size() - todo.size() << " already in " << runs_path.string() << "), " << threads
-              << " threads; loading the map and building the distance field\n";
+    std::cerr << "arena: " << toString(kind) << " study of " << scenario.name
+              << (kind == StudyKind::benchmark ? std::string() : std::string(" (selection ") + toString(selection) + ")")
+              << ": " << todo.size() << " runs to do (" << tasks.size() - todo.size() << " already in "
+              << runs_path.string() << "), " << threads << " threads; loading the map and building the distance field\n";
   const LoadedEnvironment loaded = buildEnvironment(scenario, threads);
   const PlanningProblem problem = planningProblem(scenario, loaded.environment);
   // Every setting the runs use, beside their records (which carry each run's seed and budget only).
@@ -243,9 +255,9 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
       [&](const std::vector<StudyTask>& group) {
         try {
           if (group.size() > 1)
-            return runSharedFront(group, problem, plan_settings, base, scenario.name);
+            return runSharedFront(group, problem, plan_settings, base, selection, scenario.name);
           return std::vector<StudyRecord>{
-              runTask(group.front(), problem, plan_settings, benchmark_settings, base, scenario.name)};
+              runTask(group.front(), problem, plan_settings, benchmark_settings, base, selection, scenario.name)};
         } catch (const InvalidInput& e) {
           throw InvalidInput(scenario.file + ": " + e.what());
         }
@@ -372,6 +384,7 @@ const arena::cli::RegisterCommand study_command("study", [](CLI::App& app) {
   addCommon(s, *sens, true);
   s->add_option("--runs", sens->runs, "Plans per coefficient set (default 3, as the paper)")->check(cli::countIn(1, 10000000));
   s->add_option("--step", sens->step, "Simplex step (default 0.1)");
+  cli::addSelectionOption(s, sens->selection, "the scenario's selection (arena unless it says paper)");
   s->callback([sens] { runStudy(StudyKind::sensitivity, *sens); });
 
   auto risk = std::make_shared<StudyOptions>();
@@ -384,6 +397,7 @@ const arena::cli::RegisterCommand study_command("study", [](CLI::App& app) {
                 "Base coefficients k_T0, k_S0, k_E0 of the sweep, e.g. time=0.25,safety=0.5,energy=0.25 (default: the scenario's)");
   r->add_flag("--shared-fronts", risk->shared_fronts,
               "--runs plans in all, each voted at every level (the vote's effect alone); default: new plans per level");
+  cli::addSelectionOption(r, risk->selection, "the scenario's selection (arena unless it says paper)");
   r->callback([risk] { runStudy(StudyKind::risks, *risk); });
 
   auto merge = std::make_shared<MergeOptions>();

@@ -11,11 +11,14 @@
 # to merge with the kept ones, their keys prefixed extra1/, extra2/, ...; rerun with the same OUT, the sweep's
 # plans are kept (--resume) and only the analysis changes.
 #
+# SELECTION (optional, default paper, the rule RESULTS.md's sweeps were voted with): --selection of the sweep;
+# OUT's runs are kept only for the same selection (`arena study risks --resume` refuses the other).
+#
 # SCENARIO is powerline or envN. Writes OUT/SCENARIO/bench (the merged benchmarks), OUT/SCENARIO/risks.md and
 # risks.json (the sweep: 132 fronts, each voted at the 44 risk levels), time.txt (appended) and study.log (the
 # files it wrote); prints the coverage table.
 set -euo pipefail
-[ $# -ge 3 ] || { sed -n 2,16p "$0" >&2; exit 2; }
+[ $# -ge 3 ] || { sed -n 2,19p "$0" >&2; exit 2; }
 A=$1; OUT=$2; name=$3; shift 3
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 if [ "$name" = powerline ]; then S=$ROOT/examples/powerline.yaml; else S=$ROOT/examples/$name/scenario.yaml; fi
@@ -36,6 +39,7 @@ for l in open(sys.argv[2]): d = json.loads(l); d["key"] = sys.argv[1] + "/" + d[
 done
 "$A" study merge "$C/in.jsonl" --out "$C" > /dev/null
 /usr/bin/time -a -f "%U user %S sys %e wall" -o "$R/time.txt" "$A" study risks "$S" --runs 132 --shared-fronts \
-  --threads 1 --base time=0.25,safety=0.5,energy=0.25 --benchmarks "$C/runs.jsonl" --out "$R" --resume -q "$@" \
+  --threads 1 --base time=0.25,safety=0.5,energy=0.25 --selection "${SELECTION:-paper}" \
+  --benchmarks "$C/runs.jsonl" --out "$R" --resume -q "$@" \
   > "$R/study.log"
 sed -n '/| metric of the selected trajectory/,/^$/p' "$R/risks.md"

@@ -25,6 +25,12 @@ json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 json coefficientsJson(const VotingCoefficients& k) {
   return {{"time", num(k.time)}, {"safety", num(k.safety)}, {"energy", num(k.energy)}};
 }
+/// A vote's coefficients: the arena selection's carry its clearance weight (as result.json's).
+json voteCoefficientsJson(const VotingCoefficients& k, SelectionMethod method) {
+  json out = coefficientsJson(k);
+  if (method == SelectionMethod::arena) out["clearance"] = num(k.clearance);
+  return out;
+}
 
 const json& field(const json& j, const char* key, const std::string& where) {
   if (!j.is_object() || !j.contains(key)) throw InvalidInput(where + ": " + key + ": missing");
@@ -46,9 +52,10 @@ long long integer(const json& j, const char* key, const std::string& where) {
   if (!v.is_number_integer()) throw InvalidInput(where + ": " + key + " = " + v.dump() + ": expected an integer");
   return v.get<long long>();
 }
-VotingCoefficients parseCoefficients(const json& j, const std::string& where) {
-  VotingCoefficients k{number(j, "time", where), number(j, "safety", where), number(j, "energy", where)};
-  for (const double v : {k.time, k.safety, k.energy})
+VotingCoefficients parseCoefficients(const json& j, const std::string& where, bool clearance = false) {
+  VotingCoefficients k{number(j, "time", where), number(j, "safety", where), number(j, "energy", where), 0.0};
+  if (clearance && j.contains("clearance")) k.clearance = number(j, "clearance", where);
+  for (const double v : {k.time, k.safety, k.energy, k.clearance})
     if (!(v >= 0 && std::isfinite(v)))  // null reads as NaN
       throw InvalidInput(where + " = " + j.dump() + ": coefficients are finite and >= 0");
   return k;
@@ -166,7 +173,8 @@ std::string recordJson(const StudyRecord& r) {
   j["rejected_by_dense_check"] = r.rejected_by_dense_check;
   j["total_ms"] = num(r.total_ms);
   if (r.task.kind != StudyKind::benchmark) {
-    j["coefficients"] = coefficientsJson(r.coefficients);
+    j["selection"] = toString(r.selection);
+    j["coefficients"] = voteCoefficientsJson(r.coefficients, r.selection);
     j["selected"] = r.selected;
   }
   j["front_columns"] = frontColumns();
@@ -225,7 +233,17 @@ StudyRecord parseRecord(const std::string& line, const std::string& where) {
   r.rejected_by_dense_check = static_cast<int>(integer(j, "rejected_by_dense_check", where));
   r.total_ms = number(j, "total_ms", where);
   if (r.task.kind != StudyKind::benchmark) {
-    r.coefficients = parseCoefficients(field(j, "coefficients", where), where + ": coefficients");
+    // Records written before the arena selection have no `selection`: the paper's vote.
+    if (j.contains("selection")) {
+      const std::string name = text(j, "selection", where);
+      const std::optional<SelectionMethod> method = parseSelectionMethod(name);
+      if (!method) throw InvalidInput(where + ": selection = \"" + name + "\": expected arena or paper");
+      r.selection = *method;
+    }
+    r.coefficients = parseCoefficients(field(j, "coefficients", where), where + ": coefficients", true);
+    if (r.selection == SelectionMethod::paper && r.coefficients.clearance != 0.0)
+      throw InvalidInput(where + ": coefficients = " + j["coefficients"].dump() +
+                         ": the paper's vote has no clearance weight");
     r.selected = static_cast<int>(integer(j, "selected", where));
   }
   const json& columns = field(j, "front_columns", where);
@@ -276,8 +294,20 @@ std::vector<StudyRecord> readRecords(const std::string& path) {
 
 std::vector<StudyRecord> mergeRecords(const std::vector<StudyRecord>& records) {
   std::map<std::tuple<int, std::string, std::string>, std::size_t> seen;
+  // (study, scenario) -> the first voted record: one analysis holds the votes of one selection.
+  std::map<std::pair<int, std::string>, const StudyRecord*> voted_with;
   std::vector<StudyRecord> out;
   for (const auto& r : records) {
+    if (r.task.kind != StudyKind::benchmark) {
+      const auto [at, fresh] = voted_with.emplace(std::make_pair(static_cast<int>(r.task.kind), r.scenario), &r);
+      const StudyRecord& first = *at->second;
+      if (!fresh && first.selection != r.selection)
+        throw InvalidInput((r.source.empty() ? std::string() : r.source + ": ") + "run '" + r.task.key + "' of the " +
+                           toString(r.task.kind) + " study of '" + r.scenario + "': selection = " +
+                           toString(r.selection) + ": run '" + first.task.key + "'" +
+                           (first.source.empty() ? std::string() : " (" + first.source + ")") + " was voted with " +
+                           toString(first.selection) + "; merge each selection's runs apart");
+    }
     const auto id = std::make_tuple(static_cast<int>(r.task.kind), r.scenario, r.task.key);
     const auto it = seen.find(id);
     if (it == seen.end()) {
@@ -301,6 +331,7 @@ std::string benchmarksJson(const Benchmarks& b) { return benchmarksObject(b).dum
 std::string sensitivityJson(const SensitivitySummary& s) {
   json out;
   out["scenario"] = s.scenario;
+  out["selection"] = toString(s.selection);
   out["runs"] = s.runs;
   out["runs_without_front"] = s.runs_without_front;
   out["run_ms"] = statsJson(s.run_ms);
@@ -330,6 +361,7 @@ std::string sensitivityJson(const SensitivitySummary& s) {
 std::string risksJson(const RiskSummary& s) {
   json out;
   out["scenario"] = s.scenario;
+  out["selection"] = toString(s.selection);
   out["runs"] = s.runs;
   out["fronts"] = s.fronts;
   out["runs_without_front"] = s.runs_without_front;
@@ -342,9 +374,27 @@ std::string risksJson(const RiskSummary& s) {
       for (double v : c.mean[k]) values.push_back(num(v));
       m[toString(static_cast<Metric>(k))] = values;
     }
+    json min_clearance = json::array();
+    for (double v : c.mean_min_clearance) min_clearance.push_back(num(v));
+    m["min_clearance_m"] = min_clearance;
     curves.push_back({{"risk", c.risk}, {"levels", c.levels}, {"selected_mean", m}});
   }
   out["curves"] = curves;
+  json response;
+  for (const auto& r : s.responses)
+    response[r.risk] = {{"quantity", r.quantity},
+                        {"direction", r.non_decreasing ? "non_decreasing" : "non_increasing"},
+                        {"basis", r.shared_fronts ? "fronts" : "mean_curve"},
+                        {"sweeps", r.sweeps},
+                        {"monotone", r.monotone},
+                        {"monotone_percent", num(r.monotone_percent)},
+                        {"distinct_selections", statsJson(r.distinct)},
+                        {"first_level", r.first_level},
+                        {"last_level", r.last_level},
+                        {"first", num(r.first)},
+                        {"last", num(r.last)},
+                        {"change", num(r.last - r.first)}};
+  out["response"] = response.is_null() ? json::object() : response;
   json metrics;
   for (int k = 0; k < 3; ++k) {
     const Interval& sp = s.selected_span[k];
@@ -387,7 +437,8 @@ std::string benchmarksMarkdown(const Benchmarks& b) {
 
 std::string sensitivityMarkdown(const SensitivitySummary& s) {
   std::ostringstream md;
-  md << "Sensitivity (" << s.scenario << "): " << s.points.size() << " coefficient sets, " << s.runs << " plans ("
+  md << "Sensitivity (" << s.scenario << ", selection " << toString(s.selection) << "): " << s.points.size()
+     << " coefficient sets, " << s.runs << " plans ("
      << s.runs_without_front << " without a front), " << fmt(s.run_ms.median / 1000.0, 2) << " s per plan (median).\n\n";
   md << "| selected trajectory | best over the study | gap to benchmark | mean | sd | outliers > 3σ |\n"
         "|---|---|---|---|---|---|\n";
@@ -403,7 +454,8 @@ std::string sensitivityMarkdown(const SensitivitySummary& s) {
 
 std::string risksMarkdown(const RiskSummary& s) {
   std::ostringstream md;
-  md << "Risk sweeps (" << s.scenario << "): " << s.curves.size() << " risks, " << s.runs << " votes on " << s.fronts
+  md << "Risk sweeps (" << s.scenario << ", selection " << toString(s.selection) << "): " << s.curves.size()
+     << " risks, " << s.runs << " votes on " << s.fronts
      << (s.fronts == s.runs ? " plans (" : " shared fronts (") << s.runs_without_front << " votes without a front), "
      << fmt(s.run_ms.median / 1000.0, 2) << " s per plan (median).\n\n";
   md << "| metric of the selected trajectory | selected span | benchmark range | coverage | span ratio |\n"
@@ -421,6 +473,27 @@ std::string risksMarkdown(const RiskSummary& s) {
       md << "–";
     }
     md << " | " << pct(s.coverage_percent[k]) << " | " << pct(s.span_ratio_percent[k]) << " |\n";
+  }
+  if (!s.responses.empty()) {
+    const bool shared = s.responses.front().shared_fronts;
+    md << "\nResponse to each risk (" << (shared ? "per shared front" : "on the mean curves")
+       << "): the selected trajectory's minimum clearance for wind, communication and localization, "
+          "its duration for battery.\n\n"
+       << "| risk | promised | " << (shared ? "fronts" : "sweeps") << " | monotone | "
+       << "distinct selections per sweep: mean (min – max) | at the first level | at the last level |\n"
+          "|---|---|---|---|---|---|---|\n";
+    for (const auto& r : s.responses) {
+      const int digits = r.non_decreasing ? 2 : 1;
+      const std::string unit = r.non_decreasing ? " m" : " s";
+      md << "| " << r.risk << " | " << (r.non_decreasing ? "min clearance non-decreasing" : "duration non-increasing")
+         << " | " << r.sweeps << " | " << r.monotone << " (" << pct(r.monotone_percent) << ") | ";
+      if (r.distinct.n > 0)
+        md << fmt(r.distinct.mean, 2) << " (" << fmt(r.distinct.min, 0) << " – " << fmt(r.distinct.max, 0) << ")";
+      else
+        md << "–";
+      md << " | " << fmt(r.first, digits) << unit << " (" << fmt(r.first_level, 1) << ") | " << fmt(r.last, digits)
+         << unit << " (" << fmt(r.last_level, 1) << ") |\n";
+    }
   }
   if (s.benchmarks) md << "\n" << qualityMarkdown(s.quality);
   return md.str();

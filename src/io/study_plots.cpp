@@ -101,12 +101,38 @@ std::array<plot::Plot, 3> sensitivityPlots(const SensitivitySummary& s) {
   return plots;
 }
 
+namespace {
+const char* kRiskColors[4] = {"#1f77b4", "#2ca02c", "#d62728", "#9467bd"};
+const char* kBenchmarkNames[3] = {"fastest benchmark", "safest benchmark", "most efficient benchmark"};
+const char* kBenchmarkColors[3] = {"#ff7f0e", "#17becf", "#8c564b"};
+}  // namespace
+
+plot::Plot riskMinClearancePlot(const RiskSummary& s) {
+  plot::Plot p;
+  p.title = "Selected: minimum obstacle distance — " + s.scenario;
+  p.x_label = "risk level";
+  p.y_label = "minimum distance to obstacles (m)";
+  p.x_range = std::make_pair(0.0, 1.0);
+  for (std::size_t c = 0; c < s.curves.size(); ++c) {
+    auto series = plot::Series::markers(s.curves[c].risk, s.curves[c].levels, s.curves[c].mean_min_clearance,
+                                        kRiskColors[c % 4]);
+    series.line = true;
+    p.series.push_back(series);
+  }
+  if (s.benchmarks)
+    for (int j = 0; j < 3; ++j)
+      if (s.benchmarks->best[j])
+        p.lines.push_back(
+            plot::ReferenceLine::atY(s.benchmarks->best[j]->min_clearance_m, kBenchmarkNames[j], kBenchmarkColors[j]));
+  return p;
+}
+
 std::array<plot::Plot, 3> riskPlots(const RiskSummary& s) {
   const char* titles[3] = {"Selected: mean obstacle distance", "Selected: duration", "Selected: energy"};
   const char* ylabels[3] = {"mean distance to obstacles (m)", "duration (s)", "energy (J)"};
-  const char* colors[4] = {"#1f77b4", "#2ca02c", "#d62728", "#9467bd"};
-  const char* bench_names[3] = {"fastest benchmark", "safest benchmark", "most efficient benchmark"};
-  const char* bench_colors[3] = {"#ff7f0e", "#17becf", "#8c564b"};
+  const char* const* colors = kRiskColors;
+  const char* const* bench_names = kBenchmarkNames;
+  const char* const* bench_colors = kBenchmarkColors;
   std::array<plot::Plot, 3> plots;
   for (int k = 0; k < 3; ++k) {
     plot::Plot& p = plots[k];

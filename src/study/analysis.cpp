@@ -22,7 +22,23 @@ void requireOneScenario(std::string& scenario, const StudyRecord& r) {
           "the records mix scenarios ('" + scenario + "' first)");
 }
 
+/// The records of one analysis are voted with one rule: `first` holds the first record's.
+void requireOneSelection(std::optional<SelectionMethod>& first, const StudyRecord& r) {
+  if (!first) first = r.selection;
+  require(r.selection == *first, "selection of run '" + r.task.key + "'", toString(r.selection),
+          std::string("the records mix selections ('") + toString(*first) +
+              "' first): analyse each selection's runs apart");
+}
+
+bool isSafetyRisk(const std::string& risk) { return risk != "battery"; }
+
 }  // namespace
+
+bool monotone(const std::vector<double>& values, bool non_decreasing) {
+  for (std::size_t i = 1; i < values.size(); ++i)
+    if (non_decreasing ? values[i] < values[i - 1] : values[i] > values[i - 1]) return false;
+  return true;
+}
 
 Interval span(const std::vector<double>& values) {
   Interval s{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
@@ -222,9 +238,11 @@ SensitivitySummary summariseSensitivity(const std::vector<StudyRecord>& records,
   std::array<std::vector<double>, 3> all;
   std::array<std::vector<std::size_t>, 3> all_point;
   std::vector<double> ms;
+  std::optional<SelectionMethod> selection;
   for (const auto& r : records) {
     if (r.task.kind != StudyKind::sensitivity) continue;
     requireOneScenario(out.scenario, r);
+    requireOneSelection(selection, r);
     ++out.runs;
     ms.push_back(r.total_ms);
     const std::string point = r.task.key.substr(0, r.task.key.find("/run="));
@@ -257,6 +275,7 @@ SensitivitySummary summariseSensitivity(const std::vector<StudyRecord>& records,
       if (flags[k]) out.outliers[j].push_back({all_point[j][k], all[j][k]});
     out.best_selected_gap_percent[j] = out.benchmarks ? gapPercent(out.best_selected[j], out.benchmarks->value(j)) : kNaN;
   }
+  if (selection) out.selection = *selection;
   out.quality = summariseQuality(out.qualities);
   out.run_ms = stats(ms);
   return out;
@@ -265,15 +284,19 @@ SensitivitySummary summariseSensitivity(const std::vector<StudyRecord>& records,
 RiskSummary summariseRisks(const std::vector<StudyRecord>& records, const std::optional<Benchmarks>& benchmarks) {
   RiskSummary out;
   if (benchmarks && benchmarks->complete()) out.benchmarks = benchmarks;
-  // risk -> level -> per metric values
-  std::map<std::string, std::map<double, std::array<std::vector<double>, 3>>> sweep;
+  // risk -> level -> per metric values (and the selected min clearance)
+  std::map<std::string, std::map<double, std::array<std::vector<double>, 4>>> sweep;
+  // risk -> seed (front) -> level -> (selected index, the response's quantity)
+  std::map<std::string, std::map<std::uint64_t, std::map<double, std::pair<int, double>>>> by_front;
   std::vector<std::string> order;
   std::array<std::vector<double>, 3> all;
   std::vector<double> ms;
   std::set<std::uint64_t> planned;  // seeds: with shared fronts one plan has a record per level
+  std::optional<SelectionMethod> selection;
   for (const auto& r : records) {
     if (r.task.kind != StudyKind::risks) continue;
     requireOneScenario(out.scenario, r);
+    requireOneSelection(selection, r);
     ++out.runs;
     const bool new_plan = planned.insert(r.task.seed).second;
     if (new_plan) ms.push_back(r.total_ms);
@@ -288,17 +311,65 @@ RiskSummary summariseRisks(const std::vector<StudyRecord>& records, const std::o
       at[k].push_back(metricValue(chosen, static_cast<Metric>(k)));
       all[k].push_back(metricValue(chosen, static_cast<Metric>(k)));
     }
+    at[3].push_back(chosen.min_clearance_m);
+    by_front[r.task.risk][r.task.seed].emplace(
+        r.task.level, std::make_pair(r.selected, isSafetyRisk(r.task.risk) ? chosen.min_clearance_m : chosen.duration_s));
     if (out.benchmarks && new_plan) out.qualities.push_back(frontQuality(r.front, *out.benchmarks));
   }
+  if (selection) out.selection = *selection;
   out.fronts = static_cast<int>(planned.size());
+  const bool shared = out.fronts < out.runs;
   for (const auto& risk : order) {
     RiskCurve c;
     c.risk = risk;
     for (const auto& [level, values] : sweep[risk]) {
       c.levels.push_back(level);
       for (int k = 0; k < 3; ++k) c.mean[k].push_back(stats(values[k]).mean);
+      c.mean_min_clearance.push_back(stats(values[3]).mean);
     }
+    RiskResponse response;
+    response.risk = risk;
+    response.non_decreasing = isSafetyRisk(risk);
+    response.quantity = response.non_decreasing ? "min_clearance_m" : "duration_s";
+    response.shared_fronts = shared;
+    response.first = response.last = kNaN;
+    if (!c.levels.empty()) {
+      response.first_level = c.levels.front();
+      response.last_level = c.levels.back();
+    }
+    std::vector<double> distinct, first, last;
+    if (shared) {
+      for (const auto& [seed, levels] : by_front[risk]) {
+        if (levels.size() != c.levels.size()) continue;  // a level without a selection
+        std::vector<double> values;
+        std::set<int> members;
+        for (const auto& [level, chosen] : levels) {
+          values.push_back(chosen.second);
+          members.insert(chosen.first);
+        }
+        if (!std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); })) continue;
+        ++response.sweeps;
+        if (monotone(values, response.non_decreasing)) ++response.monotone;
+        distinct.push_back(static_cast<double>(members.size()));
+        first.push_back(values.front());
+        last.push_back(values.back());
+      }
+    } else {
+      const std::vector<double>& curve =
+          response.non_decreasing ? c.mean_min_clearance : c.mean[static_cast<int>(Metric::duration)];
+      if (!curve.empty() && std::all_of(curve.begin(), curve.end(), [](double v) { return std::isfinite(v); })) {
+        response.sweeps = 1;
+        response.monotone = monotone(curve, response.non_decreasing) ? 1 : 0;
+        first.push_back(curve.front());
+        last.push_back(curve.back());
+      }
+    }
+    response.monotone_percent = response.sweeps > 0 ? 100.0 * response.monotone / response.sweeps : kNaN;
+    response.distinct = stats(distinct);
+    response.first = stats(first).mean;
+    response.last = stats(last).mean;
     out.curves.push_back(std::move(c));
+    out.responses.push_back(std::move(response));
   }
   for (int k = 0; k < 3; ++k) {
     out.selected_span[k] = span(all[k]);

@@ -74,6 +74,23 @@ FrontMember frontMember(const PlannedTrajectory& t) {
   return m;
 }
 
+VoteCandidate voteCandidate(const FrontMember& m) {
+  VoteCandidate c;
+  c.objectives = {m.time, m.safety, m.energy};
+  c.duration_s = m.duration_s;
+  c.energy_J = m.energy_J;
+  c.min_clearance_m = m.min_clearance_m;
+  c.mean_clearance_m = m.mean_clearance_m;
+  return c;
+}
+
+std::vector<VoteCandidate> voteCandidates(const std::vector<FrontMember>& front) {
+  std::vector<VoteCandidate> out;
+  out.reserve(front.size());
+  for (const auto& m : front) out.push_back(voteCandidate(m));
+  return out;
+}
+
 std::uint64_t runSeed(std::uint64_t study_seed, const std::string& key) {
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
   for (unsigned char c : key) {
@@ -208,9 +225,25 @@ std::pair<int, int> parseShard(const std::string& text) {
   return {index, count};
 }
 
+int selectForTask(const StudyTask& task, SelectionMethod selection, const std::vector<FrontMember>& front,
+                  const VotingCoefficients& base, VotingCoefficients& coefficients) {
+  require(task.kind != StudyKind::benchmark, "task " + task.key, toString(task.kind), "a benchmark run is not voted");
+  const std::vector<VoteCandidate> candidates = voteCandidates(front);
+  if (task.kind == StudyKind::sensitivity) {
+    coefficients = task.coefficients;
+    coefficients.clearance = 0.0;  // the point's weights as they are, under either rule
+    if (selection == SelectionMethod::arena) return static_cast<int>(arenaVote(candidates, coefficients));
+    std::vector<std::array<double, 3>> objectives;
+    for (const auto& c : candidates) objectives.push_back(c.objectives);
+    return static_cast<int>(vote(objectives, coefficients));
+  }
+  const MissionRisks risks = parseRisks(task.risk + "=" + describe(task.level));
+  return static_cast<int>(selectMember(selection, candidates, risks, base, &coefficients));
+}
+
 StudyRecord runTask(const StudyTask& task, const PlanningProblem& problem, const PlannerSettings& plan_settings,
                     const PlannerSettings& benchmark_settings, const VotingCoefficients& base,
-                    const std::string& scenario_name) {
+                    SelectionMethod selection, const std::string& scenario_name) {
   if (task.kind == StudyKind::benchmark) {
     StudyRecord record;
     record.task = task;
@@ -224,12 +257,12 @@ StudyRecord runTask(const StudyTask& task, const PlanningProblem& problem, const
     recordRun(s, r, record);
     return record;
   }
-  return runSharedFront({task}, problem, plan_settings, base, scenario_name).front();
+  return runSharedFront({task}, problem, plan_settings, base, selection, scenario_name).front();
 }
 
 std::vector<StudyRecord> runSharedFront(const std::vector<StudyTask>& tasks, const PlanningProblem& problem,
                                         const PlannerSettings& plan_settings, const VotingCoefficients& base,
-                                        const std::string& scenario_name) {
+                                        SelectionMethod selection, const std::string& scenario_name) {
   require(!tasks.empty(), "tasks", "none", "a shared front needs at least one task");
   for (const auto& t : tasks) {
     require(t.kind != StudyKind::benchmark, "task " + t.key, toString(t.kind), "benchmarks share no front");
@@ -243,20 +276,25 @@ std::vector<StudyRecord> runSharedFront(const std::vector<StudyTask>& tasks, con
   planned.scenario = scenario_name;
   planned.status = toString(r.status);
   planned.reason = r.reason;
+  planned.selection = selection;
   for (const auto& t : r.pareto) planned.front.push_back(frontMember(t));
   recordRun(s, r, planned);
-  std::vector<std::array<double, 3>> objectives;
-  for (const auto& m : planned.front) objectives.push_back({m.time, m.safety, m.energy});
   std::vector<StudyRecord> records;
   for (const auto& task : tasks) {
     StudyRecord record = planned;
     record.task = task;
-    if (task.kind == StudyKind::sensitivity) {
-      record.coefficients = task.coefficients;
+    if (record.front.empty()) {
+      // No front to vote on: the coefficients the vote would have used.
+      if (task.kind == StudyKind::sensitivity) {
+        record.coefficients = task.coefficients;
+        record.coefficients.clearance = 0.0;
+      } else {
+        record.coefficients =
+            selectionCoefficients(selection, parseRisks(task.risk + "=" + describe(task.level)), base);
+      }
     } else {
-      record.coefficients = coefficientsFromRisks(parseRisks(task.risk + "=" + describe(task.level)), base);
+      record.selected = selectForTask(task, selection, record.front, base, record.coefficients);
     }
-    if (!objectives.empty()) record.selected = static_cast<int>(vote(objectives, record.coefficients));
     records.push_back(std::move(record));
   }
   return records;

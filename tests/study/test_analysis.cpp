@@ -242,6 +242,116 @@ TEST(Risks, SharedFrontsCountEachPlanOnce) {
   EXPECT_DOUBLE_EQ(s.curves[0].mean[static_cast<int>(Metric::duration)][2], 165.0);
 }
 
+TEST(Response, MonotoneSequences) {
+  EXPECT_TRUE(monotone({1, 1, 2, 3}, true));
+  EXPECT_FALSE(monotone({1, 2, 1.999}, true));
+  EXPECT_TRUE(monotone({3, 3, 1}, false));
+  EXPECT_FALSE(monotone({3, 1, 2}, false));
+  EXPECT_TRUE(monotone({}, true));
+  EXPECT_TRUE(monotone({5}, false));
+}
+
+/// A front of three members: min clearance 1, 2, 3 m and duration 150, 140, 130 s.
+std::vector<FrontMember> responseFront() {
+  std::vector<FrontMember> front;
+  for (int i = 0; i < 3; ++i) {
+    FrontMember m = member(10 + i, 1, 1, 150 - 10.0 * i, 6000, 4);
+    m.min_clearance_m = 1.0 + i;
+    front.push_back(m);
+  }
+  return front;
+}
+
+TEST(Response, PerSharedFront) {
+  // Wind at 0, 0.5, 1 on four fronts: seed 1 selects 0, 1, 1 (clearance 1, 2, 2: monotone, 2 distinct);
+  // seed 2 selects 1, 0, 2 (2, 1, 3: not monotone, 3 distinct); seed 3 selects 0, 0, 0 (monotone, 1 distinct);
+  // seed 4 has no front at 0.5 and is left out. Battery on seeds 1 and 2: selects 0, 1, 1 (duration 150, 140,
+  // 140: monotone) and 1, 0, 2 (140, 150, 130: not).
+  const std::vector<std::vector<int>> wind{{0, 1, 1}, {1, 0, 2}, {0, 0, 0}, {0, -1, 2}};
+  std::vector<StudyRecord> records;
+  for (std::size_t f = 0; f < wind.size(); ++f)
+    for (int i = 0; i <= 2; ++i) {
+      StudyRecord r = riskRecord("wind", i / 2.0, "wind=" + std::to_string(i) + "/front=" + std::to_string(f), 1 + f);
+      r.selection = arena::SelectionMethod::arena;
+      r.selected = wind[f][static_cast<std::size_t>(i)];
+      if (r.selected >= 0) r.front = responseFront();
+      else r.status = "no_feasible_trajectory";
+      records.push_back(r);
+    }
+  for (std::size_t f = 0; f < 2; ++f)
+    for (int i = 0; i <= 2; ++i) {
+      StudyRecord r = riskRecord("battery", i / 2.0, "battery=" + std::to_string(i) + "/front=" + std::to_string(f), 1 + f);
+      r.selection = arena::SelectionMethod::arena;
+      r.selected = wind[f][static_cast<std::size_t>(i)];
+      r.front = responseFront();
+      records.push_back(r);
+    }
+  const RiskSummary s = summariseRisks(records, std::nullopt);
+  EXPECT_EQ(s.selection, arena::SelectionMethod::arena);
+  EXPECT_EQ(s.fronts, 4);
+  ASSERT_EQ(s.responses.size(), 2u);
+  const RiskResponse& w = s.responses[0];
+  EXPECT_EQ(w.risk, "wind");
+  EXPECT_EQ(w.quantity, "min_clearance_m");
+  EXPECT_TRUE(w.non_decreasing);
+  EXPECT_TRUE(w.shared_fronts);
+  EXPECT_EQ(w.sweeps, 3);
+  EXPECT_EQ(w.monotone, 2);
+  EXPECT_NEAR(w.monotone_percent, 200.0 / 3, 1e-12);
+  EXPECT_EQ(w.distinct.n, 3);
+  EXPECT_DOUBLE_EQ(w.distinct.mean, 2.0);
+  EXPECT_DOUBLE_EQ(w.distinct.min, 1.0);
+  EXPECT_DOUBLE_EQ(w.distinct.max, 3.0);
+  EXPECT_DOUBLE_EQ(w.first_level, 0.0);
+  EXPECT_DOUBLE_EQ(w.last_level, 1.0);
+  EXPECT_DOUBLE_EQ(w.first, 4.0 / 3);  // (1 + 2 + 1) / 3
+  EXPECT_DOUBLE_EQ(w.last, 2.0);       // (2 + 3 + 1) / 3
+  // The mean min-clearance curve counts every selection (seed 4's too): level 0 (1 + 2 + 1 + 1) / 4.
+  EXPECT_DOUBLE_EQ(s.curves[0].mean_min_clearance[0], 1.25);
+  EXPECT_DOUBLE_EQ(s.curves[0].mean_min_clearance[1], 4.0 / 3);  // (2 + 1 + 1) / 3
+  const RiskResponse& b = s.responses[1];
+  EXPECT_EQ(b.quantity, "duration_s");
+  EXPECT_FALSE(b.non_decreasing);
+  EXPECT_EQ(b.sweeps, 2);
+  EXPECT_EQ(b.monotone, 1);
+  EXPECT_DOUBLE_EQ(b.monotone_percent, 50.0);
+  EXPECT_DOUBLE_EQ(b.distinct.mean, 2.5);
+  EXPECT_DOUBLE_EQ(b.first, 145.0);
+  EXPECT_DOUBLE_EQ(b.last, 135.0);
+}
+
+TEST(Response, OnTheMeanCurvesWithoutSharedFronts) {
+  // Independent plans, two per level: wind's selected min clearances (1, 2), (2, 1), (2, 3): the mean curve
+  // 1.5, 1.5, 2.5 is monotone; battery's durations (150, 150), (150, 140), (150, 150): the mean 150, 145, 150 is not.
+  const std::vector<std::vector<int>> wind{{0, 1}, {1, 0}, {1, 2}}, battery{{0, 0}, {0, 1}, {0, 0}};
+  std::vector<StudyRecord> records;
+  std::uint64_t seed = 100;
+  for (const auto& [risk, picks] : {std::make_pair(std::string("wind"), wind), std::make_pair(std::string("battery"), battery)})
+    for (int i = 0; i <= 2; ++i)
+      for (int run = 0; run < 2; ++run) {
+        StudyRecord r = riskRecord(risk, i / 2.0, risk + "=" + std::to_string(i) + "/run=" + std::to_string(run), seed++);
+        r.front = responseFront();
+        r.selected = picks[static_cast<std::size_t>(i)][static_cast<std::size_t>(run)];
+        records.push_back(r);
+      }
+  const RiskSummary s = summariseRisks(records, std::nullopt);
+  EXPECT_EQ(s.selection, arena::SelectionMethod::paper);  // the records' default
+  ASSERT_EQ(s.responses.size(), 2u);
+  const RiskResponse& w = s.responses[0];
+  EXPECT_FALSE(w.shared_fronts);
+  EXPECT_EQ(w.sweeps, 1);
+  EXPECT_EQ(w.monotone, 1);
+  EXPECT_EQ(w.distinct.n, 0);
+  EXPECT_DOUBLE_EQ(w.first, 1.5);
+  EXPECT_DOUBLE_EQ(w.last, 2.5);
+  const RiskResponse& b = s.responses[1];
+  EXPECT_EQ(b.sweeps, 1);
+  EXPECT_EQ(b.monotone, 0);
+  EXPECT_DOUBLE_EQ(b.monotone_percent, 0.0);
+  EXPECT_DOUBLE_EQ(b.first, 150.0);
+  EXPECT_DOUBLE_EQ(b.last, 150.0);
+}
+
 TEST(Summaries, RefuseMixedScenarios) {
   auto a = benchmarkRecord(Objective::time, 0, member(1, 1, 1));
   auto b = benchmarkRecord(Objective::time, 1, member(1, 1, 1));

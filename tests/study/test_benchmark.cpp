@@ -120,20 +120,22 @@ TEST(Benchmark, DeterministicForASeed) {
 TEST(StudyTask, OneRunOfEachKind) {
   const auto& f = fixture();
   const PlannerSettings s = tiny(8);
-  const StudyRecord bench = runTask(benchmarkTasks(1, 3)[0], f.problem, s, s, {}, "map");
+  const StudyRecord bench = runTask(benchmarkTasks(1, 3)[0], f.problem, s, s, {}, SelectionMethod::paper, "map");
   EXPECT_EQ(bench.status, "ok");
   ASSERT_EQ(bench.front.size(), 1u);
   EXPECT_EQ(bench.population, 16);
   EXPECT_EQ(bench.task.key, "time/run=0");
 
   StudyTask point = sensitivityTasks(1, 0.5, 3)[0];  // k = (0, 0, 1): the most energy-efficient member
-  const StudyRecord sens = runTask(point, f.problem, s, s, {}, "map");
+  const StudyRecord sens = runTask(point, f.problem, s, s, {}, SelectionMethod::paper, "map");
   ASSERT_FALSE(sens.front.empty());
   ASSERT_GE(sens.selected, 0);
   for (const auto& m : sens.front) EXPECT_LE(sens.front[sens.selected].energy, m.energy);
 
   StudyTask risk = riskTasks(1, 1.0, {"battery"}, 3)[1];  // battery = 1
-  const StudyRecord r = runTask(risk, f.problem, s, s, VotingCoefficients{}, "map");
+  const StudyRecord r = runTask(risk, f.problem, s, s, VotingCoefficients{}, SelectionMethod::paper, "map");
+  EXPECT_EQ(r.selection, SelectionMethod::paper);
+  EXPECT_EQ(r.coefficients.clearance, 0.0);
   ASSERT_GE(r.selected, 0);
   // battery 1: s = -1, k_S = 0, k_T = γ 2/3, k_E = γ 1.5/3 (eq. coefficient_adjustment_functions).
   EXPECT_NEAR(r.coefficients.safety, 0.0, 1e-12);
@@ -143,11 +145,11 @@ TEST(StudyTask, OneRunOfEachKind) {
   // The same front voted at three levels: one plan, the front of runTask with that seed, each level's vote.
   std::vector<StudyTask> levels = riskTasks(1, 0.5, {"battery", "wind"}, 3, true);
   ASSERT_EQ(levels.size(), 6u);
-  const std::vector<StudyRecord> shared = runSharedFront(levels, f.problem, s, VotingCoefficients{}, "map");
+  const std::vector<StudyRecord> shared = runSharedFront(levels, f.problem, s, VotingCoefficients{}, SelectionMethod::paper, "map");
   ASSERT_EQ(shared.size(), levels.size());
   StudyTask alone = risk;
   alone.seed = levels[0].seed;
-  const StudyRecord reference = runTask(alone, f.problem, s, s, VotingCoefficients{}, "map");
+  const StudyRecord reference = runTask(alone, f.problem, s, s, VotingCoefficients{}, SelectionMethod::paper, "map");
   ASSERT_GT(reference.front.size(), 2u);
   for (std::size_t i = 0; i < shared.size(); ++i) {
     const StudyRecord& v = shared[i];
@@ -164,8 +166,55 @@ TEST(StudyTask, OneRunOfEachKind) {
   // battery = 1 (index 2) picks from time and energy only; wind = 1 (index 5) weighs safety most.
   EXPECT_LE(shared[5].front[shared[5].selected].safety, shared[2].front[shared[2].selected].safety);
   levels[1].seed += 1;
-  EXPECT_THROW(runSharedFront(levels, f.problem, s, VotingCoefficients{}, "map"), InvalidInput);
-  EXPECT_THROW(runSharedFront({}, f.problem, s, VotingCoefficients{}, "map"), InvalidInput);
+  EXPECT_THROW(runSharedFront(levels, f.problem, s, VotingCoefficients{}, SelectionMethod::paper, "map"), InvalidInput);
+  EXPECT_THROW(runSharedFront({}, f.problem, s, VotingCoefficients{}, SelectionMethod::paper, "map"), InvalidInput);
+}
+
+// The arena selection on one real front voted at every level of the four risks: each vote is arenaVote with
+// arenaCoefficients, and the response is monotone for every risk (min clearance non-decreasing in wind,
+// communication and localization, duration non-increasing in battery), as select/vote.hpp promises.
+TEST(StudyTask, ArenaSelectionOnASharedFrontIsMonotone) {
+  const auto& f = fixture();
+  const PlannerSettings s = tiny(8);
+  const VotingCoefficients base{0.25, 0.5, 0.25};
+  const std::vector<StudyTask> levels =
+      riskTasks(1, 0.1, {"wind", "communication", "localization", "battery"}, 3, true);
+  const std::vector<StudyRecord> records = runSharedFront(levels, f.problem, s, base, SelectionMethod::arena, "map");
+  ASSERT_EQ(records.size(), 44u);
+  ASSERT_GT(records.front().front.size(), 2u);
+  const std::vector<VoteCandidate> candidates = voteCandidates(records.front().front);
+  for (const auto& r : records) {
+    EXPECT_EQ(r.selection, SelectionMethod::arena);
+    const VotingCoefficients k = arenaCoefficients(parseRisks(r.task.risk + "=" + describe(r.task.level)), base);
+    EXPECT_DOUBLE_EQ(r.coefficients.clearance, k.clearance) << r.task.key;
+    EXPECT_DOUBLE_EQ(r.coefficients.time, k.time) << r.task.key;
+    EXPECT_EQ(r.selected, static_cast<int>(arenaVote(candidates, k))) << r.task.key;
+  }
+  EXPECT_GT(records[10].coefficients.clearance, 0.0);  // wind = 1
+  const RiskSummary summary = summariseRisks(records, std::nullopt);
+  EXPECT_EQ(summary.selection, SelectionMethod::arena);
+  EXPECT_EQ(summary.fronts, 1);
+  ASSERT_EQ(summary.responses.size(), 4u);
+  for (const auto& response : summary.responses) {
+    SCOPED_TRACE(response.risk);
+    EXPECT_TRUE(response.shared_fronts);
+    EXPECT_EQ(response.sweeps, 1);
+    EXPECT_EQ(response.monotone, 1);
+    EXPECT_DOUBLE_EQ(response.monotone_percent, 100.0);
+    if (response.non_decreasing)
+      EXPECT_GE(response.last, response.first);
+    else
+      EXPECT_LE(response.last, response.first);
+  }
+
+  // A sensitivity point under arena: arenaVote with the point's weights and no clearance weight; k = (0, 0, 1)
+  // picks the member of least energy as flown (energy_J).
+  const StudyTask point = sensitivityTasks(1, 0.5, 3)[0];
+  const StudyRecord sens = runTask(point, f.problem, s, s, {}, SelectionMethod::arena, "map");
+  ASSERT_GE(sens.selected, 0);
+  EXPECT_EQ(sens.coefficients.clearance, 0.0);
+  EXPECT_DOUBLE_EQ(sens.coefficients.energy, 1.0);
+  for (const auto& m : sens.front) EXPECT_LE(sens.front[sens.selected].energy_J, m.energy_J);
 }
 
 }  // namespace

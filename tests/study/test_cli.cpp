@@ -125,6 +125,27 @@ TEST(StudyCli, SharedFrontsPlanEachFrontOnceAndShardWhole) {
     }
   EXPECT_NE(readAll(dir + "/all/risks.md").find("12 votes on 2 shared fronts"), std::string::npos)
       << readAll(dir + "/all/risks.md");
+  // The scenario's selection (arena: the example names none) in every record, the analysis and parameters.json.
+  for (const auto& r : all) EXPECT_EQ(r.selection, arena::SelectionMethod::arena) << r.task.key;
+  EXPECT_NE(readAll(dir + "/all/risks.md").find("Response to each risk (per shared front)"), std::string::npos);
+  EXPECT_NE(readAll(dir + "/all/risks.json").find("\"response\": {"), std::string::npos);
+  EXPECT_NE(readAll(dir + "/all/parameters.json").find("\"method\": \"arena\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir + "/all/risks-min_clearance.svg"));
+  // --selection paper: the paper's vote on the same fronts; never merged or resumed with the arena's.
+  ASSERT_EQ(run(risks + "--selection paper --out '" + dir + "/paper'", log), 0) << readAll(log);
+  const auto paper = readRecords(dir + "/paper/runs.jsonl");
+  ASSERT_EQ(paper.size(), all.size());
+  for (const auto& r : paper) {
+    EXPECT_EQ(r.selection, arena::SelectionMethod::paper) << r.task.key;
+    EXPECT_EQ(r.coefficients.clearance, 0.0) << r.task.key;
+  }
+  EXPECT_NE(readAll(dir + "/paper/parameters.json").find("\"method\": \"paper\""), std::string::npos);
+  EXPECT_NE(readAll(dir + "/paper/risks.md").find("selection paper"), std::string::npos);
+  EXPECT_EQ(run("merge '" + dir + "/all/runs.jsonl' '" + dir + "/paper/runs.jsonl' --out '" + dir + "/mixed'", log), 2);
+  EXPECT_NE(readAll(log).find("merge each selection's runs apart"), std::string::npos) << readAll(log);
+  EXPECT_EQ(run(risks + "--selection paper --resume --out '" + dir + "/all'", log), 2);
+  EXPECT_NE(readAll(log).find("another --selection?"), std::string::npos) << readAll(log);
+  EXPECT_EQ(run(risks + "--selection votes --out '" + dir + "/bad'", log), 2);
   // Two shards hold one front each, and merge to the same records.
   for (int i = 0; i < 2; ++i) {
     ASSERT_EQ(run(risks + "--shard " + std::to_string(i) + "/2 --out '" + dir + "/shards'", log), 0) << readAll(log);

@@ -193,6 +193,128 @@ TEST(Records, RoundTripThroughJsonLines) {
   EXPECT_EQ(recordJson(back), line);
 }
 
+TEST(Records, SelectionAndClearanceRoundTrip) {
+  StudyRecord r = sampleRecord();
+  r.task = riskTasks(1, 0.5, {"wind"}, 5, true)[1];  // wind = 0.5
+  r.selection = arena::SelectionMethod::arena;
+  r.coefficients = arena::arenaCoefficients({0.5, 0, 0, 0}, {0.25, 0.5, 0.25});
+  ASSERT_GT(r.coefficients.clearance, 0.0);
+  const std::string line = recordJson(r);
+  EXPECT_NE(line.find("\"selection\":\"arena\""), std::string::npos) << line;
+  EXPECT_NE(line.find("\"clearance\":"), std::string::npos) << line;
+  const StudyRecord back = parseRecord(line, "here");
+  EXPECT_EQ(back.selection, arena::SelectionMethod::arena);
+  EXPECT_DOUBLE_EQ(back.coefficients.clearance, r.coefficients.clearance);
+  EXPECT_DOUBLE_EQ(back.coefficients.time, r.coefficients.time);
+  EXPECT_EQ(recordJson(back), line);
+  // Under the paper's vote: "selection": "paper" and no clearance weight.
+  StudyRecord paper = sampleRecord();
+  paper.selection = arena::SelectionMethod::paper;
+  const std::string paper_line = recordJson(paper);
+  EXPECT_NE(paper_line.find("\"selection\":\"paper\""), std::string::npos) << paper_line;
+  EXPECT_EQ(paper_line.find("clearance\":"), std::string::npos) << paper_line;
+  EXPECT_EQ(parseRecord(paper_line, "here").selection, arena::SelectionMethod::paper);
+  // Benchmarks are not voted: no selection.
+  StudyRecord bench = sampleRecord();
+  bench.task = benchmarkTasks(1, 5)[0];
+  bench.front.resize(1);
+  bench.selected = -1;
+  EXPECT_EQ(recordJson(bench).find("selection"), std::string::npos);
+}
+
+TEST(Records, WithoutSelectionReadAsPaper) {
+  // A record as arena wrote them before the arena selection: no "selection" key, three coefficients.
+  StudyRecord r = sampleRecord();
+  std::string line = recordJson(r);
+  const std::string key = "\"selection\":\"paper\",";
+  ASSERT_NE(line.find(key), std::string::npos) << line;
+  line.erase(line.find(key), key.size());
+  const StudyRecord old = parseRecord(line, "old.jsonl:1");
+  EXPECT_EQ(old.selection, arena::SelectionMethod::paper);
+  EXPECT_EQ(old.coefficients.clearance, 0.0);
+  EXPECT_EQ(old.selected, 1);
+  // A bad name, and a clearance weight under the paper's vote, are refused.
+  std::string bad = recordJson(r);
+  bad.replace(bad.find("\"selection\":\"paper\""), 19, "\"selection\":\"vote\"");
+  try {
+    parseRecord(bad, "f.jsonl:2");
+    ADD_FAILURE() << "accepted";
+  } catch (const arena::InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()), "f.jsonl:2: selection = \"vote\": expected arena or paper");
+  }
+  StudyRecord weighted = sampleRecord();
+  weighted.selection = arena::SelectionMethod::arena;
+  weighted.coefficients.clearance = 0.2;
+  std::string as_paper = recordJson(weighted);
+  as_paper.replace(as_paper.find("\"selection\":\"arena\""), 19, "\"selection\":\"paper\"");
+  EXPECT_THROW(parseRecord(as_paper, "f.jsonl:3"), arena::InvalidInput);
+}
+
+TEST(Merge, RefusesToMixSelections) {
+  std::vector<StudyRecord> records;
+  for (const auto& t : riskTasks(2, 0.5, {"wind"}, 3, true)) {
+    StudyRecord r = sampleRecord();
+    r.task = t;
+    r.selection = arena::SelectionMethod::arena;
+    records.push_back(r);
+  }
+  EXPECT_EQ(mergeRecords(records).size(), records.size());
+  // The same key voted with the other rule (the same plan, another selection).
+  StudyRecord other = records[0];
+  other.selection = arena::SelectionMethod::paper;
+  other.source = "paper.jsonl:1";
+  std::vector<StudyRecord> same_key = records;
+  same_key.push_back(other);
+  try {
+    mergeRecords(same_key);
+    ADD_FAILURE() << "accepted";
+  } catch (const arena::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("paper.jsonl:1: run 'wind=0.0/front=0' of the risks study of "
+                                         "'env1-powerline': selection = paper"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("merge each selection's runs apart"), std::string::npos) << e.what();
+  }
+  // Another key of the same study and scenario: one analysis would mix them, refused as well.
+  std::vector<StudyRecord> one_analysis{records[0]};
+  StudyRecord paper_run = records[3];
+  paper_run.selection = arena::SelectionMethod::paper;
+  one_analysis.push_back(paper_run);
+  EXPECT_THROW(mergeRecords(one_analysis), arena::InvalidInput);
+  EXPECT_THROW(summariseRisks(one_analysis, std::nullopt), arena::InvalidInput);
+  // Another scenario or study may use another rule.
+  paper_run.scenario = "other";
+  one_analysis.back() = paper_run;
+  EXPECT_EQ(mergeRecords(one_analysis).size(), 2u);
+}
+
+TEST(RiskFiles, ResponseTableAndObject) {
+  // One front voted at wind = 0, 0.5, 1, selecting members 0, 1, 1 (min clearance 1.25, 2, 2: monotone).
+  std::vector<StudyRecord> records;
+  const auto tasks = riskTasks(1, 0.5, {"wind"}, 3, true);
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    StudyRecord r = sampleRecord();
+    r.task = tasks[i];
+    r.selection = arena::SelectionMethod::arena;
+    r.selected = i == 0 ? 0 : 1;
+    records.push_back(r);
+  }
+  const RiskSummary s = summariseRisks(records, std::nullopt);
+  const std::string md = risksMarkdown(s);
+  EXPECT_NE(md.find("selection arena"), std::string::npos) << md;
+  EXPECT_NE(md.find("Response to each risk (per shared front)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| wind | min clearance non-decreasing | 1 | 1 (100.0 %) | 2.00 (2 – 2) | 1.25 m (0.0) | 2.00 m (1.0) |"),
+            std::string::npos)
+      << md;
+  const std::string json = risksJson(s);
+  EXPECT_NE(json.find("\"selection\": \"arena\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"response\": {"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"basis\": \"fronts\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"monotone_percent\": 100.0"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"change\": 0.75"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"min_clearance_m\": ["), std::string::npos) << json;  // the curve
+}
+
 TEST(Records, BadLinesNameTheField) {
   const std::string line = recordJson(sampleRecord());
   auto message = [](const std::string& text) {

@@ -17,5 +17,8 @@ std::array<plot::Plot, 3> sensitivityPlots(const SensitivitySummary& summary);
 /// Paper Fig. 5: per Metric (mean obstacle distance, duration, energy), the selected trajectory's value
 /// against the risk level, one line per risk; the benchmark range shaded and each benchmark's value dashed.
 std::array<plot::Plot, 3> riskPlots(const RiskSummary& summary);
+/// The same for the selected trajectory's minimum clearance (min_clearance_m), the quantity the safety risks
+/// answer to ("Response to each risk"): one line per risk, each benchmark's value dashed.
+plot::Plot riskMinClearancePlot(const RiskSummary& summary);
 
 }  // namespace arena::study

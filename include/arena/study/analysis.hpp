@@ -99,6 +99,7 @@ struct SensitivityPoint {
 };
 struct SensitivitySummary {
   std::string scenario;
+  SelectionMethod selection = SelectionMethod::paper;  ///< the rule of every vote (the records must agree)
   std::vector<SensitivityPoint> points;  ///< in the order of the keys
   int runs = 0, runs_without_front = 0;
   std::array<Stats, 3> all;              ///< per objective, over every run of every point
@@ -111,6 +112,7 @@ struct SensitivitySummary {
   QualitySummary quality;
   Stats run_ms;
 };
+/// Throws InvalidInput if the records mix scenarios or selections.
 SensitivitySummary summariseSensitivity(const std::vector<StudyRecord>& records,
                                         const std::optional<Benchmarks>& benchmarks);
 
@@ -119,10 +121,34 @@ struct RiskCurve {
   std::string risk;
   std::vector<double> levels;
   std::array<std::vector<double>, 3> mean;  ///< per Metric, the selected trajectory's mean over the runs
+  std::vector<double> mean_min_clearance;   ///< the selected trajectory's min_clearance_m, mean over the runs
 };
+
+/// How the selection responds to one risk (docs/studies.md, "Response to each risk"): along a sweep of the
+/// levels, the selected member's minimum clearance for wind, communication and localization (promised
+/// non-decreasing), its duration for battery (promised non-increasing). With shared fronts, over each front's
+/// sweep (a front counts when it has a selection with a finite value at every level of the risk); otherwise
+/// over the mean curve alone (one sweep, no distinct count).
+struct RiskResponse {
+  std::string risk;
+  std::string quantity;        ///< "min_clearance_m" or "duration_s"
+  bool non_decreasing = true;  ///< the promised direction: true for clearance, false (non-increasing) for duration
+  bool shared_fronts = true;   ///< per front; false: on the mean curve
+  int sweeps = 0;              ///< complete sweeps: fronts, or 1 for a mean curve with a value at every level
+  int monotone = 0;            ///< of them, those monotone in the promised direction (exact comparisons)
+  double monotone_percent = 0; ///< 100 monotone / sweeps (NaN without sweeps)
+  Stats distinct;              ///< distinct selected members per sweep (shared fronts only, else n = 0)
+  double first_level = 0, last_level = 0;  ///< the sweep's first and last level (0 and 1)
+  double first = 0, last = 0;  ///< the quantity's mean over the complete sweeps at those levels (NaN without)
+};
+/// Whether `values` never decrease (non_decreasing) or never increase (otherwise); exact comparisons.
+bool monotone(const std::vector<double>& values, bool non_decreasing);
+
 struct RiskSummary {
   std::string scenario;
+  SelectionMethod selection = SelectionMethod::paper;  ///< the rule of every vote (the records must agree)
   std::vector<RiskCurve> curves;
+  std::vector<RiskResponse> responses;      ///< per risk, in the order of `curves`
   int runs = 0, runs_without_front = 0;     ///< records (votes), and those without a front
   int fronts = 0;                           ///< distinct plans (seeds): `runs` unless the fronts are shared
   std::array<Interval, 3> selected_span;    ///< per Metric, over every selected trajectory of every run
@@ -132,6 +158,7 @@ struct RiskSummary {
   QualitySummary quality;
   Stats run_ms;                             ///< per distinct plan
 };
+/// Throws InvalidInput if the records mix scenarios or selections.
 RiskSummary summariseRisks(const std::vector<StudyRecord>& records, const std::optional<Benchmarks>& benchmarks);
 
 }  // namespace arena::study

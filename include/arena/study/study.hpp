@@ -39,6 +39,9 @@ struct FrontMember {
   double mean_clearance_m = 0, min_clearance_m = 0;             ///< dense check
 };
 FrontMember frontMember(const PlannedTrajectory& trajectory);
+/// What the selections read of a member (select/vote.hpp): its objectives and dense-check metrics.
+VoteCandidate voteCandidate(const FrontMember& member);
+std::vector<VoteCandidate> voteCandidates(const std::vector<FrontMember>& front);
 
 /// The outcome of one run.
 struct StudyRecord {
@@ -48,7 +51,8 @@ struct StudyRecord {
   std::string reason;
   std::vector<FrontMember> front;        ///< benchmark: the one best member (or none); else the Pareto front
   int selected = -1;                     ///< index into `front` of the voted trajectory (sensitivity, risks)
-  VotingCoefficients coefficients;       ///< the coefficients of the vote
+  SelectionMethod selection = SelectionMethod::paper;  ///< the rule of the vote (records without one: paper)
+  VotingCoefficients coefficients;       ///< the coefficients of the vote (`clearance` 0 under paper)
   double node_spacing = 0;               ///< δ_rope of the run (m)
   int generations = 0, population = 0;   ///< N_gen, N_pop of the run
   int generations_run = 0;
@@ -88,18 +92,25 @@ std::vector<StudyTask> shardTasks(const std::vector<StudyTask>& tasks, int index
 /// Parses "i/n" (0-based i < n). Throws InvalidInput naming --shard.
 std::pair<int, int> parseShard(const std::string& text);
 
-/// Runs one task: runSingleObjective with `benchmark_settings` for benchmarks, plan() + vote with
+/// The selection of one sensitivity or risk task on a front (non-empty), with `selection`'s rule: its index,
+/// and the coefficients used in `coefficients`. A sensitivity point's (k_T, k_S, k_E) are voted directly:
+/// `vote` on the objectives' ranks under paper, `arenaVote` with clearance 0 under arena. A risk level goes
+/// through selectMember (coefficientsFromRisks or arenaCoefficients of `base`).
+int selectForTask(const StudyTask& task, SelectionMethod selection, const std::vector<FrontMember>& front,
+                  const VotingCoefficients& base, VotingCoefficients& coefficients);
+
+/// Runs one task: runSingleObjective with `benchmark_settings` for benchmarks, plan() + selectForTask with
 /// `plan_settings` otherwise (base coefficients for the risk sweeps: `base`). The task's seed replaces the
 /// settings' seed. Expected failures are records with a status; bad input throws.
 StudyRecord runTask(const StudyTask& task, const PlanningProblem& problem, const PlannerSettings& plan_settings,
                     const PlannerSettings& benchmark_settings, const VotingCoefficients& base,
-                    const std::string& scenario_name);
+                    SelectionMethod selection, const std::string& scenario_name);
 /// Runs sensitivity or risk tasks that share one seed (groupBySeed) with a single plan: one record per task,
-/// each the same front voted with the task's coefficients. Throws InvalidInput for an empty group, mixed
-/// seeds or benchmark tasks.
+/// each the same front voted with the task's coefficients by `selection`'s rule. Throws InvalidInput for an
+/// empty group, mixed seeds or benchmark tasks.
 std::vector<StudyRecord> runSharedFront(const std::vector<StudyTask>& tasks, const PlanningProblem& problem,
                                         const PlannerSettings& plan_settings, const VotingCoefficients& base,
-                                        const std::string& scenario_name);
+                                        SelectionMethod selection, const std::string& scenario_name);
 
 /// Runs the tasks on `threads` worker threads (each plan single-threaded; `done` is called under a lock,
 /// in completion order). An exception in a task stops the others from starting and is rethrown.
