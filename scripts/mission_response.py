@@ -2,7 +2,8 @@
 """The risk response in flight: `arena mission` on the example with the four example telemetry files, under
 each selection rule and seed, and the table docs/RESULTS.md quotes ("Risk response: in flight").
 
-    scripts/mission_response.py ARENA [--scenario examples/powerline.yaml] [--seeds 1,2,3] [--out DIR]
+    scripts/mission_response.py ARENA [--scenario examples/powerline.yaml] [--seeds 1,2,3] [--selections arena,paper]
+                                      [--base time=0.25,safety=0.5,energy=0.25] [--out DIR]
 
 For each run: the flown duration, energy and clearance (mission.json summary) and, over the replans after the
 first plan, the median spread of the fronts (largest - smallest minimum clearance and duration). The criteria:
@@ -26,6 +27,7 @@ def main():
     parser.add_argument("--telemetry-dir", default="examples/telemetry")
     parser.add_argument("--seeds", default="1", help="comma-separated seeds")
     parser.add_argument("--selections", default="arena,paper")
+    parser.add_argument("--base", default="", help="base coefficients of every vote (default: the scenario's)")
     parser.add_argument("--out", default="out-mission-response")
     args = parser.parse_args()
     seeds = [int(s) for s in args.seeds.split(",") if s]
@@ -40,7 +42,8 @@ def main():
                 out = os.path.join(args.out, f"{selection}-seed{seed}-{name}")
                 subprocess.run([args.arena, "mission", args.scenario, "--telemetry",
                                 os.path.join(args.telemetry_dir, name + ".csv"), "--selection", selection,
-                                "--seed", str(seed), "--no-report", "--quiet", "--out", out],
+                                "--seed", str(seed), "--no-report", "--quiet", "--out", out]
+                               + (["--base", args.base] if args.base else []),
                                check=True, stdout=subprocess.DEVNULL)
                 with open(os.path.join(out, "mission.json")) as f:
                     mission = json.load(f)
@@ -60,10 +63,11 @@ def main():
                     ok = s["min_clearance_m"] >= summary["calm"]["min_clearance_m"]
                     verdict = ("met" if ok else "missed") + f": {s['min_clearance_m']:.2f} >= {summary['calm']['min_clearance_m']:.2f} m"
                 if name != "calm" and not ok:
-                    failures += selection == "arena"
+                    failures += 1
                 print(f"| {selection} | {seed} | {name} | {s['duration_s']:.2f} | {s['energy_J'] / 1000:.1f} "
                       f"| {s['min_clearance_m']:.2f} | {s['mean_clearance_m']:.2f} | {spread_c:.2f} / {spread_t:.2f} | {verdict} |")
-    print(f"\narena criteria missed: {failures}")
+    print(f"\ncriteria missed: {failures} of {3 * len(seeds) * len(args.selections.split(','))}"
+          + (f" (base {args.base})" if args.base else ""))
     return 0
 
 
