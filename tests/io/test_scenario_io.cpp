@@ -143,5 +143,15 @@ TEST(ScenarioIo, SafetyRadiiInTheWrongOrderNameBothValues) {
   EXPECT_EQ(what, "/tmp/radii.yaml: objectives.sdf_radius_max = 5: must exceed objectives.sdf_radius_min = 6");
 }
 
+TEST(ScenarioIo, SelectionIsArenaByDefaultPaperOnRequestAndNothingElse) {
+  const std::string base = scenarioText("");
+  EXPECT_EQ(parseScenario(base, "/tmp/s.yaml").selection, SelectionMethod::arena);
+  EXPECT_EQ(parseScenario(base + "selection: paper\n", "/tmp/s.yaml").selection, SelectionMethod::paper);
+  EXPECT_EQ(parseScenario(base + "selection: arena\n", "/tmp/s.yaml").selection, SelectionMethod::arena);
+  EXPECT_EQ(parseError("selection: best\n", "/tmp/sel.yaml"),
+            "/tmp/sel.yaml: selection = 'best': expected arena or paper");
+  EXPECT_NE(parseError("selection: [paper]\n", "/tmp/sel.yaml").find("selection"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace arena
