@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "support/command.hpp"
 
 namespace {
@@ -194,6 +196,49 @@ TEST(PlanCommand, PlansAndVotes) {
   const CommandRun refused = run("check " + (dir / "edited.json").string() + " --samples 2000");
   EXPECT_EQ(refused.code, 1) << refused.out;
   EXPECT_NE(refused.out.find("FAILED selected"), std::string::npos) << refused.out;
+}
+
+nlohmann::json readJson(const fs::path& path) { return nlohmann::json::parse(std::ifstream(path)); }
+
+TEST(PlanCommand, BothSelectionRulesGoThroughPlanVoteAndCheck) {
+  const fs::path dir = workDir("selection");
+  write(dir / "scenario.yaml", scenario());
+  const std::string out = (dir / "out").string();
+  ASSERT_EQ(run("plan " + (dir / "scenario.yaml").string() + " --out " + out + " -q --no-report --seed 5 --selection paper").code, 0);
+  const nlohmann::json paper = readJson(dir / "out" / "result.json");
+  EXPECT_EQ(paper["selection"], "paper");
+  EXPECT_EQ(paper["parameters"]["selection"]["method"], "paper");
+  EXPECT_FALSE(paper["coefficients"].contains("clearance"));
+  // Re-selected with the arena rule at full wind: the result says so, carries the clearance weight and the
+  // independent check agrees with its selection.
+  const std::string revoted = (dir / "arena.json").string();
+  const CommandRun voted = run("vote " + out + "/result.json --risks wind=1 --selection arena -o " + revoted);
+  ASSERT_EQ(voted.code, 0) << voted.out;
+  EXPECT_NE(voted.out.find("selection arena"), std::string::npos) << voted.out;
+  const nlohmann::json arena = readJson(revoted);
+  EXPECT_EQ(arena["selection"], "arena");
+  EXPECT_GT(arena["coefficients"]["clearance"].get<double>(), 0.5);
+  const CommandRun checked = run("check " + revoted + " --samples 2000");
+  EXPECT_EQ(checked.code, 0) << checked.out;
+  // The windy selection has at least the calm paper choice's minimum clearance.
+  const auto clearance = [](const nlohmann::json& r) {
+    return r["pareto"][r["selected"].get<std::size_t>()]["metrics"]["min_clearance_m"].get<double>();
+  };
+  EXPECT_GE(clearance(arena), clearance(paper));
+  // An arena result without its clearance weight is bad input naming the field; an unknown rule too.
+  nlohmann::json broken = arena;
+  broken["coefficients"].erase("clearance");
+  write(dir / "broken.json", broken.dump());
+  const CommandRun refused = run("check " + (dir / "broken.json").string());
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.out.find("coefficients.clearance"), std::string::npos) << refused.out;
+  broken = arena;
+  broken["selection"] = "best";
+  write(dir / "unknown.json", broken.dump());
+  const CommandRun unknown = run("vote " + (dir / "unknown.json").string());
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.out.find("selection = \"best\""), std::string::npos) << unknown.out;
+  EXPECT_EQ(run("plan " + (dir / "scenario.yaml").string() + " --out " + out + " -q --selection best").code, 2);
 }
 
 }  // namespace
