@@ -1,5 +1,5 @@
 // `arena risks TELEMETRY.csv`: the mission risks WR, CR, LR, BR over time from a telemetry file, with the
-// voting coefficients they give (docs/mission.md).
+// selection's coefficients they give with equal base coefficients (docs/mission.md).
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -8,6 +8,7 @@
 #include "arena/core/error.hpp"
 #include "arena/io/telemetry_io.hpp"
 #include "arena/mission/risk_estimator.hpp"
+#include "arena/select/vote.hpp"
 #include "command_registry.hpp"
 
 namespace {
@@ -18,18 +19,20 @@ struct RisksOptions {
   std::string telemetry;
   std::vector<std::string> mappings;
   double energy_needed = -1;
+  std::string selection;
 };
 
 int runRisks(const RisksOptions& o) {
   RiskEstimatorSettings settings;
   for (const auto& m : o.mappings) setRiskRamp(settings, m);
   const std::vector<TelemetrySample> samples = readTelemetry(o.telemetry);
-  std::printf("time_s,wind,communication,localization,battery,k_time,k_safety,k_energy\n");
+  const SelectionMethod method = o.selection.empty() ? SelectionMethod::arena : *parseSelectionMethod(o.selection);
+  std::printf("time_s,wind,communication,localization,battery,k_time,k_safety,k_energy,k_clearance\n");
   for (const auto& s : samples) {
     const MissionRisks r = estimateRisks(s, settings, o.energy_needed);
-    const VotingCoefficients k = coefficientsFromRisks(r, VotingCoefficients{});
-    std::printf("%g,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", s.time_s, r.wind, r.communication, r.localization,
-                r.battery, k.time, k.safety, k.energy);
+    const VotingCoefficients k = selectionCoefficients(method, r, VotingCoefficients{});
+    std::printf("%g,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", s.time_s, r.wind, r.communication, r.localization,
+                r.battery, k.time, k.safety, k.energy, k.clearance);
   }
   return 0;
 }
@@ -44,6 +47,7 @@ const arena::cli::RegisterCommand risks_command("risks", [](CLI::App& app) {
                   "Energy still needed, J, for the battery margin (default: unknown, battery risk from the state "
                   "of charge alone)")
       ->check(cli::kNonNegative);
+  cli::addSelectionOption(cmd, options->selection, "arena");
   cmd->callback([options] { runRisks(*options); });
 });
 

@@ -46,12 +46,19 @@ TEST(RisksCli, PrintsTheRisksOverTime) {
   const std::string path = write("t.csv", kHeader + "0,1,2,0.3,3000,0,16,0.8,0.9,1e6\n10,6.5,9,0.5,1125,0.01,9,2.5,0.275,1e5\n");
   const CommandRun r = run("risks " + path);
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("time_s,wind,communication,localization,battery,k_time,k_safety,k_energy"), std::string::npos);
-  EXPECT_NE(r.out.find("0,0.0000,0.0000,0.0000,0.0000,0.3333,0.3333,0.3333"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("time_s,wind,communication,localization,battery,k_time,k_safety,k_energy,k_clearance"),
+            std::string::npos);
+  EXPECT_NE(r.out.find("0,0.0000,0.0000,0.0000,0.0000,0.3333,0.3333,0.3333,0.0000"), std::string::npos) << r.out;
   // (6.5 - 3) / 7, (2000 - 1125) / 1750, (12 - 9) / 6, (0.4 - 0.275) / 0.25
   EXPECT_NE(r.out.find("10,0.5000,0.5000,0.5000,0.5000,"), std::string::npos) << r.out;
   const CommandRun e = run("risks " + path + " --energy-needed 80000");  // ratio 0.8: 0.75
   EXPECT_NE(e.out.find("10,0.5000,0.5000,0.5000,0.7500,"), std::string::npos) << e.out;
+  // The coefficients at t = 10 (all risks 0.5): arena: time 1/3 + 8 * 0.5, clearance 8 * 0.5, sum 9; the
+  // paper's: s = 0.5 - 0.5 = 0, k_E (1 + 0.5) over 3.5.
+  EXPECT_NE(r.out.find("10,0.5000,0.5000,0.5000,0.5000,0.4815,0.0370,0.0370,0.4444"), std::string::npos) << r.out;
+  const CommandRun paper = run("risks " + path + " --selection paper");
+  EXPECT_NE(paper.out.find("10,0.5000,0.5000,0.5000,0.5000,0.2857,0.2857,0.4286,0.0000"), std::string::npos)
+      << paper.out;
 }
 
 TEST(RisksCli, BadTelemetryIsOneLineNamingLineAndColumn) {
