@@ -29,6 +29,7 @@ find_package(Pagmo REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PNG REQUIRED)  # the pictures of src/scenario/scene_render.cpp (Debian libpng-dev)
 
 include(GNUInstallDirs)
 
@@ -49,7 +50,7 @@ target_include_directories(arena
 target_include_directories(arena SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 target_link_libraries(arena
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE ${OCTOMAP_LIBRARIES} ${OMPL_LIBRARIES} Pagmo::pagmo yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE ${OCTOMAP_LIBRARIES} ${OMPL_LIBRARIES} Pagmo::pagmo yaml-cpp nlohmann_json::nlohmann_json PNG::PNG)
 target_compile_definitions(arena PRIVATE ARENA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   ARENA_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/arena")
 set_target_properties(arena PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libpagmo-dev libompl-dev liboctomap-dev libdynamicedt3d-dev
   libboost-filesystem-dev libboost-serialization-dev libboost-system-dev libboost-program-options-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libtbb-dev
+  libpng-dev            # the PNG pictures of src/scenario/scene_render.cpp (brings zlib1g-dev)
   libgtest-dev libgmock-dev libbenchmark-dev
   nodejs chromium
   python3 python3-yaml  # scripts/front_extremes.py (the speed-ladder figures of docs/algorithms.md)

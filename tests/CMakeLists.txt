@@ -25,6 +25,8 @@ foreach(source ${ARENA_TEST_SOURCES})
   endif()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
 endforeach()
+# The PNG writer's files read back by libpng's reader.
+target_link_libraries(test_scenario_scene_render PRIVATE PNG::PNG)
 
 # The exported package, checked by a consumer project built against an install of this build.
 add_test(NAME package_consumer

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <stdexcept>
+
+#include <png.h>
 
 #include "arena/core/error.hpp"
 
@@ -13,71 +16,6 @@ namespace arena::scenario {
 namespace {
 
 constexpr int kMaxSide = 16384;
-
-// ------------------------------------------------------------------------------------------ deflate
-
-/// Bits written least significant first, as deflate wants.
-class BitWriter {
- public:
-  explicit BitWriter(std::vector<std::uint8_t>& out) : out_(out) {}
-  void bits(std::uint32_t value, int count) {
-    for (int i = 0; i < count; ++i) {
-      if ((value >> i) & 1U) current_ |= static_cast<std::uint8_t>(1U << filled_);
-      if (++filled_ == 8) flushByte();
-    }
-  }
-  /// A Huffman code, whose bits go most significant first.
-  void code(std::uint32_t value, int length) {
-    for (int i = length - 1; i >= 0; --i) bits((value >> i) & 1U, 1);
-  }
-  void finish() {
-    if (filled_ > 0) flushByte();
-  }
-
- private:
-  void flushByte() {
-    out_.push_back(current_);
-    current_ = 0;
-    filled_ = 0;
-  }
-  std::vector<std::uint8_t>& out_;
-  std::uint8_t current_ = 0;
-  int filled_ = 0;
-};
-
-/// The fixed literal/length code of RFC 1951 Sec. 3.2.6.
-void writeLiteralLength(BitWriter& w, int symbol) {
-  if (symbol < 144) {
-    w.code(0x30 + static_cast<std::uint32_t>(symbol), 8);
-  } else if (symbol < 256) {
-    w.code(0x190 + static_cast<std::uint32_t>(symbol - 144), 9);
-  } else if (symbol < 280) {
-    w.code(static_cast<std::uint32_t>(symbol - 256), 7);
-  } else {
-    w.code(0xC0 + static_cast<std::uint32_t>(symbol - 280), 8);
-  }
-}
-
-constexpr std::array<int, 29> kLengthBase = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
-                                             31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
-constexpr std::array<int, 29> kLengthExtra = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
-                                              2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-constexpr std::array<int, 30> kDistanceBase = {1,   2,   3,   4,   5,   7,    9,    13,   17,   25,
-                                               33,  49,  65,  97,  129, 193,  257,  385,  513,  769,
-                                               1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
-constexpr std::array<int, 30> kDistanceExtra = {0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,  4,  5,  5,  6,
-                                                6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
-
-void writeMatch(BitWriter& w, int length, int distance) {
-  int l = 28;
-  while (kLengthBase[static_cast<std::size_t>(l)] > length) --l;
-  writeLiteralLength(w, 257 + l);
-  w.bits(static_cast<std::uint32_t>(length - kLengthBase[static_cast<std::size_t>(l)]), kLengthExtra[static_cast<std::size_t>(l)]);
-  int d = 29;
-  while (kDistanceBase[static_cast<std::size_t>(d)] > distance) --d;
-  w.code(static_cast<std::uint32_t>(d), 5);
-  w.bits(static_cast<std::uint32_t>(distance - kDistanceBase[static_cast<std::size_t>(d)]), kDistanceExtra[static_cast<std::size_t>(d)]);
-}
 
 // -------------------------------------------------------------------------------------- rendering
 
@@ -193,122 +131,25 @@ std::uint32_t Image::get(int x, int y) const {
   return (static_cast<std::uint32_t>(rgb[i]) << 16) | (static_cast<std::uint32_t>(rgb[i + 1]) << 8) | rgb[i + 2];
 }
 
-std::uint32_t crc32(const std::uint8_t* data, std::size_t size, std::uint32_t crc) {
-  static const std::array<std::uint32_t, 256> table = [] {
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t n = 0; n < 256; ++n) {
-      std::uint32_t c = n;
-      for (int k = 0; k < 8; ++k) c = (c & 1U) ? 0xEDB88320U ^ (c >> 1) : c >> 1;
-      t[n] = c;
-    }
-    return t;
-  }();
-  crc = ~crc;
-  for (std::size_t i = 0; i < size; ++i) crc = table[(crc ^ data[i]) & 0xffU] ^ (crc >> 8);
-  return ~crc;
-}
-
-std::uint32_t adler32(const std::uint8_t* data, std::size_t size) {
-  std::uint32_t a = 1;
-  std::uint32_t b = 0;
-  for (std::size_t i = 0; i < size; ++i) {
-    a = (a + data[i]) % 65521U;
-    b = (b + a) % 65521U;
-  }
-  return (b << 16) | a;
-}
-
-std::vector<std::uint8_t> zlibCompress(const std::vector<std::uint8_t>& data) {
-  std::vector<std::uint8_t> out = {0x78, 0x01};  // deflate, 32 KiB window, no dictionary; (0x7801 % 31 == 0)
-  BitWriter w(out);
-  w.bits(1, 1);  // BFINAL: one block
-  w.bits(1, 2);  // BTYPE 01: fixed Huffman codes
-  constexpr int kWindow = 32768;
-  constexpr int kHashSize = 1 << 15;
-  constexpr int kMaxChain = 48;
-  constexpr int kMaxMatch = 258;
-  std::vector<int> head(kHashSize, -1);
-  std::vector<int> previous(kWindow, -1);
-  const int n = static_cast<int>(data.size());
-  const auto hashAt = [&](int i) {
-    return ((data[static_cast<std::size_t>(i)] << 10) ^ (data[static_cast<std::size_t>(i) + 1] << 5) ^
-            data[static_cast<std::size_t>(i) + 2]) & (kHashSize - 1);
-  };
-  const auto insert = [&](int i) {
-    if (i + 2 >= n) return;
-    const int h = hashAt(i);
-    previous[static_cast<std::size_t>(i & (kWindow - 1))] = head[static_cast<std::size_t>(h)];
-    head[static_cast<std::size_t>(h)] = i;
-  };
-  int i = 0;
-  while (i < n) {
-    int best_length = 0;
-    int best_distance = 0;
-    if (i + 2 < n) {
-      int candidate = head[static_cast<std::size_t>(hashAt(i))];
-      const int limit = std::min(kMaxMatch, n - i);
-      for (int chain = 0; chain < kMaxChain && candidate >= 0 && i - candidate <= kWindow - 1; ++chain) {
-        int length = 0;
-        while (length < limit && data[static_cast<std::size_t>(candidate + length)] == data[static_cast<std::size_t>(i + length)]) ++length;
-        if (length > best_length) {
-          best_length = length;
-          best_distance = i - candidate;
-          if (length == limit) break;
-        }
-        const int next = previous[static_cast<std::size_t>(candidate & (kWindow - 1))];
-        if (next >= candidate) break;  // the slot was overwritten by a newer position
-        candidate = next;
-      }
-    }
-    if (best_length >= 3) {
-      writeMatch(w, best_length, best_distance);
-      for (int k = 0; k < best_length; ++k) insert(i + k);
-      i += best_length;
-    } else {
-      writeLiteralLength(w, data[static_cast<std::size_t>(i)]);
-      insert(i);
-      ++i;
-    }
-  }
-  writeLiteralLength(w, 256);  // end of block
-  w.finish();
-  const std::uint32_t adler = adler32(data.data(), data.size());
-  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(adler >> shift));
-  return out;
-}
-
 std::vector<std::uint8_t> encodePng(const Image& image) {
   require(image.width >= 1 && image.height >= 1 &&
               image.rgb.size() == static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3,
           "image", std::to_string(image.width) + " x " + std::to_string(image.height), "has no or inconsistent pixels");
-  std::vector<std::uint8_t> raw;
-  const std::size_t stride = static_cast<std::size_t>(image.width) * 3;
-  raw.reserve((stride + 1) * static_cast<std::size_t>(image.height));
-  for (int y = 0; y < image.height; ++y) {
-    raw.push_back(0);  // filter type None
-    const auto row = image.rgb.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * stride);
-    raw.insert(raw.end(), row, row + static_cast<std::ptrdiff_t>(stride));
-  }
-  std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  const auto chunk = [&](const char* type, const std::vector<std::uint8_t>& body) {
-    const auto be32 = [&](std::uint32_t v) {
-      for (int shift = 24; shift >= 0; shift -= 8) png.push_back(static_cast<std::uint8_t>(v >> shift));
-    };
-    be32(static_cast<std::uint32_t>(body.size()));
-    const std::size_t start = png.size();
-    png.insert(png.end(), type, type + 4);
-    png.insert(png.end(), body.begin(), body.end());
-    be32(crc32(png.data() + start, png.size() - start));
-  };
-  std::vector<std::uint8_t> header;
-  for (const std::uint32_t v : {static_cast<std::uint32_t>(image.width), static_cast<std::uint32_t>(image.height)}) {
-    for (int shift = 24; shift >= 0; shift -= 8) header.push_back(static_cast<std::uint8_t>(v >> shift));
-  }
-  header.insert(header.end(), {8, 2, 0, 0, 0});  // bit depth 8, RGB, deflate, filter method 0, no interlace
-  chunk("IHDR", header);
-  chunk("IDAT", zlibCompress(raw));
-  chunk("IEND", {});
-  return png;
+  // libpng's simplified write API: it catches its own errors (setjmp inside libpng) and frees its structures
+  // before returning, on success and on failure; a failure is a zero return with the reason in `png.message`.
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = PNG_FORMAT_RGB;
+  const auto fail = [&png] { return std::runtime_error(std::string("PNG encoding (libpng) failed: ") + png.message); };
+  // First the size of the file, then the file into a buffer of exactly that size.
+  png_alloc_size_t size = 0;
+  if (!png_image_write_get_memory_size(png, size, 0, image.rgb.data(), 0, nullptr)) throw fail();
+  std::vector<std::uint8_t> file(size);
+  if (!png_image_write_to_memory(&png, file.data(), &size, 0, image.rgb.data(), 0, nullptr)) throw fail();
+  file.resize(size);
+  return file;
 }
 
 void writePng(const Image& image, const std::string& path) {

@@ -1,7 +1,6 @@
 #pragma once
 /// @file Pictures of a map: orthographic top and side views of the occupied voxels, with the zones' outlines,
-/// the planning bounds, the start and the goal, written as PNG by a small self-contained encoder (zlib stream
-/// with fixed-Huffman deflate blocks and greedy LZ77; RFC 1950/1951, PNG 1.2), so no image library is needed.
+/// the planning bounds, the start and the goal, written as PNG files (by libpng).
 
 #include <cstddef>
 #include <cstdint>
@@ -29,15 +28,10 @@ struct Image {
   std::uint32_t get(int x, int y) const;
 };
 
-/// CRC-32 of PNG and zlib (polynomial 0xEDB88320, reflected).
-std::uint32_t crc32(const std::uint8_t* data, std::size_t size, std::uint32_t crc = 0);
-/// Adler-32 of zlib.
-std::uint32_t adler32(const std::uint8_t* data, std::size_t size);
-/// A complete zlib stream of `data`: fixed-Huffman deflate with greedy LZ77 matches (32 KiB window).
-std::vector<std::uint8_t> zlibCompress(const std::vector<std::uint8_t>& data);
-/// The PNG file of an RGB image (colour type 2, bit depth 8, no interlace, filter 0 on every row).
+/// The PNG file of an RGB image (colour type 2, bit depth 8, no interlace, sRGB). Throws InvalidInput for an
+/// image without pixels or with a pixel buffer of the wrong size, std::runtime_error if libpng fails.
 std::vector<std::uint8_t> encodePng(const Image& image);
-/// encodePng written to `path`; throws InvalidInput naming the path on failure.
+/// encodePng written to `path`; throws InvalidInput naming the path if the file cannot be written.
 void writePng(const Image& image, const std::string& path);
 
 enum class View {
