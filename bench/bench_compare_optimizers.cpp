@@ -44,14 +44,15 @@ using namespace arena;
 namespace {
 
 struct Method {
-  std::string key, label, optimizer;
+  std::string key, label;
+  Optimizer optimizer;
   ConstraintHandling handling;
 };
 
 const std::vector<Method> kMethods = {
-    {"cd", "arena nsga2, constrained domination", "nsga2", ConstraintHandling::constrained_domination},
-    {"dp", "arena nsga2, death penalty", "nsga2", ConstraintHandling::death_penalty},
-    {"pagmo", "pagmo nsga2 (bridge: death penalty)", "pagmo-nsga2", ConstraintHandling::constrained_domination},
+    {"cd", "arena nsga2, constrained domination", Optimizer::nsga2, ConstraintHandling::constrained_domination},
+    {"dp", "arena nsga2, death penalty", Optimizer::nsga2, ConstraintHandling::death_penalty},
+    {"pagmo", "pagmo nsga2 (bridge: death penalty)", Optimizer::pagmo_nsga2, ConstraintHandling::constrained_domination},
 };
 
 struct Run {

@@ -23,6 +23,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -90,7 +91,7 @@ int run(int argc, char** argv) {
   bool random_speeds = false;
   int degree = 0, nurbs_samples = 0, generations = 0;
   double node_spacing = 0.0;
-  std::string optimizer;
+  std::optional<arena::Optimizer> optimizer;
   unsigned long long seed = 1;
   std::string keep;
   std::vector<std::string> paths;
@@ -113,7 +114,7 @@ int run(int argc, char** argv) {
     } else if (!std::strcmp(argv[i], "--generations") && value) {
       generations = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--optimizer") && value) {
-      optimizer = argv[++i];
+      optimizer = arena::parseOptimizer(argv[++i]);
     } else if (!std::strcmp(argv[i], "--random-speeds")) {
       random_speeds = true;
     } else if (!std::strcmp(argv[i], "--keep") && value) {
@@ -171,7 +172,7 @@ int run(int argc, char** argv) {
       if (nurbs_samples > 0) s.planner.samples = nurbs_samples;
       if (node_spacing > 0) s.planner.node_spacing = node_spacing;
       if (generations > 0) s.planner.generations = generations;
-      if (!optimizer.empty()) s.planner.optimizer = optimizer;
+      if (optimizer) s.planner.optimizer = *optimizer;
       s.planner.threads = 1;
       const arena::PlanResult result = arena::plan(arena::planningProblem(s, loaded.environment), s.planner);
       arena::PlanRecord record = arena::planRecord(s, loaded, result);

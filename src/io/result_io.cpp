@@ -45,7 +45,7 @@ json parameters(const Scenario& s, double field_resolution) {
         {"refinement_offspring", p.refinement_offspring}, {"refinement_start", p.refinement_start},
         {"weight_bounds", {p.min_weight, p.max_weight}}, {"crossover_probability", p.crossover_probability},
         {"crossover_distribution", p.crossover_distribution}, {"mutation_probability", p.mutation_probability},
-        {"mutation_distribution", p.mutation_distribution}, {"optimizer", p.optimizer},
+        {"mutation_distribution", p.mutation_distribution}, {"optimizer", optimizerName(p.optimizer)},
         {"constraint_handling",
          p.constraint_handling == ConstraintHandling::constrained_domination ? "constrained_domination" : "death_penalty"},
         {"seeding_time_limit", p.seeding_time_limit}, {"rrt_attempts", p.rrt_attempts},
@@ -273,7 +273,7 @@ std::string trajectoryCsv(const SampledTrajectory& samples) {
 
 namespace {
 
-// The front of a parsed result document read from `path` (readSavedFront, readSavedResult).
+// The front of a parsed result document read from `path` (readSavedResult).
 SavedFront savedFront(const json& doc, const std::string& path) {
   SavedFront f;
   f.file = path;
@@ -338,7 +338,6 @@ SavedFront savedFront(const json& doc, const std::string& path) {
 
 }  // namespace
 
-SavedFront readSavedFront(const std::string& path) { return savedFront(readJson(path), path); }
 
 SavedResult readSavedResult(const std::string& path) {
   const json doc = readJson(path);

@@ -173,6 +173,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
   Fields top(root, "", file);
   Scenario s;
   s.file = path;
+  // planner.optimizer: read with the other planner keys, parsed after every other check (parseOptimizer).
+  std::string optimizer_name = optimizerName(s.planner.optimizer);
   const fs::path folder = fs::path(path).parent_path();
   const auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (folder / p).lexically_normal().string(); };
 
@@ -331,7 +333,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
     p.mutation_distribution = f.number("mutation_distribution", p.mutation_distribution);
     if (p.crossover_probability < 0 || p.crossover_probability > 1) f.fail("planner.crossover_probability", describe(p.crossover_probability), "must be in [0, 1]");
     if (p.mutation_probability < 0 || p.mutation_probability > 1) f.fail("planner.mutation_probability", describe(p.mutation_probability), "must be in [0, 1]");
-    p.optimizer = f.text("optimizer", p.optimizer);
+    optimizer_name = f.text("optimizer", optimizer_name);
     const std::string handling = f.text("constraint_handling", "constrained_domination");
     if (handling == "constrained_domination") p.constraint_handling = ConstraintHandling::constrained_domination;
     else if (handling == "death_penalty") p.constraint_handling = ConstraintHandling::death_penalty;
@@ -358,7 +360,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
   }
   {
     const auto& p = s.planner;
-    const bool nsga = p.optimizer == "nsga2" || p.optimizer == "pagmo-nsga2";
+    const bool nsga = optimizer_name == "nsga2" || optimizer_name == "pagmo-nsga2";
     if (nsga && (p.population < 8 || p.population % 4 != 0))
       top.fail("planner.population", std::to_string(p.population), "NSGA-II needs a multiple of 4, at least 8");
     if (p.population < 2) top.fail("planner.population", std::to_string(p.population), "must be at least 2");
@@ -417,6 +419,11 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
                s.objectives.sdf_radius_max > s.robot_radius
                    ? "must be at least objectives.sdf_radius_max = " + describe(s.objectives.sdf_radius_max)
                    : "must exceed robot_radius = " + describe(s.robot_radius));
+  }
+  try {
+    s.planner.optimizer = parseOptimizer(optimizer_name);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(file + ": " + e.what());
   }
   return s;
 }

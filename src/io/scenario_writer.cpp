@@ -155,12 +155,6 @@ std::string scenarioToYaml(const ScenarioDocument& d) {
   return y;
 }
 
-std::string zonesToYaml(const std::vector<OrientedBox>& zones, const std::vector<std::string>& header_comments) {
-  std::string y = comments(header_comments);
-  if (zones.empty()) return y + "zones: []\n";
-  return y + "zones:\n" + zoneList(zones, "  ");
-}
-
 void writeScenarioFile(const ScenarioDocument& document, const std::string& path) {
   writeTextFileAtomically(path, scenarioToYaml(document));
 }

@@ -491,7 +491,6 @@ std::string Plot::svg() const {
 
 HtmlReport::HtmlReport(std::string title) : title_(std::move(title)) {}
 
-void HtmlReport::addHeading(const std::string& text) { body_ += "<h2>" + escapeXml(text) + "</h2>\n"; }
 
 void HtmlReport::addParagraph(const std::string& text) { body_ += "<p>" + escapeXml(text) + "</p>\n"; }
 

@@ -279,8 +279,4 @@ std::string vehicleProfileYaml(const VehicleProfile& profile) {
   return out.str();
 }
 
-void saveVehicleProfile(const std::string& path, const VehicleProfile& profile) {
-  writeTextFileAtomically(path, vehicleProfileYaml(profile));
-}
-
 }  // namespace arena

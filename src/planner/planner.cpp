@@ -7,6 +7,7 @@
 #include <limits>
 #include <numeric>
 #include <random>
+#include <stdexcept>
 
 #include "arena/core/error.hpp"
 #include "arena/core/geometry.hpp"
@@ -106,10 +107,18 @@ void validateSettings(const PlannerSettings& s) {
           "must be >= 0");
   require(std::isfinite(s.start_tangent_length), "planner.start_tangent_length", s.start_tangent_length,
           "must be finite");
-  static const char* optimizers[] = {"nsga2", "pagmo-nsga2", "pagmo-moead", "pagmo-nspso", "pagmo-maco"};
-  require(std::find(std::begin(optimizers), std::end(optimizers), s.optimizer) != std::end(optimizers),
-          "planner.optimizer", "'" + s.optimizer + "'",
-          "expected nsga2, pagmo-nsga2, pagmo-moead, pagmo-nspso or pagmo-maco");
+}
+
+/// The name runPagmo knows a pagmo optimiser by (PagmoSettings::algorithm).
+std::string pagmoAlgorithm(Optimizer optimizer) {
+  switch (optimizer) {
+    case Optimizer::pagmo_nsga2: return "nsga2";
+    case Optimizer::pagmo_moead: return "moead";
+    case Optimizer::pagmo_nspso: return "nspso";
+    case Optimizer::pagmo_maco: return "maco";
+    case Optimizer::nsga2: break;
+  }
+  throw std::logic_error("pagmoAlgorithm: not a pagmo optimiser");
 }
 
 /// Whether the speed ladder immigrates (at generation min(seed_speed_generation, generations)) rather than
@@ -122,6 +131,25 @@ bool ladderImmigrates(const TrajectoryEvaluator& evaluator, const std::vector<do
 }
 
 }  // namespace
+
+std::string optimizerName(Optimizer optimizer) {
+  switch (optimizer) {
+    case Optimizer::nsga2: return "nsga2";
+    case Optimizer::pagmo_nsga2: return "pagmo-nsga2";
+    case Optimizer::pagmo_moead: return "pagmo-moead";
+    case Optimizer::pagmo_nspso: return "pagmo-nspso";
+    case Optimizer::pagmo_maco: return "pagmo-maco";
+  }
+  throw std::logic_error("optimizerName: not an Optimizer");
+}
+
+Optimizer parseOptimizer(const std::string& name) {
+  for (Optimizer o : {Optimizer::nsga2, Optimizer::pagmo_nsga2, Optimizer::pagmo_moead, Optimizer::pagmo_nspso,
+                      Optimizer::pagmo_maco})
+    if (name == optimizerName(o)) return o;
+  throw InvalidInput("planner.optimizer = '" + name +
+                     "': expected nsga2, pagmo-nsga2, pagmo-moead, pagmo-nspso or pagmo-maco");
+}
 
 const char* toString(PlanStatus status) {
   switch (status) {
@@ -550,7 +578,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   // The first individual must be feasible when possible: try the rope at decreasing speeds. pagmo's
   // algorithms have no immigration: the speed ladder goes into their initial population.
   PlannerSettings seeding = settings;
-  if (settings.optimizer != "nsga2") seeding.seed_speed_generation = 0;
+  if (settings.optimizer != Optimizer::nsga2) seeding.seed_speed_generation = 0;
   std::vector<std::vector<double>> initial;
   std::vector<double> rope_individual;  // as initialPopulation judged its feasibility (where the ladder goes)
   double rope_speed = 0.0;
@@ -585,7 +613,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   Nsga2Result run;
   const double remaining =
       settings.time_limit > 0 ? std::max(1e-3, settings.time_limit - msSince(t_start) / 1000.0) : 0.0;
-  if (settings.optimizer == "nsga2") {
+  if (settings.optimizer == Optimizer::nsga2) {
     Nsga2Settings ns = nsga2Settings(settings);
     ns.time_limit_s = remaining;
     setSpeedLadderImmigration(ns, evaluator, rope_individual, settings, result.other_ropes_seeded > 0);
@@ -637,7 +665,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
     run = runNsga2(mop, initial, ns, watch);
   } else {
     PagmoSettings ps;
-    ps.algorithm = settings.optimizer.substr(6);
+    ps.algorithm = pagmoAlgorithm(settings.optimizer);
     ps.generations = settings.generations;
     ps.population = settings.population;
     ps.seed = settings.seed;

@@ -58,7 +58,6 @@ void checkFlights(const std::vector<SteadyFlight>& flights) {
 
 }  // namespace
 
-std::string axisName(int half_axis) { return half_axis >= 0 && half_axis < 6 ? kAxisNames[half_axis] : "none"; }
 
 int halfAxisIndex(const Vec3& direction, double tolerance) {
   const double norm = direction.norm();

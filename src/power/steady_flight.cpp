@@ -84,9 +84,4 @@ std::string flightTableCsv(const std::vector<SteadyFlight>& flights, const std::
   return out.str();
 }
 
-void writeFlightTable(const std::string& path, const std::vector<SteadyFlight>& flights,
-                      const std::string& comment) {
-  writeTextFileAtomically(path, flightTableCsv(flights, comment));
-}
-
 }  // namespace arena

@@ -90,10 +90,5 @@ std::vector<Vec3> Catenary::sample(double max_spacing) const {
   return points;
 }
 
-double Catenary::lowestHeight() const {
-  double low = std::min(a_.z(), b_.z());
-  if (std::isfinite(parameter_) && vertex_ > 0.0 && vertex_ < span_) low = std::min(low, heightAt(vertex_));
-  return low;
-}
 
 }  // namespace arena::scenario

@@ -300,14 +300,6 @@ std::vector<StudyRecord> runSharedFront(const std::vector<StudyTask>& tasks, con
   return records;
 }
 
-void runTasks(const std::vector<StudyTask>& tasks, int threads, const std::function<StudyRecord(const StudyTask&)>& run,
-              const std::function<void(const StudyRecord&)>& done) {
-  std::vector<std::vector<StudyTask>> groups;
-  for (const auto& t : tasks) groups.push_back({t});
-  const auto one = [&](const std::vector<StudyTask>& group) { return std::vector<StudyRecord>{run(group.front())}; };
-  runTaskGroups(groups, threads, one, done);
-}
-
 void runTaskGroups(const std::vector<std::vector<StudyTask>>& groups, int threads,
                    const std::function<std::vector<StudyRecord>(const std::vector<StudyTask>&)>& run,
                    const std::function<void(const StudyRecord&)>& done) {

@@ -1,5 +1,6 @@
 // The scenario file's distance field: the resolution's default taken from the map, the error for one the map
-// cannot have and for a reach the field cannot hold; the errors of the vehicle and the safety radii.
+// cannot have and for a reach the field cannot hold; the errors of the vehicle and the safety radii; the
+// selection's and the optimiser's names.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -151,6 +152,20 @@ TEST(ScenarioIo, SelectionIsArenaByDefaultPaperOnRequestAndNothingElse) {
   EXPECT_EQ(parseError("selection: best\n", "/tmp/sel.yaml"),
             "/tmp/sel.yaml: selection = 'best': expected arena or paper");
   EXPECT_NE(parseError("selection: [paper]\n", "/tmp/sel.yaml").find("selection"), std::string::npos);
+}
+
+TEST(ScenarioIo, OptimizerIsNsga2ByDefaultOrOneOfPagmosByName) {
+  const std::string base = scenarioText("");
+  EXPECT_EQ(parseScenario(base, "/tmp/s.yaml").planner.optimizer, Optimizer::nsga2);
+  for (const char* name : {"nsga2", "pagmo-nsga2", "pagmo-moead", "pagmo-nspso", "pagmo-maco"}) {
+    const Scenario s = parseScenario(base + "planner: {optimizer: " + name + "}\n", "/tmp/s.yaml");
+    EXPECT_EQ(optimizerName(s.planner.optimizer), name);
+  }
+  EXPECT_EQ(parseScenario(base + "planner: {optimizer: pagmo-moead}\n", "/tmp/s.yaml").planner.optimizer,
+            Optimizer::pagmo_moead);
+  EXPECT_EQ(parseError("planner: {optimizer: nsga3}\n", "/tmp/opt.yaml"),
+            "/tmp/opt.yaml: planner.optimizer = 'nsga3': expected nsga2, pagmo-nsga2, pagmo-moead, pagmo-nspso or "
+            "pagmo-maco");
 }
 
 }  // namespace

@@ -218,7 +218,6 @@ TEST(QuadricFit, AxisDirectionsAreRecognised) {
   EXPECT_EQ(halfAxisIndex({1, 0.2, 0}), -1);
   EXPECT_EQ(halfAxisIndex({0, 0, 0}), -1);
   EXPECT_TRUE(isAxisDirection({0, 5, 1e-8}));
-  EXPECT_EQ(axisName(4), "+z (ascent)");
 }
 
 }  // namespace

@@ -44,7 +44,7 @@ TEST(SpeedDependent, InterpolatesLinearlyFromHoverThroughTheCruiseSpeedsAndHolds
   EXPECT_DOUBLE_EQ(m.power(Vec3::Zero(), 2.0), 100.0);
   EXPECT_TRUE(std::isnan(m.power(d, std::nan(""))));
   EXPECT_EQ(m.cruise().front().speed, 1.0);
-  EXPECT_EQ(m.maximumCruiseSpeed(), 3.0);
+  EXPECT_EQ(m.cruise().back().speed, 3.0);
 }
 
 TEST(SpeedDependent, InterpolatesEachDirectionOwnQuadric) {

@@ -177,16 +177,5 @@ TEST(VehicleProfile, InlineYamlNodeForTheScenarioLoader) {
   }
 }
 
-TEST(VehicleProfile, SaveIsAtomic) {
-  const std::string dir = testing::TempDir();
-  const std::string path = dir + "arena_profile_test.yaml";
-  const VehicleProfile p = parseVehicleProfile(kMinimal, "v.yaml");
-  saveVehicleProfile(path, p);
-  EXPECT_EQ(loadVehicleProfile(path).name, "test");
-  std::remove(path.c_str());
-  EXPECT_THROW(saveVehicleProfile("/nonexistent/dir/p.yaml", p), InvalidInput);
-  EXPECT_FALSE(std::filesystem::exists("/nonexistent/dir/p.yaml"));
-}
-
 }  // namespace
 }  // namespace arena

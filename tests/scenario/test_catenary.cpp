@@ -21,7 +21,6 @@ TEST(Catenary, LevelSpanHasTheHandWorkedSag) {
   EXPECT_EQ(c.point(0.0), Vec3(0, 0, 20));
   EXPECT_EQ(c.point(1.0), Vec3(100, 0, 20));
   EXPECT_NEAR(c.point(0.5).z(), 20.0 - sag, 1e-9);
-  EXPECT_NEAR(c.lowestHeight(), 20.0 - sag, 1e-9);
   // Symmetric, and z(s) = 20 - sag + a (cosh((s - 50) / a) - 1).
   for (double t = 0.05; t < 1.0; t += 0.1) {
     EXPECT_NEAR(c.point(t).z(), c.point(1.0 - t).z(), 1e-9);
@@ -48,8 +47,6 @@ TEST(Catenary, InclinedSpanMeetsBothEndsTheSagAndTheCatenaryEquation) {
     const double d1 = (z2 - z0) / (2 * 0.5), d2 = (z2 - 2 * z1 + z0) / (0.5 * 0.5);
     EXPECT_NEAR(d2, std::sqrt(1 + d1 * d1) / c.parameter(), 1e-5) << "t " << t;
   }
-  // The lowest point lies above the lower end when the sag is small against the rise.
-  EXPECT_NEAR(Catenary::throughPoints(a, b, 0.5).lowestHeight(), 12.0, 1e-12);
 }
 
 TEST(Catenary, SagZeroIsTheChordAndSagGrowsWithDecreasingParameter) {

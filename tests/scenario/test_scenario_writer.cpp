@@ -129,16 +129,6 @@ TEST(ScenarioWriter, UnrepresentableAnglesFallBackToTheRotationMatrix) {
   EXPECT_LT((back.rotation - d.zones[0].rotation).cwiseAbs().maxCoeff(), 1e-10);
 }
 
-TEST(ScenarioWriter, ZoneListDocument) {
-  const std::vector<OrientedBox> zones = example().zones;
-  const std::string text = arena::zonesToYaml(zones, {"hand-placed"});
-  const YAML::Node y = YAML::Load(text);
-  ASSERT_EQ(y.size(), 1u);
-  ASSERT_EQ(y["zones"].size(), 2u);
-  EXPECT_EQ(y["zones"][1]["label"].as<std::string>(), "conductor-1-1");
-  EXPECT_EQ(arena::zonesToYaml({}), "zones: []\n");
-}
-
 TEST(ScenarioWriter, BadDocumentsNameTheField) {
   const auto errorOf = [](const ScenarioDocument& d) {
     try {

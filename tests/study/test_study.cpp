@@ -118,28 +118,36 @@ TEST(Shards, ParseIOfN) {
   }
 }
 
-TEST(RunTasks, EveryTaskOnceOnTwoThreads) {
+// Each task a group of its own.
+std::vector<std::vector<StudyTask>> oneTaskGroups(const std::vector<StudyTask>& tasks) {
+  std::vector<std::vector<StudyTask>> groups;
+  for (const auto& t : tasks) groups.push_back({t});
+  return groups;
+}
+
+TEST(RunTaskGroups, EveryTaskOnceOnTwoThreads) {
   const auto tasks = riskTasks(3, 0.1, {"wind", "battery"}, 1);
   std::multiset<std::string> done;
-  runTasks(
-      tasks, 2,
-      [](const StudyTask& t) {
+  runTaskGroups(
+      oneTaskGroups(tasks), 2,
+      [](const std::vector<StudyTask>& group) {
         StudyRecord r;
-        r.task = t;
-        return r;
+        r.task = group.front();
+        return std::vector<StudyRecord>{r};
       },
       [&](const StudyRecord& r) { done.insert(r.task.key); });
   EXPECT_EQ(done.size(), tasks.size());
   for (const auto& t : tasks) EXPECT_EQ(done.count(t.key), 1u);
 }
 
-TEST(RunTasks, AnExceptionStopsAndIsRethrown) {
+TEST(RunTaskGroups, AnExceptionStopsAndIsRethrown) {
   const auto tasks = benchmarkTasks(50, 1);  // 150 tasks; "time/run=3" is the fourth
   for (int threads : {1, 2}) {
     std::atomic<int> started{0};
-    EXPECT_THROW(runTasks(
-                     tasks, threads,
-                     [&](const StudyTask& t) -> StudyRecord {
+    EXPECT_THROW(runTaskGroups(
+                     oneTaskGroups(tasks), threads,
+                     [&](const std::vector<StudyTask>& group) -> std::vector<StudyRecord> {
+                       const StudyTask& t = group.front();
                        ++started;
                        if (t.key == "time/run=3") throw arena::InvalidInput("bad run");
                        // Tasks that take a while, as real plans do: the other worker must stop at its next
@@ -147,7 +155,7 @@ TEST(RunTasks, AnExceptionStopsAndIsRethrown) {
                        std::this_thread::sleep_for(std::chrono::milliseconds(2));
                        StudyRecord r;
                        r.task = t;
-                       return r;
+                       return std::vector<StudyRecord>{r};
                      },
                      [](const StudyRecord&) {}),
                  arena::InvalidInput);

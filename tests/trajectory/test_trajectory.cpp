@@ -8,6 +8,7 @@
 #include "arena/trajectory/design_vector.hpp"
 #include "arena/trajectory/time_parametrisation.hpp"
 #include "arena/trajectory/trajectory.hpp"
+#include "../../src/trajectory/acceleration_slope.hpp"
 
 namespace arena {
 namespace {
@@ -90,7 +91,7 @@ TEST(Kinematics, AccelerationSlopeMatchesFiniteDifferences) {
       return pathAcceleration(dP, ddP, v0 + v1 * w + v2 * w * w, v1 + 2 * v2 * w, floor).squaredNorm();
     };
     const Vec3 dP = p1 + 2 * u * p2 + 3 * u * u * p3, ddP = 2 * p2 + 6 * u * p3, dddP = 6 * p3;
-    const double slope = pathAccelerationSlope(dP, ddP, dddP, v, v1 + 2 * v2 * u, 2 * v2, floor);
+    const double slope = detail::pathAccelerationSlope(dP, ddP, dddP, v, v1 + 2 * v2 * u, 2 * v2, floor);
     const double fd = (acc2(u + h) - acc2(u - h)) / (2 * h);
     EXPECT_NEAR(slope, fd, 1e-5 * (1.0 + std::abs(fd))) << "trial " << trial;
     EXPECT_NEAR(pathAccelerationSquaredNorm(dP.squaredNorm(), dP.cross(ddP).squaredNorm(), v, v1 + 2 * v2 * u, floor),

@@ -59,9 +59,6 @@ struct SavedFront {
   int selected = -1;
 };
 
-/// Reads a result file; errors name the file and the missing or bad field.
-SavedFront readSavedFront(const std::string& path);
-
 /// One trajectory of a saved front as its NURBS block describes it (docs/result-schema.md).
 struct SavedNurbs {
   int degree = 0;
@@ -69,7 +66,7 @@ struct SavedNurbs {
   std::vector<std::array<double, 5>> control_points;  ///< x, y, z, v, w
 };
 
-/// What `arena check` needs from a saved result: the front (readSavedFront) and what its trajectories must obey.
+/// What `arena check` needs from a saved result: the front and what its trajectories must obey.
 struct SavedResult {
   SavedFront front;
   std::string map_file;            ///< `map.file`, as written (absolute)

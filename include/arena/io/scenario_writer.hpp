@@ -37,8 +37,6 @@ struct ScenarioDocument {
 /// unknown_space value or a zone that fails OrientedBox::validate.
 std::string scenarioToYaml(const ScenarioDocument& document);
 
-/// A YAML document holding only `zones:` (the schema's list format), preceded by the comment lines.
-std::string zonesToYaml(const std::vector<OrientedBox>& zones, const std::vector<std::string>& header_comments = {});
 
 /// scenarioToYaml written atomically to `path` (no partial file on failure).
 void writeScenarioFile(const ScenarioDocument& document, const std::string& path);

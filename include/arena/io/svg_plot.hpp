@@ -111,7 +111,6 @@ std::string escapeXml(const std::string& text);
 class HtmlReport {
  public:
   explicit HtmlReport(std::string title);
-  void addHeading(const std::string& text);
   void addParagraph(const std::string& text);  ///< Plain text (escaped).
   void addPreformatted(const std::string& text);
   void addPlot(const Plot& plot);

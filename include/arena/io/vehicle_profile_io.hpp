@@ -38,9 +38,6 @@ VehicleProfile parseVehicleProfile(const std::string& yaml_text, const std::stri
 /// the original's to rounding (about 1e-15 relative).
 std::string vehicleProfileYaml(const VehicleProfile& profile);
 
-/// Writes vehicleProfileYaml(profile) atomically: on failure no partial file is left at `path`.
-void saveVehicleProfile(const std::string& path, const VehicleProfile& profile);
-
 /// Where profiles are looked up by name, in order: <source tree>/share/vehicles, then the installed
 /// <prefix>/share/arena/vehicles.
 std::vector<std::string> vehicleProfileDirectories();

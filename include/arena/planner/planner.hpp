@@ -31,10 +31,20 @@ struct PlanningProblem {
   Vec3 start_direction = Vec3::Zero();
 };
 
-/// Hyperparameters (paper Table I and Sec. V defaults).
+/// The optimiser of a plan: arena's NSGA-II engine, or one of pagmo's algorithms through the bridge
+/// (runPagmo; docs/optimizer.md).
+enum class Optimizer { nsga2, pagmo_nsga2, pagmo_moead, pagmo_nspso, pagmo_maco };
+
+/// The optimiser's name in scenarios (`planner.optimizer`) and results: "nsga2", "pagmo-nsga2", "pagmo-moead",
+/// "pagmo-nspso" or "pagmo-maco".
+std::string optimizerName(Optimizer optimizer);
+/// The optimiser of that name; InvalidInput naming planner.optimizer and the accepted names otherwise.
+Optimizer parseOptimizer(const std::string& name);
+
 /// Guide points per control point from which a warm-start guide is fitted rather than resampled.
 constexpr int kDenseGuideFactor = 4;
 
+/// Hyperparameters (paper Table I and Sec. V defaults).
 struct PlannerSettings {
   int degree = 3;                ///< p
   double node_spacing = 5.0;     ///< δ_rope (m)
@@ -84,8 +94,7 @@ struct PlannerSettings {
   double min_weight = 0.5, max_weight = 2.0;
   double crossover_probability = 0.95, crossover_distribution = 10.0;
   double mutation_probability = 0.01, mutation_distribution = 50.0;
-  /// "nsga2" (arena's engine), or pagmo's: "pagmo-nsga2", "pagmo-moead", "pagmo-nspso", "pagmo-maco".
-  std::string optimizer = "nsga2";
+  Optimizer optimizer = Optimizer::nsga2;
   ConstraintHandling constraint_handling = ConstraintHandling::constrained_domination;
   double seeding_time_limit = 2.0;  ///< s, RRT-Connect
   int rrt_attempts = 16;            ///< independent RRT-Connect runs (RopeSettings::rrt_attempts)

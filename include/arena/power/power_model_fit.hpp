@@ -65,8 +65,6 @@ inline constexpr double kAxisTolerance = 0.1;
 /// True if `direction` (need not be normalised) lies along one of the six half-axes within `tolerance`
 /// (on the unit vector's other components, i.e. the sine of the angle to the axis).
 bool isAxisDirection(const Vec3& direction, double tolerance = kAxisTolerance);
-/// Name of the half-axis ("+x", "-x", "+y", "-y", "+z (ascent)", "-z (descent)") of an axis direction.
-std::string axisName(int half_axis);
 /// Index 0..5 (+x, -x, +y, -y, +z, -z) of an axis direction, or -1.
 int halfAxisIndex(const Vec3& direction, double tolerance = kAxisTolerance);
 

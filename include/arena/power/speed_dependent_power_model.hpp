@@ -38,8 +38,6 @@ class SpeedDependentPowerModel {
   double hoverPower() const { return hover_power_; }
   /// Sorted by increasing speed.
   const std::vector<CruiseQuadric>& cruise() const { return cruise_; }
-  double minimumCruiseSpeed() const { return cruise_.front().speed; }
-  double maximumCruiseSpeed() const { return cruise_.back().speed; }
 
  private:
   double hover_power_ = 0.0;

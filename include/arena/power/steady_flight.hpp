@@ -45,8 +45,5 @@ std::vector<SteadyFlight> parseFlightTable(const std::string& csv_text, const st
 
 /// The table as CSV text (columns label, vx, vy, vz, speed, power, duration), numbers exact (round-trip).
 std::string flightTableCsv(const std::vector<SteadyFlight>& flights, const std::string& comment = "");
-/// Writes the table atomically (no partial file on failure).
-void writeFlightTable(const std::string& path, const std::vector<SteadyFlight>& flights,
-                      const std::string& comment = "");
 
 }  // namespace arena

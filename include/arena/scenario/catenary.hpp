@@ -28,9 +28,6 @@ class Catenary {
   double parameter() const { return parameter_; }
   double sag() const { return sag_; }
   double span() const { return span_; }  ///< horizontal distance between the two points
-  /// Height of the lowest point of the curve (an end point when the lowest point of the whole catenary lies
-  /// beyond the span).
-  double lowestHeight() const;
 
  private:
   Vec3 a_ = Vec3::Zero();

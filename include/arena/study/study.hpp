@@ -112,12 +112,9 @@ std::vector<StudyRecord> runSharedFront(const std::vector<StudyTask>& tasks, con
                                         const PlannerSettings& plan_settings, const VotingCoefficients& base,
                                         SelectionMethod selection, const std::string& scenario_name);
 
-/// Runs the tasks on `threads` worker threads (each plan single-threaded; `done` is called under a lock,
-/// in completion order). An exception in a task stops the others from starting and is rethrown.
-void runTasks(const std::vector<StudyTask>& tasks, int threads,
-              const std::function<StudyRecord(const StudyTask&)>& run,
-              const std::function<void(const StudyRecord&)>& done);
-/// The same for groups of tasks run together (runSharedFront): `done` is called for each record of a group.
+/// Runs the groups of tasks (each group run together, as runSharedFront does) on `threads` worker threads,
+/// each plan single-threaded; `done` is called under a lock, in completion order, for each record of a group.
+/// An exception in a group stops the others from starting and is rethrown.
 void runTaskGroups(const std::vector<std::vector<StudyTask>>& groups, int threads,
                    const std::function<std::vector<StudyRecord>(const std::vector<StudyTask>&)>& run,
                    const std::function<void(const StudyRecord&)>& done);

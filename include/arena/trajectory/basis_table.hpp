@@ -30,8 +30,7 @@ class BasisTable {
   int size() const { return static_cast<int>(parameters_.size()); }
   double parameter(int j) const { return parameters_[j]; }
   const std::vector<double>& parameters() const { return parameters_; }
-  /// Number of uniform samples and the row of sample j (rows are sorted by parameter).
-  int sampleCount() const { return static_cast<int>(sample_rows_.size()); }
+  /// The row of uniform sample j (rows are sorted by parameter).
   int sampleRow(int j) const { return sample_rows_[j]; }
   const std::vector<double>& knots() const { return knots_; }
   /// findSpan(controlPointCount() - 1, degree(), u, knots()): in constant time on a clamped uniform knot vector
