@@ -138,16 +138,27 @@ double polylineEnergy(const std::vector<Vec3>& points, const EnergyModel& energy
 namespace {
 
 void recordSpread(const std::vector<PlannedTrajectory>& front, MissionReplan& r) {
-  for (std::size_t i = 0; i < front.size(); ++i) {
-    const TrajectoryMetrics& m = front[i].metrics;
-    if (i == 0) {
-      r.front_min_clearance_m = {m.min_clearance_m, m.min_clearance_m};
-      r.front_duration_s = {m.duration_s, m.duration_s};
-    }
-    r.front_min_clearance_m = {std::min(r.front_min_clearance_m[0], m.min_clearance_m),
-                               std::max(r.front_min_clearance_m[1], m.min_clearance_m)};
-    r.front_duration_s = {std::min(r.front_duration_s[0], m.duration_s), std::max(r.front_duration_s[1], m.duration_s)};
+  const TrajectoryMetrics& first = front.front().metrics;
+  std::array<double, 2>& clearance = r.front_min_clearance_m;
+  std::array<double, 2>& duration = r.front_duration_s;
+  clearance = {first.min_clearance_m, first.min_clearance_m};
+  duration = {first.duration_s, first.duration_s};
+  for (const PlannedTrajectory& t : front) {
+    clearance = {std::min(clearance[0], t.metrics.min_clearance_m), std::max(clearance[1], t.metrics.min_clearance_m)};
+    duration = {std::min(duration[0], t.metrics.duration_s), std::max(duration[1], t.metrics.duration_s)};
   }
+}
+
+/// The flown path's exact distance to the nearest occupied voxel, capped at the field's reach: its minimum over
+/// the path's segments and its mean over the states.
+void recordFlownClearance(const Environment& env, const std::vector<FlownState>& flown, MissionSummary& m) {
+  const double cap = env.settings().field_max_distance;
+  m.min_clearance_m = flown.size() == 1 ? env.exactClearance(flown[0].position, cap) : cap;
+  for (std::size_t k = 1; k < flown.size(); ++k)
+    m.min_clearance_m = std::min(m.min_clearance_m, env.exactSegmentClearance(flown[k - 1].position, flown[k].position, cap));
+  m.mean_clearance_m = 0;
+  for (const FlownState& f : flown) m.mean_clearance_m += env.exactClearance(f.position, cap);
+  m.mean_clearance_m /= static_cast<double>(flown.size());
 }
 
 }  // namespace
@@ -202,8 +213,12 @@ MissionResult flyMission(const PlanningProblem& problem, const PlannerSettings& 
   start.coefficients = sel.coefficients;
   start.chosen = result.pareto[sel.index];
   out.first_selection = sel;
+  // What a planner without risk estimation would have flown: the same front selected with zero risks.
+  const auto calmChoice = [&](const std::vector<PlannedTrajectory>& front) {
+    return front[selectTrajectory(front, {}, settings.base_coefficients, settings.selection).index].metrics;
+  };
   recordSpread(result.pareto, start);
-  start.calm_choice = result.pareto[selectTrajectory(result.pareto, {}, settings.base_coefficients, settings.selection).index].metrics;
+  start.calm_choice = calmChoice(result.pareto);
   out.replans.push_back(start);
 
   out.first_plan = result;
@@ -291,8 +306,7 @@ MissionResult flyMission(const PlanningProblem& problem, const PlannerSettings& 
         r.coefficients = vote.coefficients;
         r.chosen = replanned.pareto[vote.index];
         recordSpread(replanned.pareto, r);
-        r.calm_choice =
-            replanned.pareto[selectTrajectory(replanned.pareto, {}, settings.base_coefficients, settings.selection).index].metrics;
+        r.calm_choice = calmChoice(replanned.pareto);
         front = std::move(replanned.pareto);
         chosen = vote.index;
         flying = std::make_unique<TimedTrajectory>(front[chosen].trajectory, floor, problem.energy);
@@ -322,15 +336,7 @@ MissionResult flyMission(const PlanningProblem& problem, const PlannerSettings& 
   }
   m.mean_planning_ms = all_ms / out.replans.size();
   m.median_replan_ms = median(replan_ms);
-  const double cap = problem.environment->settings().field_max_distance;
-  m.min_clearance_m = cap;
-  for (const FlownState& f : out.flown) m.mean_clearance_m += problem.environment->exactClearance(f.position, cap);
-  m.mean_clearance_m /= static_cast<double>(out.flown.size());
-  for (std::size_t k = 1; k < out.flown.size(); ++k) {
-    m.min_clearance_m = std::min(m.min_clearance_m, problem.environment->exactSegmentClearance(
-                                                        out.flown[k - 1].position, out.flown[k].position, cap));
-  }
-  if (out.flown.size() == 1) m.min_clearance_m = problem.environment->exactClearance(out.flown[0].position, cap);
+  recordFlownClearance(*problem.environment, out.flown, m);
   for (std::size_t k = 1; k < out.flown.size(); ++k) {
     const FlownState& a = out.flown[k - 1];
     const FlownState& b = out.flown[k];
