@@ -207,6 +207,7 @@ TrajectoryCheck checkTrajectory(const SavedNurbs& c, const SavedResult& r, const
     if (j > 0) {
       const double d = std::hypot(S[j][0] - S[j - 1][0], S[j][1] - S[j - 1][1], S[j][2] - S[j - 1][2]);
       time[j] = time[j - 1] + d / std::max(0.5 * (S[j][3] + S[j - 1][3]), r.min_speed);
+      t.length_m += d;
     }
   }
   t.duration_s = time.back();
@@ -256,10 +257,13 @@ void checkArenaSelection(const SavedResult& r, ResultCheck& out, const CheckCoef
   for (std::size_t i = 0; i < m.size() && i < out.trajectories.size(); ++i) {
     const TrajectoryCheck& t = out.trajectories[i];
     if (!t.well_formed) continue;
-    // The check caps its clearance at radius + 1 m; below that the result's metric must agree.
+    // The check caps its clearance at radius + 1 m; below that the result's metric must agree, to 5 cm and the
+    // sampling: between two of the planner's rows (at least 1000 along the curve) a path comes at most half a
+    // row's chord closer.
     const double cap = r.robot_radius + 1.0;
-    if (std::min(m[i].min_clearance_m, cap) - t.min_clearance_m > 0.05 ||
-        t.min_clearance_m - std::min(m[i].min_clearance_m, cap) > 0.05)
+    const double tolerance = 0.05 + 0.5 * t.length_m / 999.0;
+    if (std::min(m[i].min_clearance_m, cap) - t.min_clearance_m > tolerance ||
+        t.min_clearance_m - std::min(m[i].min_clearance_m, cap) > tolerance)
       out.failures.push_back("pareto[" + std::to_string(i) + "]: " +
                              format("metrics.min_clearance_m %.4g m, the check measures %.4g m", m[i].min_clearance_m,
                                     t.min_clearance_m));

@@ -153,6 +153,27 @@ TEST(ResultCheck, EachKindOfBadResultFailsNamingTheCheck) {
                        "pareto[1]: an end's speed differs by 0.5 m/s"));
 }
 
+TEST(ResultCheck, TheArenaSelectionIsRecomputedFromMetricsHeldToTheChecksOwn) {
+  ASSERT_EQ(planned().doc["selection"], "arena");
+  const ResultCheck good = checkEdited("arena_good", [](json&) {});
+  ASSERT_TRUE(good.passed()) << (good.failures.empty() ? "" : good.failures.front());
+  // A member whose clearance the check measures at its cap (radius + 1 m) claims 0.1 m more than the radius:
+  // a fabricated metric that would steer the selection.
+  const double radius = planned().doc["robot_radius"].get<double>();
+  int clear = -1;
+  for (std::size_t i = 0; i < good.trajectories.size(); ++i)
+    if (good.trajectories[i].min_clearance_m >= radius + 1.0 - 1e-9) clear = static_cast<int>(i);
+  ASSERT_GE(clear, 0);
+  EXPECT_TRUE(mentions(checkEdited("arena_clearance", [&](json& d) {
+    d["pareto"][clear]["metrics"]["min_clearance_m"] = radius + 0.1;
+  }), "pareto[" + std::to_string(clear) + "]: metrics.min_clearance_m"));
+  EXPECT_TRUE(mentions(checkEdited("arena_duration", [&](json& d) {
+    d["pareto"][0]["metrics"]["duration_s"] = 1.01 * d["pareto"][0]["metrics"]["duration_s"].get<double>();
+  }), "pareto[0]: metrics.duration_s"));
+  EXPECT_TRUE(mentions(checkEdited("arena_weights", [&](json& d) { d["coefficients"]["clearance"] = 0.5; }),
+                       "coefficients differ from the arena selection's weights"));
+}
+
 TEST(ResultCheck, NonsenseInTheFileIsBadInputNamingTheField) {
   // Each used to pass the check, or to be voted on.
   const auto errorOf = [](const std::string& name, const std::function<void(json&)>& edit) {

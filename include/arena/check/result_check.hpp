@@ -22,6 +22,7 @@ struct TrajectoryCheck {
   /// each sampled peak above 0.5 max_acceleration (0 for degree 1, whose curvature is not a function)
   double max_path_accel_mps2 = 0;
   double duration_s = 0;       ///< by the time rule (docs/algorithms.md)
+  double length_m = 0;         ///< sum of the chords between the samples
   /// The larger distance of the curve's first and last points from the result's start and goal (m), and of
   /// their speeds from the start's and the goal's (m/s): a trajectory must join them.
   double end_position_gap_m = 0, end_speed_gap_mps = 0;
