@@ -176,8 +176,7 @@ std::vector<double> lexicographicCosts(const std::vector<double>& primary, const
   return out;
 }
 
-std::size_t arenaVote(const std::vector<VoteCandidate>& members, const VotingCoefficients& k, std::vector<double>* scores) {
-  require(!members.empty(), "pareto", "empty", "there is nothing to vote on");
+ArenaCosts arenaCosts(const std::vector<VoteCandidate>& members) {
   const std::size_t n = members.size();
   std::vector<double> duration(n), safety(n), energy(n), min_clearance(n), mean_clearance(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -187,18 +186,23 @@ std::size_t arenaVote(const std::vector<VoteCandidate>& members, const VotingCoe
     min_clearance[i] = members[i].min_clearance_m;
     mean_clearance[i] = members[i].mean_clearance_m;
   }
-  const std::vector<double> energy_cost = normalisedCosts(energy, false);
-  const std::vector<double> time_cost = lexicographicCosts(normalisedCosts(duration, false), energy_cost);
-  const std::vector<double> safety_cost = normalisedCosts(safety, false);
-  const std::vector<double> clearance_cost =
-      lexicographicCosts(normalisedCosts(min_clearance, true), normalisedCosts(mean_clearance, true));
+  ArenaCosts c;
+  c.energy = normalisedCosts(energy, false);
+  c.time = lexicographicCosts(normalisedCosts(duration, false), c.energy);
+  c.safety = normalisedCosts(safety, false);
+  c.clearance = lexicographicCosts(normalisedCosts(min_clearance, true), normalisedCosts(mean_clearance, true));
+  return c;
+}
+
+std::size_t arenaVote(const std::vector<VoteCandidate>& members, const VotingCoefficients& k, std::vector<double>* scores) {
+  require(!members.empty(), "pareto", "empty", "there is nothing to vote on");
+  const ArenaCosts c = arenaCosts(members);
   std::size_t best = 0;
   double best_score = 0.0;
-  if (scores) scores->assign(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
+  if (scores) scores->assign(members.size(), 0.0);
+  for (std::size_t i = 0; i < members.size(); ++i) {
     // The same order of operations as the report's JavaScript (web/src/vote.js).
-    const double score =
-        k.time * time_cost[i] + k.safety * safety_cost[i] + k.energy * energy_cost[i] + k.clearance * clearance_cost[i];
+    const double score = k.time * c.time[i] + k.safety * c.safety[i] + k.energy * c.energy[i] + k.clearance * c.clearance[i];
     if (scores) (*scores)[i] = score;
     if (i == 0 || score < best_score) {
       best = i;

@@ -127,11 +127,18 @@ INSTANTIATE_TEST_SUITE_P(
                       Query{"high_to_low", Vec3(20, 50, 40), Vec3(-20, -25, 5)}),
     [](const auto& info) { return std::string(info.param.name); });
 
+/// The authors' query planned once (seed 3) for the selection tests.
+const PlanResult& authorsFront() {
+  static const PlanResult r = [] {
+    PlannerSettings s;
+    s.seed = 3;
+    return plan(problem(Vec3(95.367, 15.637, 6.376), Vec3(59.367, -26.573, 44.997)), s);
+  }();
+  return r;
+}
+
 TEST(PlannerOnMap, PaperVoteFollowsTheRisksWithASafetyLeaningBase) {
-  const PlanningProblem p = problem(Vec3(95.367, 15.637, 6.376), Vec3(59.367, -26.573, 44.997));
-  PlannerSettings s;
-  s.seed = 3;
-  const PlanResult r = plan(p, s);
+  const PlanResult& r = authorsFront();
   ASSERT_GE(r.pareto.size(), 3u);
   // In this query time and energy rise together (the LineDrone's power is nearly the same in every
   // direction), so with equal base coefficients k_T + k_E outweighs k_S for every risk and the fastest
@@ -158,10 +165,7 @@ TEST(PlannerOnMap, PaperVoteFollowsTheRisksWithASafetyLeaningBase) {
 }
 
 TEST(PlannerOnMap, ArenaSelectionAnswersEachRiskWithTheDefaultBase) {
-  const PlanningProblem p = problem(Vec3(95.367, 15.637, 6.376), Vec3(59.367, -26.573, 44.997));
-  PlannerSettings s;
-  s.seed = 3;
-  const PlanResult r = plan(p, s);
+  const PlanResult& r = authorsFront();
   ASSERT_GE(r.pareto.size(), 3u);
   const VotingCoefficients base;  // 1/3 each: where the paper's vote keeps the fastest member at every risk
   const auto pick = [&](MissionRisks risks) {

@@ -141,19 +141,7 @@ json arenaVoteCases() {
           // cannot happen with a drawn base (one coefficient at most is zeroed), kept for safety: draw again
         }
       }
-      std::vector<double> duration, safety, energy, min_clearance, mean_clearance;
-      for (const VoteCandidate& m : front) {
-        duration.push_back(m.duration_s);
-        safety.push_back(m.objectives[1]);
-        energy.push_back(m.energy_J);
-        min_clearance.push_back(m.min_clearance_m);
-        mean_clearance.push_back(m.mean_clearance_m);
-      }
-      const std::vector<double> energy_cost = normalisedCosts(energy, false);
-      const std::vector<double> time_cost = lexicographicCosts(normalisedCosts(duration, false), energy_cost);
-      const std::vector<double> safety_cost = normalisedCosts(safety, false);
-      const std::vector<double> clearance_cost =
-          lexicographicCosts(normalisedCosts(min_clearance, true), normalisedCosts(mean_clearance, true));
+      const ArenaCosts costs = arenaCosts(front);
       std::vector<double> scores;
       const std::size_t selected = arenaVote(front, k, &scores);
       json members = json::array();
@@ -167,7 +155,7 @@ json arenaVoteCases() {
           {"risks", risksJson(risks)},
           {"base_coefficients", baseJson(base)},
           {"coefficients", {{"time", k.time}, {"safety", k.safety}, {"energy", k.energy}, {"clearance", k.clearance}}},
-          {"costs", {{"time", time_cost}, {"safety", safety_cost}, {"energy", energy_cost}, {"clearance", clearance_cost}}},
+          {"costs", {{"time", costs.time}, {"safety", costs.safety}, {"energy", costs.energy}, {"clearance", costs.clearance}}},
           {"scores", scores},
           {"selected", selected},
       });

@@ -175,21 +175,12 @@ TEST(VoteVectors, CppArenaSelectionGivesTheStoredAnswersExactly) {
     EXPECT_EQ(k.energy, expected["energy"].get<double>());
     EXPECT_EQ(k.clearance, expected["clearance"].get<double>());
     const std::vector<VoteCandidate> members = membersOf(c);
-    std::vector<double> duration, safety, energy, min_clearance, mean_clearance;
-    for (const VoteCandidate& m : members) {
-      duration.push_back(m.duration_s);
-      safety.push_back(m.objectives[1]);
-      energy.push_back(m.energy_J);
-      min_clearance.push_back(m.min_clearance_m);
-      mean_clearance.push_back(m.mean_clearance_m);
-    }
-    const std::vector<double> energy_cost = normalisedCosts(energy, false);
+    const ArenaCosts computed = arenaCosts(members);
     const json& costs = c["costs"];
-    EXPECT_EQ(energy_cost, costs["energy"].get<std::vector<double>>());
-    EXPECT_EQ(lexicographicCosts(normalisedCosts(duration, false), energy_cost), costs["time"].get<std::vector<double>>());
-    EXPECT_EQ(normalisedCosts(safety, false), costs["safety"].get<std::vector<double>>());
-    EXPECT_EQ(lexicographicCosts(normalisedCosts(min_clearance, true), normalisedCosts(mean_clearance, true)),
-              costs["clearance"].get<std::vector<double>>());
+    EXPECT_EQ(computed.energy, costs["energy"].get<std::vector<double>>());
+    EXPECT_EQ(computed.time, costs["time"].get<std::vector<double>>());
+    EXPECT_EQ(computed.safety, costs["safety"].get<std::vector<double>>());
+    EXPECT_EQ(computed.clearance, costs["clearance"].get<std::vector<double>>());
     std::vector<double> scores;
     EXPECT_EQ(arenaVote(members, k, &scores), c["selected"].get<std::size_t>());
     EXPECT_EQ(scores, c["scores"].get<std::vector<double>>());

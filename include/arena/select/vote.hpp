@@ -88,6 +88,12 @@ std::vector<double> normalisedCosts(const std::vector<double>& values, bool larg
 /// and the secondary decides only among equal primaries.
 std::vector<double> lexicographicCosts(const std::vector<double>& primary, const std::vector<double>& secondary);
 
+/// The arena selection's four costs per member (arenaVote below says which).
+struct ArenaCosts {
+  std::vector<double> time, safety, energy, clearance;
+};
+ArenaCosts arenaCosts(const std::vector<VoteCandidate>& members);
+
 /// The arena selection: score = k.time c_T + k.safety c_S + k.energy c_E + k.clearance c_C, the smallest wins
 /// (ties: the smallest index), with
 ///   c_T: lexicographicCosts(duration, energy)         c_S: normalisedCosts(safety objective)
