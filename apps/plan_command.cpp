@@ -112,7 +112,7 @@ struct VoteOptions {
 int runVote(const VoteOptions& o) {
   // The whole result, NURBS blocks included: a vote on a corrupt front would write a corrupt result.
   const SavedFront front = readSavedResult(o.result).front;
-  if (front.objectives.empty()) throw InvalidInput(o.result + ": pareto: empty, there is nothing to vote on");
+  if (front.members.empty()) throw InvalidInput(o.result + ": pareto: empty, there is nothing to vote on");
   const MissionRisks risks = o.risks.empty() ? front.risks : parseRisks(o.risks, MissionRisks{});
   const VotingCoefficients base = o.base.empty() ? front.base_coefficients : parseCoefficients(o.base, front.base_coefficients);
   Selection s;

@@ -316,7 +316,8 @@ ResultCheck checkResult(const SavedResult& r, const VoxelMap& map, int samples) 
   require(samples >= 1000, "samples", samples, "must be at least 1000");
   ResultCheck out;
   const VoxelGrid voxels(map.occupied, map.resolution);
-  const auto& f = r.front.objectives;
+  std::vector<std::array<double, 3>> f;  // the objectives, for the dominance and the paper's ranks
+  for (const VoteCandidate& m : r.front.members) f.push_back(m.objectives);
   for (std::size_t i = 0; i < r.nurbs.size(); ++i) {
     const std::string name = "pareto[" + std::to_string(i) + "]: ";
     const TrajectoryCheck t = checkTrajectory(r.nurbs[i], r, voxels, samples);

@@ -55,4 +55,10 @@ nlohmann::json readJsonFile(const std::string& path, const std::string& what) {
   return parseJsonDocument(text.str(), path);
 }
 
+nlohmann::json selectionCoefficientsJson(const VotingCoefficients& k, SelectionMethod method) {
+  nlohmann::json out = {{"time", k.time}, {"safety", k.safety}, {"energy", k.energy}};
+  if (method == SelectionMethod::arena) out["clearance"] = k.clearance;
+  return out;
+}
+
 }  // namespace arena

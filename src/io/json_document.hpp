@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "arena/select/vote.hpp"
+
 namespace arena {
 
 /// Parse `text`, a whole JSON document; throws InvalidInput "`where`: not valid JSON at line L, column C: …"
@@ -18,5 +20,9 @@ nlohmann::json parseJsonLine(const std::string& line, const std::string& where);
 /// Read and parse the JSON file at `path`; `what` names it in the messages ("the result file"). Refuses a
 /// directory or a missing file by name.
 nlohmann::json readJsonFile(const std::string& path, const std::string& what);
+
+/// A selection's coefficients as the result, mission and study files write them: {time, safety, energy}, and
+/// `clearance` under the arena selection.
+nlohmann::json selectionCoefficientsJson(const VotingCoefficients& k, SelectionMethod method);
 
 }  // namespace arena

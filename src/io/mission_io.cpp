@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arena/io/csv.hpp"
+#include "json_document.hpp"
 
 namespace arena {
 namespace {
@@ -17,11 +18,6 @@ json risksJson(const MissionRisks& r) {
 }
 json coefficientsJson(const VotingCoefficients& k) {
   return {{"time", k.time}, {"safety", k.safety}, {"energy", k.energy}};
-}
-json selectionCoefficientsJson(const VotingCoefficients& k, SelectionMethod method) {
-  json out = coefficientsJson(k);
-  if (method == SelectionMethod::arena) out["clearance"] = k.clearance;
-  return out;
 }
 json metricsJson(const TrajectoryMetrics& m) {
   return {{"duration_s", m.duration_s}, {"length_m", m.length_m}, {"energy_J", m.energy_J},

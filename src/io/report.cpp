@@ -359,8 +359,7 @@ std::string buildReportHtml(const std::string& result_path, const ReportOptions&
     else
       selected = static_cast<long>(selectMember(method, front.members, front.risks, front.base_coefficients, &k, &scores));
     doc["selection"] = toString(method);
-    doc["coefficients"] = {{"time", k.time}, {"safety", k.safety}, {"energy", k.energy}};
-    if (method == SelectionMethod::arena) doc["coefficients"]["clearance"] = k.clearance;
+    doc["coefficients"] = selectionCoefficientsJson(k, method);
     doc["selected"] = selected;
     for (std::size_t i = 0; i < doc["pareto"].size() && i < scores.size(); ++i) doc["pareto"][i]["vote_score"] = scores[i];
   }

@@ -20,12 +20,6 @@ using nlohmann::json;
 json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 json waypoint(const Waypoint& w) { return {{"position", vec(w.position)}, {"speed", w.speed}}; }
 json coefficients(const VotingCoefficients& k) { return {{"time", k.time}, {"safety", k.safety}, {"energy", k.energy}}; }
-// The coefficients a selection used: the arena selection's carry its clearance weight.
-json selectionCoefficients(const VotingCoefficients& k, SelectionMethod method) {
-  json out = coefficients(k);
-  if (method == SelectionMethod::arena) out["clearance"] = k.clearance;
-  return out;
-}
 json risks(const MissionRisks& r) {
   return {{"wind", r.wind}, {"communication", r.communication}, {"localization", r.localization}, {"battery", r.battery}};
 }
@@ -196,7 +190,7 @@ std::string resultJson(const PlanRecord& rec) {
   doc["risks"] = risks(s.risks);
   doc["base_coefficients"] = coefficients(s.base_coefficients);
   doc["selection"] = toString(s.selection);
-  doc["coefficients"] = selectionCoefficients(
+  doc["coefficients"] = selectionCoefficientsJson(
       r.pareto.empty() ? selectionCoefficients(s.selection, s.risks, s.base_coefficients) : rec.selection.coefficients,
       s.selection);
   doc["selected"] = r.pareto.empty() ? -1 : static_cast<int>(rec.selection.index);
@@ -293,8 +287,10 @@ SavedFront savedFront(const json& doc, const std::string& path) {
     const std::string where = "pareto[" + std::to_string(i) + "].objectives.";
     const json& o = field(pareto[i], "objectives", path, "pareto[" + std::to_string(i) + "].");
     // All three costs are >= 0 (time and energy sums of positive terms, safety of costs in [0, 1]).
-    f.objectives.push_back({numberIn(o, "time", path, where, 0, kLargest), numberIn(o, "safety", path, where, 0, kLargest),
-                            numberIn(o, "energy", path, where, 0, kLargest)});
+    VoteCandidate m;
+    m.objectives = {numberIn(o, "time", path, where, 0, kLargest), numberIn(o, "safety", path, where, 0, kLargest),
+                    numberIn(o, "energy", path, where, 0, kLargest)};
+    f.members.push_back(m);
   }
   const json& r = field(doc, "risks", path, "");
   f.risks = {numberIn(r, "wind", path, "risks.", 0, 1), numberIn(r, "communication", path, "risks.", 0, 1),
@@ -314,8 +310,7 @@ SavedFront savedFront(const json& doc, const std::string& path) {
     f.selection = SelectionMethod::paper;
   }
   for (std::size_t i = 0; i < pareto.size(); ++i) {
-    VoteCandidate m;
-    m.objectives = f.objectives[i];
+    VoteCandidate& m = f.members[i];
     const std::string where = "pareto[" + std::to_string(i) + "].metrics.";
     if (pareto[i].contains("metrics") || f.selection == SelectionMethod::arena) {
       const json& metrics = field(pareto[i], "metrics", path, "pareto[" + std::to_string(i) + "].");
@@ -324,7 +319,6 @@ SavedFront savedFront(const json& doc, const std::string& path) {
       m.min_clearance_m = numberIn(metrics, "min_clearance_m", path, where, -kLargest, kLargest);
       m.mean_clearance_m = numberIn(metrics, "mean_clearance_m", path, where, -kLargest, kLargest);
     }
-    f.members.push_back(m);
   }
   const double count = static_cast<double>(pareto.size());
   if (pareto.empty() && number(doc, "selected", path, "") != -1)
@@ -432,7 +426,7 @@ std::string revoteResultJson(const std::string& path, const MissionRisks& r, con
   json doc = readJson(path);
   doc["risks"] = risks(r);
   doc["selection"] = toString(selection.method);
-  doc["coefficients"] = selectionCoefficients(selection.coefficients, selection.method);
+  doc["coefficients"] = selectionCoefficientsJson(selection.coefficients, selection.method);
   doc["selected"] = static_cast<int>(selection.index);
   for (std::size_t i = 0; i < doc["pareto"].size() && i < selection.scores.size(); ++i)
     doc["pareto"][i]["vote_score"] = selection.scores[i];

@@ -25,12 +25,6 @@ json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 json coefficientsJson(const VotingCoefficients& k) {
   return {{"time", num(k.time)}, {"safety", num(k.safety)}, {"energy", num(k.energy)}};
 }
-/// A vote's coefficients: the arena selection's carry its clearance weight (as result.json's).
-json voteCoefficientsJson(const VotingCoefficients& k, SelectionMethod method) {
-  json out = coefficientsJson(k);
-  if (method == SelectionMethod::arena) out["clearance"] = num(k.clearance);
-  return out;
-}
 
 const json& field(const json& j, const char* key, const std::string& where) {
   if (!j.is_object() || !j.contains(key)) throw InvalidInput(where + ": " + key + ": missing");
@@ -174,7 +168,7 @@ std::string recordJson(const StudyRecord& r) {
   j["total_ms"] = num(r.total_ms);
   if (r.task.kind != StudyKind::benchmark) {
     j["selection"] = toString(r.selection);
-    j["coefficients"] = voteCoefficientsJson(r.coefficients, r.selection);
+    j["coefficients"] = selectionCoefficientsJson(r.coefficients, r.selection);
     j["selected"] = r.selected;
   }
   j["front_columns"] = frontColumns();

@@ -51,8 +51,7 @@ std::string trajectoryCsv(const SampledTrajectory& samples);
 /// What `arena vote` needs from a saved result.
 struct SavedFront {
   std::string file;
-  std::vector<std::array<double, 3>> objectives;  ///< {time, safety, energy} per pareto entry
-  std::vector<VoteCandidate> members;  ///< objectives and metrics per pareto entry
+  std::vector<VoteCandidate> members;  ///< objectives {time, safety, energy} and metrics per pareto entry
   SelectionMethod selection = SelectionMethod::paper;  ///< `selection` (absent in older results: paper)
   MissionRisks risks;
   VotingCoefficients base_coefficients;
