@@ -3,7 +3,8 @@
 // Gaussian filter, 1000 generations) and warm-started (the previous front shifted to the state, plus RRT-Rope,
 // with the early stop of docs/mission.md). Map load and distance field excluded.
 //   build-mission/bench/bench_replan [--runs R] [--at T] [--replan-generations G] [--stall S] [--refinement-start F]
-// Prints one line per run and the medians (wall: PlanTiming::total_ms; CPU: the process's clock()).
+// Prints the flown trajectory's continuation as a fitted and a resampled warm-start guide, one line per run and
+// the medians (wall: PlanTiming::total_ms; CPU: the process's clock()).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +15,7 @@
 
 #include "arena/io/scenario_io.hpp"
 #include "arena/mission/mission.hpp"
+#include "arena/objectives/trajectory_evaluator.hpp"
 
 using namespace arena;
 
@@ -62,6 +64,30 @@ int main(int argc, char** argv) {
               state.position.y(), state.position.z(), state.speed);
   const auto warm_paths = warmStartPaths(first.pareto, chosen, replan.start, scenario.limits.min_speed,
                                          static_cast<std::size_t>(scenario.planner.population - 1));
+
+  // How faithfully the warm start carries the trajectory being flown into the replan: its guide (warm_paths[0])
+  // fitted by least squares, as the planner does, and resampled at equal arc length, evaluated on the replan's
+  // problem (the rope of a one-generation replan sets the control-point count), beside the time left by flying on.
+  {
+    PlannerSettings s = scenario.planner;
+    s.generations = 1;
+    const PlanResult layout_run = plan(replan, s);
+    const TrajectoryEvaluator evaluator(trajectoryProblemDefinition(replan, s, layout_run.seed_path.nodes));
+    const DesignVectorLayout& layout = evaluator.layout();
+    const Vec3 p1 = replan.start.position + 0.5 * s.node_spacing * replan.start_direction.normalized();
+    const auto evaluate = [&](std::vector<ControlPoint> points) {
+      for (auto& p : points) p.speed = std::clamp(p.speed, scenario.limits.min_speed, scenario.limits.max_speed);
+      points[1].position = p1;  // the pinned start tangent, as the planner's bounds hold it
+      return evaluator.evaluate(layout.encode(points));
+    };
+    const int count = layout.controlPointCount();
+    const TrajectoryEvaluation fitted = evaluate(fitControlPoints(warm_paths[0], s.degree, count, p1));
+    const TrajectoryEvaluation resampled = evaluate(resamplePath(warm_paths[0], count));
+    std::printf("the flown trajectory's continuation: %.3f s left by flying on; as a warm-start guide fitted %.3f s "
+                "(acceleration %.2f m/s^2), resampled %.3f s (%.2f m/s^2)\n",
+                timed.duration() - timed.samples[j].t, fitted.time, fitted.max_acceleration, resampled.time,
+                resampled.max_acceleration);
+  }
 
   std::vector<Variant> variants = {{"cold (RRT-Rope + Gaussian, paper defaults)", false, scenario.planner.generations, 0},
                                    {"warm (shifted front + RRT-Rope, early stop)", true, replan_generations, stall},
