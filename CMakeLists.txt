@@ -47,12 +47,21 @@ target_include_directories(arena
   PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The library's internal headers (src/<folder>/*.hpp) are included as "<folder>/<name>.hpp" from src/; the
+# tests that check internals use the same path (tests/CMakeLists.txt), nothing else does.
+target_include_directories(arena PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(arena SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 target_link_libraries(arena
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE ${OCTOMAP_LIBRARIES} ${OMPL_LIBRARIES} Pagmo::pagmo yaml-cpp nlohmann_json::nlohmann_json PNG::PNG)
-target_compile_definitions(arena PRIVATE ARENA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-  ARENA_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/arena")
+# The library finds its data (share/: vehicle profiles, the report template) relative to itself: an install's
+# <libdir>/../share/arena, or the build tree's share/arena, staged beside libarena.so by arena_data below.
+file(RELATIVE_PATH ARENA_LIBDIR_TO_DATADIR ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_DATADIR}/arena)
+target_compile_definitions(arena PRIVATE ARENA_LIBDIR_TO_DATADIR="${ARENA_LIBDIR_TO_DATADIR}")
+add_custom_target(arena_data ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/share ${CMAKE_CURRENT_BINARY_DIR}/share/arena
+  COMMENT "share/ staged in the build tree's share/arena")
+add_dependencies(arena arena_data)
 set_target_properties(arena PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   EXPORT_NAME arena)
 

@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "arena/core/error.hpp"
-#include "arena/io/csv.hpp"
-#include "arena/io/svg_plot.hpp"
+#include "arena/format/csv.hpp"
+#include "arena/format/svg_plot.hpp"
 #include "arena/io/vehicle_profile_io.hpp"
 #include "arena/power/flight_log.hpp"
 #include "arena/power/power_model_fit.hpp"

@@ -16,7 +16,7 @@
 
 #include "arena/core/error.hpp"
 #include "arena/environment/octomap_io.hpp"
-#include "arena/io/csv.hpp"
+#include "arena/format/csv.hpp"
 #include "arena/io/result_io.hpp"
 #include "arena/io/scenario_io.hpp"
 #include "arena/io/scenario_writer.hpp"

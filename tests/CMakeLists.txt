@@ -12,7 +12,9 @@ foreach(source ${ARENA_TEST_SOURCES})
   add_executable(${target} ${source})
   target_compile_options(${target} PRIVATE -Wall -Wextra)
   target_include_directories(${target} SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
-  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # tests/ for the shared test support; src/ is the one internal include path ("trajectory/curve_kernel.hpp")
+  # for the tests that check the library's internals.
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${target} PRIVATE arena GTest::gtest GTest::gtest_main
     ${OCTOMAP_LIBRARIES} Pagmo::pagmo yaml-cpp nlohmann_json::nlohmann_json)
   target_compile_definitions(${target} PRIVATE

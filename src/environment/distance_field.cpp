@@ -10,7 +10,7 @@
 #include <mutex>
 #include <sstream>
 
-#include "../core/target_clones.hpp"
+#include "core/target_clones.hpp"
 #include "arena/core/error.hpp"
 #include "arena/core/parallel.hpp"
 

@@ -4,8 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "arena/io/csv.hpp"
-#include "json_document.hpp"
+#include "arena/format/csv.hpp"
+#include "format/json_document.hpp"
+#include "io/selection_json.hpp"
 
 namespace arena {
 namespace {

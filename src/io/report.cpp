@@ -16,11 +16,13 @@
 #include "arena/core/error.hpp"
 #include "arena/environment/occupancy_grid.hpp"
 #include "arena/environment/octomap_io.hpp"
-#include "arena/io/csv.hpp"
+#include "arena/format/csv.hpp"
 #include "arena/io/result_io.hpp"
 #include "arena/trajectory/nurbs_curve.hpp"
 #include "arena/trajectory/trajectory.hpp"
-#include "json_document.hpp"
+#include "format/json_document.hpp"
+#include "io/data_directory.hpp"
+#include "io/selection_json.hpp"
 
 namespace arena {
 namespace {
@@ -310,14 +312,8 @@ std::string findReportWebDir() {
     throw InvalidInput(std::string("ARENA_WEB_DIR = ") + env + ": no " + kTemplateFile +
                        " there (the page template of arena report; see docs/report.md)");
   }
-  const std::vector<std::string> candidates = {
-#ifdef ARENA_SOURCE_DIR
-      std::string(ARENA_SOURCE_DIR) + "/web/dist",
-#endif
-#ifdef ARENA_INSTALL_DATADIR
-      std::string(ARENA_INSTALL_DATADIR) + "/web",
-#endif
-  };
+  std::vector<std::string> candidates;
+  for (const auto& data : dataDirectories()) candidates.push_back(data + "/web");
   for (const auto& dir : candidates)
     if (holds(dir)) return dir;
   std::string tried;

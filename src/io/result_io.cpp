@@ -10,7 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "arena/core/error.hpp"
-#include "json_document.hpp"
+#include "format/json_document.hpp"
+#include "io/selection_json.hpp"
 
 namespace arena {
 namespace {

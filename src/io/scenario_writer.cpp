@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "arena/core/error.hpp"
-#include "arena/io/csv.hpp"
+#include "arena/format/csv.hpp"
 
 namespace arena {
 

@@ -13,7 +13,8 @@
 
 #include "arena/core/error.hpp"
 #include "arena/planner/planner.hpp"
-#include "json_document.hpp"
+#include "format/json_document.hpp"
+#include "io/selection_json.hpp"
 
 namespace arena::study {
 namespace {

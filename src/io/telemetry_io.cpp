@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "arena/core/error.hpp"
-#include "arena/io/csv.hpp"
+#include "arena/format/csv.hpp"
 
 namespace arena {
 namespace {

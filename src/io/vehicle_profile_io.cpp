@@ -16,8 +16,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include "arena/core/error.hpp"
-#include "arena/io/csv.hpp"
-#include "vehicle_profile_yaml.hpp"
+#include "arena/format/csv.hpp"
+#include "io/data_directory.hpp"
+#include "io/vehicle_profile_yaml.hpp"
 
 namespace arena {
 namespace {
@@ -212,10 +213,8 @@ VehicleProfile parseVehicleProfile(const std::string& yaml_text, const std::stri
 }
 
 std::vector<std::string> vehicleProfileDirectories() {
-  std::vector<std::string> dirs = {std::string(ARENA_SOURCE_DIR) + "/share/vehicles"};
-#ifdef ARENA_INSTALL_DATADIR
-  dirs.push_back(std::string(ARENA_INSTALL_DATADIR) + "/vehicles");
-#endif
+  std::vector<std::string> dirs;
+  for (const auto& data : dataDirectories()) dirs.push_back(data + "/vehicles");
   return dirs;
 }
 

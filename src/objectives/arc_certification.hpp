@@ -23,7 +23,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../trajectory/curve_kernel.hpp"
+#include "trajectory/curve_kernel.hpp"
 #include "arena/core/geometry.hpp"
 #include "arena/environment/environment.hpp"
 

@@ -5,8 +5,8 @@
 #include <limits>
 #include <vector>
 
-#include "../trajectory/curve_kernel.hpp"
-#include "arc_certification.hpp"
+#include "trajectory/curve_kernel.hpp"
+#include "objectives/arc_certification.hpp"
 #include "arena/core/error.hpp"
 #include "arena/trajectory/basis_table.hpp"
 

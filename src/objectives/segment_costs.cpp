@@ -2,12 +2,12 @@
 // so that the AVX2 clone rounds exactly as the scalar functions it replaces, and square roots and divisions
 // that may be computed for every lane, so that the loop vectorises (errno and the floating-point exception
 // flags are all these flags give up; no value changes).
-#include "segment_costs.hpp"
+#include "objectives/segment_costs.hpp"
 
 #include <cmath>
 
 #include "arena/trajectory/time_parametrisation.hpp"
-#include "../core/target_clones.hpp"
+#include "core/target_clones.hpp"
 
 namespace arena::detail {
 

@@ -7,13 +7,13 @@
 #include <limits>
 #include <string>
 
-#include "arc_certification.hpp"
-#include "segment_costs.hpp"
-#include "../trajectory/curve_kernel.hpp"
+#include "objectives/arc_certification.hpp"
+#include "objectives/segment_costs.hpp"
+#include "trajectory/curve_kernel.hpp"
 #include "arena/core/error.hpp"
 #include "arena/trajectory/basis.hpp"
 #include "arena/trajectory/time_parametrisation.hpp"
-#include "../core/target_clones.hpp"
+#include "core/target_clones.hpp"
 
 namespace arena {
 namespace {

@@ -21,7 +21,7 @@
 #include <thread>
 
 #include "arena/core/error.hpp"
-#include "variation.hpp"
+#include "optimize/variation.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>

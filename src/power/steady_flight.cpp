@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "arena/core/error.hpp"
-#include "arena/io/csv.hpp"
+#include "arena/format/csv.hpp"
 
 namespace arena {
 namespace {

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "arena/core/error.hpp"
-#include "arena/io/csv.hpp"
+#include "arena/format/csv.hpp"
 
 namespace arena::scenario {
 

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "arena/core/error.hpp"
-#include "arena/io/csv.hpp"
+#include "arena/format/csv.hpp"
 #include "arena/scenario/catenary.hpp"
 
 namespace arena::scenario {

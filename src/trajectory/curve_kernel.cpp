@@ -1,5 +1,5 @@
-#include "curve_kernel.hpp"
-#include "../core/target_clones.hpp"
+#include "trajectory/curve_kernel.hpp"
+#include "core/target_clones.hpp"
 
 namespace arena::detail {
 

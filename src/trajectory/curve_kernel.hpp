@@ -14,7 +14,7 @@
 #include "arena/trajectory/basis_table.hpp"
 #include "arena/trajectory/time_parametrisation.hpp"
 #include "arena/trajectory/trajectory.hpp"
-#include "acceleration_slope.hpp"
+#include "trajectory/acceleration_slope.hpp"
 
 namespace arena::detail {
 

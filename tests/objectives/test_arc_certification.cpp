@@ -14,8 +14,8 @@
 #include "arena/io/scenario_io.hpp"
 #include "arena/objectives/dense_check.hpp"
 #include "arena/trajectory/trajectory.hpp"
-#include "../../src/objectives/arc_certification.hpp"
-#include "../../src/trajectory/curve_kernel.hpp"
+#include "objectives/arc_certification.hpp"
+#include "trajectory/curve_kernel.hpp"
 #include "environment/brute_force.hpp"
 
 namespace arena {

@@ -13,7 +13,7 @@
 #include "arena/objectives/dense_check.hpp"
 #include "arena/objectives/trajectory_evaluator.hpp"
 #include "arena/trajectory/time_parametrisation.hpp"
-#include "../../src/objectives/segment_costs.hpp"
+#include "objectives/segment_costs.hpp"
 
 namespace arena {
 namespace {

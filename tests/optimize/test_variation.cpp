@@ -13,7 +13,7 @@
 #include <pagmo/types.hpp>
 #include <pagmo/utils/genetic_operators.hpp>
 
-#include "../../src/optimize/variation.hpp"
+#include "optimize/variation.hpp"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "arena/core/error.hpp"
-#include "arena/io/csv.hpp"
+#include "arena/format/csv.hpp"
 
 namespace arena {
 namespace {

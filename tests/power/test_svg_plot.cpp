@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "arena/io/svg_plot.hpp"
+#include "arena/format/svg_plot.hpp"
 
 namespace arena::plot {
 namespace {

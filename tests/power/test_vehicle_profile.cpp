@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "../../src/io/vehicle_profile_yaml.hpp"
+#include "io/vehicle_profile_yaml.hpp"
 #include "arena/core/error.hpp"
 #include "arena/io/vehicle_profile_io.hpp"
 

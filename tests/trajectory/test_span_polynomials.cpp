@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "../../src/trajectory/curve_kernel.hpp"
+#include "trajectory/curve_kernel.hpp"
 #include "arena/trajectory/basis.hpp"
 #include "arena/trajectory/basis_table.hpp"
 

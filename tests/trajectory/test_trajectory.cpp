@@ -8,7 +8,7 @@
 #include "arena/trajectory/design_vector.hpp"
 #include "arena/trajectory/time_parametrisation.hpp"
 #include "arena/trajectory/trajectory.hpp"
-#include "../../src/trajectory/acceleration_slope.hpp"
+#include "trajectory/acceleration_slope.hpp"
 
 namespace arena {
 namespace {

@@ -13,8 +13,8 @@
 namespace arena {
 
 struct ReportOptions {
-  /// Folder holding the assembled page template `report.html` (web/dist after the build, or the
-  /// installed share/arena/web). Empty: findReportWebDir().
+  /// Folder holding the assembled page template `report.html` (web/dist after the build, staged in the
+  /// build tree's share/arena/web, or the installed share/arena/web). Empty: findReportWebDir().
   std::string web_dir;
   /// Dense samples per trajectory at u_j = j / (N - 1) for the profiles; the clearance embedded for each
   /// is the exact distance to the nearest occupied voxel at these samples.
@@ -37,8 +37,9 @@ struct ReportSummary {
   std::size_t bytes = 0;            ///< size of the page
 };
 
-/// The page template's folder: $ARENA_WEB_DIR when set (and then only it), else the build's web/dist,
-/// else the installed share/arena/web. Throws InvalidInput saying how to build it when none holds
+/// The page template's folder: $ARENA_WEB_DIR when set (and then only it), else <data>/web in the library's
+/// data folders (the installed share/arena/web next to the installed library, or the build tree's copy of
+/// web/dist beside its libarena.so). Throws InvalidInput saying how to build it when none holds
 /// report.html (e.g. `npm ci` could not run because the npm registry was unreachable at build time).
 std::string findReportWebDir();
 

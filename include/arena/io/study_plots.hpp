@@ -1,9 +1,9 @@
 #pragma once
-/// @file The studies' figures as SVG plots (include/arena/io/svg_plot.hpp), like the paper's Fig. 4 and 5.
+/// @file The studies' figures as SVG plots (include/arena/format/svg_plot.hpp), like the paper's Fig. 4 and 5.
 
 #include <array>
 
-#include "arena/io/svg_plot.hpp"
+#include "arena/format/svg_plot.hpp"
 #include "arena/study/analysis.hpp"
 
 namespace arena::study {

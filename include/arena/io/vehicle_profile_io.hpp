@@ -38,8 +38,9 @@ VehicleProfile parseVehicleProfile(const std::string& yaml_text, const std::stri
 /// the original's to rounding (about 1e-15 relative).
 std::string vehicleProfileYaml(const VehicleProfile& profile);
 
-/// Where profiles are looked up by name, in order: <source tree>/share/vehicles, then the installed
-/// <prefix>/share/arena/vehicles.
+/// Where profiles are looked up by name: <data>/vehicles for each data folder of the library, in order:
+/// $ARENA_DATA_DIR when set (and then only it), the installed <prefix>/share/arena next to the installed library,
+/// and the build tree's share/arena beside its libarena.so (the build copies share/ there).
 std::vector<std::string> vehicleProfileDirectories();
 
 /// Names of the profiles found in vehicleProfileDirectories(), sorted, without duplicates.

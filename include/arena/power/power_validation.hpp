@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "arena/io/svg_plot.hpp"
+#include "arena/format/svg_plot.hpp"
 #include "arena/power/flight_log.hpp"
 #include "arena/power/steady_flight.hpp"
 #include "arena/power/vehicle_profile.hpp"

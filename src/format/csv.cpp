@@ -1,4 +1,4 @@
-#include "arena/io/csv.hpp"
+#include "arena/format/csv.hpp"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "json_document.hpp"
+#include "format/json_document.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -53,12 +53,6 @@ nlohmann::json readJsonFile(const std::string& path, const std::string& what) {
   std::ostringstream text;
   text << in.rdbuf();
   return parseJsonDocument(text.str(), path);
-}
-
-nlohmann::json selectionCoefficientsJson(const VotingCoefficients& k, SelectionMethod method) {
-  nlohmann::json out = {{"time", k.time}, {"safety", k.safety}, {"energy", k.energy}};
-  if (method == SelectionMethod::arena) out["clearance"] = k.clearance;
-  return out;
 }
 
 }  // namespace arena

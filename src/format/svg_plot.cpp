@@ -1,4 +1,4 @@
-#include "arena/io/svg_plot.hpp"
+#include "arena/format/svg_plot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-#include "arena/io/csv.hpp"
+#include "arena/format/csv.hpp"
 
 namespace arena::plot {
 namespace {

@@ -1,12 +1,10 @@
 #pragma once
-// Internal (nlohmann-json stays in src/io): parse a JSON document or one JSON-lines record, with errors that name
+// Internal (nlohmann-json stays inside the library): parse a JSON document or one JSON-lines record, with errors that name
 // where it came from and say what is wrong in words, without the library's "[json.exception.…]" tags.
 
 #include <string>
 
 #include <nlohmann/json.hpp>
-
-#include "arena/select/vote.hpp"
 
 namespace arena {
 
@@ -20,9 +18,5 @@ nlohmann::json parseJsonLine(const std::string& line, const std::string& where);
 /// Read and parse the JSON file at `path`; `what` names it in the messages ("the result file"). Refuses a
 /// directory or a missing file by name.
 nlohmann::json readJsonFile(const std::string& path, const std::string& what);
-
-/// A selection's coefficients as the result, mission and study files write them: {time, safety, energy}, and
-/// `clearance` under the arena selection.
-nlohmann::json selectionCoefficientsJson(const VotingCoefficients& k, SelectionMethod method);
 
 }  // namespace arena
