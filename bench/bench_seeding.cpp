@@ -97,9 +97,9 @@ void BM_Rope(benchmark::State& state) {
 }
 
 // Args: {δ_rope in dm, RRT-Connect attempts, runs roped, lattice spacing in dm}. δ = 5 m is the paper's default,
-// 2 m its benchmark setting; 1 attempt roped without lattice is RRT-Rope as published, 4 each roped arena's
-// default until session 13, 16 screened by their quick rope with the best 2 roped session 13's, and the same with
-// the lattice candidate (1.5 m, on this 1 m field 2 m) the default since session 14.
+// 2 m its benchmark setting; 1 attempt roped without lattice is RRT-Rope as published, 4 attempts each roped,
+// 16 screened by their quick rope with the best 2 roped, and the same with the lattice candidate (1.5 m, on this
+// 1 m field 2 m), arena's default.
 // Fixed iterations: seeds 1..20 in every repetition, whatever the (manual) time per iteration.
 #define SEEDING_ARGS \
   Args({50, 1, 1, 0})->Args({50, 4, 4, 0})->Args({50, 16, 2, 0})->Args({50, 16, 2, 15})->Args({20, 1, 1, 0}) \

@@ -39,7 +39,7 @@ add_test(NAME package_consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
 set_tests_properties(package_consumer PROPERTIES LABELS package)
 
-# The interactive report (issue 6): the generator of its shared test data (a tool, not a test),
+# The interactive report (docs/report.md): the generator of its shared test data (a tool, not a test),
 # the JavaScript tests (node --test) and the headless-browser test of a generated report.
 add_executable(make_report_data report/make_report_data.cpp)
 target_link_libraries(make_report_data PRIVATE arena nlohmann_json::nlohmann_json)

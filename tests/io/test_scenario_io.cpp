@@ -94,7 +94,7 @@ TEST(ScenarioIo, AReachTheFieldCannotHoldNamesTheFieldBeforeAnyGridIsBuilt) {
 }
 
 TEST(ScenarioIo, AValueWrittenAsABlockIsQuotedOnOneLine) {
-  // A block sequence used to be quoted as written, "'- 1\n- 2'": a message over two lines.
+  // Quoted as written, a block sequence would give "'- 1\n- 2'": a message over two lines.
   const std::string what = parseError("robot_radius:\n  - 1\n  - 2\n", "/tmp/block.yaml");
   EXPECT_EQ(what, "/tmp/block.yaml: robot_radius = '[1, 2]': expected a number");
 }

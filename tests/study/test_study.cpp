@@ -345,7 +345,7 @@ TEST(Records, BadLinesNameTheField) {
   std::string bad_study = line;
   bad_study.replace(bad_study.find("\"sensitivity\""), 13, "\"sensitivty\"");
   EXPECT_NE(message(bad_study).find("sensitivty"), std::string::npos);
-  // Nonsense that used to be analysed (exit 0), or blamed on a command-line option.
+  // Nonsense a lenient reader would analyse (exit 0), or blame on a command-line option.
   const auto edited = [&](const std::string& from, const std::string& to) {
     std::string text = line;
     const std::size_t at = text.find(from);

@@ -1,5 +1,5 @@
 #pragma once
-/// @file The interactive report of a result file (issue 6, docs/report.md): one self-contained HTML page
+/// @file The interactive report of a result file (docs/report.md): one self-contained HTML page
 /// with the map's occupied voxels, the zones, every Pareto trajectory, the front, the live vote and the
 /// profiles of the selected trajectory. Nothing is fetched when the page is viewed: the page template
 /// (web/, three.js vendored from npm at build time) and the data are inlined.
