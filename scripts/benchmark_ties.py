@@ -4,8 +4,8 @@ within WITHIN % of the best run's, and the spread of the metrics it does not opt
 
 usage: scripts/benchmark_ties.py [--within PERCENT] NAME=RUNS.jsonl [NAME=RUNS.jsonl ...]
 
-RUNS.jsonl: benchmark runs (JSON lines of `arena study benchmark`, several sessions concatenated as
-scripts/coverage_sweep.sh merges them). Runs with the same objective and the same best member are counted once.
+RUNS.jsonl: benchmark runs (JSON lines of `arena study benchmark`, several sets concatenated, as
+docs/data/benchmarks/SCENARIO.jsonl holds them and scripts/coverage_sweep.sh merges them). Runs with the same objective and the same best member are counted once.
 Prints a Markdown table, one row per NAME and objective: distinct runs, runs within WITHIN % of the best, the best
 run's mean clearance, duration and energy, and their ranges over the near-ties. Python 3 standard library only.
 """

@@ -4,8 +4,9 @@ risk sweeps' coverage, with how far each end of each benchmark range is missed.
 
 usage: scripts/campaign_tables.py OLD NEW
 
-OLD and NEW hold one folder per scenario (powerline, env1..env7), as risk_campaign.sh writes them or as
-docs/data/study-s*/ keeps them (sensitivity/sensitivity.md, risks-shared-base/risks.md). Prints two Markdown
+OLD and NEW hold one folder per scenario (powerline, env1..env7) with sensitivity/sensitivity.md and
+risks-shared-base/risks.md, as risk_campaign.sh (or `arena study merge` against other benchmarks) writes them and
+docs/data/campaign/ keeps them. Prints two Markdown
 tables; in the first, OLD's values are in brackets. In the second, "low −x" is the share of the benchmark range
 (in %) below the lowest selected value, "high −x" the share above the highest. Python 3 standard library only.
 """

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Compare two runs of the same study plans (same seeds) by front and by time: the table of docs/RESULTS.md
-"Fixed since, by the capsule certification".
+"""Compare two runs of the same study plans (same seeds) by front and by time, e.g. two builds of the planner on
+the same scenarios.
 
 usage: scripts/compare_plan_times.py RESULTS_A RESULTS_B SCENARIO...
 

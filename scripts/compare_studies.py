@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""Compare two study runs of the same plans (same seeds): the A/B table of docs/RESULTS.md, "The late entry alone".
+"""Compare two study runs of the same plans (same seeds), e.g. a planner setting's A/B over whole studies.
 
 usage: scripts/compare_studies.py RESULTS_A RESULTS_B
 
 Each RESULTS folder holds one folder per scenario (powerline, env1..env7) with sensitivity/runs.jsonl,
-risks/runs.jsonl and final/sensitivity/sensitivity.json, as build-study7/run_sr.sh writes them. Prints one
-Markdown row per scenario, A -> B: plans whose front differs, the best selected time / energy gap, the median
+risks/runs.jsonl and final/sensitivity/sensitivity.json (`arena study merge` of the sensitivity runs against the
+benchmarks). Prints one Markdown row per scenario, A -> B: plans whose front differs, the best selected time / energy gap, the median
 front's fastest-member gap and safest-member excess, sensitivity fronts with a zero-cost member, plans without a
 front. Python 3 standard library only.
 """

@@ -10,7 +10,8 @@ restricts the fuzzing to those top-level keys (e.g. planner vehicle). Each leaf 
 NaN, -inf, 1e300, a list, a mapping, null, true, 1.5, 123456789, -0.0 and 1e-300. Printed: the number of plans,
 then one line per case that exits other than 0, 2 or 3 (a crash), exits 2 with other than one line naming the
 file and the key, runs over 60 s, or exits 3 (a result with a reason: listed for reading, not a failure).
-Session 17 ran it on examples/env7/scenario.yaml, without and with --vehicle vehicle (1,063 and 476 plans).
+docs/RESULTS.md ("Bad input") runs it on examples/env7/scenario.yaml, without and with --vehicle vehicle
+(1,063 and 476 plans).
 """
 import copy, json, os, subprocess, sys, tempfile
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The risk response in flight: `arena mission` on the example with the four example telemetry files, under
-each selection rule and seed, and the table docs/RESULTS.md quotes ("Risk response: in flight").
+each selection rule and seed, and the table docs/RESULTS.md quotes ("Risk response of the selection", "In flight").
 
     scripts/mission_response.py ARENA [--scenario examples/powerline.yaml] [--seeds 1,2,3] [--selections arena,paper]
                                       [--base time=0.25,safety=0.5,energy=0.25] [--out DIR]

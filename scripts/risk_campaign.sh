@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Benchmarks and both kinds of risk sweep for each named scenario, as docs/RESULTS.md ("Risk sweeps on shared
-# fronts") ran them. One scenario after the other, one run at a time (--threads 1), each study under
-# /usr/bin/time (appended to OUT/<scenario>/time.txt) and resumable (--resume).
+# Benchmarks, both kinds of risk sweep and the sensitivity study for each named scenario: the campaign of
+# docs/RESULTS.md ("The paper's studies"). One scenario after the other, one run at a time (--threads 1), each
+# study under /usr/bin/time (appended to OUT/<scenario>/time.txt) and resumable (--resume).
 #
 #   scripts/risk_campaign.sh ARENA OUT SCENARIO...     e.g. scripts/risk_campaign.sh build/arena results powerline env4
 #
+# SELECTION (optional): --selection of the sweeps and the sensitivity study, arena or paper (RESULTS.md's campaign:
+# paper); without it, the scenario's `selection`.
 # SCENARIO is powerline or envN (examples/powerline.yaml, examples/envN/scenario.yaml). Per scenario:
 #   benchmark/        the paper's benchmark budget (δ_rope 2 m, 2500 x 200), R = RUNS (default 10) per criterion
 #   benchmark-d5/     time and energy at δ_rope 5 m (same 2500 x 200), R = D5_RUNS (default 3)
@@ -22,6 +24,7 @@ ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 RUNS=${RUNS:-10}; D5_RUNS=${D5_RUNS:-3}; PLANS_PER_LEVEL=${PLANS_PER_LEVEL:-3}
 SHARED_FRONTS=${SHARED_FRONTS:-$((44 * PLANS_PER_LEVEL))}
 BASE=${BASE:-time=0.25,safety=0.5,energy=0.25}
+SEL=(); [ -z "${SELECTION:-}" ] || SEL=(--selection "$SELECTION")
 timed() { /usr/bin/time -f "$1 %U user %S sys %e wall" -a -o "$R/time.txt" nice -n 10 "${@:2}"; }
 for name in "$@"; do
   if [ "$name" = powerline ]; then S=$ROOT/examples/powerline.yaml; else S=$ROOT/examples/$name/scenario.yaml; fi
@@ -34,14 +37,14 @@ for name in "$@"; do
   cat "$R/benchmark/runs.jsonl" "$R/benchmark-d5/runs.jsonl" > "$R/bench-input.jsonl"
   "$B" study merge "$R/bench-input.jsonl" --out "$R/bench" > /dev/null
   timed risks "$B" study risks "$S" --runs "$PLANS_PER_LEVEL" --threads 1 --out "$R/risks" \
-    --benchmarks "$R/bench/runs.jsonl" --resume -q
+    --benchmarks "$R/bench/runs.jsonl" --resume -q "${SEL[@]}"
   timed risks-shared "$B" study risks "$S" --runs "$SHARED_FRONTS" --shared-fronts --threads 1 \
-    --out "$R/risks-shared" --benchmarks "$R/bench/runs.jsonl" --resume -q
+    --out "$R/risks-shared" --benchmarks "$R/bench/runs.jsonl" --resume -q "${SEL[@]}"
   timed risks-base "$B" study risks "$S" --runs "$PLANS_PER_LEVEL" --threads 1 --base "$BASE" \
-    --out "$R/risks-base" --benchmarks "$R/bench/runs.jsonl" --resume -q
+    --out "$R/risks-base" --benchmarks "$R/bench/runs.jsonl" --resume -q "${SEL[@]}"
   timed risks-shared-base "$B" study risks "$S" --runs "$SHARED_FRONTS" --shared-fronts --threads 1 --base "$BASE" \
-    --out "$R/risks-shared-base" --benchmarks "$R/bench/runs.jsonl" --resume -q
+    --out "$R/risks-shared-base" --benchmarks "$R/bench/runs.jsonl" --resume -q "${SEL[@]}"
   timed sensitivity "$B" study sensitivity "$S" --runs 3 --threads 1 --out "$R/sensitivity" \
-    --benchmarks "$R/bench/runs.jsonl" --resume -q
+    --benchmarks "$R/bench/runs.jsonl" --resume -q "${SEL[@]}"
   echo "$(date -u +%H:%M:%S) $name done" >> "$OUT/timeline.txt"
 done

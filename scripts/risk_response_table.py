@@ -5,7 +5,7 @@ and the selected minimum clearance (wind) and duration (battery) at the first an
 
     scripts/risk_response_table.py LABEL=DIR [LABEL=DIR ...]
 
-docs/RESULTS.md ("Risk response") quotes its output. Python 3 standard library.
+docs/RESULTS.md ("Risk response of the selection", "On shared fronts") quotes its output. Python 3 standard library.
 """
 import json
 import os

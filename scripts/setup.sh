@@ -11,7 +11,7 @@ packages=(
   libpng-dev            # the PNG pictures of src/scenario/scene_render.cpp (brings zlib1g-dev)
   libgtest-dev libgmock-dev libbenchmark-dev
   nodejs chromium
-  python3 python3-yaml  # scripts/front_extremes.py (the speed-ladder figures of docs/algorithms.md)
+  python3 python3-yaml  # scripts/front_extremes.py (the A/B figures of docs/RESULTS.md)
   time                  # /usr/bin/time in scripts/risk_campaign.sh (the study times of docs/RESULTS.md)
 )
 # The report page (web/): Debian's npm, unless an npm is already there (a NodeSource nodejs bundles its own

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""The tables (not the prose figures) of docs/RESULTS.md, section "The paper's experiments (issue 7)", from a study results folder.
+"""The tables of a study campaign (benchmarks, sensitivity, risk sweeps, plan times) from a study results folder.
 
 usage: scripts/study_tables.py RESULTS_DIR [all]
 
-RESULTS_DIR holds one folder per scenario (powerline, env1..env7), as build-study4/run_all.sh and run_ext.sh write
-them (RESULTS.md, Commands): benchmark/, benchmark-d5/, sensitivity/, risks/, final/ and final-paper/ (the merges of
-`arena study merge`), and time.txt (/usr/bin/time lines). Prints the tables as Markdown rows, with row keys where
-the section's headline table has figure names: tg / eg the fastest / most efficient selected trajectory's gap
+RESULTS_DIR holds one folder per scenario (powerline, env1..env7) with benchmark/ (the paper's benchmark budget),
+benchmark-d5/ (time and energy at δ_rope 5 m), sensitivity/, risks/, final/ and final-paper/ (the merges of
+`arena study merge` against all benchmarks and against the paper-budget ones), and time.txt (/usr/bin/time lines).
+Prints the tables as Markdown rows, with row keys for the headline figures: tg / eg the fastest / most efficient selected trajectory's gap
 to the time / energy benchmark (best over the sensitivity study); tm / em the same for the median front's
 fastest / most efficient member; sx the median front's safest member's excess over the safety benchmark; ss the
 best selected safety's excess; cd / ce / cc the risk sweeps' coverage of the duration / energy / mean obstacle

@@ -173,7 +173,7 @@ export function arenaVote(members, k) {
   return { index: best, scores, costs: { time: timeCost, safety: safetyCost, energy: energyCost, clearance: clearanceCost } };
 }
 
-/** 'arena' or 'paper', or throws (the result's `selection`; absent in older results, which were voted the paper's way). */
+/** 'arena' or 'paper', or throws (the result's `selection`; a result without one was voted the paper's way). */
 export function parseSelection(text) {
   if (text === undefined || text === null) return 'paper';
   if (!SELECTION_METHODS.includes(text)) throw new RangeError(`selection = ${JSON.stringify(text)}: expected "arena" or "paper"`);
