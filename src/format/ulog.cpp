@@ -336,16 +336,17 @@ class Parser {
   // Offsets and sizes of every format, nested ones first; cycles, undefined types, nesting deeper than
   // kMaxNesting and sizes beyond a message's 65535 bytes are errors naming the format's message.
   void resolveFormats() {
-    std::map<std::string, int> state;  // 1: in progress, 2: done
-    for (auto& [name, format] : log_.formats) resolve(format, state, 0);
+    std::map<std::string, int> height;  // 0: in progress; n: nesting height once resolved
+    for (auto& [name, format] : log_.formats) resolve(format, height);
   }
-  void resolve(Format& f, std::map<std::string, int>& state, int depth) {
-    int& s = state[f.name];
-    if (s == 2) return;
-    if (s == 1) throw Fault{f.file_offset, "format " + f.name + " contains itself"};
-    if (depth > kMaxNesting)
-      throw Fault{f.file_offset, "format " + f.name + ": nested more than " + std::to_string(kMaxNesting) + " deep"};
-    s = 1;
+  int resolve(Format& f, std::map<std::string, int>& height) {
+    const auto known = height.find(f.name);
+    if (known != height.end()) {
+      if (known->second == 0) throw Fault{f.file_offset, "format " + f.name + " contains itself"};
+      return known->second;
+    }
+    height[f.name] = 0;
+    int h = 1;
     std::size_t offset = 0;
     for (auto& field : f.fields) {
       std::size_t element = typeSize(field.type);
@@ -354,7 +355,10 @@ class Parser {
         if (it == log_.formats.end())
           throw Fault{f.file_offset, "format " + f.name + ": field " + field.name + " has type " + field.type_name +
                                          ", which no format defines"};
-        resolve(it->second, state, depth + 1);
+        h = std::max(h, 1 + resolve(it->second, height));
+        if (h > kMaxNesting)
+          throw Fault{f.file_offset, "format " + f.name + ": formats nested more than " + std::to_string(kMaxNesting) +
+                                         " deep"};
         element = it->second.size;
       }
       field.offset = offset;
@@ -365,7 +369,8 @@ class Parser {
                                        " bytes or more, beyond the 65533 a data message can carry"};
     }
     f.size = offset;
-    state[f.name] = 2;
+    height[f.name] = h;
+    return h;
   }
 
   void flatten(const Format& f, const std::string& prefix, std::size_t base, std::vector<Column>& out) {
@@ -524,6 +529,7 @@ class Parser {
       m.payload = p + 2;
       m.size = payload;
       m.timestamp = timestamp;
+      m.file_offset = at;
       visitor_(m);
     }
   }

@@ -202,6 +202,7 @@ struct DataMessage {
   const unsigned char* payload = nullptr;  ///< after the message id; topic->min_size bytes at least
   std::size_t size = 0;
   std::uint64_t timestamp = 0;  ///< µs (0 when the topic has no timestamp)
+  std::uint64_t file_offset = 0;  ///< of the message's header
   /// The column's value as a double (64-bit integers beyond 2^53 rounded).
   double number(const Column& column) const;
   /// The column's value as ulog2csv prints it: integers (bool and char too) as integers, floats in the shortest
