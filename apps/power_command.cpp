@@ -4,7 +4,7 @@
 //   arena power validate FLIGHTS.csv [--vehicle V] [--out DIR] [--log LOG.csv] [--include-axes]
 //   arena power synth [--preset paper42|speeds] [--seed N] [--noise W] [-o flights.csv] [--log LOG.csv]
 //                     [--trajectory LOG.csv]
-//   arena power extract LOG.csv [-o flights.csv]
+//   arena power extract LOG.csv|FLIGHT.ulg [-o flights.csv] [--html page.html]
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -53,6 +53,13 @@ void addExtractionOptions(CLI::App* cmd, SteadySegmentOptions& o) {
       ->capture_default_str();
 }
 
+// Reads a flight log (CSV or PX4 ULog), its warnings on stderr.
+FlightLog readLog(const std::string& path, const char* command) {
+  FlightLog log = readFlightLog(path);
+  for (const auto& w : log.warnings) std::cerr << "arena power " << command << ": warning: " << w << '\n';
+  return log;
+}
+
 std::string extractionNote(const FlightLog& log, const std::vector<SteadyFlight>& flights) {
   std::size_t hover = 0;
   for (const auto& f : flights) hover += f.isHover() ? 1 : 0;
@@ -90,7 +97,7 @@ void runFit(const FitArgs& a) {
           "must be \"power\" or \"algebraic\"");
   std::vector<SteadyFlight> flights;
   if (a.from_log) {
-    const FlightLog log = readFlightLog(a.input);
+    const FlightLog log = readLog(a.input, "fit");
     flights = extractSteadyFlights(log, a.extraction);
     std::cerr << "arena power fit: " << extractionNote(log, flights) << '\n';
   } else {
@@ -217,7 +224,7 @@ void runValidate(const ValidateArgs& a) {
   std::cout << "wrote " << ba_path << '\n';
 
   if (!a.log.empty()) {
-    const FlightLog log = readFlightLog(a.log);
+    const FlightLog log = readLog(a.log, "validate");
     const TrajectoryComparison c = fromFile(a.log, [&] { return compareAlongLog(profile, log); });
     std::ostringstream summary;
     summary << "trajectory log:                " << a.log << " (" << log.samples.size() << " samples)\n"
@@ -305,12 +312,51 @@ void runSynth(const SynthArgs& a) {
 
 // ------------------------------------------------------------------------------------------ extract
 struct ExtractArgs {
-  std::string input, output;
+  std::string input, output, html;
   SteadySegmentOptions extraction;
 };
 
+// The log's speed and power over time with its steady segments shaded.
+void writeExtractionPage(const std::string& path, const FlightLog& log, const std::vector<SteadySegment>& segments) {
+  std::vector<double> t, speed, power;
+  for (const auto& s : log.samples) {
+    t.push_back(s.t);
+    speed.push_back(s.velocity.norm());
+    power.push_back(s.power);
+  }
+  plot::HtmlReport page("Steady segments of " + log.source);
+  std::ostringstream text;
+  text << log.samples.size() << " samples, " << segments.size() << " steady segments.\n";
+  for (const auto& w : log.warnings) text << "warning: " << w << '\n';
+  text << "\nsegment                        vx      vy      vz   speed    power (W)  duration (s)\n";
+  for (const auto& seg : segments) {
+    char line[200];
+    const SteadyFlight& f = seg.flight;
+    std::snprintf(line, sizeof line, "%-26s %7.3f %7.3f %7.3f %7.3f %12.2f %13.2f%s\n", f.label.c_str(), f.velocity.x(),
+                  f.velocity.y(), f.velocity.z(), f.speed(), f.power, f.duration, f.isHover() ? "  (hover)" : "");
+    text << line;
+  }
+  page.addPreformatted(text.str());
+  for (int which = 0; which < 2; ++which) {
+    plot::Plot p;
+    p.title = which == 0 ? "Speed (steady segments shaded)" : "Electrical power (steady segments shaded)";
+    p.x_label = "t (s)";
+    p.y_label = which == 0 ? "speed (m/s)" : "power (W)";
+    p.series.push_back(plot::Series::polyline(which == 0 ? "speed" : "power", t, which == 0 ? speed : power));
+    for (const auto& seg : segments)
+      p.bands.push_back(plot::Band::overX(log.samples[seg.first].t, log.samples[seg.last].t,
+                                          &seg == &segments.front() ? "steady segment" : ""));
+    page.addPlot(p);
+  }
+  page.write(path);
+}
+
 void runExtract(const ExtractArgs& a) {
-  const FlightLog log = readFlightLog(a.input);
+  const FlightLog log = readLog(a.input, "extract");
+  if (!a.html.empty()) {
+    writeExtractionPage(a.html, log, extractSteadySegments(log, a.extraction));
+    std::cerr << "arena power extract: wrote " << a.html << '\n';
+  }
   const std::vector<SteadyFlight> flights = extractSteadyFlights(log, a.extraction);
   std::cerr << "arena power extract: " << extractionNote(log, flights) << '\n';
   const std::string table = flightTableCsv(flights, "arena power extract " + a.input);
@@ -329,7 +375,8 @@ const arena::cli::RegisterCommand registered("power", [](CLI::App& app) {
 
   auto fa = std::make_shared<FitArgs>();
   CLI::App* fit = power->add_subcommand("fit", "Fit a vehicle profile (YAML, printed) from a steady-flight table");
-  fit->add_option("FLIGHTS", fa->input, "Flight table CSV (or a time-series log with --log)")->required();
+  fit->add_option("FLIGHTS", fa->input, "Flight table CSV (or a time-series log with --log: CSV or PX4 ULog)")
+      ->required();
   fit->add_option("-o,--output", fa->output, "Write the vehicle YAML to this file too");
   fit->add_option("--name", fa->name, "Profile name")->capture_default_str();
   fit->add_option("--description", fa->description, "Description text (the fit is described after it)");
@@ -384,8 +431,11 @@ const arena::cli::RegisterCommand registered("power", [](CLI::App& app) {
 
   auto ea = std::make_shared<ExtractArgs>();
   CLI::App* extract = power->add_subcommand("extract", "Steady segments of a time-series log, as a flight table");
-  extract->add_option("LOG", ea->input, "Flight log CSV: t, vx, vy, vz, power (or voltage, current)")->required();
+  extract->add_option("LOG", ea->input,
+                      "Flight log: CSV (t, vx, vy, vz, power or voltage, current) or PX4 ULog (docs/flight-logs.md)")
+      ->required();
   extract->add_option("-o,--output", ea->output, "Flight table CSV (default: printed)");
+  extract->add_option("--html", ea->html, "Also write a page of the log's speed and power with the steady segments");
   addExtractionOptions(extract, ea->extraction);
   extract->callback([ea] { runExtract(*ea); });
 });

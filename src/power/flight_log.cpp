@@ -5,6 +5,7 @@
 
 #include "arena/core/error.hpp"
 #include "arena/format/csv.hpp"
+#include "arena/format/ulog.hpp"
 #include "arena/power/steady_flight.hpp"
 
 namespace arena {
@@ -78,7 +79,10 @@ std::string seconds(double t) {
 
 }  // namespace
 
-FlightLog readFlightLog(const std::string& path) { return fromTable(CsvTable::read(path)); }
+FlightLog readFlightLog(const std::string& path) {
+  if (ulog::isULogFile(path)) return readULogFlightLog(path);
+  return fromTable(CsvTable::read(path));
+}
 
 FlightLog parseFlightLog(const std::string& csv_text, const std::string& source_name) {
   return fromTable(CsvTable::parse(csv_text, source_name));

@@ -9,6 +9,9 @@
 ///   it is used and voltage/current are ignored.
 /// Errors name the file, the line and the column (e.g. "log.csv:17:6 (column \"current\"): ...").
 ///
+/// A PX4 ULog file (found by its magic bytes, whatever its name) is read instead by readULogFlightLog
+/// (docs/flight-logs.md): power from battery_status, velocity from vehicle_local_position.
+///
 /// Steady segments: a run of consecutive samples whose speed stays within `speed_tolerance` of the run's
 /// mean speed and whose direction stays within `angle_tolerance_deg` of the run's mean direction (or whose
 /// speed stays below `hover_speed`: a hover segment), lasting at least `min_duration` + 2 `trim` seconds.
@@ -34,12 +37,24 @@ struct FlightLog {
   std::string source;                  ///< File name, for messages.
   std::vector<FlightLogSample> samples;
   std::vector<std::size_t> lines;      ///< File line of each sample (empty for a synthetic log).
+  std::vector<std::string> warnings;   ///< What the reader noticed (a damaged ULog, invalid flags), one line each.
 };
 
 /// Reads a flight log (format above). Throws InvalidInput naming file, line and column on an empty or
 /// malformed file, missing columns, non-numeric/NaN cells, negative power or current, non-positive
 /// voltage, or a time that does not increase.
+/// A PX4 ULog file is read by readULogFlightLog.
 FlightLog readFlightLog(const std::string& path);
+
+/// The power model's samples from a PX4 ULog (docs/flight-logs.md): electrical power from battery_status
+/// (`power` when the format has it, else voltage_v × current_a; the instances summed), velocity from
+/// vehicle_local_position (vx, vy, vz in NED turned into x east, y north, z up), on the clock of the battery
+/// instance with the most samples, the other series interpolated linearly onto it; samples where a series has a
+/// gap over kMaxULogGap s or no reading yet are left out. Throws InvalidInput naming the file and every missing
+/// topic (or one without a usable sample).
+FlightLog readULogFlightLog(const std::string& path);
+/// The longest gap (s) between two samples of a series across which readULogFlightLog interpolates.
+inline constexpr double kMaxULogGap = 2.0;
 FlightLog parseFlightLog(const std::string& csv_text, const std::string& source_name);
 
 /// The log as CSV: t, vx, vy, vz and either power, or voltage and current (`voltages` gives the battery
