@@ -28,7 +28,7 @@ struct MissionOptions {
   std::string out = "out-mission";
   long long seed = -1;
   int generations = 0;
-  std::vector<std::string> mappings;
+  std::vector<std::string> mappings, unmeasured;
   std::string base;
   std::string selection;
   MissionSettings settings;
@@ -43,10 +43,13 @@ int runMission(MissionOptions o) {
   if (o.generations > 0) scenario.planner.generations = o.generations;
   MissionSettings settings = o.settings;
   for (const auto& m : o.mappings) setRiskRamp(settings.risks, m);
+  for (const auto& u : o.unmeasured) setUnmeasuredRisk(settings.risks, u);
   settings.warm_start = !o.cold;
   settings.base_coefficients = o.base.empty() ? scenario.base_coefficients : parseCoefficients(o.base, scenario.base_coefficients);
   settings.selection = o.selection.empty() ? scenario.selection : *parseSelectionMethod(o.selection);
-  const std::vector<TelemetrySample> telemetry = readTelemetry(o.telemetry);
+  std::vector<std::string> notes;
+  const std::vector<TelemetrySample> telemetry = readTelemetry(o.telemetry, &notes);
+  for (const auto& n : notes) std::cerr << "arena mission: " << n << '\n';
 
   std::error_code ec;
   fs::create_directories(o.out, ec);
@@ -138,7 +141,11 @@ const arena::cli::RegisterCommand mission_command("mission", [](CLI::App& app) {
   auto o = std::make_shared<MissionOptions>();
   auto* cmd = app.add_subcommand("mission", "Fly a simulated mission that replans in flight from telemetry risks");
   cmd->add_option("scenario", o->scenario, "Scenario file (YAML, docs/scenario-schema.md)")->required();
-  cmd->add_option("--telemetry", o->telemetry, "Telemetry CSV (columns in docs/mission.md)")->required();
+  cmd->add_option("--telemetry", o->telemetry,
+                  "Telemetry CSV (columns in docs/mission.md) or PX4 ULog flight log (docs/flight-logs.md)")
+      ->required();
+  cmd->add_option("--unmeasured-risk", o->unmeasured,
+                  "Value of a risk the telemetry does not measure, name=value (default 0.5 each); repeatable");
   cmd->add_option("--out,-o", o->out, "Output folder (mission.json, flown.csv, result.json, report.html)")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed (overrides the scenario's)")->check(cli::kSeed);

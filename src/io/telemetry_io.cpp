@@ -4,6 +4,7 @@
 
 #include "arena/core/error.hpp"
 #include "arena/format/csv.hpp"
+#include "arena/format/ulog.hpp"
 
 namespace arena {
 namespace {
@@ -57,7 +58,13 @@ const std::vector<std::string>& telemetryColumns() {
   return columns;
 }
 
-std::vector<TelemetrySample> readTelemetry(const std::string& path) { return fromTable(CsvTable::read(path)); }
+std::vector<TelemetrySample> readTelemetry(const std::string& path, std::vector<std::string>* notes) {
+  if (ulog::isULogFile(path)) {
+    std::vector<std::string> ignored;
+    return readULogTelemetry(path, notes ? *notes : ignored);
+  }
+  return fromTable(CsvTable::read(path));
+}
 
 std::vector<TelemetrySample> parseTelemetry(const std::string& text, const std::string& source_name) {
   return fromTable(CsvTable::parse(text, source_name));

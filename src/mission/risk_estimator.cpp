@@ -98,14 +98,42 @@ MissionRisks estimateRisks(const TelemetrySample& x, const RiskEstimatorSettings
   r.communication = std::max(s.link_rate(x.link_rate_kbps), s.packet_loss(x.packet_loss));
   r.localization = std::max(s.gps_satellites(x.gps_satellites), s.hdop(x.hdop));
   r.battery = s.battery_soc(x.battery_soc);
-  if (energy_needed_J >= 0.0) {
+  if (energy_needed_J >= 0.0 && x.has_battery_energy) {
     // The ratio of the energy still needed to the energy left; no energy left with some still needed is 1.
     double margin_risk = 0.0;
     if (x.battery_energy_J > 0.0) margin_risk = s.energy_margin(energy_needed_J / x.battery_energy_J);
     else if (energy_needed_J > 0.0) margin_risk = 1.0;
     r.battery = std::max(r.battery, margin_risk);
   }
+  if (!x.has_wind) r.wind = s.unmeasured.wind;
+  if (!x.has_communication) r.communication = s.unmeasured.communication;
+  if (!x.has_localization) r.localization = s.unmeasured.localization;
+  if (!x.has_battery) r.battery = s.unmeasured.battery;
   return r;
+}
+
+void setUnmeasuredRisk(RiskEstimatorSettings& s, const std::string& spec) {
+  const auto eq = spec.find('=');
+  const std::string name = spec.substr(0, eq);
+  double* target = name == "wind"            ? &s.unmeasured.wind
+                   : name == "communication" ? &s.unmeasured.communication
+                   : name == "localization"  ? &s.unmeasured.localization
+                   : name == "battery"       ? &s.unmeasured.battery
+                                             : nullptr;
+  if (eq == std::string::npos || target == nullptr)
+    throw InvalidInput("unmeasured risk '" + spec +
+                       "': expected wind|communication|localization|battery=value, e.g. wind=0.5");
+  std::size_t used = 0;
+  double v = 0;
+  const std::string text = spec.substr(eq + 1);
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = std::string::npos;
+  }
+  if (text.empty() || used != text.size() || !(v >= 0.0 && v <= 1.0))
+    throw InvalidInput("unmeasured risk '" + spec + "': '" + text + "' is not a risk in [0, 1]");
+  *target = v;
 }
 
 }  // namespace arena

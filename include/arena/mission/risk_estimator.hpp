@@ -36,6 +36,11 @@ struct TelemetrySample {
   double battery_energy_J = 0.0;   ///< energy left in the battery, J (>= 0)
   bool has_position = false;
   Vec3 position = Vec3::Zero();    ///< m, map frame (optional in the file)
+  /// Which risks the source measured (a CSV file measures all four; a flight log may lack a topic): a risk that
+  /// was not measured is held at RiskEstimatorSettings::unmeasured.
+  bool has_wind = true, has_communication = true, has_localization = true, has_battery = true;
+  /// False when the energy left is unknown (a log without the pack's capacity): BR from the state of charge alone.
+  bool has_battery_energy = true;
 };
 
 /// A piecewise-linear monotone mapping x -> risk in [0, 1]: breakpoints (x_k, r_k) with x strictly
@@ -69,7 +74,13 @@ struct RiskEstimatorSettings {
   RiskMapping hdop = RiskMapping::ramp("hdop", 1.0, 4.0);
   RiskMapping battery_soc = RiskMapping::ramp("battery_soc", 0.4, 0.15);      ///< decreasing
   RiskMapping energy_margin = RiskMapping::ramp("energy_ratio", 0.5, 0.9);    ///< needed / left
+  /// The value of a risk its source did not measure (TelemetrySample::has_*): halfway, neither calm nor alarm.
+  MissionRisks unmeasured{0.5, 0.5, 0.5, 0.5};
 };
+
+/// Sets the unmeasured value of the risk `name` (wind, communication, localization, battery) from
+/// "name=value", value in [0, 1] (the CLI option `--unmeasured-risk`); throws InvalidInput naming the bad text.
+void setUnmeasuredRisk(RiskEstimatorSettings& settings, const std::string& spec);
 
 /// Replaces the mapping called `name` (wind_speed, wind_gust, motor_saturation, link_rate, packet_loss,
 /// gps_satellites, hdop, battery_soc, energy_ratio) by a ramp from `zero_at` to `one_at`; throws
@@ -79,7 +90,8 @@ void setRiskRamp(RiskEstimatorSettings& settings, const std::string& name, doubl
 void setRiskRamp(RiskEstimatorSettings& settings, const std::string& spec);
 
 /// The four risks of one sample. `energy_needed_J` < 0 means unknown: BR then comes from the state of charge
-/// alone. Throws InvalidInput naming the field if a sample value is not finite.
+/// alone. A risk the sample did not measure is settings.unmeasured's. Throws InvalidInput naming the field if a
+/// sample value is not finite.
 MissionRisks estimateRisks(const TelemetrySample& sample, const RiskEstimatorSettings& settings,
                            double energy_needed_J = -1.0);
 
