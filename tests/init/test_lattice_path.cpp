@@ -18,6 +18,7 @@
 #include "arena/environment/octomap_io.hpp"
 #include "arena/init/lattice_path.hpp"
 #include "arena/init/rrt_rope.hpp"
+#include "support/other_process.hpp"
 #include "support/voxel_world.hpp"
 
 namespace arena {
@@ -167,12 +168,14 @@ TEST(LatticePath, SpacingIsRoundedToAMultipleOfTheFieldResolution) {
   EXPECT_EQ(latticePath(*env, Vec3(10, 20, 5), Vec3(30, 20, 5), 0.2).spacing, 1.0);  // at least one node step
 }
 
-TEST(LatticePath, IsDeterministic) {
+TEST(LatticePath, GivesTheSamePathInAnotherProcess) {
+  // Many shortest paths of equal length cross the wall: which one A* returns depends on its tie-breaking only.
   const auto env = wallWorld(14);
   const LatticePath a = latticePath(*env, Vec3(10.2, 19.7, 5.1), Vec3(29.6, 20.4, 4.8), 2.0);
-  const LatticePath b = latticePath(*env, Vec3(10.2, 19.7, 5.1), Vec3(29.6, 20.4, 4.8), 2.0);
-  EXPECT_EQ(a.points, b.points);
-  EXPECT_EQ(a.expansions, b.expansions);
+  ASSERT_GT(a.points.size(), 2u);
+  const std::string here = test::exactly(a.points) + "expansions " + std::to_string(a.expansions) + "\n";
+  if (test::reportToParent(here)) return;
+  EXPECT_EQ(test::sameTestInAnotherProcess(), here);
 }
 
 TEST(LatticePath, ANarrowHoleIsLeftToRrtConnect) {

@@ -11,6 +11,8 @@
 #include "arena/core/error.hpp"
 #include "arena/init/rope_shortcut.hpp"
 
+#include "support/other_process.hpp"
+
 namespace arena {
 namespace {
 
@@ -211,10 +213,14 @@ TEST(RopeShortcut, KeepsTheCornerWhenNodesCannotBePushedOffTheRope) {
   EXPECT_NEAR(lengthOf(nodes), 20.0, 0.1);
 }
 
-TEST(RopeShortcut, IsDeterministic) {
+TEST(RopeShortcut, GivesTheSameNodesInAnotherProcess) {
   const SphereWorld world{{0, 0, 0}, 8.0};
   const std::vector<Vec3> detour{{-12, 0, 0}, {-12, -15, 0}, {0, -12, 9}, {5, -11, -6}, {14, 4, -9}, {12, 0, 0}};
-  EXPECT_EQ(ropeShortcut(detour, 3.0, world), ropeShortcut(detour, 3.0, world));
+  const std::vector<Vec3> nodes = ropeShortcut(detour, 3.0, world);
+  ASSERT_GT(nodes.size(), 2u);
+  const std::string here = test::exactly(nodes);
+  if (test::reportToParent(here)) return;
+  EXPECT_EQ(test::sameTestInAnotherProcess(), here);
 }
 
 TEST(RopeShortcut, RejectsBadInputNamingIt) {

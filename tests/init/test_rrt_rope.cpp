@@ -13,6 +13,8 @@
 #include "arena/environment/octomap_io.hpp"
 #include "arena/init/rrt_rope.hpp"
 
+#include "support/other_process.hpp"
+
 namespace arena {
 namespace {
 
@@ -89,18 +91,19 @@ TEST_F(MapTest3, AuthorsQueryGivesAFreeRopeWithNodesEveryFiveMetres) {
   EXPECT_GE(path.planning_time_s, path.rrt_time_s + path.rope_time_s - 1e-9);
 }
 
-TEST_F(MapTest3, SameSeedGivesIdenticalNodesAndAnotherSeedAnotherTree) {
+TEST_F(MapTest3, SameSeedGivesIdenticalNodesInAnotherProcessAndAnotherSeedAnotherTree) {
   RopeSettings settings;
   settings.time_limit_s = 10.0;
   settings.lattice_spacing = 0.0;  // RRT-Connect's runs alone (the lattice candidate is the same for any seed)
   const RopePath first = planRopePath(*env_, kStart, kGoal, settings);
-  const RopePath second = planRopePath(*env_, kStart, kGoal, settings);
   ASSERT_EQ(first.status, SeedStatus::ok) << first.reason;
-  ASSERT_EQ(second.status, SeedStatus::ok) << second.reason;
   EXPECT_EQ(first.attempts, 16);
-  EXPECT_EQ(first.best_attempt, second.best_attempt);
-  EXPECT_EQ(first.roped_path, second.roped_path);
-  EXPECT_EQ(first.nodes, second.nodes);
+  // The runs' quick ropes, the kept run, the path it roped and the nodes, exactly: the same in a fresh process.
+  const std::string here = "best attempt " + std::to_string(first.best_attempt) + "\nquick lengths\n" +
+                           test::exactly(first.quick_lengths) + "roped path\n" + test::exactly(first.roped_path) +
+                           "nodes\n" + test::exactly(first.nodes);
+  if (test::reportToParent(here)) return;
+  EXPECT_EQ(test::sameTestInAnotherProcess(), here);
 
   settings.seed = 2;
   const RopePath other = planRopePath(*env_, kStart, kGoal, settings);
