@@ -1,9 +1,11 @@
-// The construction site: determinism, the crane's zones, closed hollow buildings, start and goal, bad input.
+// The construction site: the same bytes from the CLI in another process, the crane's zones, closed hollow buildings,
+// start and goal, bad input.
 #include "arena/scenario/construction.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -12,6 +14,7 @@
 
 #include "arena/core/error.hpp"
 #include "arena/environment/octomap_io.hpp"
+#include "arena/io/scenario_writer.hpp"
 
 #include "support/scratch.hpp"
 
@@ -31,6 +34,17 @@ std::string slurp(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+/// A scenario file without the "# ..." lines it starts with.
+std::string withoutHeaderComments(const std::string& text) {
+  std::size_t at = 0;
+  while (at < text.size() && text[at] == '#') {
+    const std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) return "";
+    at = end + 1;
+  }
+  return text.substr(at);
+}
+
 std::string errorOf(const ConstructionOptions& o) {
   try {
     generateConstruction(o);
@@ -47,16 +61,25 @@ ConstructionOptions coarse(std::uint64_t seed = 1) {
   return o;
 }
 
-TEST(Construction, SameSeedGivesByteIdenticalMapsAndOtherSeedsDiffer) {
-  const ConstructionOptions o = coarse(4);
-  arena::saveOctomap(generateConstruction(o).map(), tempPath("a.bt"));
-  arena::saveOctomap(generateConstruction(o).map(), tempPath("b.bt"));
+TEST(Construction, SameSeedGivesTheCliTheSameBytesAndOtherSeedsDiffer) {
+  const std::string cli = ARENA_CLI;
+  if (cli.empty()) GTEST_SKIP() << "built without the arena CLI";
+  const Scene scene = generateConstruction(coarse(4));
+  arena::saveOctomap(scene.map(), tempPath("a.bt"));
   const std::string a = slurp(tempPath("a.bt"));
   EXPECT_GT(a.size(), 1000u);
-  EXPECT_EQ(a, slurp(tempPath("b.bt")));
+  // The same options given to `arena scenario` in a fresh process: the same map and scenario, byte for byte
+  // (the file's header comments, which hold the command, aside).
+  const std::string out = tempPath("cli");
+  const std::string command =
+      "'" + cli + "' scenario construction --seed 4 --resolution 1 --out '" + out + "' 2>/dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  EXPECT_EQ(slurp(out + "/map.bt"), a);
+  EXPECT_EQ(withoutHeaderComments(slurp(out + "/scenario.yaml")),
+            arena::scenarioToYaml(toScenarioDocument(scene, "map.bt", {})));
   arena::saveOctomap(generateConstruction(coarse(5)).map(), tempPath("c.bt"));
   EXPECT_NE(a, slurp(tempPath("c.bt")));
-  for (const char* f : {"a.bt", "b.bt", "c.bt"}) std::filesystem::remove(tempPath(f));
+  for (const char* f : {"a.bt", "c.bt", "cli"}) std::filesystem::remove_all(tempPath(f));
 }
 
 TEST(Construction, SiteHoldsTheRequestedObjects) {

@@ -1,11 +1,12 @@
-// The power-line corridor: determinism, zones that enclose their objects, gap-free conductors, start and goal
-// with clearance on opposite sides of the bundle, impossible parameters.
+// The power-line corridor: the same bytes from the CLI in another process, zones that enclose their objects,
+// gap-free conductors, start and goal with clearance on opposite sides of the bundle, impossible parameters.
 #include "arena/scenario/powerline.hpp"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -45,6 +46,17 @@ std::string slurp(const std::string& path) {
 
 std::string tempPath(const std::string& name) {
   return arena::test::scratchPath("powerline_" + name);
+}
+
+/// A scenario file without the "# ..." lines it starts with.
+std::string withoutHeaderComments(const std::string& text) {
+  std::size_t at = 0;
+  while (at < text.size() && text[at] == '#') {
+    const std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) return "";
+    at = end + 1;
+  }
+  return text.substr(at);
 }
 
 bool connected26(const VoxelSet& set) {
@@ -88,19 +100,26 @@ std::string errorOf(const PowerlineOptions& o) {
   return "";
 }
 
-TEST(Powerline, SameSeedGivesByteIdenticalMapsAndOtherSeedsDiffer) {
+TEST(Powerline, SameSeedGivesTheCliTheSameBytesAndOtherSeedsDiffer) {
+  const std::string cli = ARENA_CLI;
+  if (cli.empty()) GTEST_SKIP() << "built without the arena CLI";
   PowerlineOptions o = small(5);
   o.trees = 6;
   o.terrain = 2.0;
   const Scene a = generatePowerline(o);
-  const Scene b = generatePowerline(o);
   arena::saveOctomap(a.map(), tempPath("a.bt"));
-  arena::saveOctomap(b.map(), tempPath("b.bt"));
   const std::string bytes_a = slurp(tempPath("a.bt"));
   EXPECT_GT(bytes_a.size(), 1000u);
-  EXPECT_EQ(bytes_a, slurp(tempPath("b.bt")));
-  EXPECT_EQ(arena::scenarioToYaml(toScenarioDocument(a, "map.bt", {})),
-            arena::scenarioToYaml(toScenarioDocument(b, "map.bt", {})));
+  // The same options given to `arena scenario` in a fresh process: the same map and scenario, byte for byte
+  // (the file's header comments, which hold the command, aside).
+  const std::string out = tempPath("cli");
+  const std::string command = "'" + cli + "' scenario powerline --seed 5 --resolution 1 --span-length 40 " +
+                              "--pylon-height 24 --corridor-width 50 --trees 6 --terrain 2 --out '" + out +
+                              "' 2>/dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  EXPECT_EQ(slurp(out + "/map.bt"), bytes_a);
+  EXPECT_EQ(withoutHeaderComments(slurp(out + "/scenario.yaml")),
+            arena::scenarioToYaml(toScenarioDocument(a, "map.bt", {})));
   o.common.seed = 6;
   arena::saveOctomap(generatePowerline(o).map(), tempPath("c.bt"));
   EXPECT_NE(bytes_a, slurp(tempPath("c.bt")));
@@ -111,7 +130,7 @@ TEST(Powerline, SameSeedGivesByteIdenticalMapsAndOtherSeedsDiffer) {
     return std::make_tuple(p.z(), p.y(), p.x()) < std::make_tuple(q.z(), q.y(), q.x());
   });
   EXPECT_EQ(read, a.map().occupied);
-  for (const char* f : {"a.bt", "b.bt", "c.bt"}) std::filesystem::remove(tempPath(f));
+  for (const char* f : {"a.bt", "c.bt", "cli"}) std::filesystem::remove_all(tempPath(f));
 }
 
 TEST(Powerline, ObjectsZonesAndDefaultsOfTheDefaultCorridor) {
