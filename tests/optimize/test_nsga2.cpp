@@ -1,5 +1,6 @@
-// runNsga2, nonDominatedRanks and paretoFront: settings validation, determinism (seeds, threads), observer
-// and deadline, brute-force oracles for the sorting, and constrained problems with known fronts.
+// runNsga2, nonDominatedRanks and paretoFront: settings validation, the same run on any number of threads (another
+// for another seed), observer and deadline, brute-force oracles for the sorting, and constrained problems with
+// known fronts.
 
 #include "arena/optimize/nsga2.hpp"
 
@@ -128,23 +129,24 @@ TEST(Nsga2Settings, InitialIndividualsAndProblemAreChecked) {
 // ---------------------------------------------------------------------------------------------------------
 // Behaviour
 
-TEST(Nsga2, SameSeedSameRunAndThreadsDoNotChangeIt) {
+TEST(Nsga2, ThreadsDoNotChangeARunAndTheSeedDoes) {
   const t::Tnk tnk;
   const auto a = runNsga2(tnk, {}, small(20, 40, 7));
-  const auto b = runNsga2(tnk, {}, small(20, 40, 7));
   Nsga2Settings threaded = small(20, 40, 7);
   threaded.threads = 3;
   const auto c = runNsga2(tnk, {}, threaded);
   const auto d = runNsga2(tnk, {}, small(20, 40, 8));
   ASSERT_EQ(a.population.size(), 20u);
+  ASSERT_EQ(c.population.size(), 20u);
   for (std::size_t k = 0; k < a.population.size(); ++k) {
-    EXPECT_EQ(a.population[k].x, b.population[k].x);
-    EXPECT_EQ(a.population[k].objectives, b.population[k].objectives);
-    EXPECT_EQ(a.population[k].violation, b.population[k].violation);
     EXPECT_EQ(a.population[k].x, c.population[k].x);
     EXPECT_EQ(a.population[k].objectives, c.population[k].objectives);
+    EXPECT_EQ(a.population[k].violation, c.population[k].violation);
+    // TNK's objectives are its variables: what the engine recorded is the problem's value of x.
+    EXPECT_EQ(a.population[k].objectives, a.population[k].x);
   }
   EXPECT_EQ(a.evaluations, 20u * 41u);
+  EXPECT_EQ(c.evaluations, a.evaluations);
   EXPECT_EQ(a.generations_run, 40);
   bool differs = false;
   for (std::size_t k = 0; k < a.population.size(); ++k) differs |= a.population[k].x != d.population[k].x;

@@ -198,19 +198,26 @@ TEST(PlannerOnMap, ArenaSelectionAnswersEachRiskWithTheDefaultBase) {
   EXPECT_LE(low_battery.duration_s, front_min_duration * 1.001);
 }
 
-TEST(PlannerOnMap, SameSeedSameFrontAndThreadsDoNotChangeIt) {
+TEST(PlannerOnMap, TwoThreadsGiveTheFrontOfOne) {
+  // The evaluations and the front's dense checks are a plan's only parallel parts, each result in its own slot:
+  // the same seed gives the same run on one thread and on two.
   const PlanningProblem p = problem(Vec3(95.367, 15.637, 6.376), Vec3(59.367, -26.573, 44.997));
   PlannerSettings s;
   s.generations = 200;
   s.seed = 11;
-  const PlanResult a = plan(p, s), b = plan(p, s);
+  const PlanResult one = plan(p, s);
   s.threads = 2;
-  const PlanResult c = plan(p, s);
-  ASSERT_EQ(a.pareto.size(), b.pareto.size());
-  ASSERT_EQ(a.pareto.size(), c.pareto.size());
-  for (std::size_t i = 0; i < a.pareto.size(); ++i) {
-    EXPECT_EQ(a.pareto[i].design, b.pareto[i].design);
-    EXPECT_EQ(a.pareto[i].design, c.pareto[i].design);
+  const PlanResult two = plan(p, s);
+  ASSERT_FALSE(one.pareto.empty()) << one.reason;
+  EXPECT_EQ(two.evaluations, one.evaluations);
+  EXPECT_EQ(two.rejected_by_dense_check, one.rejected_by_dense_check);
+  ASSERT_EQ(two.pareto.size(), one.pareto.size());
+  for (std::size_t i = 0; i < one.pareto.size(); ++i) {
+    EXPECT_EQ(two.pareto[i].design, one.pareto[i].design) << i;
+    EXPECT_EQ(two.pareto[i].evaluation.time, one.pareto[i].evaluation.time) << i;
+    EXPECT_EQ(two.pareto[i].evaluation.safety, one.pareto[i].evaluation.safety) << i;
+    EXPECT_EQ(two.pareto[i].evaluation.energy, one.pareto[i].evaluation.energy) << i;
+    EXPECT_EQ(two.pareto[i].metrics.min_clearance_m, one.pareto[i].metrics.min_clearance_m) << i;
   }
 }
 
