@@ -7,6 +7,8 @@
 
 #include "arena/core/error.hpp"
 #include "arena/io/scenario_io.hpp"
+#include "arena/objectives/dense_check.hpp"
+#include "arena/objectives/trajectory_evaluator.hpp"
 #include "arena/study/analysis.hpp"
 #include "arena/study/benchmark.hpp"
 #include "arena/study/study.hpp"
@@ -63,23 +65,64 @@ TEST(Benchmark, ObjectiveNames) {
 
 // The wrapper minimises the named objective: with the same seed, more generations never give a worse best
 // (the engine is elitist and the first generations are the same), and the result is the evaluator's value of a
-// trajectory that passed the dense check.
+// trajectory that passed the dense check: both re-run here on the recorded design.
 TEST(Benchmark, EachObjectiveIsMinimisedAndDenselyChecked) {
   const auto& f = fixture();
   for (Objective o : {Objective::time, Objective::safety, Objective::energy}) {
     SCOPED_TRACE(toString(o));
+    const PlannerSettings settings = tiny(24);
     const BenchmarkResult a = runSingleObjective(f.problem, tiny(4), o);
-    const BenchmarkResult b = runSingleObjective(f.problem, tiny(24), o);
+    const BenchmarkResult b = runSingleObjective(f.problem, settings, o);
     ASSERT_TRUE(a.best && b.best) << a.reason << " / " << b.reason;
     EXPECT_EQ(a.generations_run, 4);
     EXPECT_EQ(b.evaluations, 16u * 25u);
     EXPECT_LE(objectiveValue(b.best->evaluation, o), objectiveValue(a.best->evaluation, o));
-    EXPECT_TRUE(meetsLimits(b.best->metrics, f.problem.limits));
-    EXPECT_TRUE(b.best->evaluation.feasible());
-    // The kept design re-evaluates to the recorded objectives.
-    const FrontMember m = frontMember(*b.best);
-    EXPECT_GT(m.duration_s, 0.0);
-    EXPECT_GT(m.min_clearance_m, f.scenario.robot_radius);
+    const PlannedTrajectory& best = *b.best;
+
+    // The recorded design re-evaluated by an evaluator built here from the problem and the settings: the
+    // recorded objectives exactly (tolerance 0: the same design through the same deterministic evaluation; any
+    // difference means the result's objectives are not its design's).
+    TrajectoryProblemDefinition def;
+    def.environment = f.problem.environment;
+    def.start = f.problem.start;
+    def.goal = f.problem.goal;
+    def.degree = settings.degree;
+    def.interior_points = b.control_points - 2;
+    def.samples = settings.samples;
+    def.limits = f.problem.limits;
+    def.objectives = f.problem.objectives;
+    def.energy = f.problem.energy;
+    def.min_weight = settings.min_weight;
+    def.max_weight = settings.max_weight;
+    const TrajectoryEvaluator evaluator(def);
+    ASSERT_EQ(best.design.size(), evaluator.layout().dimension());
+    const TrajectoryEvaluation again = evaluator.evaluate(best.design);
+    EXPECT_TRUE(again.feasible());
+    EXPECT_EQ(again.time, best.evaluation.time);
+    EXPECT_EQ(again.safety, best.evaluation.safety);
+    EXPECT_EQ(again.energy, best.evaluation.energy);
+    EXPECT_EQ(again.max_acceleration, best.evaluation.max_acceleration);
+    // The recorded trajectory is the design's curve.
+    const std::vector<ControlPoint> recorded = best.trajectory.controlPoints();
+    const std::vector<ControlPoint> rebuilt = evaluator.trajectory(best.design.data()).controlPoints();
+    ASSERT_EQ(rebuilt.size(), recorded.size());
+    for (std::size_t k = 0; k < recorded.size(); ++k) {
+      EXPECT_EQ(rebuilt[k].position, recorded[k].position) << k;
+      EXPECT_EQ(rebuilt[k].speed, recorded[k].speed) << k;
+      EXPECT_EQ(rebuilt[k].weight, recorded[k].weight) << k;
+    }
+
+    // The dense check run here on that curve: the recorded metrics exactly (the same deterministic check),
+    // within the hard limits.
+    const TrajectoryMetrics dense = denseCheck(evaluator.trajectory(best.design.data()), *f.problem.environment,
+                                               f.problem.energy, f.problem.limits, settings.dense_samples);
+    EXPECT_TRUE(meetsLimits(dense, f.problem.limits));
+    EXPECT_TRUE(dense.collision_free);
+    EXPECT_GE(dense.min_clearance_m, f.scenario.robot_radius);
+    EXPECT_EQ(dense.min_clearance_m, best.metrics.min_clearance_m);
+    EXPECT_EQ(dense.duration_s, best.metrics.duration_s);
+    EXPECT_EQ(dense.energy_J, best.metrics.energy_J);
+    EXPECT_EQ(dense.max_accel_mps2, best.metrics.max_accel_mps2);
   }
 }
 
@@ -109,12 +152,20 @@ TEST(Benchmark, SafetyTiesAreBrokenByTime) {
   EXPECT_LT(tied.best->evaluation.time, alone.best->evaluation.time);
 }
 
-TEST(Benchmark, DeterministicForASeed) {
+TEST(Benchmark, TwoThreadsGiveTheRunOfOne) {
+  // Evaluation is the engine's only parallel part: the same seed gives the same run on one thread and on two.
   const auto& f = fixture();
-  const BenchmarkResult a = runSingleObjective(f.problem, tiny(6), Objective::energy);
-  const BenchmarkResult b = runSingleObjective(f.problem, tiny(6), Objective::energy);
-  ASSERT_TRUE(a.best && b.best);
-  EXPECT_EQ(a.best->design, b.best->design);
+  PlannerSettings s = tiny(6);
+  s.threads = 1;
+  const BenchmarkResult one = runSingleObjective(f.problem, s, Objective::energy);
+  s.threads = 2;
+  const BenchmarkResult two = runSingleObjective(f.problem, s, Objective::energy);
+  ASSERT_TRUE(one.best && two.best) << one.reason << " / " << two.reason;
+  EXPECT_EQ(two.best->design, one.best->design);
+  EXPECT_EQ(two.best->evaluation.energy, one.best->evaluation.energy);
+  EXPECT_EQ(two.best_generation, one.best_generation);
+  EXPECT_EQ(two.evaluations, one.evaluations);
+  EXPECT_EQ(two.rejected_by_dense_check, one.rejected_by_dense_check);
 }
 
 TEST(StudyTask, OneRunOfEachKind) {
