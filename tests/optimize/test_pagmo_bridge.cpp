@@ -1,14 +1,24 @@
 // The pagmo bridge: hypervolume against hand-worked values and an independent 2-D sweep, runPagmo for each
-// supported algorithm, pagmo's refusals turned into InvalidInput, and the death penalty at the edge.
+// supported algorithm and against pagmo's own nsga2 run directly, pagmo's refusals turned into InvalidInput, and
+// the death penalty at the edge.
 
 #include "arena/optimize/pagmo_bridge.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
+
+#include <pagmo/algorithm.hpp>
+#include <pagmo/algorithms/nsga2.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#include <pagmo/types.hpp>
 
 #include "arena/core/error.hpp"
 #include "test_problems.hpp"
@@ -94,17 +104,51 @@ TEST(RunPagmo, EveryAlgorithmImprovesZdt1AndReportsTrueObjectives) {
   }
 }
 
-TEST(RunPagmo, SameSeedSameRunAndInitialIndividualsAreUsed) {
+/// ZDT1 with 4 variables as a pagmo problem of its own: the oracle of the bridge's runs.
+struct PagmoZdt1 {
+  t::Zdt zdt{1, 4};
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    pagmo::vector_double f(2);
+    zdt.evaluate(x.data(), f.data());
+    return f;
+  }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    return {zdt.lowerBounds(), zdt.upperBounds()};
+  }
+  pagmo::vector_double::size_type get_nobj() const { return 2; }
+};
+
+TEST(RunPagmo, SameRunAsPagmosOwnNsga2AndInitialIndividualsAreUsed) {
   const t::Zdt zdt(1, 4);
   PagmoSettings settings;
   settings.population = 8;
   settings.generations = 0;
   const auto seeded = runPagmo(zdt, {{0.5, 2.0, 0.0, 0.25}}, settings);
   EXPECT_EQ(seeded.population[0].x, (std::vector<double>{0.5, 1.0, 0.0, 0.25}));  // clipped
+  // A whole population given (no random individuals): the bridge's run is pagmo's nsga2 run directly from it
+  // with the same operators and seed (below 2^32, pagmo's seed as it is).
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::vector<double>> initial(8, std::vector<double>(4));
+  for (auto& x : initial)
+    for (double& v : x) v = unit(random);
   settings.generations = 20;
-  const auto a = runPagmo(zdt, {}, settings);
-  const auto b = runPagmo(zdt, {}, settings);
-  for (std::size_t k = 0; k < a.population.size(); ++k) EXPECT_EQ(a.population[k].x, b.population[k].x);
+  settings.seed = 12345;
+  const auto bridged = runPagmo(zdt, initial, settings);
+  pagmo::population direct(pagmo::problem(PagmoZdt1{}), 0u, 12345u);
+  for (const auto& x : initial) direct.push_back(x);
+  direct = pagmo::algorithm(pagmo::nsga2(20u, 0.95, 10.0, 0.01, 50.0, 12345u)).evolve(direct);
+  ASSERT_EQ(bridged.population.size(), 8u);
+  ASSERT_EQ(direct.get_x().size(), 8u);
+  for (std::size_t k = 0; k < 8; ++k) {
+    EXPECT_EQ(bridged.population[k].x, direct.get_x()[k]) << k;
+    EXPECT_EQ(bridged.population[k].objectives, direct.get_f()[k]) << k;
+  }
+  EXPECT_EQ(bridged.evaluations, direct.get_problem().get_fevals());
+  std::size_t bred = 0;  // final individuals that are none of the initial ones: the run evolved them
+  for (const auto& individual : bridged.population)
+    bred += std::find(initial.begin(), initial.end(), individual.x) == initial.end();
+  EXPECT_GT(bred, 0u);
 }
 
 TEST(RunPagmo, DeathPenaltyAtTheEdgeKeepsTrueObjectivesInTheResult) {
