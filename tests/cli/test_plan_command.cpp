@@ -7,10 +7,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "arena/planner/planner.hpp"
 
 #include "support/command.hpp"
 
@@ -140,6 +141,8 @@ TEST(PlanCommand, BadOptionsAreOneLineNamingTheOption) {
   }
 }
 
+nlohmann::json readJson(const fs::path& path) { return nlohmann::json::parse(std::ifstream(path)); }
+
 TEST(PlanCommand, PlansAndVotes) {
   const fs::path dir = workDir("good");
   write(dir / "scenario.yaml", scenario());
@@ -152,53 +155,70 @@ TEST(PlanCommand, PlansAndVotes) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header, "t,x,y,z,vx,vy,vz,ax,ay,az,speed");
-  // Every hyperparameter is in the result, the ladder's included.
-  std::stringstream result;
-  result << std::ifstream(dir / "out" / "result.json").rdbuf();
-  EXPECT_NE(result.str().find("\"seed_speed_levels\": 4"), std::string::npos);
-  EXPECT_NE(result.str().find("\"seed_speed_generation\": 10"), std::string::npos);
-  EXPECT_NE(result.str().find("\"seed_clearing_rounds\": 8"), std::string::npos);
-  EXPECT_NE(result.str().find("\"refinement_offspring\": 4"), std::string::npos);
-  EXPECT_NE(result.str().find("\"refinement_start\": 0.25"), std::string::npos);
-  EXPECT_NE(result.str().find("\"seed_clearing\": {"), std::string::npos);
-  EXPECT_NE(result.str().find("\"slowed_to_acceleration_limit\": "), std::string::npos);
-  EXPECT_NE(result.str().find("\"lattice_spacing\": 1.5"), std::string::npos);
-  EXPECT_NE(result.str().find("\"seed_other_ropes\": 1"), std::string::npos);
-  EXPECT_NE(result.str().find("\"seed_other_rope_levels\": 3"), std::string::npos);
-  EXPECT_NE(result.str().find("\"seed_other_rope_step\": 1.0"), std::string::npos);
+  const nlohmann::json result = readJson(dir / "out" / "result.json");
+  EXPECT_EQ(result.at("status"), "ok");
+  EXPECT_EQ(result.at("seed"), 5);  // --seed
+  // Every hyperparameter is in the result with the value the plan ran with: the scenario's generations, the
+  // library's defaults for the rest (the ladder's, the clearing's, the refinement's, the other ropes' included).
+  const nlohmann::json& planner = result.at("parameters").at("planner");
+  const arena::PlannerSettings defaults;
+  EXPECT_EQ(planner.at("generations"), 60);
+  EXPECT_EQ(planner.at("population"), defaults.population);
+  EXPECT_EQ(planner.at("seed_speed_levels"), defaults.seed_speed_levels);
+  EXPECT_EQ(planner.at("seed_speed_generation"), defaults.seed_speed_generation);
+  EXPECT_EQ(planner.at("seed_clearing_rounds"), defaults.seed_clearing_rounds);
+  EXPECT_EQ(planner.at("seed_clearing_step"), defaults.seed_clearing_step);
+  EXPECT_EQ(planner.at("refinement_offspring"), defaults.refinement_offspring);
+  EXPECT_EQ(planner.at("refinement_start"), defaults.refinement_start);
+  EXPECT_EQ(planner.at("lattice_spacing"), defaults.lattice_spacing);
+  EXPECT_EQ(planner.at("seed_other_ropes"), defaults.seed_other_ropes);
+  EXPECT_EQ(planner.at("seed_other_rope_levels"), defaults.seed_other_rope_levels);
+  EXPECT_EQ(planner.at("seed_other_rope_step"), defaults.seed_other_rope_step);
+  // What the seeding and the clearing did, and the front's dense-check bookkeeping.
+  const nlohmann::json& clearing = result.at("seed_clearing");
+  EXPECT_GE(clearing.at("rounds").get<int>(), 0);
+  EXPECT_LE(clearing.at("rounds").get<int>(), defaults.seed_clearing_rounds);
+  EXPECT_TRUE(clearing.at("collision_free").is_boolean());
+  EXPECT_GE(result.at("slowed_to_acceleration_limit").get<int>(), 0);
   // Where the seed came from: the authors' query needs a search, so the rope is RRT-Connect's or the lattice's.
-  EXPECT_NE(result.str().find("\"seeding\": {"), std::string::npos);
-  EXPECT_TRUE(result.str().find("\"source\": \"lattice\"") != std::string::npos ||
-              result.str().find("\"source\": \"rrt_connect\"") != std::string::npos);
-  const CommandRun voted = run("vote " + (dir / "out" / "result.json").string() + " --risks battery=1");
+  const std::string source = result.at("seeding").at("source");
+  EXPECT_TRUE(source == "lattice" || source == "rrt_connect") << source;
+  const std::size_t members = result.at("pareto").size();
+  ASSERT_GE(members, 2u);
+  const int selected = result.at("selected");
+  ASSERT_GE(selected, 0);
+  ASSERT_LT(selected, static_cast<int>(members));
+
+  const CommandRun voted = run("vote " + (dir / "out" / "result.json").string() + " --risks battery=1 -o " +
+                               (dir / "voted.json").string());
   EXPECT_EQ(voted.code, 0) << voted.out;
   EXPECT_EQ(voted.out.rfind("selected ", 0), 0u) << voted.out;
   EXPECT_NE(voted.out.find("battery 1.000"), std::string::npos) << voted.out;
+  const nlohmann::json revoted = readJson(dir / "voted.json");
+  EXPECT_EQ(revoted.at("risks").at("battery"), 1.0);
+  EXPECT_EQ(revoted.at("risks").at("wind"), result.at("risks").at("wind"));
+  ASSERT_EQ(revoted.at("pareto").size(), members);  // the same front, voted again
+  for (std::size_t k = 0; k < members; ++k) {
+    EXPECT_EQ(revoted["pareto"][k].at("objectives"), result["pareto"][k].at("objectives")) << k;
+    EXPECT_EQ(revoted["pareto"][k].at("nurbs"), result["pareto"][k].at("nurbs")) << k;
+  }
   const CommandRun bad_risk = run("vote " + (dir / "out" / "result.json").string() + " --risks gps=1");
   EXPECT_EQ(bad_risk.code, 2);
   EXPECT_NE(bad_risk.out.find("gps"), std::string::npos);
-  // The independent check passes the result (exit 0) and refuses one whose vote was edited (exit 1).
-  const CommandRun checked = run("check " + (dir / "out" / "result.json").string() + " --samples 2000");
-  EXPECT_EQ(checked.code, 0) << checked.out;
-  EXPECT_NE(checked.out.find("all checks passed"), std::string::npos) << checked.out;
-  std::string edited = result.str();
-  const std::size_t at = edited.find("\"selected\": ");
-  ASSERT_NE(at, std::string::npos);
-  // Another member: the next index (an index beyond the front is bad input, exit 2).
-  std::size_t members = 0;
-  for (std::size_t p = edited.find("\"nurbs\""); p != std::string::npos; p = edited.find("\"nurbs\"", p + 1)) ++members;
-  ASSERT_GE(members, 2u);
-  const std::size_t value_at = at + std::string("\"selected\": ").size();
-  std::size_t digits = 0;
-  const int selected = std::stoi(edited.substr(value_at), &digits);
-  edited.replace(value_at, digits, std::to_string((selected + 1) % static_cast<int>(members)));
-  write(dir / "edited.json", edited);
+  // The independent check passes the result and the re-voted one (exit 0, the vote recomputed agrees) and
+  // refuses one whose selection was edited to another member (exit 1).
+  for (const char* file : {"out/result.json", "voted.json"}) {
+    const CommandRun checked = run("check " + (dir / file).string() + " --samples 2000");
+    EXPECT_EQ(checked.code, 0) << file << "\n" << checked.out;
+    EXPECT_NE(checked.out.find("all checks passed"), std::string::npos) << checked.out;
+  }
+  nlohmann::json edited = result;
+  edited["selected"] = (selected + 1) % static_cast<int>(members);
+  write(dir / "edited.json", edited.dump(2));
   const CommandRun refused = run("check " + (dir / "edited.json").string() + " --samples 2000");
   EXPECT_EQ(refused.code, 1) << refused.out;
   EXPECT_NE(refused.out.find("FAILED selected"), std::string::npos) << refused.out;
 }
-
-nlohmann::json readJson(const fs::path& path) { return nlohmann::json::parse(std::ifstream(path)); }
 
 TEST(PlanCommand, BothSelectionRulesGoThroughPlanVoteAndCheck) {
   const fs::path dir = workDir("selection");
