@@ -5,13 +5,16 @@
 // generations, replans <= 150 with the early stop) keep it fast.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "arena/io/scenario_io.hpp"
 #include "arena/io/telemetry_io.hpp"
 #include "arena/mission/mission.hpp"
+#include "arena/trajectory/nurbs_curve.hpp"
 
 #include "support/example.hpp"
 
@@ -37,6 +40,21 @@ MissionResult fly(const std::string& telemetry, const VotingCoefficients& base,
                     readTelemetry(std::string(ARENA_SOURCE_DIR) + "/examples/telemetry/" + telemetry), s);
 }
 
+/// How far a flown state can lie from the chord between the two rows of its trajectory's time table that
+/// enclose it: the state at time t is the curve at the parameter interpolated linearly between the 2000 rows
+/// (docs/mission.md), each row's chord flown at most at v_max by the time rule, and a curve leaves its chord over
+/// a parameter interval of length Δu by at most Δu² max|P''| / 8 (P'' sampled 20 times per row).
+double offChord(const Trajectory& trajectory) {
+  constexpr int kRows = 2000;
+  const NurbsCurve& curve = trajectory.curve();
+  const double u0 = curve.firstParameter(), span = curve.lastParameter() - u0;
+  double most = 0;
+  for (int k = 0; k <= 20 * kRows; ++k)
+    most = std::max(most, curve.derivatives(u0 + span * k / (20.0 * kRows), 2).row(2).head<3>().norm());
+  const double du = span / (kRows - 1);
+  return du * du * most / 8;
+}
+
 /// atan2(|a × b|, a · b): accurate for small angles, where acos of the normalised dot product cannot resolve
 /// less than about 1e-6 degrees (one ulp below 1 is 1.5e-8 rad).
 double angleDeg(const Vec3& a, const Vec3& b) {
@@ -47,19 +65,26 @@ double angleDeg(const Vec3& a, const Vec3& b) {
 
 TEST(MissionOnMap, CalmFlightIsContinuousAndEveryFlownTrajectoryPassesTheDenseCheck) {
   const Example& e = example();
-  const MissionSettings settings;
   const MissionResult m = fly("calm.csv", e.scenario.base_coefficients);
   ASSERT_TRUE(m.summary.arrived);
   ASSERT_GE(m.replans.size(), 3u);  // the 10 s period over a ~37 s flight
   EXPECT_LT((m.flown.front().position - e.problem.start.position).norm(), 1e-9);
   EXPECT_LT((m.flown.back().position - e.problem.goal.position).norm(), 1e-6);
-  const double dt = settings.control_step_s;
-  // No jump: consecutive states at most the distance flown in one control step at v_max apart.
+  const double v_max = e.problem.limits.max_speed;
+  std::vector<double> off_chord;  // per plan
+  for (const MissionReplan& r : m.replans) off_chord.push_back(r.chosen ? offChord(r.chosen->trajectory) : 0.0);
+  // No jump: consecutive states at most the distance flown in one control step at v_max apart, plus the flown
+  // states' departure from their time table's chords at both ends of the step (offChord: 5e-5 to 2e-4 m on
+  // these plans, against 0.2 m steps). Seeds 1-20 exceed v_max dt by at most 1.9e-5 m (step ratio 1 + 9.6e-5),
+  // 37 % of this allowance.
+  double worst_ratio = 0;
   for (std::size_t k = 1; k < m.flown.size(); ++k) {
     const double step = (m.flown[k].position - m.flown[k - 1].position).norm();
-    // (1 %: the state at t interpolates the parameter linearly between the rows of the tabulated time rule.)
-    ASSERT_LE(step, e.problem.limits.max_speed * (m.flown[k].t - m.flown[k - 1].t) * 1.01) << "t " << m.flown[k].t;
+    const double step_dt = m.flown[k].t - m.flown[k - 1].t;
+    const double allowed = v_max * step_dt * (1 + kLimitRounding) + 2 * off_chord.at(m.flown[k].plan);
+    ASSERT_LE(step, allowed) << "t " << m.flown[k].t;
     ASSERT_TRUE(e.loaded.environment->pointFree(m.flown[k].position)) << "t " << m.flown[k].t;
+    if (step_dt > 0) worst_ratio = std::max(worst_ratio, step / (v_max * step_dt));
   }
   int adopted = 0;
   for (std::size_t i = 0; i < m.replans.size(); ++i) {
@@ -87,11 +112,13 @@ TEST(MissionOnMap, CalmFlightIsContinuousAndEveryFlownTrajectoryPassesTheDenseCh
     const auto after = before + 1;
     ASSERT_NE(after, m.flown.end());
     EXPECT_EQ(after->plan, static_cast<int>(i));
-    EXPECT_LE((after->position - before->position).norm(), e.problem.limits.max_speed * dt * 1.01);
+    // (before is the new plan's start, a row of its time table: one end off the chord, 1e-9 for its position.)
+    EXPECT_LE((after->position - before->position).norm(),
+              v_max * (after->t - before->t) * (1 + kLimitRounding) + off_chord[i] + 1e-9);
     EXPECT_LT(angleDeg(after->velocity, before->velocity), 10.0);
   }
   EXPECT_EQ(adopted, static_cast<int>(m.replans.size()));
-  EXPECT_LE(m.summary.max_step_ratio, 1.01);
+  EXPECT_NEAR(m.summary.max_step_ratio, worst_ratio, 1e-12);  // the summary is the flown path's
 }
 
 // The paper's vote (selection: paper). On these fronts time and energy ranks coincide and the safety ranks are their reverse (docs/mission.md), so
