@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "arena/core/error.hpp"
 #include "arena/io/scenario_io.hpp"
@@ -52,16 +53,34 @@ TEST(Replan, PinnedStartTangentWarmStartAndEarlyStop) {
   p.start = {state.position, state.speed};
   p.start_direction = state.velocity;
   PlannerSettings s = e.scenario.planner;
-  s.generations = 1000;
+  s.generations = 500;  // progress reported every 500 / 20 = 25 generations: at every check of the early stop
   s.stall_generations = 25;
   s.warm_start = warmStartPaths(first.pareto, 0, p.start, e.scenario.limits.min_speed, 39);
   ASSERT_EQ(s.warm_start.size(), std::min<std::size_t>(first.pareto.size(), 39));
   // The shifted front starts at the current state.
   for (const auto& guide : s.warm_start) EXPECT_LT((guide.front().position - state.position).norm(), 1e-12);
-  const PlanResult replan = plan(p, s);
+  std::vector<PlanProgress> reports;
+  const PlanResult replan = plan(p, s, [&](const PlanProgress& q) { reports.push_back(q); });
   ASSERT_FALSE(replan.pareto.empty()) << replan.reason;
-  EXPECT_LT(replan.generations_run, 1000);              // the early stop
+  // The early stop: how soon it comes depends on the run (seeds 1-20 of this replan stop after 75 to 250
+  // generations, seed 1 after 100), so the test holds the stop to its rule rather than to a generation count:
+  // it stopped before the budget, at a check, at the first check where no objective's best feasible value
+  // improved by more than stall_tolerance (relative) on the check before, and not earlier.
+  EXPECT_LT(replan.generations_run, s.generations);
   EXPECT_EQ(replan.generations_run % 25, 0);            // at a check
+  ASSERT_GE(reports.size(), 2u);
+  EXPECT_EQ(reports.back().generation, replan.generations_run);
+  for (std::size_t k = 0; k < reports.size(); ++k) {
+    EXPECT_EQ(reports[k].generation, 25 * static_cast<int>(k + 1));
+    EXPECT_GT(reports[k].feasible, 0);
+  }
+  for (std::size_t k = 1; k < reports.size(); ++k) {
+    const PlanProgress &before = reports[k - 1], &now = reports[k];
+    const auto improved = [&](double was, double is) { return is < was - s.stall_tolerance * std::abs(was); };
+    const bool any = improved(before.best_time, now.best_time) || improved(before.best_safety, now.best_safety) ||
+                     improved(before.best_energy, now.best_energy);
+    EXPECT_EQ(any, k + 1 < reports.size()) << "check at generation " << now.generation;
+  }
   const double length = 0.5 * s.node_spacing;           // start_tangent_length <= 0: δ_rope / 2
   for (const auto& t : replan.pareto) {
     const auto cps = t.trajectory.controlPoints();
