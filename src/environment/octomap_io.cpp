@@ -177,8 +177,12 @@ VoxelMap loadOctomap(const std::string& path) {
   if (std::filesystem::is_directory(status)) fail(path, "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot be opened for reading");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) fail(path, "could not be read");
+  return parseOctomap(bytes, path);
+}
+
+VoxelMap parseOctomap(const std::string& bytes, const std::string& path) {
   if (bytes.empty()) fail(path, "is empty");
 
   const std::size_t nl = bytes.find('\n');

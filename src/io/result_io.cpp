@@ -26,11 +26,11 @@ json risks(const MissionRisks& r) {
 }
 
 json parameters(const Scenario& s, double field_resolution) {
-  const PlannerSettings& p = s.planner;
+  const PlannerSettings p = resolvedSettings(s.planner);  // what the plan ran with (planner.method)
   const ObjectiveSettings& o = s.objectives;
   return {
       {"planner",
-       {{"degree", p.degree}, {"node_spacing", p.node_spacing}, {"generations", p.generations},
+       {{"method", plannerMethodName(p.method)}, {"degree", p.degree}, {"node_spacing", p.node_spacing}, {"generations", p.generations},
         {"population", p.population}, {"samples", p.samples}, {"position_sigma", p.position_sigma},
         {"speed_sigma", p.speed_sigma >= 0 ? p.speed_sigma : 0.5 * s.limits.max_speed},
         {"seed_speed_levels", p.seed_speed_levels}, {"seed_other_ropes", p.seed_other_ropes},
@@ -44,7 +44,8 @@ json parameters(const Scenario& s, double field_resolution) {
         {"constraint_handling",
          p.constraint_handling == ConstraintHandling::constrained_domination ? "constrained_domination" : "death_penalty"},
         {"seeding_time_limit", p.seeding_time_limit}, {"rrt_attempts", p.rrt_attempts},
-        {"rope_candidates", p.rope_candidates}, {"lattice_spacing", p.lattice_spacing}, {"time_limit", p.time_limit},
+        {"rope_candidates", p.rope_candidates}, {"lattice_spacing", p.lattice_spacing}, {"rope", toString(p.rope)},
+        {"time_limit", p.time_limit},
         {"threads", p.threads}, {"dense_samples", p.dense_samples}}},
       {"objectives",
        {{"sdf_radius_min", o.sdf_radius_min}, {"sdf_radius_max", o.sdf_radius_max}, {"zone_radius", o.zone_radius},
@@ -331,11 +332,8 @@ SavedFront savedFront(const json& doc, const std::string& path) {
   return f;
 }
 
-}  // namespace
-
-
-SavedResult readSavedResult(const std::string& path) {
-  const json doc = readJson(path);
+// The check's view of a parsed result document read from `path` (readSavedResult, parseSavedResult).
+SavedResult savedResult(const json& doc, const std::string& path) {
   SavedResult out;
   out.front = savedFront(doc, path);
   const json& map = field(doc, "map", path, "");
@@ -399,6 +397,14 @@ SavedResult readSavedResult(const std::string& path) {
     out.nurbs.push_back(std::move(nurbs));
   }
   return out;
+}
+
+}  // namespace
+
+SavedResult readSavedResult(const std::string& path) { return savedResult(readJson(path), path); }
+
+SavedResult parseSavedResult(const std::string& json_text, const std::string& source_name) {
+  return savedResult(parseJsonDocument(json_text, source_name), source_name);
 }
 
 SavedSamplePaths readSavedSamplePaths(const std::string& path) {

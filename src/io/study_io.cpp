@@ -163,6 +163,7 @@ std::string recordJson(const StudyRecord& r) {
   j["status"] = r.status;
   j["reason"] = r.reason;
   j["budget"] = {{"node_spacing", r.node_spacing}, {"generations", r.generations}, {"population", r.population}};
+  j["method"] = plannerMethodName(r.method);
   j["generations_run"] = r.generations_run;
   j["evaluations"] = r.evaluations;
   j["rejected_by_dense_check"] = r.rejected_by_dense_check;
@@ -223,6 +224,12 @@ StudyRecord parseRecord(const std::string& line, const std::string& where) {
   if (!(r.node_spacing > 0) || r.generations < 1 || r.population < 2)
     throw InvalidInput(where + ": budget = " + budget.dump() +
                        ": node_spacing must be positive, generations at least 1, population at least 2");
+  if (j.contains("method")) {  // records written before planner.method: arena's
+    const std::string name = text(j, "method", where);
+    if (name != "arena" && name != "paper")
+      throw InvalidInput(where + ": method = \"" + name + "\": expected arena or paper");
+    r.method = parsePlannerMethod(name);
+  }
   r.generations_run = static_cast<int>(integer(j, "generations_run", where));
   r.evaluations = static_cast<std::size_t>(integer(j, "evaluations", where));
   r.rejected_by_dense_check = static_cast<int>(integer(j, "rejected_by_dense_check", where));
@@ -273,8 +280,15 @@ StudyRecord parseRecord(const std::string& line, const std::string& where) {
 }
 
 std::vector<StudyRecord> readRecords(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput(path + ": cannot read the study file (missing or unreadable)");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InvalidInput(path + ": cannot read the study file (missing or unreadable)");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parseRecords(text.str(), path);
+}
+
+std::vector<StudyRecord> parseRecords(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   std::vector<StudyRecord> records;
   std::string line;
   int number_of_line = 0;
@@ -302,6 +316,12 @@ std::vector<StudyRecord> mergeRecords(const std::vector<StudyRecord>& records) {
                            toString(r.selection) + ": run '" + first.task.key + "'" +
                            (first.source.empty() ? std::string() : " (" + first.source + ")") + " was voted with " +
                            toString(first.selection) + "; merge each selection's runs apart");
+      if (first.method != r.method)
+        throw InvalidInput((r.source.empty() ? std::string() : r.source + ": ") + "run '" + r.task.key + "' of the " +
+                           toString(r.task.kind) + " study of '" + r.scenario + "': method = " +
+                           plannerMethodName(r.method) + ": run '" + first.task.key + "'" +
+                           (first.source.empty() ? std::string() : " (" + first.source + ")") + " was planned with " +
+                           plannerMethodName(first.method) + "; merge each method's runs apart");
     }
     const auto id = std::make_tuple(static_cast<int>(r.task.kind), r.scenario, r.task.key);
     const auto it = seen.find(id);

@@ -12,6 +12,9 @@ namespace arena {
 /// missing, truncated, not an Octomap, not an OcTree, or holds no occupied voxel.
 VoxelMap loadOctomap(const std::string& path);
 
+/// The same from the bytes of such a file; `source_name` names it in the errors and in the map's `source`.
+VoxelMap parseOctomap(const std::string& bytes, const std::string& source_name);
+
 /// Writes `map` as a binary Octomap (.bt) at its resolution. Throws InvalidInput if the file cannot be written.
 void saveOctomap(const VoxelMap& map, const std::string& path);
 

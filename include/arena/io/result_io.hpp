@@ -79,6 +79,8 @@ struct SavedResult {
 
 /// Reads a result file for checking; errors name the file and the missing or bad field.
 SavedResult readSavedResult(const std::string& path);
+/// The same from the text of a result file; `source_name` names it in the errors.
+SavedResult parseSavedResult(const std::string& json_text, const std::string& source_name);
 
 /// The sampled positions of a saved front, for drawing it: the x, y, z of each pareto entry's `samples` rows.
 struct SavedSamplePaths {

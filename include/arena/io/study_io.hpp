@@ -20,6 +20,8 @@ std::string recordJson(const StudyRecord& record);
 StudyRecord parseRecord(const std::string& line, const std::string& where);
 /// Reads a JSON-lines file (blank lines skipped); errors name "<path>:<line>".
 std::vector<StudyRecord> readRecords(const std::string& path);
+/// The same from the text of such a file; `source_name` names it in the errors ("<source_name>:<line>").
+std::vector<StudyRecord> parseRecords(const std::string& text, const std::string& source_name);
 
 /// The union of the runs: records with the same study, scenario and key must be the same run (same seed and
 /// same budget; otherwise InvalidInput naming the key) and are kept once (the first). Sorted by study,
