@@ -13,6 +13,16 @@ option(ARENA_BUILD_TESTS "Build the tests" ON)
 option(ARENA_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(ARENA_BUILD_APPS "Build the arena command-line tool" ON)
 option(ARENA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARENA_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang): the library with ASan, UBSan and libFuzzer's coverage" OFF)
+
+if(ARENA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ARENA_FUZZ=ON needs clang for libFuzzer, not ${CMAKE_CXX_COMPILER_ID} (${CMAKE_CXX_COMPILER}): "
+                        "configure a fresh build directory with -DCMAKE_CXX_COMPILER=clang++-14 (Debian clang-14 and "
+                        "libclang-rt-14-dev, scripts/setup.sh)")
+  endif()
+  set(ARENA_SANITIZE ON)  # the harnesses run under ASan and UBSan
+endif()
 
 if(ARENA_SANITIZE)
   # Eigen switches allocators under ASan; libompl, built without it, would then free memory through arena's
@@ -38,6 +48,11 @@ file(GLOB_RECURSE ARENA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sr
 add_library(arena SHARED ${ARENA_SOURCES})
 add_library(arena::arena ALIAS arena)
 target_compile_options(arena PRIVATE -Wall -Wextra -fno-math-errno)
+if(ARENA_FUZZ)
+  # Coverage for libFuzzer in the library; the harnesses link libFuzzer itself (fuzz/CMakeLists.txt).
+  target_compile_options(arena PRIVATE -fsanitize=fuzzer-no-link)
+  target_link_options(arena PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 # The evaluator's loop over segments, vectorised without changing a value (see the file); the distance field's
 # lookups, equal in every build.
 set_source_files_properties(src/objectives/segment_costs.cpp PROPERTIES
@@ -100,4 +115,7 @@ if(ARENA_BUILD_TESTS)
 endif()
 if(ARENA_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(ARENA_FUZZ)
+  add_subdirectory(fuzz)
 endif()

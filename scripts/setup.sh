@@ -10,6 +10,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libtbb-dev
   libpng-dev            # the PNG pictures of src/scenario/scene_render.cpp (brings zlib1g-dev)
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev   # the libFuzzer harnesses of fuzz/ (scripts/fuzz.sh, the smoke in scripts/test.sh)
   nodejs chromium
   python3 python3-yaml  # scripts/front_extremes.py (the A/B figures of docs/RESULTS.md)
   time                  # /usr/bin/time in scripts/risk_campaign.sh (the study times of docs/RESULTS.md)
