@@ -6,7 +6,7 @@
 
 #include "arena/core/error.hpp"
 #include "arena/environment/distance_field.hpp"
-#include "brute_force.hpp"
+#include "support/brute_force.hpp"
 
 namespace arena {
 namespace {

@@ -7,7 +7,7 @@
 #include "arena/core/error.hpp"
 #include "arena/environment/environment.hpp"
 #include "arena/environment/octomap_io.hpp"
-#include "brute_force.hpp"
+#include "support/brute_force.hpp"
 
 namespace arena {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "arena/core/error.hpp"
 #include "arena/environment/occupancy_grid.hpp"
-#include "brute_force.hpp"
+#include "support/brute_force.hpp"
 
 namespace arena {
 namespace {

@@ -16,7 +16,7 @@
 #include "arena/trajectory/trajectory.hpp"
 #include "objectives/arc_certification.hpp"
 #include "trajectory/curve_kernel.hpp"
-#include "environment/brute_force.hpp"
+#include "support/brute_force.hpp"
 
 namespace arena {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "arena/optimize/nsga2.hpp"
 #include "arena/optimize/pagmo_bridge.hpp"
-#include "test_problems.hpp"
+#include "support/test_problems.hpp"
 
 namespace {
 

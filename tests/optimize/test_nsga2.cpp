@@ -19,7 +19,7 @@
 
 #include "arena/core/error.hpp"
 #include "arena/optimize/pagmo_bridge.hpp"
-#include "test_problems.hpp"
+#include "support/test_problems.hpp"
 
 // Counts every allocation of this test executable, to check that a generation allocates nothing.
 namespace {

@@ -21,7 +21,7 @@
 #include <pagmo/types.hpp>
 
 #include "arena/core/error.hpp"
-#include "test_problems.hpp"
+#include "support/test_problems.hpp"
 
 namespace {
 

@@ -1,5 +1,6 @@
 #pragma once
-// Oracles for the environment tests: random voxel maps (seeded) and brute-force distances to closed cubes.
+// Oracles for the environment and objectives tests: random voxel maps (seeded) and brute-force distances to
+// closed cubes.
 
 #include <algorithm>
 #include <cmath>
