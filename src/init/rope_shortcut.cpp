@@ -250,15 +250,23 @@ std::vector<Vec3> keepCorners(const std::vector<Vec3>& rope, const ArcLength& ar
   return out;
 }
 
+/// `segments` + 1 nodes at equal arc length along `rope`, its ends included (the paper's equidistant nodes).
+std::vector<Vec3> equidistantNodes(const std::vector<Vec3>& rope, int segments) {
+  const ArcLength arc(rope);
+  const double spacing = arc.length() / segments;
+  std::vector<Vec3> samples{rope.front()};
+  for (int k = 1; k < segments; ++k) samples.push_back(arc.point(spacing * k));
+  samples.push_back(rope.back());
+  return samples;
+}
+
 /// Equal-arc-length resampling of the taut rope with `segments` edges (samples include start and goal).
 /// Resampled chords that cut into an obstacle are fixed by pushOffCorners, or else by keepCorners.
 std::vector<Vec3> resample(const std::vector<Vec3>& rope, int segments, double max_edge,
                            const SegmentFree& segment_free) {
   const ArcLength arc(rope);
   const double spacing = arc.length() / segments;
-  std::vector<Vec3> samples{rope.front()};
-  for (int k = 1; k < segments; ++k) samples.push_back(arc.point(spacing * k));
-  samples.push_back(rope.back());
+  const std::vector<Vec3> samples = equidistantNodes(rope, segments);
 
   std::vector<Vec3> pushed = samples;
   if (pushOffCorners(pushed, spacing, segment_free)) return pushed;
@@ -283,6 +291,8 @@ void requireRopeInput(const std::vector<Vec3>& path, double node_spacing, const 
 
 }  // namespace
 
+const char* toString(RopeVariant variant) { return variant == RopeVariant::published ? "published" : "arena"; }
+
 double quickRopeLength(const std::vector<Vec3>& path, double node_spacing, const SegmentFree& segment_free) {
   requireRopeInput(path, node_spacing, segment_free);
   const std::vector<Vec3> rope = withoutDuplicates(path);
@@ -293,7 +303,8 @@ double quickRopeLength(const std::vector<Vec3>& path, double node_spacing, const
   return std::min(length, polylineLength(pullBackward(subdivide(forward, step), 0.0, segment_free)));
 }
 
-std::vector<Vec3> ropeShortcut(const std::vector<Vec3>& path, double node_spacing, const SegmentFree& segment_free) {
+std::vector<Vec3> ropeShortcut(const std::vector<Vec3>& path, double node_spacing, const SegmentFree& segment_free,
+                               RopeVariant variant) {
   requireRopeInput(path, node_spacing, segment_free);
 
   std::vector<Vec3> rope = withoutDuplicates(path);
@@ -306,7 +317,7 @@ std::vector<Vec3> ropeShortcut(const std::vector<Vec3>& path, double node_spacin
   // taut path at each corner; refinement levels halve δ (down to node_spacing / kRefinement) with passes
   // limited to local shortcuts, which brings the length within a fraction of a percent of the shortest.
   double step = std::min(node_spacing, length / 3.0);
-  const double finest = step / kRefinement;
+  const double finest = variant == RopeVariant::published ? step : step / kRefinement;
   for (int level = 0;; ++level) {
     const double window = level == 0 ? 0.0 : kWindowSteps * step;
     for (int pass = 0; pass < kMaxRopePasses; ++pass) {
@@ -327,6 +338,7 @@ std::vector<Vec3> ropeShortcut(const std::vector<Vec3>& path, double node_spacin
 
   // Final nodes: equal spacing <= node_spacing, at least 3 edges (4 nodes) for a degree-3 curve.
   const int segments = std::max(3, static_cast<int>(std::ceil(length / node_spacing - 1e-9)));
+  if (variant == RopeVariant::published) return equidistantNodes(rope, segments);
   return resample(rope, segments, node_spacing, segment_free);
 }
 

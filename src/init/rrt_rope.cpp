@@ -206,7 +206,7 @@ RopePath planRopePath(const Environment& env, const Vec3& start, const Vec3& goa
     result.source = SeedSource::straight_segment;
     result.roped_path = {start, goal};
     const auto t_rope = std::chrono::steady_clock::now();
-    result.nodes = ropeShortcut(result.roped_path, settings.node_spacing, segment_free);
+    result.nodes = ropeShortcut(result.roped_path, settings.node_spacing, segment_free, settings.rope);
     result.rope_time_s = secondsSince(t_rope);
   } else {
     double best = std::numeric_limits<double>::infinity();
@@ -218,7 +218,7 @@ RopePath planRopePath(const Environment& env, const Vec3& start, const Vec3& goa
       result.lattice_expansions = lattice.expansions;
       if (!lattice.points.empty()) {
         const auto t_rope = std::chrono::steady_clock::now();
-        result.nodes = ropeShortcut(lattice.points, settings.node_spacing, segment_free);
+        result.nodes = ropeShortcut(lattice.points, settings.node_spacing, segment_free, settings.rope);
         result.rope_time_s += secondsSince(t_rope);
         ++result.ropes;
         best = result.lattice_length = polylineLength(result.nodes);
@@ -259,7 +259,7 @@ RopePath planRopePath(const Environment& env, const Vec3& start, const Vec3& goa
     const std::size_t roped = std::min(candidates.size(), static_cast<std::size_t>(settings.rope_candidates));
     for (std::size_t k = 0; k < roped; ++k) {
       const auto t_rope = std::chrono::steady_clock::now();
-      std::vector<Vec3> nodes = ropeShortcut(candidates[k].rrt, settings.node_spacing, segment_free);
+      std::vector<Vec3> nodes = ropeShortcut(candidates[k].rrt, settings.node_spacing, segment_free, settings.rope);
       result.rope_time_s += secondsSince(t_rope);
       ++result.ropes;
       const double length = polylineLength(nodes);

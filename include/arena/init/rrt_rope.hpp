@@ -32,6 +32,9 @@ struct RopeSettings {
   double lattice_spacing = 1.5;
   /// A* expansions at most for the lattice candidate (bounds its cost on any map).
   int lattice_max_expansions = 50000;
+  /// The rope every candidate gets (ropeShortcut); `published` with rrt_attempts 1, rope_candidates 1 and
+  /// lattice_spacing 0 is the paper's seeding.
+  RopeVariant rope = RopeVariant::arena;
 };
 
 /// Where the kept rope came from.
