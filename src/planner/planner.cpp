@@ -537,155 +537,166 @@ Nsga2Settings nsga2Settings(const PlannerSettings& settings) {
   return ns;
 }
 
-PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings, const PlanObserver& observer) {
-  const auto t_start = Clock::now();
-  validateSettings(settings);
-  require(problem.environment != nullptr, "environment", "null", "a plan needs an environment");
-  const Environment& env = *problem.environment;
-  requireRopeSpacingFits(problem.start.position, problem.goal.position, settings.node_spacing);
-  PlanResult result;
+namespace {
 
-  // 1. Seeding: RRT-Connect + rope, nodes every δ_rope (paper Sec. IV-B-1).
-  const RopeSettings rope = ropeSettings(settings);
-  result.seed_path = planRopePath(env, problem.start.position, problem.goal.position, rope);
-  result.timing.seeding_ms = msSince(t_start);
-  if (result.seed_path.status != SeedStatus::ok) {
-    result.status = PlanStatus::no_path;
-    result.reason = result.seed_path.reason;
-    result.timing.total_ms = msSince(t_start);
-    return result;
-  }
-  std::vector<Vec3> nodes = result.seed_path.nodes;
+/// The optimiser's design bounds, the evaluator's narrowed for a pinned start tangent (replanning): P_1 on the ray
+/// from the start along PlanningProblem::start_direction. Returns that P_1, or nothing when the tangent is free.
+std::optional<Vec3> pinStartTangent(const PlanningProblem& problem, const PlannerSettings& settings,
+                                    const DesignVectorLayout& layout, std::vector<double>& lower,
+                                    std::vector<double>& upper) {
+  if (problem.start_direction.squaredNorm() == 0) return std::nullopt;
+  for (int a = 0; a < 3; ++a) requireFinite(problem.start_direction[a], "start_direction");
+  const double length = settings.start_tangent_length > 0 ? settings.start_tangent_length : 0.5 * settings.node_spacing;
+  const Vec3 p1 = problem.start.position + length * problem.start_direction.normalized();
+  const std::size_t b = layout.interiorIndex(1);
+  for (int a = 0; a < 3; ++a) lower[b + a] = upper[b + a] = std::clamp(p1[a], lower[b + a], upper[b + a]);
+  return p1;
+}
 
-  // 2. The problem and its initial population.
-  const TrajectoryProblemDefinition def = trajectoryProblemDefinition(problem, settings, nodes);
-  const TrajectoryEvaluator evaluator(def);
-  const auto& layout = evaluator.layout();
-  std::vector<double> lower = evaluator.lowerBounds(), upper = evaluator.upperBounds();
-  std::optional<Vec3> pinned_second;
-  if (problem.start_direction.squaredNorm() > 0) {
-    // A pinned start tangent (replanning): P_1 on the ray from the start along the current velocity.
-    for (int a = 0; a < 3; ++a) requireFinite(problem.start_direction[a], "start_direction");
-    const double length = settings.start_tangent_length > 0 ? settings.start_tangent_length : 0.5 * settings.node_spacing;
-    const Vec3 p1 = problem.start.position + length * problem.start_direction.normalized();
-    pinned_second = p1;
-    const std::size_t b = layout.interiorIndex(1);
-    for (int a = 0; a < 3; ++a) lower[b + a] = upper[b + a] = std::clamp(p1[a], lower[b + a], upper[b + a]);
-  }
-  const TrajectoryProblem mop(evaluator, lower, upper);
-  auto clip = [&](std::vector<double>& z) { clipToBounds(z, lower, upper); };
-  result.seed_clearing = clearSeedPath(evaluator, nodes, settings, lower, upper);
-  // The first individual must be feasible when possible: try the rope at decreasing speeds. pagmo's
-  // algorithms have no immigration: the speed ladder goes into their initial population.
+/// The first population of a plan and what the speed ladder's immigration needs of it.
+struct SeededPopulation {
+  std::vector<std::vector<double>> initial;
+  std::vector<double> rope_individual;  ///< as initialPopulation judged its feasibility (where the ladder goes)
+  double rope_speed = 0.0;              ///< the rope individual's interior speed
+};
+
+/// initialPopulation on the rope's nodes at interior speed v_max/2, else v_max/4, else v_max/10: the first
+/// individual must be feasible when it can be (paper Sec. IV-B-1), and the paper gives it no speed. pagmo's
+/// algorithms have no immigration: the speed ladder goes into their initial population.
+SeededPopulation seededPopulation(const TrajectoryEvaluator& evaluator, const std::vector<Vec3>& nodes,
+                                  const PlanningProblem& problem, const PlannerSettings& settings,
+                                  const std::vector<double>& lower, const std::vector<double>& upper) {
   PlannerSettings seeding = settings;
   if (settings.optimizer != Optimizer::nsga2) seeding.seed_speed_generation = 0;
-  std::vector<std::vector<double>> initial;
-  std::vector<double> rope_individual;  // as initialPopulation judged its feasibility (where the ladder goes)
-  double rope_speed = 0.0;
+  SeededPopulation seeded;
   for (double fraction : {0.5, 0.25, 0.1}) {
-    const double speed = std::max(problem.limits.min_speed, fraction * problem.limits.max_speed);
-    rope_speed = speed;
-    initial = initialPopulation(evaluator, nodes, seeding, speed);
-    rope_individual = initial.front();
-    for (auto& z : initial) clip(z);
-    if (evaluator.evaluate(initial.front()).feasible()) break;
+    seeded.rope_speed = std::max(problem.limits.min_speed, fraction * problem.limits.max_speed);
+    seeded.initial = initialPopulation(evaluator, nodes, seeding, seeded.rope_speed);
+    seeded.rope_individual = seeded.initial.front();
+    for (auto& z : seeded.initial) clipToBounds(z, lower, upper);
+    if (evaluator.evaluate(seeded.initial.front()).feasible()) break;
   }
-  // Warm start: the guide paths replace the last Gaussian individuals.
+  return seeded;
+}
+
+/// The warm start (replanning): the guide paths replace the last members of `initial` (the rope individual stays
+/// first). A dense guide (a sampled trajectory: the mission's shifted front) is fitted, which keeps its speed
+/// profile (an equal-arc-length resampling slows a 32 s continuation to 36 s); a sparse one is resampled.
+/// Returns how many were placed.
+std::size_t placeWarmStart(std::vector<std::vector<double>>& initial, const TrajectoryEvaluator& evaluator,
+                           const PlannerSettings& settings, const VehicleLimits& limits,
+                           const std::optional<Vec3>& pinned_second, const std::vector<double>& lower,
+                           const std::vector<double>& upper) {
+  const auto& layout = evaluator.layout();
   const std::size_t warm = std::min(settings.warm_start.size(), initial.size() - 1);
   for (std::size_t k = 0; k < warm; ++k) {
-    // A dense guide (a sampled trajectory: the mission's shifted front) is fitted, which keeps its speed profile
-    // (an equal-arc-length resampling slows a 32 s continuation to 36 s); a sparse one is resampled.
     const std::vector<ControlPoint>& guide = settings.warm_start[k];
     const int count = layout.controlPointCount();
     std::vector<ControlPoint> points = guide.size() >= static_cast<std::size_t>(kDenseGuideFactor * count)
                                            ? fitControlPoints(guide, settings.degree, count, pinned_second)
                                            : resamplePath(guide, count);
-    for (auto& p : points) p.speed = std::clamp(p.speed, problem.limits.min_speed, problem.limits.max_speed);
+    for (auto& p : points) p.speed = std::clamp(p.speed, limits.min_speed, limits.max_speed);
     std::vector<double> z = layout.encode(points);
-    clip(z);
+    clipToBounds(z, lower, upper);
     initial[initial.size() - 1 - k] = std::move(z);
   }
-  result.other_ropes_seeded =
-      seedOtherRopes(evaluator, result.seed_path.nodes, result.seed_path.other_ropes, settings, rope_speed, lower, upper, warm, initial);
+  return warm;
+}
 
-  // 3. Optimisation.
-  const auto t_opt = Clock::now();
-  Nsga2Result run;
-  const double remaining =
-      settings.time_limit > 0 ? std::max(1e-3, settings.time_limit - msSince(t_start) / 1000.0) : 0.0;
-  if (settings.optimizer == Optimizer::nsga2) {
-    Nsga2Settings ns = nsga2Settings(settings);
-    ns.time_limit_s = remaining;
-    setSpeedLadderImmigration(ns, evaluator, rope_individual, settings, result.other_ropes_seeded > 0);
-    // Time and energy: the safe end is reached by the Gaussian detours, which the late start protects.
-    setExtremeRefinement(ns, layout, settings, {0, 2});
-    Nsga2Observer watch;
-    const int report_every = std::max(1, settings.generations / 20);
-    const int stall_every = settings.stall_generations;
-    std::array<double, 3> stall_best{};
-    bool stall_started = false;
-    if (observer || stall_every > 0) {
-      ns.observer_every = !observer ? stall_every : stall_every > 0 ? std::gcd(report_every, stall_every) : report_every;
-      watch = [&](int generation, const std::vector<Individual>& population) {
-        bool go_on = true;
-        if (stall_every > 0 && generation % stall_every == 0) {
-          // Early stop when no objective's best feasible value improved by more than the tolerance.
-          std::array<double, 3> best;
-          best.fill(std::numeric_limits<double>::infinity());
-          for (const auto& ind : population)
-            if (ind.feasible())
-              for (int m = 0; m < 3; ++m) best[m] = std::min(best[m], ind.objectives[m]);
-          if (std::isfinite(best[0])) {
-            bool improved = !stall_started;
-            for (int m = 0; m < 3 && !improved; ++m)
-              improved = best[m] < stall_best[m] - settings.stall_tolerance * std::abs(stall_best[m]);
-            stall_best = best;
-            stall_started = true;
-            go_on = improved;
-          }
-        }
-        if (!observer || (generation % report_every != 0 && generation != settings.generations && go_on)) return go_on;
-        PlanProgress p;
-        p.generation = generation;
-        p.generations = settings.generations;
-        p.best_time = p.best_safety = p.best_energy = std::numeric_limits<double>::infinity();
-        for (const auto& ind : population) {
-          if (!ind.feasible()) continue;
-          ++p.feasible;
-          p.best_time = std::min(p.best_time, ind.objectives[0]);
-          p.best_safety = std::min(p.best_safety, ind.objectives[1]);
-          p.best_energy = std::min(p.best_energy, ind.objectives[2]);
-        }
-        if (p.feasible == 0) p.best_time = p.best_safety = p.best_energy = 0;
-        p.elapsed_s = msSince(t_start) / 1000.0;
-        observer(p);
-        return go_on;
-      };
-    }
-    run = runNsga2(mop, initial, ns, watch);
-  } else {
-    PagmoSettings ps;
-    ps.algorithm = pagmoAlgorithm(settings.optimizer);
-    ps.generations = settings.generations;
-    ps.population = settings.population;
-    ps.seed = settings.seed;
-    ps.crossover_probability = settings.crossover_probability;
-    ps.crossover_distribution = settings.crossover_distribution;
-    ps.mutation_probability = settings.mutation_probability;
-    ps.mutation_distribution = settings.mutation_distribution;
-    run = runPagmo(mop, initial, ps);
+/// The best feasible value of each objective in `population` (+infinity for all when none is feasible), and
+/// how many are feasible.
+std::array<double, 3> bestFeasible(const std::vector<Individual>& population, int* feasible = nullptr) {
+  std::array<double, 3> best;
+  best.fill(std::numeric_limits<double>::infinity());
+  int count = 0;
+  for (const auto& ind : population) {
+    if (!ind.feasible()) continue;
+    ++count;
+    for (int m = 0; m < 3; ++m) best[m] = std::min(best[m], ind.objectives[m]);
   }
-  result.generations_run = run.generations_run;
-  result.evaluations = run.evaluations;
-  result.timing.optimisation_ms = msSince(t_opt);
+  if (feasible) *feasible = count;
+  return best;
+}
 
-  // 4. The front, each member re-checked densely from its NURBS definition.
-  const auto t_verify = Clock::now();
+/// The engine's observer of a plan: the early stop (stall_generations) and the progress reports to `observer`
+/// (about 20 per run and after the last generation). Sets ns.observer_every; empty when neither is asked for.
+Nsga2Observer planObserver(Nsga2Settings& ns, const PlannerSettings& settings, const PlanObserver& observer,
+                           Clock::time_point t_start) {
+  const int report_every = std::max(1, settings.generations / 20);
+  const int stall_every = settings.stall_generations;
+  if (!observer && stall_every == 0) return {};
+  ns.observer_every = !observer ? stall_every : stall_every > 0 ? std::gcd(report_every, stall_every) : report_every;
+  return [&settings, &observer, t_start, report_every, stall_every, stall_best = std::array<double, 3>{},
+          stall_started = false](int generation, const std::vector<Individual>& population) mutable {
+    bool go_on = true;
+    if (stall_every > 0 && generation % stall_every == 0) {
+      // Early stop when no objective's best feasible value improved by more than the tolerance.
+      const std::array<double, 3> best = bestFeasible(population);
+      if (std::isfinite(best[0])) {
+        bool improved = !stall_started;
+        for (int m = 0; m < 3 && !improved; ++m)
+          improved = best[m] < stall_best[m] - settings.stall_tolerance * std::abs(stall_best[m]);
+        stall_best = best;
+        stall_started = true;
+        go_on = improved;
+      }
+    }
+    if (observer && (generation % report_every == 0 || generation == settings.generations || !go_on)) {
+      PlanProgress p;
+      p.generation = generation;
+      p.generations = settings.generations;
+      const std::array<double, 3> best = bestFeasible(population, &p.feasible);
+      if (p.feasible > 0) {
+        p.best_time = best[0];
+        p.best_safety = best[1];
+        p.best_energy = best[2];
+      }
+      p.elapsed_s = msSince(t_start) / 1000.0;
+      observer(p);
+    }
+    return go_on;
+  };
+}
+
+/// arena's NSGA-II on the plan's problem, with the speed ladder's immigration and the extreme refinement the
+/// settings ask for, until `time_limit_s` (0: none).
+Nsga2Result optimiseWithNsga2(const TrajectoryProblem& mop, const TrajectoryEvaluator& evaluator,
+                              const SeededPopulation& seeded, bool other_class_seeded, const PlannerSettings& settings,
+                              double time_limit_s, const PlanObserver& observer, Clock::time_point t_start) {
+  Nsga2Settings ns = nsga2Settings(settings);
+  ns.time_limit_s = time_limit_s;
+  setSpeedLadderImmigration(ns, evaluator, seeded.rope_individual, settings, other_class_seeded);
+  // Time and energy: the safe end is reached by the Gaussian detours, which the late start protects.
+  setExtremeRefinement(ns, evaluator.layout(), settings, {0, 2});
+  const Nsga2Observer watch = planObserver(ns, settings, observer, t_start);
+  return runNsga2(mop, seeded.initial, ns, watch);
+}
+
+/// One of pagmo's algorithms through the bridge (death penalty; no deadline, observer or immigration).
+Nsga2Result optimiseWithPagmo(const TrajectoryProblem& mop, const std::vector<std::vector<double>>& initial,
+                              const PlannerSettings& settings) {
+  PagmoSettings ps;
+  ps.algorithm = pagmoAlgorithm(settings.optimizer);
+  ps.generations = settings.generations;
+  ps.population = settings.population;
+  ps.seed = settings.seed;
+  ps.crossover_probability = settings.crossover_probability;
+  ps.crossover_distribution = settings.crossover_distribution;
+  ps.mutation_probability = settings.mutation_probability;
+  ps.mutation_distribution = settings.mutation_distribution;
+  return runPagmo(mop, initial, ps);
+}
+
+/// The returned front: the final population's feasible, mutually non-dominated, distinct members, each re-checked
+/// densely from its NURBS definition (checkDensely), kept non-dominated after any slowing, ordered by time.
+/// Fills result.pareto, the rejections and the slowed count.
+void keepDenselyCheckedFront(PlanResult& result, const Nsga2Result& run, const TrajectoryEvaluator& evaluator,
+                             const PlanningProblem& problem, const PlannerSettings& settings) {
   const std::vector<std::size_t> members = paretoFront(run.population);
   std::vector<DenselyChecked> checks(members.size());
   parallelFor(members.size(), settings.threads, [&](std::size_t k) {
-    checks[k] = checkDensely(evaluator, run.population[members[k]].x, env, problem.energy, problem.limits,
-                             settings.dense_samples);
+    checks[k] = checkDensely(evaluator, run.population[members[k]].x, *problem.environment, problem.energy,
+                             problem.limits, settings.dense_samples);
   });
   for (DenselyChecked& checked : checks) {
     if (!checked.passes) {
@@ -712,8 +723,11 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   std::stable_sort(result.pareto.begin(), result.pareto.end(), [](const auto& a, const auto& b) {
     return a.evaluation.time < b.evaluation.time;
   });
-  result.timing.verification_ms = msSince(t_verify);
+}
 
+/// The status and reason of a plan whose front is in `result`: none left (why the dense check rejected them),
+/// the deadline reached (the front so far), or ok.
+void setOutcome(PlanResult& result, bool deadline_reached, const PlannerSettings& settings) {
   if (result.pareto.empty()) {
     result.status = PlanStatus::no_feasible_trajectory;
     const auto& why = result.rejections;
@@ -723,7 +737,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
                        std::to_string(why.collision) + " collision, " + std::to_string(why.acceleration) +
                        " acceleration up to " + describe(why.worst_acceleration) + " m/s², " +
                        std::to_string(why.speed) + " speed, " + std::to_string(why.bounds) + " bounds)";
-  } else if (run.deadline_reached) {
+  } else if (deadline_reached) {
     result.status = PlanStatus::time_limit;
     result.reason = "time limit of " + describe(settings.time_limit) + " s reached after " +
                     std::to_string(result.generations_run) + " of " + std::to_string(settings.generations) +
@@ -731,6 +745,61 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings,
   } else {
     result.status = PlanStatus::ok;
   }
+}
+
+}  // namespace
+
+PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings, const PlanObserver& observer) {
+  const auto t_start = Clock::now();
+  validateSettings(settings);
+  require(problem.environment != nullptr, "environment", "null", "a plan needs an environment");
+  requireRopeSpacingFits(problem.start.position, problem.goal.position, settings.node_spacing);
+  PlanResult result;
+
+  // 1. Seeding: RRT-Connect + rope, nodes every δ_rope (paper Sec. IV-B-1).
+  result.seed_path = planRopePath(*problem.environment, problem.start.position, problem.goal.position,
+                                  ropeSettings(settings));
+  result.timing.seeding_ms = msSince(t_start);
+  if (result.seed_path.status != SeedStatus::ok) {
+    result.status = PlanStatus::no_path;
+    result.reason = result.seed_path.reason;
+    result.timing.total_ms = msSince(t_start);
+    return result;
+  }
+  std::vector<Vec3> nodes = result.seed_path.nodes;
+
+  // 2. The problem and its initial population: the rope individual (cleared) and the Gaussian filter around it,
+  // the warm start and the other class in the last places.
+  const TrajectoryEvaluator evaluator(trajectoryProblemDefinition(problem, settings, nodes));
+  std::vector<double> lower = evaluator.lowerBounds(), upper = evaluator.upperBounds();
+  const std::optional<Vec3> pinned_second = pinStartTangent(problem, settings, evaluator.layout(), lower, upper);
+  const TrajectoryProblem mop(evaluator, lower, upper);
+  result.seed_clearing = clearSeedPath(evaluator, nodes, settings, lower, upper);
+  SeededPopulation seeded = seededPopulation(evaluator, nodes, problem, settings, lower, upper);
+  const std::size_t warm =
+      placeWarmStart(seeded.initial, evaluator, settings, problem.limits, pinned_second, lower, upper);
+  result.other_ropes_seeded = seedOtherRopes(evaluator, result.seed_path.nodes, result.seed_path.other_ropes, settings,
+                                             seeded.rope_speed, lower, upper, warm, seeded.initial);
+
+  // 3. Optimisation.
+  const auto t_opt = Clock::now();
+  const double remaining =
+      settings.time_limit > 0 ? std::max(1e-3, settings.time_limit - msSince(t_start) / 1000.0) : 0.0;
+  const Nsga2Result run =
+      settings.optimizer == Optimizer::nsga2
+          ? optimiseWithNsga2(mop, evaluator, seeded, result.other_ropes_seeded > 0, settings, remaining, observer,
+                              t_start)
+          : optimiseWithPagmo(mop, seeded.initial, settings);
+  result.generations_run = run.generations_run;
+  result.evaluations = run.evaluations;
+  result.timing.optimisation_ms = msSince(t_opt);
+
+  // 4. The front, each member re-checked densely from its NURBS definition.
+  const auto t_verify = Clock::now();
+  keepDenselyCheckedFront(result, run, evaluator, problem, settings);
+  result.timing.verification_ms = msSince(t_verify);
+
+  setOutcome(result, run.deadline_reached, settings);
   result.timing.total_ms = msSince(t_start);
   return result;
 }
