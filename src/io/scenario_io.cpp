@@ -283,6 +283,9 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
   if (top.has("planner")) {
     Fields f(top.node("planner"), "planner", file);
     auto& p = s.planner;
+    const std::string method = f.text("method", plannerMethodName(p.method));
+    if (method != "arena" && method != "paper") f.fail("planner.method", "'" + method + "'", "expected arena or paper");
+    p.method = parsePlannerMethod(method);
     p.degree = f.integer("degree", p.degree);
     if (p.degree < 2 || p.degree > 5) f.fail("planner.degree", std::to_string(p.degree), "the paper allows degrees 2 to 5");
     p.node_spacing = f.number("node_spacing", p.node_spacing);

@@ -151,6 +151,38 @@ Optimizer parseOptimizer(const std::string& name) {
                      "': expected nsga2, pagmo-nsga2, pagmo-moead, pagmo-nspso or pagmo-maco");
 }
 
+std::string plannerMethodName(PlannerMethod method) {
+  switch (method) {
+    case PlannerMethod::arena: return "arena";
+    case PlannerMethod::paper: return "paper";
+  }
+  throw std::logic_error("plannerMethodName: not a PlannerMethod");
+}
+
+PlannerMethod parsePlannerMethod(const std::string& name) {
+  for (PlannerMethod m : {PlannerMethod::arena, PlannerMethod::paper})
+    if (name == plannerMethodName(m)) return m;
+  throw InvalidInput("planner.method = '" + name + "': expected arena or paper");
+}
+
+PlannerSettings resolvedSettings(PlannerSettings settings) {
+  if (settings.method == PlannerMethod::arena) return settings;
+  // The paper's method (Sec. IV-B-1, Table I): every addition of arena off. docs/algorithms.md's table of the
+  // two methods lists these settings, and what neither can switch off.
+  settings.rrt_attempts = 1;        // one RRT-Connect run
+  settings.rope_candidates = 1;
+  settings.lattice_spacing = 0.0;   // no lattice candidate
+  settings.rope = RopeVariant::published;
+  settings.seed_clearing_rounds = 0;  // the rope individual as the rope makes it
+  settings.seed_speed_levels = 0;     // no speed ladder
+  settings.seed_speed_generation = 0;
+  settings.seed_other_ropes = 0;      // one homotopy class
+  settings.seed_other_rope_levels = 0;
+  settings.refinement_offspring = 0;  // NSGA-II as Deb et al. and pagmo
+  settings.constraint_handling = ConstraintHandling::death_penalty;  // the authors' code (pagmo refuses constraints)
+  return settings;
+}
+
 const char* toString(PlanStatus status) {
   switch (status) {
     case PlanStatus::ok: return "ok";
@@ -520,6 +552,7 @@ RopeSettings ropeSettings(const PlannerSettings& settings) {
   rope.rrt_attempts = settings.rrt_attempts;
   rope.rope_candidates = settings.rope_candidates;
   rope.lattice_spacing = settings.lattice_spacing;
+  rope.rope = settings.rope;
   return rope;
 }
 
@@ -749,9 +782,10 @@ void setOutcome(PlanResult& result, bool deadline_reached, const PlannerSettings
 
 }  // namespace
 
-PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings, const PlanObserver& observer) {
+PlanResult plan(const PlanningProblem& problem, const PlannerSettings& given, const PlanObserver& observer) {
   const auto t_start = Clock::now();
-  validateSettings(settings);
+  validateSettings(given);
+  const PlannerSettings settings = resolvedSettings(given);
   require(problem.environment != nullptr, "environment", "null", "a plan needs an environment");
   requireRopeSpacingFits(problem.start.position, problem.goal.position, settings.node_spacing);
   PlanResult result;

@@ -83,9 +83,10 @@ PlannerSettings paperBenchmarkSettings(PlannerSettings base) {
   return base;
 }
 
-BenchmarkResult runSingleObjective(const PlanningProblem& problem, const PlannerSettings& settings,
+BenchmarkResult runSingleObjective(const PlanningProblem& problem, const PlannerSettings& given,
                                    Objective objective, int incumbent_every, bool settings_tie_break) {
   const auto t_start = Clock::now();
+  const PlannerSettings settings = resolvedSettings(given);  // the plan's method (planner.method)
   require(problem.environment != nullptr, "environment", "null", "a benchmark needs an environment");
   require(settings.node_spacing > 0 && std::isfinite(settings.node_spacing), "planner.node_spacing",
           settings.node_spacing, "must be positive");

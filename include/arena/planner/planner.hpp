@@ -41,17 +41,34 @@ std::string optimizerName(Optimizer optimizer);
 /// The optimiser of that name; InvalidInput naming planner.optimizer and the accepted names otherwise.
 Optimizer parseOptimizer(const std::string& name);
 
+/// The planning method (docs/algorithms.md, "The paper's method"): `arena` (the default) is the paper with the
+/// additions of this project (the seeding's many runs, lattice candidate, refined rope, rope clearing, other
+/// classes and speed ladder; the extreme refinement; constrained domination); `paper` switches every one of them
+/// off and follows the paper's text (resolvedSettings). Neither changes the selection (`selection`).
+enum class PlannerMethod { arena, paper };
+
+/// The method's name in scenarios (`planner.method`), on the command line (`--method`) and in results: "arena"
+/// or "paper".
+std::string plannerMethodName(PlannerMethod method);
+/// The method of that name; InvalidInput naming planner.method and the accepted names otherwise.
+PlannerMethod parsePlannerMethod(const std::string& name);
+
 /// Guide points per control point from which a warm-start guide is fitted rather than resampled.
 constexpr int kDenseGuideFactor = 4;
 
 /// Hyperparameters (paper Table I and Sec. V defaults).
 struct PlannerSettings {
+  /// What the settings below mean: under `paper`, resolvedSettings turns every addition off whatever they say.
+  PlannerMethod method = PlannerMethod::arena;
   int degree = 3;                ///< p
   double node_spacing = 5.0;     ///< δ_rope (m)
   int generations = 1000;        ///< N_gen
   int population = 40;           ///< N_pop
   int samples = 50;              ///< N_nurbs
-  double position_sigma = 15.0;  ///< σ of the Gaussian filter for positions (m); the paper prints σ² = 15 m
+  /// σ of the Gaussian filter for positions (m). The paper prints "σ²_G = 15 m" and "σ²_G = v_max/2 m/s": both
+  /// with units of σ, read as σ = 15 m and σ = v_max / 2. The other reading, variances of 15 m² and v_max/2
+  /// (m/s)², is position_sigma = √15 = 3.873 m and speed_sigma = sqrt(v_max / 2) (docs/algorithms.md).
+  double position_sigma = 15.0;
   double speed_sigma = -1.0;     ///< σ for speeds (m/s); < 0: v_max / 2 as the paper
   /// Beyond the paper (the speed ladder): copies of the rope individual at cruise speeds v_max i / L (i = 1..L,
   /// L = seed_speed_levels; capped near the ends by a ramp at a_max / 2; a copy equal to the first individual
@@ -100,6 +117,9 @@ struct PlannerSettings {
   int rrt_attempts = 16;            ///< independent RRT-Connect runs (RopeSettings::rrt_attempts)
   int rope_candidates = 2;          ///< of those, the runs shortened by the full rope; the shortest kept
   double lattice_spacing = 1.5;     ///< m, the lattice candidate (RopeSettings::lattice_spacing); 0 = none
+  /// The rope (RopeSettings::rope): arena's (refinement levels, resampled chords kept free) or RRT-Rope as
+  /// published (level 0, equidistant nodes). Not a scenario key: resolvedSettings sets it for `paper`.
+  RopeVariant rope = RopeVariant::arena;
   double time_limit = 0.0;          ///< s for the whole plan, 0 = none (anytime: the best front so far)
   int threads = 1;
   int dense_samples = 2000;
@@ -225,6 +245,16 @@ RopeSettings ropeSettings(const PlannerSettings& settings);
 /// arena's NSGA-II with the planner's budget, operators, seed, threads and constraint handling (no deadline,
 /// no observer).
 Nsga2Settings nsga2Settings(const PlannerSettings& settings);
+
+/// The settings a plan runs with: `settings` itself under `arena`; under `paper` every addition switched off
+/// (the one place that lists them, docs/algorithms.md "The paper's method"): one RRT-Connect run roped as
+/// published (rrt_attempts 1, rope_candidates 1, lattice_spacing 0, rope published), the rope individual as it
+/// comes (seed_clearing_rounds 0), no speed ladder (seed_speed_levels 0, seed_speed_generation 0), no other class
+/// (seed_other_ropes 0, seed_other_rope_levels 0), NSGA-II without extreme refinement (refinement_offspring 0) and
+/// with the death penalty of the authors' code. Everything else (Table I, σ, the operators, budgets, limits,
+/// threads, seed, warm start) is kept. plan() and the benchmarks resolve their settings with it; result.json
+/// records the resolved values.
+PlannerSettings resolvedSettings(PlannerSettings settings);
 
 /// Throws InvalidInput on a bad problem or settings (naming the field); expected failures are statuses.
 PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings, const PlanObserver& observer = {});
