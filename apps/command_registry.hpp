@@ -90,4 +90,18 @@ inline void addSelectionOption(CLI::App* cmd, std::string& selection, const std:
       ->check(kSelection);
 }
 
+/// The planning methods (--method): "arena" (the default) or "paper".
+inline const CLI::Validator kMethod = CLI::Validator(
+    [](std::string& text) -> std::string {
+      return text == "arena" || text == "paper" ? "" : text + ": expected arena or paper";
+    },
+    "arena|paper");
+/// The --method option of every command that plans (planner.method).
+inline void addMethodOption(CLI::App* cmd, std::string& method, const std::string& fallback) {
+  cmd->add_option("--method", method,
+                  "Which planner: arena (the paper with this project's additions) or paper (the paper's method as "
+                  "published, every addition off); default: " + fallback)
+      ->check(kMethod);
+}
+
 }  // namespace arena::cli

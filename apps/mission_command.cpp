@@ -31,6 +31,7 @@ struct MissionOptions {
   std::vector<std::string> mappings, unmeasured;
   std::string base;
   std::string selection;
+  std::string method;
   MissionSettings settings;
   bool cold = false;
   bool no_report = false;
@@ -41,6 +42,7 @@ int runMission(MissionOptions o) {
   Scenario scenario = loadScenario(o.scenario);
   if (o.seed >= 0) scenario.planner.seed = static_cast<std::uint64_t>(o.seed);
   if (o.generations > 0) scenario.planner.generations = o.generations;
+  if (!o.method.empty()) scenario.planner.method = parsePlannerMethod(o.method);
   MissionSettings settings = o.settings;
   for (const auto& m : o.mappings) setRiskRamp(settings.risks, m);
   for (const auto& u : o.unmeasured) setUnmeasuredRisk(settings.risks, u);
@@ -167,6 +169,7 @@ const arena::cli::RegisterCommand mission_command("mission", [](CLI::App& app) {
   cmd->add_option("--base", o->base, "Base coefficients of the vote, e.g. time=0.3,safety=0.45,energy=0.25 "
                                      "(default: the scenario's)");
   cli::addSelectionOption(cmd, o->selection, "the scenario's selection (arena)");
+  cli::addMethodOption(cmd, o->method, "the scenario's planner.method (arena)");
   cmd->add_option("--mapping", o->mappings, "Replace a risk mapping by a ramp, name=zero_at:one_at; repeatable");
   cmd->add_flag("--cold", o->cold, "Replans without the warm start (RRT-Rope and the Gaussian filter only)");
   cmd->add_flag("--no-report", o->no_report, "Do not write report.html");

@@ -25,6 +25,7 @@ struct PlanOptions {
   int threads = 0;
   int generations = 0;
   std::string selection;
+  std::string method;
   bool no_report = false;
   bool quiet = false;
 };
@@ -37,6 +38,7 @@ int runPlan(const PlanOptions& o) {
   if (o.threads > 0) scenario.planner.threads = o.threads;
   if (o.generations > 0) scenario.planner.generations = o.generations;
   if (!o.selection.empty()) scenario.selection = *parseSelectionMethod(o.selection);
+  if (!o.method.empty()) scenario.planner.method = parsePlannerMethod(o.method);
 
   std::error_code ec;
   fs::create_directories(o.out, ec);
@@ -143,6 +145,7 @@ const arena::cli::RegisterCommand plan_command("plan", [](CLI::App& app) {
   cmd->add_option("--threads", options->threads, "Threads for the evaluations and the distance field")->check(cli::kThreads);
   cmd->add_option("--generations", options->generations, "N_gen (overrides the scenario's)")->check(cli::kGenerations);
   cli::addSelectionOption(cmd, options->selection, "the scenario's selection (arena)");
+  cli::addMethodOption(cmd, options->method, "the scenario's planner.method (arena)");
   cmd->add_flag("--no-report", options->no_report, "Do not write report.html");
   cmd->add_flag("--quiet,-q", options->quiet, "No progress on stderr");
   cmd->callback([options] {

@@ -5,7 +5,8 @@
 //   (sensitivity and risks: --selection arena|paper, default the scenario's selection)
 //   arena study merge RUNS.jsonl... --out DIR [--benchmarks RUNS.jsonl]
 //   arena study quality RESULT.json --benchmarks RUNS.jsonl [--out quality.json]
-// Common: --threads N (parallel runs), --shard i/n (this shard's runs only, no analysis), --resume, --out DIR.
+// Common: --threads N (parallel runs), --shard i/n (this shard's runs only, no analysis), --resume, --out DIR,
+// --method arena|paper (the planner of every run).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -51,6 +52,7 @@ struct StudyOptions {
   bool shared_fronts = false;
   std::string base;  // risks: base coefficients instead of the scenario's
   std::string selection;  // sensitivity, risks: the rule of the votes (default: the scenario's)
+  std::string method;     // the planner of every run (default: the scenario's planner.method)
   bool quiet = false;
 };
 
@@ -144,6 +146,7 @@ std::vector<std::string> analyse(const std::vector<StudyRecord>& records, const 
 
 int runStudy(StudyKind kind, const StudyOptions& o) {
   Scenario scenario = loadScenario(o.scenario);
+  if (!o.method.empty()) scenario.planner.method = parsePlannerMethod(o.method);
   const std::uint64_t study_seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.planner.seed;
   PlannerSettings plan_settings = scenario.planner;
   if (o.generations > 0) plan_settings.generations = o.generations;
@@ -217,6 +220,10 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
         throw InvalidInput(runs_path.string() + ": run '" + r.task.key + "' was voted with the " +
                            toString(r.selection) + " selection, this study votes with " + toString(selection) +
                            " (another --selection? use another --out)");
+      if (kind != StudyKind::benchmark && r.method != plan_settings.method)
+        throw InvalidInput(runs_path.string() + ": run '" + r.task.key + "' was planned with method " +
+                           plannerMethodName(r.method) + ", this study plans with " +
+                           plannerMethodName(plan_settings.method) + " (another --method? use another --out)");
       done.insert(r.task.key);
     }
   } else {
@@ -362,6 +369,7 @@ void addCommon(CLI::App* cmd, StudyOptions& o, bool benchmarks_option) {
   cmd->add_option("--threads", o.threads, "Runs in parallel (default: the machine's cores)")->check(cli::kThreads);
   cmd->add_option("--shard", o.shard, "Only shard i of n (i/n, 0-based): writes runs-shard-i-of-n.jsonl, no analysis");
   cmd->add_flag("--resume", o.resume, "Keep the runs already in the output file and do the others");
+  cli::addMethodOption(cmd, o.method, "the scenario's planner.method (arena)");
   if (benchmarks_option)
     cmd->add_option("--benchmarks", o.benchmarks, "Benchmark runs (JSON lines of `arena study benchmark`) for gaps, coverage and hypervolume");
   cmd->add_flag("--quiet,-q", o.quiet, "No progress on stderr");

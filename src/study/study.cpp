@@ -34,6 +34,7 @@ void requireRuns(int runs) { require(runs >= 1, "runs", runs, "must be at least 
 // The budget and the run's counts, for a plan (PlanResult) or a benchmark run (BenchmarkResult) alike.
 template <class Run>
 void recordRun(const PlannerSettings& s, const Run& r, StudyRecord& record) {
+  record.method = s.method;
   record.node_spacing = s.node_spacing;
   record.generations = s.generations;
   record.population = s.population;
@@ -106,11 +107,12 @@ std::uint64_t runSeed(std::uint64_t study_seed, const std::string& key) {
 
 std::string budgetTag(const PlannerSettings& s) {
   const PlannerSettings paper = paperBenchmarkSettings(s);
+  const std::string method = s.method == PlannerMethod::arena ? "" : "method=" + plannerMethodName(s.method);
   if (s.node_spacing == paper.node_spacing && s.generations == paper.generations && s.population == paper.population)
-    return "";
+    return method;
   char text[96];
   std::snprintf(text, sizeof text, "ds=%g,gen=%d,pop=%d", s.node_spacing, s.generations, s.population);
-  return text;
+  return method.empty() ? std::string(text) : std::string(text) + "," + method;
 }
 
 std::vector<StudyTask> benchmarkTasks(int runs, std::uint64_t study_seed, const std::vector<Objective>& objectives,

@@ -52,6 +52,7 @@ struct StudyRecord {
   std::vector<FrontMember> front;        ///< benchmark: the one best member (or none); else the Pareto front
   int selected = -1;                     ///< index into `front` of the voted trajectory (sensitivity, risks)
   SelectionMethod selection = SelectionMethod::paper;  ///< the rule of the vote (records without one: paper)
+  PlannerMethod method = PlannerMethod::arena;         ///< the planner of the run (records without one: arena)
   VotingCoefficients coefficients;       ///< the coefficients of the vote (`clearance` 0 under paper)
   double node_spacing = 0;               ///< δ_rope of the run (m)
   int generations = 0, population = 0;   ///< N_gen, N_pop of the run
@@ -72,7 +73,9 @@ std::vector<StudyTask> benchmarkTasks(int runs, std::uint64_t study_seed,
                                       const std::vector<Objective>& objectives = {Objective::time, Objective::safety,
                                                                                   Objective::energy},
                                       const std::string& budget_tag = "");
-/// "" for the paper's benchmark budget (δ_rope 2 m, 2500 × 200), else "ds=<δ>,gen=<N_gen>,pop=<N_pop>".
+/// "" for the paper's benchmark budget (δ_rope 2 m, 2500 × 200), else "ds=<δ>,gen=<N_gen>,pop=<N_pop>"; under
+/// planner.method paper ",method=paper" follows (or "method=paper" alone), so that both methods' runs merge into
+/// one benchmark set.
 std::string budgetTag(const PlannerSettings& settings);
 /// The simplex k_T + k_S + k_E = 1 with `step` (1/step must be an integer up to 100), `runs` plans per point.
 std::vector<StudyTask> sensitivityTasks(int runs, double step, std::uint64_t study_seed);
