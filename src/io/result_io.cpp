@@ -30,8 +30,9 @@ json parameters(const Scenario& s, double field_resolution) {
   const ObjectiveSettings& o = s.objectives;
   return {
       {"planner",
-       {{"method", plannerMethodName(p.method)}, {"degree", p.degree}, {"node_spacing", p.node_spacing}, {"generations", p.generations},
-        {"population", p.population}, {"samples", p.samples}, {"position_sigma", p.position_sigma},
+       {{"method", plannerMethodName(p.method)}, {"degree", p.degree}, {"node_spacing", p.node_spacing},
+        {"generations", p.generations}, {"population", p.population}, {"samples", p.samples},
+        {"position_sigma", p.position_sigma},
         {"speed_sigma", p.speed_sigma >= 0 ? p.speed_sigma : 0.5 * s.limits.max_speed},
         {"seed_speed_levels", p.seed_speed_levels}, {"seed_other_ropes", p.seed_other_ropes},
         {"seed_other_rope_levels", p.seed_other_rope_levels}, {"seed_other_rope_step", p.seed_other_rope_step},
@@ -45,8 +46,7 @@ json parameters(const Scenario& s, double field_resolution) {
          p.constraint_handling == ConstraintHandling::constrained_domination ? "constrained_domination" : "death_penalty"},
         {"seeding_time_limit", p.seeding_time_limit}, {"rrt_attempts", p.rrt_attempts},
         {"rope_candidates", p.rope_candidates}, {"lattice_spacing", p.lattice_spacing}, {"rope", toString(p.rope)},
-        {"time_limit", p.time_limit},
-        {"threads", p.threads}, {"dense_samples", p.dense_samples}}},
+        {"time_limit", p.time_limit}, {"threads", p.threads}, {"dense_samples", p.dense_samples}}},
       {"objectives",
        {{"sdf_radius_min", o.sdf_radius_min}, {"sdf_radius_max", o.sdf_radius_max}, {"zone_radius", o.zone_radius},
         {"sdf_weight", o.sdf_weight}, {"zone_weight", o.zone_weight},
