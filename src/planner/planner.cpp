@@ -651,15 +651,18 @@ std::array<double, 3> bestFeasible(const std::vector<Individual>& population, in
   return best;
 }
 
-/// The engine's observer of a plan: the early stop (stall_generations) and the progress reports to `observer`
-/// (about 20 per run and after the last generation). Sets ns.observer_every; empty when neither is asked for.
+/// The engine's observer of a plan: the early stop (stall_generations), the progress reports to `observer` (about
+/// 20 per run and after the last generation) and `stop`, asked every generation (it sets `stopped`). Sets
+/// ns.observer_every; empty when none of them is asked for.
 Nsga2Observer planObserver(Nsga2Settings& ns, const PlannerSettings& settings, const PlanObserver& observer,
-                           Clock::time_point t_start) {
+                           const PlanStop& stop, bool& stopped, Clock::time_point t_start) {
   const int report_every = std::max(1, settings.generations / 20);
   const int stall_every = settings.stall_generations;
-  if (!observer && stall_every == 0) return {};
-  ns.observer_every = !observer ? stall_every : stall_every > 0 ? std::gcd(report_every, stall_every) : report_every;
-  return [&settings, &observer, t_start, report_every, stall_every, stall_best = std::array<double, 3>{},
+  if (!observer && stall_every == 0 && !stop) return {};
+  if (stop) ns.observer_every = 1;  // the checks below keep to their own generations
+  else ns.observer_every = !observer ? stall_every : stall_every > 0 ? std::gcd(report_every, stall_every) : report_every;
+  return [&settings, &observer, &stop, &stopped, t_start, report_every, stall_every,
+          stall_best = std::array<double, 3>{},
           stall_started = false](int generation, const std::vector<Individual>& population) mutable {
     bool go_on = true;
     if (stall_every > 0 && generation % stall_every == 0) {
@@ -687,21 +690,24 @@ Nsga2Observer planObserver(Nsga2Settings& ns, const PlannerSettings& settings, c
       p.elapsed_s = msSince(t_start) / 1000.0;
       observer(p);
     }
-    return go_on;
+    if (!go_on) return false;
+    if (stop) stopped = generation < settings.generations && stop();
+    return !stopped;
   };
 }
 
 /// arena's NSGA-II on the plan's problem, with the speed ladder's immigration and the extreme refinement the
-/// settings ask for, until `time_limit_s` (0: none).
+/// settings ask for, until `time_limit_s` (0: none) or `stop`.
 Nsga2Result optimiseWithNsga2(const TrajectoryProblem& mop, const TrajectoryEvaluator& evaluator,
                               const SeededPopulation& seeded, bool other_class_seeded, const PlannerSettings& settings,
-                              double time_limit_s, const PlanObserver& observer, Clock::time_point t_start) {
+                              double time_limit_s, const PlanObserver& observer, const PlanStop& stop, bool& stopped,
+                              Clock::time_point t_start) {
   Nsga2Settings ns = nsga2Settings(settings);
   ns.time_limit_s = time_limit_s;
   setSpeedLadderImmigration(ns, evaluator, seeded.rope_individual, settings, other_class_seeded);
   // Time and energy: the safe end is reached by the Gaussian detours, which the late start protects.
   setExtremeRefinement(ns, evaluator.layout(), settings, {0, 2});
-  const Nsga2Observer watch = planObserver(ns, settings, observer, t_start);
+  const Nsga2Observer watch = planObserver(ns, settings, observer, stop, stopped, t_start);
   return runNsga2(mop, seeded.initial, ns, watch);
 }
 
@@ -759,8 +765,8 @@ void keepDenselyCheckedFront(PlanResult& result, const Nsga2Result& run, const T
 }
 
 /// The status and reason of a plan whose front is in `result`: none left (why the dense check rejected them),
-/// the deadline reached (the front so far), or ok.
-void setOutcome(PlanResult& result, bool deadline_reached, const PlannerSettings& settings) {
+/// the deadline reached or a stop asked for (the front so far), or ok.
+void setOutcome(PlanResult& result, bool deadline_reached, bool stopped, const PlannerSettings& settings) {
   if (result.pareto.empty()) {
     result.status = PlanStatus::no_feasible_trajectory;
     const auto& why = result.rejections;
@@ -770,10 +776,11 @@ void setOutcome(PlanResult& result, bool deadline_reached, const PlannerSettings
                        std::to_string(why.collision) + " collision, " + std::to_string(why.acceleration) +
                        " acceleration up to " + describe(why.worst_acceleration) + " m/s², " +
                        std::to_string(why.speed) + " speed, " + std::to_string(why.bounds) + " bounds)";
-  } else if (deadline_reached) {
+  } else if (deadline_reached || stopped) {
     result.status = PlanStatus::time_limit;
-    result.reason = "time limit of " + describe(settings.time_limit) + " s reached after " +
-                    std::to_string(result.generations_run) + " of " + std::to_string(settings.generations) +
+    result.reason = (stopped ? std::string("stopped on request")
+                             : "time limit of " + describe(settings.time_limit) + " s reached") +
+                    " after " + std::to_string(result.generations_run) + " of " + std::to_string(settings.generations) +
                     " generations";
   } else {
     result.status = PlanStatus::ok;
@@ -782,7 +789,8 @@ void setOutcome(PlanResult& result, bool deadline_reached, const PlannerSettings
 
 }  // namespace
 
-PlanResult plan(const PlanningProblem& problem, const PlannerSettings& given, const PlanObserver& observer) {
+PlanResult plan(const PlanningProblem& problem, const PlannerSettings& given, const PlanObserver& observer,
+                const PlanStop& stop) {
   const auto t_start = Clock::now();
   validateSettings(given);
   const PlannerSettings settings = resolvedSettings(given);
@@ -819,10 +827,11 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& given, co
   const auto t_opt = Clock::now();
   const double remaining =
       settings.time_limit > 0 ? std::max(1e-3, settings.time_limit - msSince(t_start) / 1000.0) : 0.0;
+  bool stopped = false;  // by `stop`
   const Nsga2Result run =
       settings.optimizer == Optimizer::nsga2
           ? optimiseWithNsga2(mop, evaluator, seeded, result.other_ropes_seeded > 0, settings, remaining, observer,
-                              t_start)
+                              stop, stopped, t_start)
           : optimiseWithPagmo(mop, seeded.initial, settings);
   result.generations_run = run.generations_run;
   result.evaluations = run.evaluations;
@@ -833,7 +842,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSettings& given, co
   keepDenselyCheckedFront(result, run, evaluator, problem, settings);
   result.timing.verification_ms = msSince(t_verify);
 
-  setOutcome(result, run.deadline_reached, settings);
+  setOutcome(result, run.deadline_reached, stopped, settings);
   result.timing.total_ms = msSince(t_start);
   return result;
 }

@@ -256,8 +256,14 @@ Nsga2Settings nsga2Settings(const PlannerSettings& settings);
 /// records the resolved values.
 PlannerSettings resolvedSettings(PlannerSettings settings);
 
+/// Asked after every generation of arena's engine (Optimizer::nsga2; pagmo's algorithms run to their end):
+/// returning true stops the plan there as its time limit would, with the front so far and status time_limit
+/// (the reason says it was stopped). The Python module's progress callback and Ctrl-C stop a plan through it.
+using PlanStop = std::function<bool()>;
+
 /// Throws InvalidInput on a bad problem or settings (naming the field); expected failures are statuses.
-PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings, const PlanObserver& observer = {});
+PlanResult plan(const PlanningProblem& problem, const PlannerSettings& settings, const PlanObserver& observer = {},
+                const PlanStop& stop = {});
 
 /// The design vectors of the initial population: the rope nodes as control points (interior speeds
 /// `initial_speed`, weights 1); then its speed ladder (speedLadder) if seed_speed_generation or generations is 0 or
