@@ -195,7 +195,13 @@ TEST(MissionOnMap, ArenaSelectionFliesSaferInWindAndGpsLossAndNoLongerOnALowBatt
   EXPECT_GE(gps.summary.min_clearance_m, calm.summary.min_clearance_m);
   EXPECT_LE(battery.summary.duration_s, calm.summary.duration_s);
   // Each replan under a risk selects, on its own front, at least its calm choice's clearance (wind, GPS) or
-  // at most its duration (battery): the selection's guarantee, seen in flight.
+  // at most its duration (battery): the selection's guarantee, seen in flight, on at least the first plan and
+  // two replans of each flight (the 10 s period over a flight of more than 30 s).
+  for (const MissionResult* m : {&wind, &gps, &battery}) {
+    int adopted = 0;
+    for (const MissionReplan& r : m->replans) adopted += r.adopted;
+    EXPECT_GE(adopted, 3);
+  }
   for (const MissionReplan& r : wind.replans)
     if (r.adopted) {
       EXPECT_GE(r.chosen->metrics.min_clearance_m, r.calm_choice.min_clearance_m) << "t " << r.t;

@@ -6,6 +6,8 @@
 
 #include "arena/format/svg_plot.hpp"
 
+#include "support/other_process.hpp"
+
 namespace arena::plot {
 namespace {
 
@@ -52,7 +54,9 @@ TEST(SvgPlot, PlotContainsEveryLayerAndLegendEntry) {
   EXPECT_NE(svg.find(">mean difference<"), std::string::npos);
   EXPECT_NE(svg.find(">ascent<"), std::string::npos);
   EXPECT_NE(svg.find(">difference (W)<"), std::string::npos);
-  EXPECT_EQ(svg, p.svg());  // deterministic
+  // The same bytes from the same plot built in a fresh process (the study's plots are regenerated and compared).
+  if (test::reportToParent(svg)) return;
+  EXPECT_EQ(test::sameTestInAnotherProcess(), svg);
 }
 
 TEST(SvgPlot, HeatMapDrawsOneRectPerFiniteCellAndAColourBar) {

@@ -67,6 +67,7 @@ TEST(VoteVectors, CppVoteGivesTheStoredAnswersExactly) {
     EXPECT_EQ(vote(front, k, &scores), c["selected"].get<std::size_t>());
     EXPECT_EQ(scores, c["scores"].get<std::vector<double>>());
   }
+  EXPECT_GE(n, 100);  // the loop ran over the stored cases
 }
 
 MissionRisks risksOf(const json& r) {
@@ -192,6 +193,7 @@ TEST(VoteVectors, CppArenaSelectionGivesTheStoredAnswersExactly) {
     EXPECT_EQ(dispatched.clearance, k.clearance);
     EXPECT_EQ(dispatched_scores, scores);
   }
+  EXPECT_GE(n, 100);  // the loop ran over the stored cases
 }
 
 TEST(VoteVectors, PaperCasesThroughTheDispatchGiveTheStoredAnswers) {
@@ -209,6 +211,7 @@ TEST(VoteVectors, PaperCasesThroughTheDispatchGiveTheStoredAnswers) {
     EXPECT_EQ(k.clearance, 0.0);
     EXPECT_EQ(scores, c["scores"].get<std::vector<double>>());
   }
+  EXPECT_GE(n, 100);  // the loop ran over the stored cases
 }
 
 }  // namespace

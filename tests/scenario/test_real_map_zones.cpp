@@ -68,6 +68,7 @@ TEST(MapTest3Zones, EveryPylonAndConductorVoxelLiesInsideABox) {
 
 TEST(MapTest3Zones, ScaffoldsGroundAndTheAuthorsQueryStayOutside) {
   const std::vector<OrientedBox> zones = loadZones();
+  ASSERT_EQ(zones.size(), 10u);  // every check below is over them
   const arena::VoxelMap map = arena::loadOctomap(std::string(ARENA_TEST_DATA_DIR) + "/map_test_3.bt");
   // The scaffolds (x 40..95, up to 12 m) and the ground: no such voxel centre lies in a zone.
   std::size_t scaffold_voxels = 0;
