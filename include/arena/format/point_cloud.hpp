@@ -14,6 +14,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <optional>
 #include <string>
@@ -91,5 +92,33 @@ CloudInfo readXyz(const std::string& path, const PointSink& sink);
 /// output exactly.
 std::vector<unsigned char> lzfDecompress(const unsigned char* input, std::size_t input_size, std::size_t output_size,
                                          const std::string& what);
+
+}  // namespace arena::pointcloud
+
+namespace arena::pointcloud {
+
+/// Writes a LAS 1.2 file of point format 0 (x, y, z, return numbers, classification) as points arrive; close()
+/// writes the header's count, returns and bounds. Coordinates are stored as round((v - offset) / scale) and must
+/// fit a 32-bit integer (InvalidInput otherwise, naming the point).
+class LasWriter {
+ public:
+  LasWriter(const std::string& path, const std::array<double, 3>& scale, const std::array<double, 3>& offset);
+  ~LasWriter();
+  LasWriter(const LasWriter&) = delete;
+  LasWriter& operator=(const LasWriter&) = delete;
+  void add(const Point& p);
+  /// Finishes the file (also done by the destructor, which swallows errors).
+  void close();
+  std::uint64_t count() const { return count_; }
+
+ private:
+  std::string path_;
+  std::array<double, 3> scale_, offset_;
+  std::FILE* file_ = nullptr;
+  std::vector<unsigned char> buffer_;
+  std::uint64_t count_ = 0;
+  std::array<std::uint64_t, 5> by_return_{};
+  std::array<double, 3> lo_{}, hi_{};
+};
 
 }  // namespace arena::pointcloud
