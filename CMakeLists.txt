@@ -117,5 +117,6 @@ if(ARENA_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 if(ARENA_FUZZ)
+  enable_testing()  # the harnesses' smoke runs, with or without the tests
   add_subdirectory(fuzz)
 endif()

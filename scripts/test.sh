@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The test suite: the Release build's tests (unit, end-to-end on the real map, the package consumer, the
-# report in headless Chromium), then the same tests under AddressSanitizer + UndefinedBehaviorSanitizer.
+# report in headless Chromium), then the same tests under AddressSanitizer + UndefinedBehaviorSanitizer, then
+# a short libFuzzer run of every reader when clang is present.
 # Run scripts/setup.sh first on a new machine (scripts/quickstart.sh does).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,3 +18,19 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DARENA_SANITIZE=
 cmake --build build-sanitize -j"$jobs"
 ASAN_OPTIONS="abort_on_error=1:detect_leaks=0" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
   ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -E "^(package_consumer|report_js|report_browser)$"
+
+# The readers under libFuzzer (fuzz/, docs/fuzzing.md), when clang is there (scripts/setup.sh installs clang-14
+# and libclang-rt-14-dev): a build of the library and the harnesses alone (ASan + UBSan + coverage; no tests, no
+# CLI), then each harness's ctest smoke: its seed corpus and 20 s of fuzzing; a crash, an input over 1 s or 2 GB,
+# or a leak fails it (LeakSanitizer needs ptrace: where a sandbox forbids it, run with ASAN_OPTIONS=detect_leaks=0).
+# scripts/fuzz.sh runs longer campaigns in the same build folder.
+clangxx="$(command -v clang++-14 || command -v clang++ || true)"
+if [ -n "$clangxx" ]; then
+  [ -f build-fuzz/CMakeCache.txt ] || cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_COMPILER="$clangxx" -DARENA_FUZZ=ON -DARENA_BUILD_TESTS=OFF -DARENA_BUILD_BENCHMARKS=OFF \
+    -DARENA_BUILD_APPS=OFF
+  cmake --build build-fuzz -j"$jobs"
+  ctest --test-dir build-fuzz --output-on-failure -j"$jobs" -L fuzz
+else
+  echo "test.sh: clang++ not found: the fuzz smoke is skipped (scripts/setup.sh installs clang-14)" >&2
+fi
