@@ -17,7 +17,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kHeartbeats = 8;            // heartbeats[i] of telemetry_status (PX4 1.11: 4)
 constexpr std::uint64_t kHeartbeatTimeout = 3000000;  // µs without a ground station's heartbeat: link lost
-constexpr double kMaxSamples = 2e6;
+constexpr double kMaxSamples = 2e5;  // 28 h at 0.5 s: a corrupt timestamp is refused, not a gigabyte of samples
 
 // The readings of one topic instance: its timestamps and the wanted fields of each message (NaN: no such field).
 struct Readings {
