@@ -4,10 +4,13 @@
 
 #include <cmath>
 #include <set>
+#include <string>
 #include <vector>
 
 #include "arena/core/error.hpp"
 #include "arena/power/synthetic_flights.hpp"
+
+#include "support/other_process.hpp"
 
 namespace arena {
 namespace {
@@ -116,16 +119,20 @@ TEST(Synthetic, SteadyFlightsFollowTheModelUpToTheirNoise) {
   EXPECT_EQ(exact[0].label, "+z");
   p.noise = 2.0;
   const auto noisy = synthesizeSteadyFlights(m, p);
-  const auto again = synthesizeSteadyFlights(m, p);
+  ASSERT_EQ(noisy.size(), exact.size());
   double sum2 = 0;
+  std::string powers;
   for (std::size_t i = 0; i < noisy.size(); ++i) {
-    EXPECT_EQ(noisy[i].power, again[i].power);
     sum2 += std::pow(noisy[i].power - exact[i].power, 2);
+    powers += test::exactly(noisy[i].power) + "\n";
   }
   EXPECT_NEAR(std::sqrt(sum2 / 42), 2.0, 0.7);
   const SyntheticProtocol speeds = syntheticPreset("speeds");
   EXPECT_EQ(synthesizeSteadyFlights(m, speeds).size(), 114u * 11u + 1u);
   EXPECT_THROW(syntheticPreset("nope"), InvalidInput);
+  // The noise is the seed's: the same powers in a fresh process.
+  if (test::reportToParent(powers)) return;
+  EXPECT_EQ(test::sameTestInAnotherProcess(), powers);
 }
 
 TEST(Synthetic, LogFollowsTheKeyframes) {
