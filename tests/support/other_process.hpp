@@ -48,8 +48,10 @@ inline std::string sameTestInAnotherProcess() {
   const std::string log = report + ".log";
   fs::remove(report);
   const std::string executable = fs::read_symlink("/proc/self/exe").string();
-  const std::string command = std::string(kReportVariable) + "='" + report + "' '" + executable +
-                              "' --gtest_filter='" + name + "' > '" + log + "' 2>&1";
+  // Without this run's sharding, repetition and report file, which would drop the test or overwrite the file.
+  const std::string command = "env -u GTEST_SHARD_INDEX -u GTEST_TOTAL_SHARDS -u GTEST_SHARD_STATUS_FILE "
+                              "-u GTEST_REPEAT -u GTEST_OUTPUT " + std::string(kReportVariable) + "='" + report +
+                              "' '" + executable + "' --gtest_filter='" + name + "' > '" + log + "' 2>&1";
   const int code = std::system(command.c_str());
   std::ifstream log_in(log);
   const std::string output((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
