@@ -50,7 +50,7 @@ endif()
 set(ARENA_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${ARENA_PYTHON_PACKAGES}"
     CACHE STRING "Where the package arena is installed, relative to the prefix")
 if(ARENA_PYTHON_BUNDLE)
-  set_target_properties(_arena PROPERTIES INSTALL_RPATH "$ORIGIN" BUILD_RPATH "$ORIGIN")
+  set_target_properties(_arena PROPERTIES INSTALL_RPATH "$ORIGIN" BUILD_WITH_INSTALL_RPATH ON)
 else()
   file(RELATIVE_PATH ARENA_PYTHON_TO_LIBDIR /prefix/${ARENA_PYTHON_INSTALL_DIR}/arena /prefix/${CMAKE_INSTALL_LIBDIR})
   set_target_properties(_arena PROPERTIES INSTALL_RPATH "$ORIGIN/${ARENA_PYTHON_TO_LIBDIR}")
