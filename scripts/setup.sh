@@ -13,6 +13,8 @@ packages=(
   clang-14 libclang-rt-14-dev   # the libFuzzer harnesses of fuzz/ (scripts/fuzz.sh, the smoke in scripts/test.sh)
   nodejs chromium
   python3 python3-yaml  # scripts/front_extremes.py (the A/B figures of docs/RESULTS.md)
+  python3-dev pybind11-dev python3-pybind11 python3-numpy  # the Python module (python/, docs/python.md)
+  python3-pytest python3-matplotlib python3-setuptools python3-pip python3-venv  # its tests, examples, pip install
   time                  # /usr/bin/time in scripts/risk_campaign.sh (the study times of docs/RESULTS.md)
 )
 # The report page (web/): Debian's npm, unless an npm is already there (a NodeSource nodejs bundles its own

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test suite: the Release build's tests (unit, end-to-end on the real map, the package consumer, the
-# report in headless Chromium), then the same tests under AddressSanitizer + UndefinedBehaviorSanitizer, then
-# a short libFuzzer run of every reader when clang is present.
+# report in headless Chromium, the Python module's pytest suite), then the same tests under AddressSanitizer +
+# UndefinedBehaviorSanitizer (but the Python module's: python3 cannot load a sanitized module), then a short
+# libFuzzer run of every reader when clang is present.
 # Run scripts/setup.sh first on a new machine (scripts/quickstart.sh does).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +18,7 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DARENA_SANITIZE=ON -DARENA_BUILD_BENCHMARKS=OFF
 cmake --build build-sanitize -j"$jobs"
 ASAN_OPTIONS="abort_on_error=1:detect_leaks=0" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-  ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -E "^(package_consumer|report_js|report_browser)$"
+  ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -E "^(package_consumer|report_js|report_browser|python)$"
 
 # The readers under libFuzzer (fuzz/, docs/fuzzing.md), when clang is there (scripts/setup.sh installs clang-14
 # and libclang-rt-14-dev): a build of the library and the harnesses alone (ASan + UBSan + coverage; no tests, no

@@ -2,6 +2,7 @@
 
 import json
 import math
+import re
 
 import pytest
 
@@ -39,7 +40,10 @@ def test_a_missing_scenario_is_file_not_found_with_the_cli_message(tmp_path):
 def test_a_bad_scenario_field_is_a_value_error_with_the_cli_message(tmp_path, old, new):
     path = scenario_with(tmp_path, old, new)
     message = raised(ValueError, lambda: arena.load_scenario(path))
-    assert message == cli_error("plan", path, "-q", "--out", tmp_path / "out")
+    # An unknown vehicle's message lists the folders searched, which are an installed module's own.
+    folders = re.compile(r"(no profile of that name in ).*( \(available)")
+    assert folders.sub(r"\1...\2", message) == folders.sub(r"\1...\2", cli_error("plan", path, "-q", "--out",
+                                                                                 tmp_path / "out"))
     assert "\n" not in message
 
 
