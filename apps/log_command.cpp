@@ -66,7 +66,8 @@ void printSummary(const ulog::ULog& log) {
     return a->name != b->name ? a->name < b->name : a->multi_id < b->multi_id;
   });
   for (const ulog::Topic* t : sorted) {
-    const double span = static_cast<double>(t->last_timestamp - t->first_timestamp) * 1e-6;
+    // In double: a topic whose timestamps go back has a negative span, not a wrapped one.
+    const double span = (static_cast<double>(t->last_timestamp) - static_cast<double>(t->first_timestamp)) * 1e-6;
     const double rate = t->message_count > 1 && span > 0 ? static_cast<double>(t->message_count - 1) / span : 0.0;
     std::printf("%-36s %4u %6zu %9llu %16s %16s %10.2f\n", t->name.c_str(), t->multi_id, t->field_count,
                 static_cast<unsigned long long>(t->message_count),
