@@ -54,7 +54,7 @@ class Sorter {
  public:
   void reserve(std::size_t capacity, std::size_t objectives) {
     objectives_ = objectives;
-    capacity_ = (capacity + 3) / 4 * 4;  // columns padded to whole blocks of 4
+    capacity_ = capacity;
     order_.assign(capacity, 0);
     sorted_keys_.assign(capacity_ * objectives, kInfinity);
     sorted_rank_.assign(capacity, 0);
@@ -104,8 +104,7 @@ class Sorter {
     // not identical to item j dominates it iff key_m(i) <= key_m(j) for every m >= 1 (m = 0 holds by the
     // order). Identical items are adjacent and share a rank. One forward pass gives each item one more than
     // the largest rank among its dominators: rank(j) = max over dominators i of (rank(i) + 1), a branch-free
-    // masked maximum over whole blocks of 4 (items not ranked yet hold rank + 1 = 0 and so never count).
-    std::fill(rank_plus_one_.begin(), rank_plus_one_.end(), 0.0);
+    // masked maximum over the items before j.
     int fronts = 0;
     for (std::size_t j = 0; j < feasible; ++j) {
       int r = 0;
@@ -201,31 +200,15 @@ class Sorter {
   }
 
  private:
-  /// max(rank(i) + 1) over the items i before j (in blocks of 4 up to j, rounded up) whose keys 1 and 2
-  /// (key 1 only when M == 2) are <= those of j.
+  /// max(rank(i) + 1) over the items i before j whose keys 1 and 2 (key 1 only when M == 2) are <= those of j.
   double maskedMaximum(std::size_t j, std::size_t M) const {
     const double* k1 = &sorted_keys_[capacity_];
     const double* k2 = M == 3 ? &sorted_keys_[2 * capacity_] : k1;
     const double* r1 = rank_plus_one_.data();
-    const std::size_t end = (j + 3) / 4 * 4;
-#if defined(__SSE2__)
-    const __m128d b1 = _mm_set1_pd(k1[j]), b2 = _mm_set1_pd(k2[j]);
-    __m128d best0 = _mm_setzero_pd(), best1 = _mm_setzero_pd();
-    for (std::size_t i = 0; i < end; i += 4) {
-      const __m128d m0 = _mm_and_pd(_mm_cmple_pd(_mm_loadu_pd(k1 + i), b1), _mm_cmple_pd(_mm_loadu_pd(k2 + i), b2));
-      const __m128d m1 =
-          _mm_and_pd(_mm_cmple_pd(_mm_loadu_pd(k1 + i + 2), b1), _mm_cmple_pd(_mm_loadu_pd(k2 + i + 2), b2));
-      best0 = _mm_max_pd(best0, _mm_and_pd(m0, _mm_loadu_pd(r1 + i)));
-      best1 = _mm_max_pd(best1, _mm_and_pd(m1, _mm_loadu_pd(r1 + i + 2)));
-    }
-    const __m128d best = _mm_max_pd(best0, best1);
-    return std::max(_mm_cvtsd_f64(best), _mm_cvtsd_f64(_mm_unpackhi_pd(best, best)));
-#else
     double best = 0.0;
-    for (std::size_t i = 0; i < end; ++i)
+    for (std::size_t i = 0; i < j; ++i)
       best = std::max(best, (k1[i] <= k1[j]) & (k2[i] <= k2[j]) ? r1[i] : 0.0);
     return best;
-#endif
   }
 
   /// Adds one objective's share to the crowding of entries_[0, size), sorted by that objective's key.
@@ -300,7 +283,7 @@ class Sorter {
   std::vector<std::uint32_t> order_;
   std::vector<double> sorted_keys_;  ///< column m at [m * capacity_, (m + 1) * capacity_)
   std::vector<int> sorted_rank_;
-  std::vector<double> rank_plus_one_;  ///< rank + 1 of the sorted items ranked so far, 0 for the others
+  std::vector<double> rank_plus_one_;  ///< rank + 1 of the sorted items ranked so far
   std::vector<std::size_t> front_start_;
   std::vector<std::uint32_t> front_members_;
   std::vector<Entry> entries_, merge_buffer_;
