@@ -91,6 +91,7 @@ class ObjectiveSettings:
 
 class PlannerSettings:
     """The planner's hyperparameters (the scenario's `planner` block)."""
+    method: Literal["arena", "paper"]
     degree: int
     node_spacing: float
     generations: int
@@ -119,6 +120,7 @@ class PlannerSettings:
     rrt_attempts: int
     rope_candidates: int
     lattice_spacing: float
+    rope: Literal["arena", "published"]
     time_limit: float
     threads: int
     dense_samples: int

@@ -21,6 +21,7 @@
 
 #include "arena/core/error.hpp"
 #include "arena/environment/occupancy_grid.hpp"
+#include "arena/init/rope_shortcut.hpp"
 #include "arena/io/result_io.hpp"
 #include "arena/io/scenario_io.hpp"
 #include "arena/objectives/objective_settings.hpp"
@@ -62,6 +63,11 @@ struct EnumNames<Optimizer> {
   static Optimizer parse(const std::string& text) { return parseOptimizer(text); }
 };
 template <>
+struct EnumNames<PlannerMethod> {
+  static std::string name(PlannerMethod m) { return plannerMethodName(m); }
+  static PlannerMethod parse(const std::string& text) { return parsePlannerMethod(text); }
+};
+template <>
 struct EnumNames<SelectionMethod> {
   static std::string name(SelectionMethod m) { return toString(m); }
   static SelectionMethod parse(const std::string& text) {
@@ -97,6 +103,13 @@ struct EnumNames<ConstraintHandling> {
   static ConstraintHandling parse(const std::string& t) {
     return NamedEnum<ConstraintHandling, 2>::parse(t, kNames, "planner.constraint_handling");
   }
+};
+template <>
+struct EnumNames<RopeVariant> {
+  static constexpr std::array<std::pair<const char*, RopeVariant>, 2> kNames{
+      {{"arena", RopeVariant::arena}, {"published", RopeVariant::published}}};
+  static std::string name(RopeVariant v) { return NamedEnum<RopeVariant, 2>::name(v, kNames); }
+  static RopeVariant parse(const std::string& t) { return NamedEnum<RopeVariant, 2>::parse(t, kNames, "planner.rope"); }
 };
 template <>
 struct EnumNames<UnknownSpace> {
@@ -136,6 +149,10 @@ struct arena_enum_caster {
 };
 template <>
 struct type_caster<arena::Optimizer> : arena_enum_caster<arena::Optimizer> {};
+template <>
+struct type_caster<arena::PlannerMethod> : arena_enum_caster<arena::PlannerMethod> {};
+template <>
+struct type_caster<arena::RopeVariant> : arena_enum_caster<arena::RopeVariant> {};
 template <>
 struct type_caster<arena::SelectionMethod> : arena_enum_caster<arena::SelectionMethod> {};
 template <>

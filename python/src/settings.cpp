@@ -257,6 +257,7 @@ void bindSettings(py::module_& m) {
   // The scenario's `planner` block, field for field (docs/scenario-schema.md); a new field is one line.
   using P = PlannerSettings;
   BoundStruct<P>(m, "PlannerSettings", "The planner's hyperparameters (the scenario's `planner` block).")
+      .add("method", &P::method, "\"arena\" or \"paper\" (the paper's method: every addition off)")
       .add("degree", &P::degree, "p")
       .add("node_spacing", &P::node_spacing, "δ_rope (m)")
       .add("generations", &P::generations, "N_gen")
@@ -285,6 +286,7 @@ void bindSettings(py::module_& m) {
       .add("rrt_attempts", &P::rrt_attempts, "independent RRT-Connect runs")
       .add("rope_candidates", &P::rope_candidates, "of those, the runs shortened by the full rope")
       .add("lattice_spacing", &P::lattice_spacing, "m, the lattice candidate; 0: none")
+      .add("rope", &P::rope, "\"arena\" or \"published\" (RRT-Rope as published); not a scenario key")
       .add("time_limit", &P::time_limit, "s for the whole plan, 0: none")
       .add("threads", &P::threads, "threads of the evaluations and the distance field")
       .add("dense_samples", &P::dense_samples, "rows of the dense check")

@@ -4,12 +4,14 @@ scenario's fields edit in place."""
 import ast
 import inspect
 import pathlib
+import re
 
 import numpy as np
 import pytest
 
 import arena
 import arena._arena
+from conftest import SOURCE
 
 PACKAGE = pathlib.Path(arena.__file__).parent
 
@@ -110,3 +112,34 @@ def test_parse_scenario_reads_yaml_text(example):
     parsed = arena.parse_scenario(text, example.file)
     assert parsed.planner == example.planner and parsed.map_file == example.map_file
     assert parsed.zones[3].to_dict().keys() == {"label", "center", "half_extents", "rotation"}
+
+
+def header_fields(struct, header):
+    """The data members of `struct` in a C++ header (declarations like `double a = 1, b = 2;`), in order."""
+    text = (SOURCE / header).read_text()
+    body = text[text.index(f"struct {struct} {{"):]
+    body = body[body.index("{") + 1:body.index("\n};")]
+    body = re.sub(r"//[^\n]*", "", body)
+    names = []
+    for statement in body.split(";"):
+        statement = " ".join(statement.split())
+        if not statement or "(" in statement or statement.startswith(("using ", "struct ", "enum ")):
+            continue
+        depth, parts, current = 0, [], ""
+        for ch in statement:  # split at the commas outside <...> and {...}
+            depth += ch in "<{" and 1 or ch in ">}" and -1 or 0
+            if ch == "," and depth == 0:
+                parts.append(current)
+                current = ""
+            else:
+                current += ch
+        parts.append(current)
+        for part in parts:
+            names.append(part.split("=")[0].split("{")[0].split()[-1])
+    return names
+
+
+def test_every_planner_setting_of_the_library_is_bound():
+    fields = header_fields("PlannerSettings", "include/arena/planner/planner.hpp")
+    assert {"degree", "min_weight", "max_weight", "warm_start", "seed"} <= set(fields)
+    assert list(arena.PlannerSettings().to_dict()) == fields

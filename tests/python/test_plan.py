@@ -141,3 +141,18 @@ def test_a_time_limit_returns_the_front_so_far(example, environment):
     assert result.status == "time_limit"
     assert result.reason.startswith("time limit of 1.5 s reached after ")
     assert 0 < result.generations_run < 200000 and len(result.front) > 0
+
+
+def test_the_papers_method_is_arena_plan_method_paper(tmp_path, example, environment):
+    run_cli("plan", example.file, "--method", "paper", "--generations", 80, "--seed", 2, "--threads", 1,
+            "--no-report", "-q", "--out", tmp_path)
+    cli = json.loads((tmp_path / "result.json").read_text())
+    scenario = example.copy()
+    scenario.planner.method = "paper"
+    scenario.planner.generations = 80
+    result = arena.plan(scenario, seed=2, environment=environment)
+    mine = json.loads(result.to_json())
+    assert mine["parameters"]["planner"]["method"] == cli["parameters"]["planner"]["method"] == "paper"
+    assert mine["pareto"] == cli["pareto"]
+    with pytest.raises(ValueError, match="planner.method = 'papers'"):
+        scenario.planner.method = "papers"
