@@ -1,5 +1,5 @@
 // `arena power ...` end to end: the built binary (ARENA_CLI) run with std::system, exit codes, outputs, and
-// the one-line errors of the bad inputs (no partial vehicle file left behind).
+// the one-line errors of bad inputs (no partial vehicle file left behind).
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>

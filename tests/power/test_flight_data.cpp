@@ -1,4 +1,4 @@
-// Flight tables and flight logs: reading, the bad inputs the issue lists (each named by file, line and
+// Flight tables and flight logs: reading, the bad inputs a user hands it (each named by file, line and
 // column), and the extraction of steady segments from a log.
 #include <gtest/gtest.h>
 

@@ -40,7 +40,7 @@ struct ResultCheck {
 /// How far a trajectory's ends may lie from the start and the goal, in position (m) and speed (m/s): rounding.
 constexpr double kCheckEndTolerance = 1e-6;
 /// The limits the check applies: clearance >= robot radius, speed <= v_max (1e-9), acceleration <= a_max and
-/// this tolerance (the 5 %; second differences are no exact derivative).
+/// this tolerance (5 %; second differences are no exact derivative).
 constexpr double kCheckAccelerationTolerance = 0.05;
 /// The same for the acceleration from the curve's derivatives: rounding only (the planner returns trajectories
 /// within a_max to 1e-9, docs/algorithms.md, "The dense check's acceleration").
