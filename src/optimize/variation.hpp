@@ -7,81 +7,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <random>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "core/fast_rng.hpp"
 
 namespace arena::optimize_detail {
-
-/// MT19937-64 (Matsumoto & Nishimura; Nishimura 2000), the generator of std::mt19937_64 with the same seeding
-/// and the same output sequence (checked by the tests), producing its 312 outputs per refill in one pass:
-/// state update and tempering of whole blocks (two lanes at a time with SSE2), so that one draw is one load.
-class Mt19937_64 {
- public:
-  static constexpr int kState = 312, kShift = 156;
-
-  explicit Mt19937_64(std::uint64_t seed) {
-    state_[0] = seed;
-    for (int i = 1; i < kState; ++i)
-      state_[i] = 6364136223846793005ULL * (state_[i - 1] ^ (state_[i - 1] >> 62)) + static_cast<std::uint64_t>(i);
-    next_ = kState;
-  }
-
-  std::uint64_t operator()() {
-    if (next_ == kState) refill();
-    return output_[next_++];
-  }
-
- private:
-  static constexpr std::uint64_t kMatrix = 0xB5026F5AA96619E9ULL;
-  static constexpr std::uint64_t kUpper = 0xFFFFFFFF80000000ULL, kLower = 0x7FFFFFFFULL;
-
-  static std::uint64_t twist(std::uint64_t a, std::uint64_t b, std::uint64_t far) {
-    const std::uint64_t x = (a & kUpper) | (b & kLower);
-    return far ^ (x >> 1) ^ ((0 - (x & 1u)) & kMatrix);
-  }
-  static std::uint64_t temper(std::uint64_t z) {
-    z ^= (z >> 29) & 0x5555555555555555ULL;
-    z ^= (z << 17) & 0x71D67FFFEDA60000ULL;
-    z ^= (z << 37) & 0xFFF7EEE000000000ULL;
-    return z ^ (z >> 43);
-  }
-
-  void refill() {
-    int i = 0;
-#if defined(__SSE2__)
-    const __m128i upper = _mm_set1_epi64x(static_cast<long long>(kUpper));
-    const __m128i lower = _mm_set1_epi64x(static_cast<long long>(kLower));
-    const __m128i matrix = _mm_set1_epi64x(static_cast<long long>(kMatrix));
-    const __m128i one = _mm_set1_epi64x(1);
-    auto block = [&](int at, int far_at) {
-      const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&state_[at]));
-      const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&state_[at + 1]));
-      const __m128i far = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&state_[far_at]));
-      const __m128i x = _mm_or_si128(_mm_and_si128(a, upper), _mm_and_si128(b, lower));
-      const __m128i odd = _mm_sub_epi64(_mm_setzero_si128(), _mm_and_si128(x, one));
-      const __m128i y = _mm_xor_si128(_mm_xor_si128(far, _mm_srli_epi64(x, 1)), _mm_and_si128(odd, matrix));
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(&state_[at]), y);
-    };
-    // The first half reads state_[i + 156] (not yet updated); pairs never straddle the dependency.
-    for (; i + 1 < kState - kShift; i += 2) block(i, i + kShift);
-    for (; i < kState - kShift; ++i) state_[i] = twist(state_[i], state_[i + 1], state_[i + kShift]);
-    // The second half reads state_[i - 156], updated above; lanes i, i + 1 read i - 156, i - 155, both done.
-    for (; i + 2 < kState; i += 2) block(i, i - (kState - kShift));
-#endif
-    for (; i < kState - kShift; ++i) state_[i] = twist(state_[i], state_[i + 1], state_[i + kShift]);
-    for (; i < kState - 1; ++i) state_[i] = twist(state_[i], state_[i + 1], state_[i - (kState - kShift)]);
-    state_[kState - 1] = twist(state_[kState - 1], state_[0], state_[kShift - 1]);
-    for (int k = 0; k < kState; ++k) output_[k] = temper(state_[k]);
-    next_ = 0;
-  }
-
-  std::uint64_t state_[kState];
-  std::uint64_t output_[kState];
-  int next_ = kState;
-};
 
 /// Random numbers from one MT19937-64 stream. Draws are done by hand rather than through the standard
 /// distributions, so that a seed gives the same run with every standard library.
@@ -134,7 +63,7 @@ class Random {
   }
 
  private:
-  Mt19937_64 engine_;
+  detail::BlockMt19937_64 engine_;
   std::uint64_t bits_ = 0;
   int bits_left_ = 0;
 };

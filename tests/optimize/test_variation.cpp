@@ -244,14 +244,6 @@ TEST(DistributionExponent, RootsMatchStdPow) {
   }
 }
 
-TEST(Mt19937_64, SameSequenceAsTheStandardEngine) {
-  for (const std::uint64_t seed : {0ULL, 1ULL, 42ULL, 0xFFFFFFFFFFFFFFFFULL}) {
-    arena::optimize_detail::Mt19937_64 ours(seed);
-    std::mt19937_64 standard(seed);
-    for (int k = 0; k < 2000; ++k) ASSERT_EQ(ours(), standard()) << "seed " << seed << " draw " << k;
-  }
-}
-
 TEST(Random, BelowIsUniformAndShuffleIsAPermutation) {
   Random random(99);
   const std::uint32_t n = 40;
