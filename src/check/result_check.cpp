@@ -10,6 +10,13 @@
 namespace arena {
 namespace {
 
+/// floor(v) clamped to [lo, hi], lo for NaN: a point far outside the grid (a curve through 1e300) has no cell
+/// index in an int.
+int cellIn(double v, int lo, int hi) {
+  const double cell = std::floor(v);
+  return cell >= hi ? hi : (cell >= lo ? static_cast<int>(cell) : lo);
+}
+
 /// Occupied voxels as a bit grid over their extent (the closed cubes [i r, (i + 1) r]^3 of the VoxelMap).
 class VoxelGrid {
  public:
@@ -30,8 +37,8 @@ class VoxelGrid {
     if (empty_) return cap;
     int from[3], to[3];
     for (int a = 0; a < 3; ++a) {
-      from[a] = std::max(static_cast<int>(std::floor((x[a] - cap) / resolution_)), lo_[a]);
-      to[a] = std::min(static_cast<int>(std::floor((x[a] + cap) / resolution_)), hi_[a]);
+      from[a] = cellIn((x[a] - cap) / resolution_, lo_[a], hi_[a] + 1);
+      to[a] = cellIn((x[a] + cap) / resolution_, lo_[a] - 1, hi_[a]);
     }
     double best2 = cap * cap;
     for (int i = from[0]; i <= to[0]; ++i)
