@@ -25,8 +25,6 @@ const char* const kBinaryHeader = "# Octomap OcTree binary file";  // AbstractOc
 const char* const kFullHeader = "# Octomap OcTree file";          // AbstractOcTree::fileHeader
 constexpr int kTreeDepth = 16;                                   // OcTree keys are 16 bits per axis
 constexpr int kKeyOffset = 32768;                                 // Octomap's tree_max_val for depth 16
-/// Largest number of finest-resolution voxels a map may expand to (occupied and known free counted apart).
-constexpr double kMaxExpandedVoxels = 33554432.0;  // 2^25, 400 MB of indices
 
 [[noreturn]] void fail(const std::string& path, const std::string& why) {
   throw InvalidInput("octomap file '" + path + "': " + why);
@@ -140,7 +138,7 @@ std::size_t countFullNodes(const std::string& path, const std::string& bytes, st
   return count;
 }
 
-VoxelMap expandLeaves(const std::string& path, const octomap::OcTree& tree) {
+VoxelMap expandLeaves(const std::string& path, const octomap::OcTree& tree, double max_voxels) {
   VoxelMap map;
   map.resolution = tree.getResolution();
   map.source = path;
@@ -152,8 +150,9 @@ VoxelMap expandLeaves(const std::string& path, const octomap::OcTree& tree) {
     const bool occupied = tree.isNodeOccupied(*it);
     double& count = occupied ? occupied_count : free_count;
     count += static_cast<double>(span) * span * span;
-    if (count > kMaxExpandedVoxels) {
-      fail(path, std::string("its ") + (occupied ? "occupied" : "free") + " leaves expand to more than 2^25 voxels of " +
+    if (count > max_voxels) {
+      fail(path, std::string("its ") + (occupied ? "occupied" : "free") + " leaves expand to more than " +
+                     (max_voxels == kMaxOctomapVoxels ? std::string("2^25") : describe(max_voxels)) + " voxels of " +
                      describe(map.resolution) + " m");
     }
     // The key of the leaf's lower corner voxel; a coarse leaf covers span^3 finest voxels from there.
@@ -182,7 +181,7 @@ VoxelMap loadOctomap(const std::string& path) {
   return parseOctomap(bytes, path);
 }
 
-VoxelMap parseOctomap(const std::string& bytes, const std::string& path) {
+VoxelMap parseOctomap(const std::string& bytes, const std::string& path, double max_voxels) {
   if (bytes.empty()) fail(path, "is empty");
 
   const std::size_t nl = bytes.find('\n');
@@ -219,7 +218,7 @@ VoxelMap parseOctomap(const std::string& bytes, const std::string& path) {
     }
     if (stream.fail()) fail(path, "truncated (Octomap's reader ran past the end)");
     if (tree.size() != header.size) fail(path, "corrupt (Octomap read a different number of nodes)");
-    VoxelMap map = expandLeaves(path, tree);
+    VoxelMap map = expandLeaves(path, tree, max_voxels);
     if (map.occupied.empty()) fail(path, "holds no occupied voxel");
     return map;
   } catch (const InvalidInput&) {
