@@ -12,7 +12,7 @@
 
 namespace {
 
-constexpr double kMaxNodes = 2e5;  // a few milliseconds of grid and field under the sanitizers
+constexpr double kMaxNodes = 5e4;  // tens of milliseconds of grid and field under the sanitizers
 
 /// A 1 x 1 x 3 m pillar of 0.5 m voxels on [0, 1] x [0, 1] x [0, 3].
 std::string writeMap() {

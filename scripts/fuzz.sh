@@ -9,7 +9,8 @@
 # the findings; exits 1 if there is one.
 #   scripts/fuzz.sh [SECONDS] [HARNESS...]      e.g. scripts/fuzz.sh 60 scenario result
 # Environment: ARENA_FUZZ_BUILD (build folder, default build-fuzz), CXX (default clang++-14, else clang++),
-# ARENA_FUZZ_FLAGS (more libFuzzer flags, e.g. -jobs=2 or -detect_leaks=0).
+# ARENA_FUZZ_FLAGS (more libFuzzer flags: e.g. "-fork=1 -ignore_timeouts=1 -ignore_crashes=1 -ignore_ooms=1" runs
+# each input batch in a child process and goes on past findings, collecting them all; -detect_leaks=0).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -58,8 +59,10 @@ for name in "${harnesses[@]}"; do
   "$build/fuzz/fuzz_$name" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
     -print_final_stats=1 "${dictionary[@]}" -artifact_prefix="$findings/" ${ARENA_FUZZ_FLAGS:-} \
     "$corpus" "fuzz/corpus/$name" >"$log" 2>&1 || status=$?
-  executions="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
   done_line="$(grep -E '^#[0-9]+' "$log" | tail -1 || true)"
+  executions="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
+  # -fork=1 prints no final stats: its status lines count the executions of every job.
+  [ -n "$executions" ] || executions="$(sed -n 's/^#\([0-9]*\).*/\1/p' <<<"$done_line")"
   cov="$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<<"$done_line")"
   ft="$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<<"$done_line")"
   units="$(find "$corpus" -type f | wc -l)"

@@ -9,15 +9,15 @@ bounds:
   max: [5, 5, 4]
 robot_radius: 0.4
 distance_field:
-  resolution: 0.25
-  max_distance: 3
+  resolution: 0.5
+  max_distance: 2
 vehicle:
   name: inline
   mass_kg: 2.65
   max_speed: 3
   max_acceleration: 2
   cruise_speed: 2
-  power_model: {a: 400, b: 410, c: 420, g: 5, h: 6, k: 30}
+  axis_powers: {positive_x: 400, negative_x: 410, positive_y: 405, negative_y: 400, ascent: 480, descent: 390}
 limits: {max_speed: 2.5, max_acceleration: 1.5, min_speed: 0.1}
 start: {position: [-3, -3, 2], speed: 0}
 goal:  {position: [4, 4, 2.5], speed: 0.5}
