@@ -18,6 +18,7 @@
 namespace {
 
 using arena::optimize_detail::DistributionExponent;
+using arena::optimize_detail::PlainDistributionExponent;
 using arena::optimize_detail::Random;
 using arena::optimize_detail::Variation;
 using arena::optimize_detail::VariationSettings;
@@ -224,24 +225,33 @@ TEST(PolynomialMutation, ProbabilityZeroAndOne) {
   for (double v : x) EXPECT_NE(v, 0.5);
 }
 
-TEST(DistributionExponent, RootsMatchStdPow) {
+TEST(DistributionExponent, AgreesWithThePlainStdPowVersion) {
+  // The tables and series against PlainDistributionExponent (std::pow): relative error below 1e-14 for the roots
+  // on (0, 1], subnormals included, and for the integer and non-integer powers.
   Random random(3);
   for (const double eta : {10.0, 50.0, 1.0, 100.0, 10.5, 37.25}) {
     const DistributionExponent exponent(eta);
-    const double k = eta + 1.0;
-    double worst = 0.0;
+    const PlainDistributionExponent plain(eta);
+    double worst_root = 0.0, worst_power = 0.0;
     for (int i = 0; i < 200000; ++i) {
       double x = random.uniform();
       if (i % 5 == 0) x = std::ldexp(x, -static_cast<int>(random.below(1070)));  // down to subnormals
       if (x == 0.0) continue;
-      worst = std::max(worst, std::abs(exponent.root(x) / std::pow(x, 1.0 / k) - 1.0));
-      worst = std::max(worst, std::abs(exponent.inverseRoot(x) / std::pow(x, -1.0 / k) - 1.0));
+      worst_root = std::max(worst_root, std::abs(exponent.root(x) / plain.root(x) - 1.0));
+      worst_root = std::max(worst_root, std::abs(exponent.inverseRoot(x) / plain.inverseRoot(x) - 1.0));
+      worst_root = std::max(worst_root, std::abs(exponent.signedRoot(x, 1) / plain.signedRoot(x, 1) - 1.0));
+      worst_root = std::max(worst_root, std::abs(exponent.signedRoot(x, 0) / plain.signedRoot(x, 0) - 1.0));
+      if (plain.power(x) > 1e-300) worst_power = std::max(worst_power, std::abs(exponent.power(x) / plain.power(x) - 1.0));
     }
-    EXPECT_LT(worst, 1e-14) << "eta " << eta;
+    EXPECT_LT(worst_root, 1e-14) << "eta " << eta;
+    EXPECT_LT(worst_power, 1e-14) << "eta " << eta;
     EXPECT_EQ(exponent.root(0.0), 0.0);
     EXPECT_NEAR(exponent.root(1.0), 1.0, 1e-15);
-    EXPECT_NEAR(exponent.power(1.5), std::pow(1.5, k), 1e-13 * std::pow(1.5, k));
+    EXPECT_NEAR(exponent.power(1.5), plain.power(1.5), 1e-13 * plain.power(1.5));
   }
+  // The oracle itself, by hand: 2^11 and 1024^(1/10).
+  EXPECT_EQ(PlainDistributionExponent(10.0).power(2.0), 2048.0);
+  EXPECT_NEAR(PlainDistributionExponent(9.0).root(1024.0), 2.0, 1e-15);
 }
 
 TEST(Random, BelowIsUniformAndShuffleIsAPermutation) {
