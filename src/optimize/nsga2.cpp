@@ -9,23 +9,18 @@
 #include "arena/optimize/nsga2.hpp"
 
 #include <algorithm>
-#include <atomic>
+#include <chrono>
 #include <cmath>
-#include <condition_variable>
+#include <cstdint>
 #include <cstring>
-#include <exception>
+#include <functional>
 #include <limits>
-#include <mutex>
-#include <random>
 #include <string>
-#include <thread>
+#include <vector>
 
 #include "arena/core/error.hpp"
+#include "core/parallel.hpp"
 #include "optimize/variation.hpp"
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace arena {
 namespace {
@@ -311,141 +306,47 @@ inline double checkedViolation(double violation, const double* objectives, std::
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// Persistent evaluation pool: threads - 1 workers plus the calling thread evaluate a batch of slots, each
-// evaluation writing only its own slot, so results do not depend on the scheduling.
+// The evaluation of a batch of slots on the run's thread pool, each evaluation writing only its own slot, so that
+// results do not depend on the scheduling.
 
 class EvaluationPool {
  public:
   EvaluationPool(const MultiObjectiveProblem& problem, int threads, double* x, double* objectives,
                  double* violation)
       : problem_(problem),
+        pool_(threads),
         dimension_(problem.dimension()),
         objectives_count_(problem.objectiveCount()),
         x_(x),
         objectives_(objectives),
         violation_(violation),
-        // Spinning only pays when every thread has a core; with more threads than cores it starves them.
-        spins_(static_cast<unsigned>(threads) <= std::max(1u, std::thread::hardware_concurrency()) ? kSpins : 0) {
-    workers_.reserve(static_cast<std::size_t>(threads > 1 ? threads - 1 : 0));
-    for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { workerLoop(); });
-  }
+        body_([this](std::size_t k) { evaluateOne(k); }) {}
 
-  ~EvaluationPool() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stop_.store(true, std::memory_order_release);
-    }
-    start_.notify_all();
-    for (auto& worker : workers_) worker.join();
-  }
-
-  EvaluationPool(const EvaluationPool&) = delete;
-  EvaluationPool& operator=(const EvaluationPool&) = delete;
-
-  /// Evaluates slots[0..count) and rethrows the first exception a problem evaluation threw. The workers spin
-  /// briefly for the next batch before sleeping on a condition variable, so that a generation's bookkeeping
-  /// (tens of microseconds) does not cost a sleep and a wake-up per worker.
+  /// Evaluates slots[0..count) and rethrows the first exception a problem evaluation threw.
   /// `until_infeasible`: through MultiObjectiveProblem::evaluateUntilInfeasible.
   void evaluate(const std::uint32_t* slots, std::size_t count, bool until_infeasible = false) {
     slots_ = slots;
-    count_ = count;
     until_infeasible_ = until_infeasible;
-    next_.store(0, std::memory_order_relaxed);
-    error_ = nullptr;
-    if (!workers_.empty()) {
-      busy_.store(workers_.size(), std::memory_order_relaxed);
-      {
-        std::lock_guard<std::mutex> lock(mutex_);  // (no lost wake-up for a worker about to sleep)
-        epoch_.fetch_add(1, std::memory_order_release);
-      }
-      start_.notify_all();
-    }
-    work();
-    if (!workers_.empty()) {
-      for (int spin = 0; spin < spins_ && busy_.load(std::memory_order_acquire) != 0; ++spin) pause(spin);
-      if (busy_.load(std::memory_order_acquire) != 0) {
-        std::unique_lock<std::mutex> lock(mutex_);
-        done_.wait(lock, [this] { return busy_.load(std::memory_order_acquire) == 0; });
-      }
-    }
-    if (error_) std::rethrow_exception(error_);
+    pool_.run(count, body_);
   }
 
  private:
-  static constexpr int kSpins = 1000;  // about 30 us of pause instructions
-
-  /// One step of a wait: a pause instruction, and every 64th step a yield, so that a spinning thread gives
-  /// its core away when the machine is busy with other work.
-  static void pause(int step) {
-    if ((step & 63) == 63) {
-      std::this_thread::yield();
-      return;
-    }
-#if defined(__SSE2__)
-    _mm_pause();
-#else
-    std::this_thread::yield();
-#endif
-  }
-
-  void work() {
-    while (true) {
-      const std::size_t k = next_.fetch_add(1, std::memory_order_relaxed);
-      if (k >= count_) return;
-      const std::size_t slot = slots_[k];
-      try {
-        double* x = x_ + slot * dimension_;
-        double* f = objectives_ + slot * objectives_count_;
-        violation_[slot] = until_infeasible_ ? problem_.evaluateUntilInfeasible(x, f) : problem_.evaluate(x, f);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex_);
-        if (!error_) error_ = std::current_exception();
-        next_.store(count_, std::memory_order_relaxed);
-      }
-    }
-  }
-
-  void workerLoop() {
-    std::uint64_t seen = 0;
-    while (true) {
-      auto fresh = [&] {
-        return stop_.load(std::memory_order_acquire) || epoch_.load(std::memory_order_acquire) != seen;
-      };
-      for (int spin = 0; spin < spins_ && !fresh(); ++spin) pause(spin);
-      if (!fresh()) {
-        std::unique_lock<std::mutex> lock(mutex_);
-        start_.wait(lock, fresh);
-      }
-      if (stop_.load(std::memory_order_acquire)) return;
-      seen = epoch_.load(std::memory_order_acquire);
-      work();
-      if (busy_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
-        std::lock_guard<std::mutex> lock(mutex_);  // (no lost wake-up for the caller about to sleep)
-        done_.notify_one();
-      }
-    }
+  void evaluateOne(std::size_t k) const {
+    const std::size_t slot = slots_[k];
+    double* x = x_ + slot * dimension_;
+    double* f = objectives_ + slot * objectives_count_;
+    violation_[slot] = until_infeasible_ ? problem_.evaluateUntilInfeasible(x, f) : problem_.evaluate(x, f);
   }
 
   const MultiObjectiveProblem& problem_;
+  detail::ThreadPool pool_;
   std::size_t dimension_, objectives_count_;
   double* x_;
   double* objectives_;
   double* violation_;
-  const int spins_;
-
   const std::uint32_t* slots_ = nullptr;
-  std::size_t count_ = 0;
   bool until_infeasible_ = false;
-  std::atomic<std::size_t> next_{0};
-  std::exception_ptr error_;
-  std::mutex error_mutex_;
-
-  std::vector<std::thread> workers_;
-  std::mutex mutex_;
-  std::condition_variable start_, done_;
-  std::atomic<std::uint64_t> epoch_{0};
-  std::atomic<std::size_t> busy_{0};
-  std::atomic<bool> stop_{false};
+  const std::function<void(std::size_t)> body_;  ///< made once: a generation allocates nothing
 };
 
 // ---------------------------------------------------------------------------------------------------------

@@ -1,4 +1,5 @@
-// parallelFor: every index once, on one or more threads, and the first exception rethrown.
+// parallelFor and the thread pool under it: every index once, on one or more threads, loop after loop on the same
+// workers, and the first exception rethrown.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "arena/core/parallel.hpp"
+#include "core/parallel.hpp"
 
 namespace arena {
 namespace {
@@ -38,6 +40,39 @@ TEST(ParallelFor, TheFirstExceptionIsRethrownAndTheRestSkipped) {
     else
       EXPECT_LT(started.load(), 100);
   }
+}
+
+TEST(ThreadPool, LoopAfterLoopOnTheSameWorkersEveryIndexOnce) {
+  for (int threads : {1, 2, 4}) {
+    detail::ThreadPool pool(threads);
+    std::vector<std::atomic<int>> calls(97);
+    std::atomic<long> sum{0};
+    for (int loop = 0; loop < 300; ++loop) {
+      const std::size_t count = static_cast<std::size_t>(loop % 97);  // 0, 1, and fewer items than threads too
+      pool.run(count, [&](std::size_t i) {
+        ++calls[i];
+        sum += static_cast<long>(i);
+      });
+    }
+    // Index i is in the loops whose count exceeds it: 300 loops of counts 0..96 three times, then 0..8.
+    long expected_sum = 0;
+    for (std::size_t i = 0; i < calls.size(); ++i) {
+      const int index = static_cast<int>(i);
+      const int expected = 3 * (96 - index) + (index < 8 ? 8 - index : 0);
+      EXPECT_EQ(calls[i].load(), expected) << "index " << i << ", " << threads << " threads";
+      expected_sum += static_cast<long>(i) * expected;
+    }
+    EXPECT_EQ(sum.load(), expected_sum);
+  }
+}
+
+TEST(ThreadPool, AnExceptionEndsItsLoopOnlyAndTheNextLoopRunsWhole) {
+  detail::ThreadPool pool(2);
+  EXPECT_THROW(pool.run(50, [](std::size_t i) { if (i == 7) throw std::runtime_error("item 7"); }),
+               std::runtime_error);
+  std::vector<std::atomic<int>> calls(50);
+  pool.run(calls.size(), [&](std::size_t i) { ++calls[i]; });
+  for (std::size_t i = 0; i < calls.size(); ++i) EXPECT_EQ(calls[i].load(), 1) << i;
 }
 
 }  // namespace
