@@ -392,7 +392,9 @@ void DistanceField::distances(const Vec3* points, int count, double* out) const 
 }
 
 // Cloned per instruction set (ARENA_TARGET_CLONES). The file is compiled without contracting a * b + c into
-// fused multiply-adds, so that every clone gives distance()'s values.
+// fused multiply-adds, so that every clone gives distance()'s values (the tests compare them bit for bit). The
+// lanes stay because the plan is slower by more than 2 % with distance() per point in their place
+// (bench/bench_plan under taskset -c 1, the two builds in turn).
 ARENA_TARGET_CLONES
 void DistanceField::distances(const double* x, const double* y, const double* z, int count, double* out) const {
   typedef double v4 __attribute__((vector_size(32)));

@@ -75,7 +75,10 @@ constexpr std::size_t kZoneFrameSize = 15, kFrameAxes = 3, kFrameHalfExtents = 1
 // each chunk of kZoneChunk consecutive samples keeps only the zones whose reach meets its bounding box (a
 // trajectory passes near few of the zones; zones past the 64th are not culled by chunk), then each sample
 // takes the cost of those whose reach holds it (and 0 from the others, so that the sum is that over every
-// zone bit for bit). The samples of a chunk are computed four at a time, one per vector lane.
+// zone bit for bit). The samples of a chunk are computed four at a time, one per vector lane. The lanes here, in
+// sampleSums and in arcsNotCoveredByBalls stay because the plan is slower by more than 2 % with plain loops in
+// their place (bench/bench_plan under taskset -c 1, the two builds in turn);
+// Evaluator.ZoneCostMatchesEveryZoneAtEverySample holds the zone terms to zoneCost.
 ARENA_TARGET_CLONES
 void zoneCosts(const double* frames, const Box3* reach, std::size_t zone_count,
                const double* const* axes, int N, double zone_radius, bool nearest_only, double* terms) {

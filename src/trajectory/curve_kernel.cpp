@@ -4,7 +4,10 @@
 namespace arena::detail {
 
 // Four rows at once, one per vector lane (BasisTable's blocks): the products over a block's window of control
-// points, then A4.2 and the acceleration per lane. Cloned per instruction set (ARENA_TARGET_CLONES).
+// points, then A4.2 and the acceleration per lane. Cloned per instruction set (ARENA_TARGET_CLONES). The vector
+// types here and in rowSlopeOfDegree stay because the plan is slower by more than 2 % with plain loops over the
+// lanes in their place (bench/bench_plan under taskset -c 1, the two builds in turn);
+// tests/trajectory/test_curve_kernel.cpp holds the rows to the plain computation, row by row.
 ARENA_TARGET_CLONES
 double tabulateRows(const BasisTable& table, const double* H, double speed_floor, double stop_above2,
                     const TabulatedRows& s) {
