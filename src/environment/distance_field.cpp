@@ -46,8 +46,8 @@ constexpr double kMaxNodes = 1073741824.0;
 inline int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
 /// Asks the kernel to back [data, data + bytes) with transparent huge pages where it can. Filling a field of tens
-/// of MB otherwise takes one page fault per 4 KiB, which dominates the build on virtual machines (measured: about
-/// 200 ms of 480 ms for map_test_3 at 0.5 m). Purely advisory: nothing changes where it is not supported.
+/// of MB otherwise takes one page fault per 4 KiB, a large part of the build on virtual machines
+/// (bench_environment times the build). Purely advisory: nothing changes where it is not supported.
 void adviseHugePages(void* data, std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;

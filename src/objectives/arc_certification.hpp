@@ -13,8 +13,8 @@
 // by its capsule: it is free when the chord's exact distance to the voxels is at least r + ρ. The capsule is
 // tried from kCapsuleFromDepth on.
 //
-// The optimiser's evaluations skip the deviation bound in the ball test (CurveArcs<false>): it
-// would cost them 80 % more instructions per plan. They take 2ρ = (kArcToChord - 1) L, which holds for the
+// The optimiser's evaluations skip the deviation bound in the ball test (CurveArcs<false>): it would
+// fail many more arcs, each then bisected with exact checks. They take 2ρ = (kArcToChord - 1) L, which holds for the
 // short, gently curved arcs between samples but is not a proof (it fails on long, curved arcs: see
 // ArcCertification.NeverCertifiesAnArcThatDenseSamplesFindInCollision). The front the planner returns is
 // verified by the dense check with the bound (CurveArcs<true>), which rejects a member the estimate let
@@ -32,15 +32,13 @@ namespace arena::detail {
 constexpr double kArcToChord = 1.05;
 constexpr int kMaxBisections = 14;
 /// From this bisection depth on, a midpoint's margin must cover half its arc (below: only its sign matters).
-/// Asking it of every midpoint calls the exact clearance for most points within a metre of a voxel, which
-/// cost 30-50 % more optimisation time on the real map and env2; two bisections in, only the arcs that hug a
-/// voxel are left.
+/// Asking it of every midpoint calls the exact clearance for most points within a metre of a voxel; two
+/// bisections in, only the arcs that hug a voxel are left.
 constexpr int kExactFromDepth = 2;
 /// From this bisection depth on, an arc the balls do not cover is tried by its capsule before it is bisected.
-/// On an env6 plan whose fastest members graze a voxel, depth 1 took 0.36 s, depths 0 and 2 0.45 and 0.50 s,
-/// depth 3 1.0-1.4 s, and no capsule 3.8-5.1 s, with the same front from depth 0 to 5; on the real map the
-/// depth changed the plan's instructions by 0.3 % (arena plan examples/env6/scenario.yaml --seed
-/// 991810576943308785 --threads 1; callgrind bench_plan --runs 1).
+/// Depth 1 was the fastest on an env6 plan whose fastest members graze a voxel, with the same front from depth 0
+/// to 5 (arena plan examples/env6/scenario.yaml --seed 991810576943308785 --threads 1), and next to no
+/// difference on the real map (callgrind bench_plan --runs 1).
 constexpr int kCapsuleFromDepth = 1;
 /// Added to every deviation bound: the rounding of the Bézier extraction and of the distances (metres).
 constexpr double kDeviationRounding = 1e-9;

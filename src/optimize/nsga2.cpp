@@ -220,8 +220,8 @@ class Sorter {
 
   /// Sorts entries_[0, size) by key (ascending, or descending), equal keys in their current order: insertion
   /// sort of runs of 7, then merges of runs into merge_buffer_ and back (what std::stable_sort does, without
-  /// its per-call allocation). Measured on 8-80 entries: 3-4x faster than a branch-free merge, whose
-  /// loop-carried dependency through the loads costs more than the mispredictions it avoids.
+  /// its per-call allocation). Not a branch-free merge: on the few dozen entries sorted here, its loop-carried
+  /// dependency through the loads costs more than the mispredictions it avoids.
   void stableSort(std::size_t size, bool descending) {
     if (descending)
       stableSortBy<true>(size);
@@ -580,7 +580,7 @@ class Nsga2Run {
         operators_.crossover(&x_[p1 * n_], &x_[p2 * n_], c1, c2, random_);
         operators_.mutate(c1, random_);
         operators_.mutate(c2, random_);
-        // About 3 % of the children are their parents unchanged (no crossover, no mutation): not evaluated again.
+        // A child that is a parent unchanged (no crossover, no mutation) is not evaluated again.
         copy_of_[child] = copyOf(c1, p1, p2);
         copy_of_[child + 1] = copyOf(c2, p1, p2);
         child += 2;

@@ -391,10 +391,9 @@ constexpr double kDipRatio = 1.25;
 // An interval over which P' may change by more than this fraction of its length (h |P''| / |P'| at either
 // end) is not resolved by its rows: the tangent can turn about, |P'| can collapse, and |a| can spike inside.
 // Such an interval is split (AccelerationSearch). Optimised curves often turn sharply just after a
-// slow start, where the first sample intervals are not resolved: splitting them costs a few evaluations
-// where the golden-section search used before cost fourteen. 1.0 let a peak and a dip through within one
-// interval on a real-map plan (ratio 0.71 there, both end slopes positive, the cubic monotone); 0.5 costs
-// 4 % more instructions per evaluation in a plan.
+// slow start, where the first sample intervals are not resolved: splitting them costs a few evaluations.
+// 1.0 let a peak and a dip through within one interval on a real-map plan (ratio 0.71 there, both end slopes
+// positive, the cubic monotone); a smaller value splits more intervals.
 constexpr double kResolvedChange = 0.5;
 
 /// Golden-section search for the maximum of f on [lo, hi] (steps shrink the bracket by 0.618 each); returns

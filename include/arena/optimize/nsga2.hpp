@@ -40,8 +40,8 @@ struct Nsga2Settings {
   /// MultiObjectiveProblem::evaluateUntilInfeasible: no infeasible child can then survive selection, so the
   /// run is the same bit for bit, only faster where the problem stops early. false: always evaluate().
   bool screen_offspring = true;
-  /// The observer is called after every `observer_every`-th generation and after the last one (copying the
-  /// population for it adds about 2 % to the bookkeeping of 40 x 62).
+  /// The observer is called after every `observer_every`-th generation and after the last one (each call copies
+  /// the population for it).
   int observer_every = 1;
   /// Immigration (beyond Deb et al. 2002): with immigration_generation = g >= 1 and an `immigration` function,
   /// the function is called once, before generation g's offspring are evaluated, with the population; the
