@@ -241,7 +241,8 @@ TEST(DistributionExponent, AgreesWithThePlainStdPowVersion) {
       worst_root = std::max(worst_root, std::abs(exponent.inverseRoot(x) / plain.inverseRoot(x) - 1.0));
       worst_root = std::max(worst_root, std::abs(exponent.signedRoot(x, 1) / plain.signedRoot(x, 1) - 1.0));
       worst_root = std::max(worst_root, std::abs(exponent.signedRoot(x, 0) / plain.signedRoot(x, 0) - 1.0));
-      if (plain.power(x) > 1e-300) worst_power = std::max(worst_power, std::abs(exponent.power(x) / plain.power(x) - 1.0));
+      if (plain.power(x) > 1e-300)
+        worst_power = std::max(worst_power, std::abs(exponent.power(x) / plain.power(x) - 1.0));
     }
     EXPECT_LT(worst_root, 1e-14) << "eta " << eta;
     EXPECT_LT(worst_power, 1e-14) << "eta " << eta;

@@ -42,7 +42,8 @@ PlainRow plainRow(const BasisTable& table, int j, const std::vector<double>& H, 
 }
 
 void expectClose(double tabulated, double plain, const char* what, int degree, int row) {
-  EXPECT_NEAR(tabulated, plain, 1e-11 * std::max(1.0, std::abs(plain))) << what << ", degree " << degree << ", row " << row;
+  EXPECT_NEAR(tabulated, plain, 1e-11 * std::max(1.0, std::abs(plain)))
+      << what << ", degree " << degree << ", row " << row;
 }
 
 TEST(TabulateRows, EqualsThePlainRowByRowComputation) {
