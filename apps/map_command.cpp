@@ -2,8 +2,11 @@
 //   arena map import CLOUD [CLOUD ...] --resolution R [--crop xmin,ymin,zmin,xmax,ymax,zmax] [--classes 2,14]
 //                    [--max-gap M] -o MAP.bt        writes MAP.bt and its sidecar MAP.yaml (offset, CRS, sources)
 //   arena map info MAP.bt                           extent, resolution, voxel counts, memory (and the sidecar's)
+//   arena map zones MAP.bt [--kinds conductor,pylon,pole] -o zones.yaml   non-insertion zones found in the voxels
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -12,6 +15,7 @@
 #include "arena/core/error.hpp"
 #include "arena/environment/octomap_io.hpp"
 #include "arena/environment/point_cloud_import.hpp"
+#include "arena/environment/zone_detection.hpp"
 #include "command_registry.hpp"
 
 namespace {
@@ -119,8 +123,46 @@ void runInfo(const std::string& path) {
   }
 }
 
+struct ZonesArgs {
+  std::string map, kinds = "conductor,pylon,pole", output;
+};
+
+void runZones(const ZonesArgs& a) {
+  ZoneDetectionOptions options;
+  options.conductors = options.pylons = options.poles = false;
+  std::string cleaned = a.kinds;
+  for (char& c : cleaned)
+    if (c == ',') c = ' ';
+  std::istringstream in(cleaned);
+  std::string kind;
+  while (in >> kind) {
+    if (kind == "conductor") options.conductors = true;
+    else if (kind == "pylon") options.pylons = true;
+    else if (kind == "pole") options.poles = true;
+    else throw InvalidInput("--kinds = '" + a.kinds + "': '" + kind + "' is not conductor, pylon or pole");
+  }
+  const VoxelMap map = loadOctomap(a.map);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<DetectedZone> zones = detectZones(map, options);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::size_t counts[3] = {0, 0, 0};
+  for (const DetectedZone& z : zones) ++counts[z.kind == "conductor" ? 0 : z.kind == "pylon" ? 1 : 2];
+  const std::string text = zonesYaml(
+      zones, {"Non-insertion zones found in " + a.map + " by `arena map zones` (docs/maps.md, \"Zones found "
+              "automatically\"): " + std::to_string(counts[0]) + " conductors, " + std::to_string(counts[1]) +
+              " pylons, " + std::to_string(counts[2]) + " poles.",
+              "Each conductor's comment is its fitted catenary; merge the list into a scenario's zones, or write "
+              "`zones: auto` there."});
+  std::ofstream out(a.output, std::ios::trunc);
+  if (!out) throw InvalidInput("-o = '" + a.output + "': cannot be opened for writing");
+  out << text;
+  if (!out) throw InvalidInput("-o = '" + a.output + "': writing failed");
+  std::printf("%s: %zu conductors, %zu pylons, %zu poles (%.2f s)\n", a.output.c_str(), counts[0], counts[1],
+              counts[2], seconds);
+}
+
 const arena::cli::RegisterCommand registered("map", [](CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("map", "Maps from point clouds: import a scan, describe a map");
+  CLI::App* cmd = app.add_subcommand("map", "Maps from point clouds: import a scan, describe a map, find its zones");
   cmd->require_subcommand(1);
 
   auto args = std::make_shared<ImportArgs>();
@@ -143,6 +185,14 @@ const arena::cli::RegisterCommand registered("map", [](CLI::App& app) {
   CLI::App* info = cmd->add_subcommand("info", "Extent, resolution, voxel counts and memory of an Octomap");
   info->add_option("map", *map_file, "MAP.bt")->required();
   info->callback([map_file] { runInfo(*map_file); });
+
+  auto zones = std::make_shared<ZonesArgs>();
+  CLI::App* detect = cmd->add_subcommand(
+      "zones", "Non-insertion zones found in an unlabelled map: conductors (with their catenaries), pylons, poles");
+  detect->add_option("map", zones->map, "MAP.bt")->required();
+  detect->add_option("--kinds", zones->kinds, "Which kinds: conductor,pylon,pole")->capture_default_str();
+  detect->add_option("-o,--output", zones->output, "zones.yaml (a scenario's zones: list)")->required();
+  detect->callback([zones] { runZones(*zones); });
 });
 
 }  // namespace
