@@ -174,6 +174,8 @@ VoxelMap loadOctomap(const std::string& path) {
   const auto status = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(status)) fail(path, "does not exist");
   if (std::filesystem::is_directory(status)) fail(path, "is a directory, not a file");
+  // A device or a pipe (/dev/zero) would be read without end.
+  if (!std::filesystem::is_regular_file(status)) fail(path, "is not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot be opened for reading");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

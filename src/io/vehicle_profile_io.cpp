@@ -251,6 +251,10 @@ VehicleProfile loadVehicleProfile(const std::string& name_or_path) {
                          " (available: " + (names.empty() ? "none" : names) + ")");
     }
   }
+  // A device or a pipe (/dev/zero) would be read without end.
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InvalidInput(path + ": not a regular file, so not a vehicle profile");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidInput(path + ": cannot open the vehicle profile (" + std::strerror(errno) + ")");
   std::ostringstream text;

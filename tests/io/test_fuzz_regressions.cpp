@@ -11,6 +11,7 @@
 #include "arena/core/error.hpp"
 #include "arena/environment/octomap_io.hpp"
 #include "arena/io/result_io.hpp"
+#include "arena/io/scenario_io.hpp"
 #include "support/error_of.hpp"
 
 namespace {
@@ -61,6 +62,16 @@ TEST(FuzzRegressions, OctomapCoarseLeafWithinTheVoxelBound) {
     EXPECT_NEAR(extent.min[a], -32768 * 0.1, 1e-9);
     EXPECT_NEAR(extent.max[a], -32752 * 0.1, 1e-9);
   }
+}
+
+// A scenario whose vehicle is a path to a device was read without end (fuzz_scenario: out of memory); a map file
+// the same.
+TEST(FuzzRegressions, ScenarioVehicleAndMapThatAreNoRegularFiles) {
+  const std::string file = kDir + "scenario/vehicle-dev-zero.yaml";
+  EXPECT_EQ(arena::test::errorOf([&] { arena::parseScenario(bytesOf(file), file); }),
+            file + ": vehicle: /dev/zero: not a regular file, so not a vehicle profile");
+  EXPECT_EQ(arena::test::errorOf([] { arena::loadOctomap("/dev/zero"); }),
+            "octomap file '/dev/zero': is not a regular file");
 }
 
 }  // namespace
