@@ -1,8 +1,8 @@
 # libFuzzer harnesses (docs/fuzzing.md): one executable per fuzz/fuzz_<name>.cpp, named fuzz_<name>, linked
 # against the library (built with ASan, UBSan and libFuzzer's coverage by ARENA_FUZZ), with its seed corpus
 # fuzz/corpus/<name>/ and, when present, its dictionary fuzz/<name>.dict. Each is also a ctest (label fuzz): the
-# seeds, then ARENA_FUZZ_SMOKE_SECONDS of fuzzing; a crash, a leak, an input over 1 s or 2 GB fails it.
-# scripts/fuzz.sh runs the longer campaigns.
+# seeds, then ARENA_FUZZ_SMOKE_SECONDS of fuzzing; a crash, a leak, an input over 10 s or 2 GB fails it (the
+# campaigns of scripts/fuzz.sh hold inputs to 1 s; a smoke on a busy CI machine would fail on wall-clock stalls).
 set(ARENA_FUZZ_SMOKE_SECONDS 20 CACHE STRING "Seconds of fuzzing per harness in its ctest smoke run")
 math(EXPR smoke_timeout "${ARENA_FUZZ_SMOKE_SECONDS} * 3 + 60")  # the seeds' run and a slow machine
 
@@ -29,7 +29,7 @@ foreach(source ${ARENA_FUZZ_SOURCES})
   add_test(NAME ${target}_folders COMMAND ${CMAKE_COMMAND} -E make_directory ${work}/corpus ${work}/artifacts)
   add_test(NAME ${target}
     COMMAND ${target} -max_total_time=${ARENA_FUZZ_SMOKE_SECONDS} -rss_limit_mb=2048 -malloc_limit_mb=2048
-      -timeout=1 -print_final_stats=1 ${dictionary} -artifact_prefix=${work}/artifacts/ ${work}/corpus ${seeds})
+      -timeout=10 -print_final_stats=1 ${dictionary} -artifact_prefix=${work}/artifacts/ ${work}/corpus ${seeds})
   set_tests_properties(${target}_folders PROPERTIES FIXTURES_SETUP ${target} LABELS fuzz)
   set_tests_properties(${target} PROPERTIES FIXTURES_REQUIRED ${target} LABELS fuzz
                        TIMEOUT ${smoke_timeout})

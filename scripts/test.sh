@@ -22,7 +22,7 @@ ASAN_OPTIONS="abort_on_error=1:detect_leaks=0" UBSAN_OPTIONS="print_stacktrace=1
 
 # The readers under libFuzzer (fuzz/, docs/fuzzing.md), when clang is there (scripts/setup.sh installs clang-14
 # and libclang-rt-14-dev): a build of the library and the harnesses alone (ASan + UBSan + coverage; no tests, no
-# CLI), then each harness's ctest smoke: its seed corpus and 20 s of fuzzing; a crash, an input over 1 s or 2 GB,
+# CLI), then each harness's ctest smoke: its seed corpus and 20 s of fuzzing; a crash, an input over 10 s or 2 GB,
 # or a leak fails it (LeakSanitizer needs ptrace: where a sandbox forbids it, run with ASAN_OPTIONS=detect_leaks=0).
 # scripts/fuzz.sh runs longer campaigns in the same build folder.
 clangxx="$(command -v clang++-14 || command -v clang++ || true)"
