@@ -22,6 +22,7 @@
 #include "arena/io/scenario_writer.hpp"
 #include "arena/scenario/construction.hpp"
 #include "arena/scenario/powerline.hpp"
+#include "arena/scenario/scene_cloud.hpp"
 #include "arena/scenario/scene_render.hpp"
 #include "command_registry.hpp"
 
@@ -49,6 +50,7 @@ struct CommonArgs {
   CommonOptions options;
   std::string start, goal;
   std::string out, images;
+  std::string cloud;  ///< a LiDAR-like scan of the scene (LAS), for `arena map import`
 };
 
 void addCommonOptions(CLI::App* cmd, CommonArgs& a) {
@@ -65,6 +67,9 @@ void addCommonOptions(CLI::App* cmd, CommonArgs& a) {
   cmd->add_option("--name", a.options.name, "Scenario name (default: <kind>-seed-<N>)");
   cmd->add_option("--out", a.out, "Output directory (map.bt, scenario.yaml)")->required();
   cmd->add_option("--images", a.images, "Also write PREFIX-top.png and PREFIX-side.png");
+  cmd->add_option("--cloud", a.cloud,
+                  "Also write a LiDAR-like scan of the scene as LAS (3 cm noise, 20 % wire dropouts, at (612000, "
+                  "5012000, 100) + scene coordinates; docs/maps.md)");
 }
 
 void resolvePoints(CommonArgs& a) {
@@ -111,6 +116,12 @@ void writeOutputs(const Scene& scene, const CommonArgs& a, const std::string& ki
             << " zones, start (" << scene.start.position.transpose() << "), goal (" << scene.goal.position.transpose()
             << ")\n  " << map_path << " (" << fs::file_size(map_path) << " bytes)\n  " << scenario_path << '\n';
 
+  if (!a.cloud.empty()) {
+    pointcloud::LasWriter las(a.cloud, {0.001, 0.001, 0.001}, {612000, 5012000, 0});
+    sampleScene(scene, ScanNoise{}, Vec3(612000, 5012000, 100), [&](const pointcloud::Point& p) { las.add(p); });
+    las.close();
+    std::cerr << "  " << a.cloud << " (" << las.count() << " points)\n";
+  }
   if (!a.images.empty()) {
     Overlay overlay;
     overlay.zones = scene.zones;
