@@ -221,7 +221,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
       const std::string v = top.node("vehicle").Scalar();
       const bool is_path = v.find('/') != std::string::npos || v.size() > 5;
       const std::string candidate = resolve(v);
-      s.vehicle = loadVehicleProfile(is_path && fs::exists(candidate) ? candidate : v);
+      std::error_code ec;  // a name too long for a path is no file (and no profile name either)
+      s.vehicle = loadVehicleProfile(is_path && fs::exists(candidate, ec) ? candidate : v);
     } else {
       YAML::Emitter out;
       out << top.node("vehicle");

@@ -74,4 +74,13 @@ TEST(FuzzRegressions, ScenarioVehicleAndMapThatAreNoRegularFiles) {
             "octomap file '/dev/zero': is not a regular file");
 }
 
+// A vehicle name of 300 letters made std::filesystem::exists throw filesystem_error ("File name too long") out of
+// the scenario reader (fuzz_scenario: an uncaught exception). It is a name no profile has.
+TEST(FuzzRegressions, ScenarioVehicleNameTooLongForAPath) {
+  const std::string file = kDir + "scenario/vehicle-name-too-long.yaml";
+  const std::string error = arena::test::errorOf([&] { arena::parseScenario(bytesOf(file), file); });
+  EXPECT_EQ(error.rfind(file + ": vehicle = \"" + std::string(300, 'a') + "\": no profile of that name in ", 0), 0u)
+      << error;
+}
+
 }  // namespace
