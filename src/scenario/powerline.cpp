@@ -170,19 +170,11 @@ void PowerlineOptions::validate() const {
           "must lie in [" + describe(std::ceil(2.0 * (reach + 15.0))) + ", 400] m for pylons of this height");
 }
 
-Scene generatePowerline(const PowerlineOptions& o) {
-  o.validate();
-  const double r = o.common.resolution;
-  Random random(o.common.seed);
-  Scene scene;
-  scene.resolution = r;
-  scene.robot_radius = o.common.robot_radius;
-  scene.seed = o.common.seed;
-  scene.name = o.common.name.empty() ? "powerline-seed-" + std::to_string(o.common.seed) : o.common.name;
+namespace {
 
-  // Random draws in a fixed order: terrain, then per pylon, then per span, then trees.
+Terrain drawTerrain(double amplitude, Random& random) {
   Terrain terrain;
-  terrain.amplitude = o.terrain;
+  terrain.amplitude = amplitude;
   terrain.kx1 = 2.0 * kPi / random.uniform(60.0, 140.0);
   terrain.ky1 = 2.0 * kPi / random.uniform(60.0, 140.0);
   terrain.kx2 = 2.0 * kPi / random.uniform(60.0, 140.0);
@@ -190,18 +182,33 @@ Scene generatePowerline(const PowerlineOptions& o) {
   terrain.phase1 = random.uniform(0.0, 2.0 * kPi);
   terrain.phase2 = random.uniform(0.0, 2.0 * kPi);
   terrain.phase3 = random.uniform(0.0, 2.0 * kPi);
+  return terrain;
+}
 
-  const int pylon_count = o.spans + 1;
-  std::vector<double> heights(static_cast<std::size_t>(pylon_count));
-  for (double& h : heights) h = roundTo(o.pylon_height * (1.0 + 0.5 * o.jitter * random.uniform(-1.0, 1.0)), 0.1);
-  std::vector<double> lengths(static_cast<std::size_t>(o.spans));
-  std::vector<double> sags(static_cast<std::size_t>(o.spans));
+/// The line's jittered dimensions: a height per pylon, a length and a sag per span.
+struct LineDimensions {
+  std::vector<double> heights;
+  std::vector<double> lengths;
+  std::vector<double> sags;
+};
+
+LineDimensions drawLineDimensions(const PowerlineOptions& o, Random& random) {
+  LineDimensions d;
+  d.heights.resize(static_cast<std::size_t>(o.spans + 1));
+  for (double& h : d.heights) h = roundTo(o.pylon_height * (1.0 + 0.5 * o.jitter * random.uniform(-1.0, 1.0)), 0.1);
+  d.lengths.resize(static_cast<std::size_t>(o.spans));
+  d.sags.resize(static_cast<std::size_t>(o.spans));
   for (int i = 0; i < o.spans; ++i) {
-    lengths[static_cast<std::size_t>(i)] = roundTo(o.span_length * (1.0 + o.jitter * random.uniform(-1.0, 1.0)), 0.1);
-    sags[static_cast<std::size_t>(i)] = o.sag * (1.0 + o.jitter * random.uniform(-1.0, 1.0));
+    d.lengths[static_cast<std::size_t>(i)] = roundTo(o.span_length * (1.0 + o.jitter * random.uniform(-1.0, 1.0)), 0.1);
+    d.sags[static_cast<std::size_t>(i)] = o.sag * (1.0 + o.jitter * random.uniform(-1.0, 1.0));
   }
+  return d;
+}
 
-  // Pylon positions and orientations: span i leaves pylon i in direction i * turn.
+/// Pylon positions and orientations: span i leaves pylon i in direction i * turn; a pylon faces the bisector of
+/// its two spans.
+std::vector<PylonPlacement> placePylons(const PowerlineOptions& o, const LineDimensions& d, const Terrain& terrain) {
+  const int pylon_count = o.spans + 1;
   const double turn = o.turn_deg * kPi / 180.0;
   std::vector<PylonPlacement> pylons(static_cast<std::size_t>(pylon_count));
   Vec3 position = Vec3::Zero();
@@ -212,17 +219,18 @@ Scene generatePowerline(const PowerlineOptions& o) {
     const double in = (i == 0 ? 0 : i - 1) * turn;
     const double out = (i == pylon_count - 1 ? i - 1 : i) * turn;
     p.yaw = 0.5 * (in + out);
-    p.height = heights[static_cast<std::size_t>(i)];
+    p.height = d.heights[static_cast<std::size_t>(i)];
     p.design = designPylon(p.height, o.circuits, o.insulator_length);
     if (i < o.spans) {
       const double heading = i * turn;
-      position += lengths[static_cast<std::size_t>(i)] * Vec3(std::cos(heading), std::sin(heading), 0.0);
+      position += d.lengths[static_cast<std::size_t>(i)] * Vec3(std::cos(heading), std::sin(heading), 0.0);
     }
   }
-  double reach = 0.0;
-  for (const PylonPlacement& p : pylons) reach = std::max(reach, p.design.reach);
+  return pylons;
+}
 
-  // Bounds: the pylons' extent, 15 m beyond the end pylons along x, half the corridor across.
+/// The pylons' extent, 15 m beyond the end pylons along x, half the corridor across, 10 m above the tallest.
+Box3 corridorBounds(const PowerlineOptions& o, const std::vector<PylonPlacement>& pylons) {
   Box3 footprint{pylons.front().origin, pylons.front().origin};
   double top = 0.0;
   for (const PylonPlacement& p : pylons) {
@@ -231,74 +239,93 @@ Scene generatePowerline(const PowerlineOptions& o) {
     top = std::max(top, p.origin.z() + p.height);
   }
   const double half_corridor = 0.5 * o.corridor_width;
-  scene.bounds.min = Vec3(std::floor(footprint.min.x() - 15.0), std::floor(footprint.min.y() - half_corridor),
-                          1.0 - std::ceil(o.terrain));
-  scene.bounds.max = Vec3(std::ceil(footprint.max.x() + 15.0), std::ceil(footprint.max.y() + half_corridor),
-                          std::ceil(top + 10.0));
+  Box3 bounds;
+  bounds.min = Vec3(std::floor(footprint.min.x() - 15.0), std::floor(footprint.min.y() - half_corridor),
+                    1.0 - std::ceil(o.terrain));
+  bounds.max = Vec3(std::ceil(footprint.max.x() + 15.0), std::ceil(footprint.max.y() + half_corridor),
+                    std::ceil(top + 10.0));
+  return bounds;
+}
 
-  // Ground, 4 m beyond the bounds so that the distance field sees it all along their edges.
+/// Ground, 4 m beyond the bounds so that the distance field sees it all along their edges.
+SceneObject groundObject(const Box3& bounds, const Terrain& terrain, double r) {
   SceneObject ground;
   ground.label = "ground";
   ground.kind = ObjectKind::ground;
   ground.voxels = VoxelSet(r);
-  addGround(ground.voxels, scene.bounds.min.x() - 4.0, scene.bounds.max.x() + 4.0, scene.bounds.min.y() - 4.0,
-            scene.bounds.max.y() + 4.0, [&](double x, double y) { return terrain.height(x, y); });
-  scene.objects.push_back(std::move(ground));
+  addGround(ground.voxels, bounds.min.x() - 4.0, bounds.max.x() + 4.0, bounds.min.y() - 4.0, bounds.max.y() + 4.0,
+            [&](double x, double y) { return terrain.height(x, y); });
+  return ground;
+}
 
-  // Pylons; each leg reaches down into the ground under it.
-  for (int i = 0; i < pylon_count; ++i) {
-    const PylonPlacement& p = pylons[static_cast<std::size_t>(i)];
-    SceneObject pylon;
-    pylon.label = "pylon-" + std::to_string(i + 1);
-    pylon.kind = ObjectKind::pylon;
-    pylon.voxels = VoxelSet(r);
-    for (Member m : p.design.members) {
-      for (Vec3* end : {&m.a, &m.b}) {
-        if (end->z() == 0.0) {
-          const Vec3 w = p.toWorld(*end);
-          end->z() = terrain.height(w.x(), w.y()) - p.origin.z() - r;
-        }
+/// A pylon's members in the world; each leg reaches down into the ground under it.
+SceneObject pylonObject(const PylonPlacement& p, int index, const Terrain& terrain, double r) {
+  SceneObject pylon;
+  pylon.label = "pylon-" + std::to_string(index + 1);
+  pylon.kind = ObjectKind::pylon;
+  pylon.voxels = VoxelSet(r);
+  for (Member m : p.design.members) {
+    for (Vec3* end : {&m.a, &m.b}) {
+      if (end->z() == 0.0) {
+        const Vec3 w = p.toWorld(*end);
+        end->z() = terrain.height(w.x(), w.y()) - p.origin.z() - r;
       }
-      addCapsule(pylon.voxels, p.toWorld(m.a), p.toWorld(m.b), m.radius);
     }
-    scene.objects.push_back(std::move(pylon));
+    addCapsule(pylon.voxels, p.toWorld(m.a), p.toWorld(m.b), m.radius);
   }
+  return pylon;
+}
 
-  // Conductors (and the ground wire) span by span.
+/// A conductor (or ground wire) hanging between a and b, kMinConductorClearance above the ground at least.
+SceneObject wireObject(const std::string& label, ObjectKind kind, const Vec3& a, const Vec3& b, double wire_sag,
+                       const PowerlineOptions& o, const Terrain& terrain) {
+  const double r = o.common.resolution;
+  const Catenary curve = Catenary::throughPoints(a, b, wire_sag, "--sag");
+  SceneObject wire;
+  wire.label = label;
+  wire.kind = kind;
+  wire.voxels = VoxelSet(r);
+  wire.curve = curve.sample(0.25 * r);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Vec3& q : wire.curve) lowest = std::min(lowest, q.z() - terrain.height(q.x(), q.y()));
+  require(lowest >= kMinConductorClearance, "--sag", o.sag,
+          label + " hangs " + text(roundTo(lowest, 0.01)) + " m above the ground (at least " +
+              describe(kMinConductorClearance) + " m needed): lower --sag or raise --pylon-height");
+  addPolyline(wire.voxels, wire.curve, 0.0);
+  return wire;
+}
+
+/// Conductors (and the ground wire) span by span; per span, the indices of its wires in scene.objects.
+std::vector<std::vector<std::size_t>> addWires(const PowerlineOptions& o, const std::vector<PylonPlacement>& pylons,
+                                               const LineDimensions& d, const Terrain& terrain, Scene& scene) {
   const std::size_t phases = pylons.front().design.phase_attachments.size();
   std::vector<std::vector<std::size_t>> span_objects(static_cast<std::size_t>(o.spans));
   for (int s = 0; s < o.spans; ++s) {
     const PylonPlacement& from = pylons[static_cast<std::size_t>(s)];
     const PylonPlacement& to = pylons[static_cast<std::size_t>(s) + 1];
-    const double sag = sags[static_cast<std::size_t>(s)];
-    const auto addWire = [&](const std::string& label, ObjectKind kind, const Vec3& a, const Vec3& b, double wire_sag) {
-      const Catenary curve = Catenary::throughPoints(a, b, wire_sag, "--sag");
-      SceneObject wire;
-      wire.label = label;
-      wire.kind = kind;
-      wire.voxels = VoxelSet(r);
-      wire.curve = curve.sample(0.25 * r);
-      double lowest = std::numeric_limits<double>::infinity();
-      for (const Vec3& q : wire.curve) lowest = std::min(lowest, q.z() - terrain.height(q.x(), q.y()));
-      require(lowest >= kMinConductorClearance, "--sag", o.sag,
-              label + " hangs " + text(roundTo(lowest, 0.01)) + " m above the ground (at least " +
-                  describe(kMinConductorClearance) + " m needed): lower --sag or raise --pylon-height");
-      addPolyline(wire.voxels, wire.curve, 0.0);
+    const double sag = d.sags[static_cast<std::size_t>(s)];
+    const auto add = [&](SceneObject wire) {
       span_objects[static_cast<std::size_t>(s)].push_back(scene.objects.size());
       scene.objects.push_back(std::move(wire));
     };
     for (std::size_t k = 0; k < phases; ++k) {
-      addWire("conductor-" + std::to_string(s + 1) + "-" + std::to_string(k + 1), ObjectKind::conductor,
-              from.toWorld(from.design.phase_attachments[k]), to.toWorld(to.design.phase_attachments[k]), sag);
+      add(wireObject("conductor-" + std::to_string(s + 1) + "-" + std::to_string(k + 1), ObjectKind::conductor,
+                     from.toWorld(from.design.phase_attachments[k]), to.toWorld(to.design.phase_attachments[k]), sag, o,
+                     terrain));
     }
     if (o.ground_wire) {
-      addWire("ground-wire-" + std::to_string(s + 1), ObjectKind::ground_wire, from.toWorld(from.design.peak),
-              to.toWorld(to.design.peak), 0.8 * sag);
+      add(wireObject("ground-wire-" + std::to_string(s + 1), ObjectKind::ground_wire, from.toWorld(from.design.peak),
+                     to.toWorld(to.design.peak), 0.8 * sag, o, terrain));
     }
   }
+  return span_objects;
+}
 
-  // Trees beside the cleared right-of-way: at least 6 m (plus the crown) beyond the arm tips, apart from each
-  // other, inside the bounds.
+/// Trees beside the cleared right-of-way: at least 6 m (plus the crown) beyond the arm tips (`reach`), apart from
+/// each other, inside the bounds.
+void addTrees(const PowerlineOptions& o, const std::vector<PylonPlacement>& pylons, double reach,
+              const Terrain& terrain, Random& random, Scene& scene) {
+  const double r = o.common.resolution;
   std::vector<Vec3> crowns;
   std::vector<double> crown_radii;
   for (int t = 0; t < o.trees; ++t) {
@@ -331,20 +358,25 @@ Scene generatePowerline(const PowerlineOptions& o) {
     require(placed, "--trees", o.trees,
             "only " + std::to_string(t) + " trees fit beside the right-of-way of this corridor");
   }
+}
 
-  // Zones: one box per pylon in its frame; a box per conductor span (or per span) along its chord.
+/// Yaw and pitch (degrees, rounded to 1e-3) of the chord from a to b.
+std::pair<double, double> chordAngles(const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double yaw = roundTo(std::atan2(d.y(), d.x()) * 180.0 / kPi, 1e-3);
+  const double pitch = roundTo(-std::atan2(d.z(), d.head<2>().norm()) * 180.0 / kPi, 1e-3);
+  return std::make_pair(yaw, pitch);
+}
+
+/// Non-insertion zones: one box per pylon in its frame; a box per conductor span (or per span) along its chord.
+void addZones(const PowerlineOptions& o, const std::vector<PylonPlacement>& pylons,
+              const std::vector<std::vector<std::size_t>>& span_objects, Scene& scene) {
   const double margin = o.common.zone_margin;
-  for (int i = 0; i < pylon_count; ++i) {
+  for (std::size_t i = 0; i < pylons.size(); ++i) {
     SceneObject& pylon = scene.objects[static_cast<std::size_t>(scene.find("pylon-" + std::to_string(i + 1)))];
-    const double yaw_deg = roundTo(pylons[static_cast<std::size_t>(i)].yaw * 180.0 / kPi, 1e-3);
+    const double yaw_deg = roundTo(pylons[i].yaw * 180.0 / kPi, 1e-3);
     scene.zones.push_back(enclosingZone(pylon.label, {&pylon}, yaw_deg, 0.0, margin, static_cast<int>(scene.zones.size())));
   }
-  const auto chordAngles = [](const Vec3& a, const Vec3& b) {
-    const Vec3 d = b - a;
-    const double yaw = roundTo(std::atan2(d.y(), d.x()) * 180.0 / kPi, 1e-3);
-    const double pitch = roundTo(-std::atan2(d.z(), d.head<2>().norm()) * 180.0 / kPi, 1e-3);
-    return std::make_pair(yaw, pitch);
-  };
   for (int s = 0; s < o.spans; ++s) {
     const std::vector<std::size_t>& members = span_objects[static_cast<std::size_t>(s)];
     if (o.zone_grouping == "conductor") {
@@ -367,10 +399,13 @@ Scene generatePowerline(const PowerlineOptions& o) {
                                           static_cast<int>(scene.zones.size())));
     }
   }
+}
 
-  // Start at half the pylon height on one side, goal at nine tenths on the other, around pylon 2 (mid-span for a
-  // single span): the straight line between them crosses the line at about 0.7 H, inside the conductor bundle
-  // (its arms hang between 0.62 H and 0.90 H), next to the pylon.
+/// Start at half the pylon height on one side, goal at nine tenths on the other, around pylon 2 (mid-span for a
+/// single span): the straight line between them crosses the line at about 0.7 H, inside the conductor bundle
+/// (its arms hang between 0.62 H and 0.90 H), next to the pylon.
+std::pair<Vec3, Vec3> preferredStartAndGoal(const PowerlineOptions& o, const std::vector<PylonPlacement>& pylons,
+                                            double reach, const Terrain& terrain) {
   const auto alongLine = [&](int span, double t, double side, double height_above_ground) {
     const Vec3 a = pylons[static_cast<std::size_t>(span)].origin;
     const Vec3 b = pylons[static_cast<std::size_t>(span) + 1].origin;
@@ -382,46 +417,76 @@ Scene generatePowerline(const PowerlineOptions& o) {
   };
   const double low = 0.5 * o.pylon_height;
   const double high = 0.9 * o.pylon_height;
-  Vec3 preferred_start;
-  Vec3 preferred_goal;
-  if (o.spans >= 2) {
-    preferred_start = alongLine(0, 0.55, 1.0, low);
-    preferred_goal = alongLine(1, 0.45, -1.0, high);
-  } else {
-    preferred_start = alongLine(0, 0.25, 1.0, low);
-    preferred_goal = alongLine(0, 0.75, -1.0, high);
-  }
-  placeStartAndGoal(scene, o.common, preferred_start, preferred_goal);
+  if (o.spans >= 2) return {alongLine(0, 0.55, 1.0, low), alongLine(1, 0.45, -1.0, high)};
+  return {alongLine(0, 0.25, 1.0, low), alongLine(0, 0.75, -1.0, high)};
+}
 
-  scene.description = "Procedural power-line corridor: " + std::to_string(o.spans) + " span(s), " +
-                      std::to_string(pylon_count) + " lattice pylons of about " + text(o.pylon_height) + " m, " +
-                      std::to_string(o.circuits * 3) + " conductors with " + text(o.sag) + " m of sag" +
-                      (o.ground_wire ? " and a ground wire" : "") +
-                      (o.trees > 0 ? ", " + std::to_string(o.trees) + " trees" : "") +
-                      (o.terrain > 0 ? ", rolling ground" : "") +
-                      (o.turn_deg != 0 ? ", a " + text(o.turn_deg) + " degree line angle" : "") +
-                      "; start and goal on opposite sides of the conductor bundle.";
-  scene.parameters = {"--seed " + std::to_string(o.common.seed),
-                      "--resolution " + text(r),
-                      "--spans " + std::to_string(o.spans),
-                      "--span-length " + text(o.span_length),
-                      "--pylon-height " + text(o.pylon_height),
-                      "--circuits " + std::to_string(o.circuits),
-                      "--sag " + text(o.sag),
-                      o.ground_wire ? "--ground-wire" : "--no-ground-wire",
-                      "--trees " + std::to_string(o.trees),
-                      "--terrain " + text(o.terrain),
-                      "--turn " + text(o.turn_deg),
-                      "--corridor-width " + text(o.corridor_width),
-                      "--insulator-length " + text(o.insulator_length),
-                      "--jitter " + text(o.jitter),
-                      "--zone-grouping " + o.zone_grouping,
-                      "--robot-radius " + text(o.common.robot_radius),
-                      "--clearance " + text(o.common.clearance),
-                      "--zone-margin " + text(o.common.zone_margin)};
-  if (!o.common.name.empty()) scene.parameters.push_back("--name " + shellWord(o.common.name));
-  if (o.common.start) scene.parameters.push_back("--start " + pointText(*o.common.start));
-  if (o.common.goal) scene.parameters.push_back("--goal " + pointText(*o.common.goal));
+std::string corridorDescription(const PowerlineOptions& o) {
+  return "Procedural power-line corridor: " + std::to_string(o.spans) + " span(s), " + std::to_string(o.spans + 1) +
+         " lattice pylons of about " + text(o.pylon_height) + " m, " + std::to_string(o.circuits * 3) +
+         " conductors with " + text(o.sag) + " m of sag" + (o.ground_wire ? " and a ground wire" : "") +
+         (o.trees > 0 ? ", " + std::to_string(o.trees) + " trees" : "") + (o.terrain > 0 ? ", rolling ground" : "") +
+         (o.turn_deg != 0 ? ", a " + text(o.turn_deg) + " degree line angle" : "") +
+         "; start and goal on opposite sides of the conductor bundle.";
+}
+
+/// The options that rebuild the scene, as `arena scenario powerline` takes them.
+std::vector<std::string> corridorParameters(const PowerlineOptions& o) {
+  std::vector<std::string> parameters = {"--seed " + std::to_string(o.common.seed),
+                                         "--resolution " + text(o.common.resolution),
+                                         "--spans " + std::to_string(o.spans),
+                                         "--span-length " + text(o.span_length),
+                                         "--pylon-height " + text(o.pylon_height),
+                                         "--circuits " + std::to_string(o.circuits),
+                                         "--sag " + text(o.sag),
+                                         o.ground_wire ? "--ground-wire" : "--no-ground-wire",
+                                         "--trees " + std::to_string(o.trees),
+                                         "--terrain " + text(o.terrain),
+                                         "--turn " + text(o.turn_deg),
+                                         "--corridor-width " + text(o.corridor_width),
+                                         "--insulator-length " + text(o.insulator_length),
+                                         "--jitter " + text(o.jitter),
+                                         "--zone-grouping " + o.zone_grouping,
+                                         "--robot-radius " + text(o.common.robot_radius),
+                                         "--clearance " + text(o.common.clearance),
+                                         "--zone-margin " + text(o.common.zone_margin)};
+  if (!o.common.name.empty()) parameters.push_back("--name " + shellWord(o.common.name));
+  if (o.common.start) parameters.push_back("--start " + pointText(*o.common.start));
+  if (o.common.goal) parameters.push_back("--goal " + pointText(*o.common.goal));
+  return parameters;
+}
+
+}  // namespace
+
+// Random draws in a fixed order: terrain, then per pylon, then per span, then trees.
+Scene generatePowerline(const PowerlineOptions& o) {
+  o.validate();
+  const double r = o.common.resolution;
+  Random random(o.common.seed);
+  Scene scene;
+  scene.resolution = r;
+  scene.robot_radius = o.common.robot_radius;
+  scene.seed = o.common.seed;
+  scene.name = o.common.name.empty() ? "powerline-seed-" + std::to_string(o.common.seed) : o.common.name;
+
+  const Terrain terrain = drawTerrain(o.terrain, random);
+  const LineDimensions dimensions = drawLineDimensions(o, random);
+  const std::vector<PylonPlacement> pylons = placePylons(o, dimensions, terrain);
+  double reach = 0.0;
+  for (const PylonPlacement& p : pylons) reach = std::max(reach, p.design.reach);
+  scene.bounds = corridorBounds(o, pylons);
+
+  scene.objects.push_back(groundObject(scene.bounds, terrain, r));
+  for (std::size_t i = 0; i < pylons.size(); ++i)
+    scene.objects.push_back(pylonObject(pylons[i], static_cast<int>(i), terrain, r));
+  const std::vector<std::vector<std::size_t>> span_objects = addWires(o, pylons, dimensions, terrain, scene);
+  addTrees(o, pylons, reach, terrain, random, scene);
+  addZones(o, pylons, span_objects, scene);
+
+  const auto [preferred_start, preferred_goal] = preferredStartAndGoal(o, pylons, reach, terrain);
+  placeStartAndGoal(scene, o.common, preferred_start, preferred_goal);
+  scene.description = corridorDescription(o);
+  scene.parameters = corridorParameters(o);
   return scene;
 }
 
