@@ -241,250 +241,332 @@ std::string escapeXml(const std::string& text) {
   return out;
 }
 
-std::string Plot::svg() const {
-  // Data ranges.
-  Range xr, yr, vr;
-  for (const auto& s : series) {
+namespace {
+
+/// What the data spans: x, y and the colour values, from the series, lines, bands and the heat map.
+struct DataRanges {
+  Range x, y, values;
+  bool has_heat = false;
+};
+
+DataRanges dataRanges(const Plot& plot) {
+  DataRanges r;
+  for (const auto& s : plot.series) {
     const std::size_t n = std::min(s.x.size(), s.y.size());
     for (std::size_t i = 0; i < n; ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      xr.add(s.x[i]);
-      yr.add(s.y[i]);
-      if (i < s.values.size()) vr.add(s.values[i]);
+      r.x.add(s.x[i]);
+      r.y.add(s.y[i]);
+      if (i < s.values.size()) r.values.add(s.values[i]);
     }
   }
-  for (const auto& l : lines) (l.orientation == ReferenceLine::horizontal ? yr : xr).add(l.position);
-  for (const auto& b : bands) {
-    Range& r = b.orientation == Band::x_range ? xr : yr;
-    r.add(b.from);
-    r.add(b.to);
+  for (const auto& l : plot.lines) (l.orientation == ReferenceLine::horizontal ? r.y : r.x).add(l.position);
+  for (const auto& b : plot.bands) {
+    Range& range = b.orientation == Band::x_range ? r.x : r.y;
+    range.add(b.from);
+    range.add(b.to);
   }
-  bool has_heat = false;
+  const auto& heat_map = plot.heat_map;
   if (heat_map && heat_map->x_edges.size() >= 2 && heat_map->y_edges.size() >= 2) {
-    has_heat = true;
-    for (double e : heat_map->x_edges) xr.add(e);
-    for (double e : heat_map->y_edges) yr.add(e);
-    for (double v : heat_map->values) vr.add(v);
+    r.has_heat = true;
+    for (double e : heat_map->x_edges) r.x.add(e);
+    for (double e : heat_map->y_edges) r.y.add(e);
+    for (double v : heat_map->values) r.values.add(v);
   }
-  const bool has_colorbar = !vr.empty();
-  double vlo = vr.lo, vhi = vr.hi;
-  if (color_range && color_range->second > color_range->first) {
-    vlo = color_range->first;
-    vhi = color_range->second;
-  }
-  if (has_colorbar && !(vhi > vlo)) {
-    vlo -= 0.5;
-    vhi += 0.5;
-  }
-  const auto colorOf = [&](double v) { return scaleColor((v - vlo) / (vhi - vlo)); };
+  return r;
+}
 
-  const Axis ax = makeAxis(xr, x_range);
-  const Axis ay = makeAxis(yr, y_range);
+/// The colour scale over [lo, hi]: the plot's color_range, else the values' range (widened when it is one value).
+struct ColorScale {
+  bool present = false;  ///< some value to colour: the plot shows a colour bar
+  double lo = 0, hi = 0;
 
-  // Legend entries (in drawing order of kinds: series, lines, bands).
-  std::vector<LegendEntry> legend;
+  std::string color(double v) const { return scaleColor((v - lo) / (hi - lo)); }
+};
+
+ColorScale colorScale(const Plot& plot, const Range& values) {
+  ColorScale c;
+  c.present = !values.empty();
+  c.lo = values.lo;
+  c.hi = values.hi;
+  if (plot.color_range && plot.color_range->second > plot.color_range->first) {
+    c.lo = plot.color_range->first;
+    c.hi = plot.color_range->second;
+  }
+  if (c.present && !(c.hi > c.lo)) {
+    c.lo -= 0.5;
+    c.hi += 0.5;
+  }
+  return c;
+}
+
+/// Legend entries in drawing order of kinds (series, lines, bands), and each series' colour.
+struct Legend {
+  std::vector<LegendEntry> entries;
   std::vector<std::string> series_colors;
+};
+
+Legend legendOf(const Plot& plot) {
+  Legend legend;
   int palette_index = 0;
-  for (const auto& s : series) {
+  for (const auto& s : plot.series) {
     std::string color = s.color.empty() ? kPalette[palette_index++ % kPaletteSize] : s.color;
-    series_colors.push_back(color);
+    legend.series_colors.push_back(color);
     if (!s.label.empty())
-      legend.push_back({LegendEntry::series, color, s.label, s.dashed, s.line, s.marker, 1.0});
+      legend.entries.push_back({LegendEntry::series, color, s.label, s.dashed, s.line, s.marker, 1.0});
   }
-  for (const auto& l : lines)
+  for (const auto& l : plot.lines)
     if (!l.label.empty())
-      legend.push_back({LegendEntry::line, l.color.empty() ? "#444444" : l.color, l.label, l.dashed, true,
-                        Marker::none, 1.0});
-  for (const auto& b : bands)
+      legend.entries.push_back({LegendEntry::line, l.color.empty() ? "#444444" : l.color, l.label, l.dashed, true,
+                                Marker::none, 1.0});
+  for (const auto& b : plot.bands)
     if (!b.label.empty())
-      legend.push_back({LegendEntry::band, b.color.empty() ? "#888888" : b.color, b.label, false, false,
-                        Marker::none, std::max(b.opacity, 0.25)});
+      legend.entries.push_back({LegendEntry::band, b.color.empty() ? "#888888" : b.color, b.label, false, false,
+                                Marker::none, std::max(b.opacity, 0.25)});
+  return legend;
+}
 
+/// The plot area in px (left, top, width pw, height ph) and the maps from data to px.
+struct PlotArea {
+  Axis ax, ay;
+  double left, top, pw, ph;
+  double colorbar_width;
+
+  double X(double x) const { return left + (x - ax.lo) / (ax.hi - ax.lo) * pw; }
+  double Y(double y) const { return top + ph - (y - ay.lo) / (ay.hi - ay.lo) * ph; }
+};
+
+/// Margins: room for the tick labels left and below, the title above, the colour bar and the legend right.
+PlotArea plotArea(const Plot& plot, const DataRanges& data, const Legend& legend, bool has_colorbar) {
+  PlotArea a;
+  a.ax = makeAxis(data.x, plot.x_range);
+  a.ay = makeAxis(data.y, plot.y_range);
   std::size_t longest_label = 0;
-  for (const auto& e : legend) longest_label = std::max(longest_label, e.label.size());
+  for (const auto& e : legend.entries) longest_label = std::max(longest_label, e.label.size());
   const double legend_width =
-      legend.empty() ? 0.0 : std::min(0.45 * width, 40.0 + 6.8 * double(longest_label));
-  const double colorbar_width = has_colorbar ? 90.0 : 0.0;
-  const double left = 74, top = title.empty() ? 18 : 40, bottom = 54;
-  const double right = 18 + legend_width + colorbar_width;
-  const double pw = std::max(60.0, width - left - right);
-  const double ph = std::max(60.0, height - top - bottom);
-  const auto X = [&](double x) { return left + (x - ax.lo) / (ax.hi - ax.lo) * pw; };
-  const auto Y = [&](double y) { return top + ph - (y - ay.lo) / (ay.hi - ay.lo) * ph; };
+      legend.entries.empty() ? 0.0 : std::min(0.45 * plot.width, 40.0 + 6.8 * double(longest_label));
+  a.colorbar_width = has_colorbar ? 90.0 : 0.0;
+  const double left = 74, top = plot.title.empty() ? 18 : 40, bottom = 54;
+  const double right = 18 + legend_width + a.colorbar_width;
+  a.left = left;
+  a.top = top;
+  a.pw = std::max(60.0, plot.width - left - right);
+  a.ph = std::max(60.0, plot.height - top - bottom);
+  return a;
+}
 
-  const std::string clip_id =
-      "clip" + std::to_string(fnv1a(title + "|" + x_label + "|" + y_label + "|" + std::to_string(series.size()) +
-                                    "|" + px(width) + "|" + px(height)) %
-                              1000000007ull);
+/// An id unique to the plot's content, so that several plots on one page do not share a clip path.
+std::string clipId(const Plot& plot) {
+  return "clip" + std::to_string(fnv1a(plot.title + "|" + plot.x_label + "|" + plot.y_label + "|" +
+                                       std::to_string(plot.series.size()) + "|" + px(plot.width) + "|" +
+                                       px(plot.height)) %
+                                 1000000007ull);
+}
 
-  std::ostringstream out;
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << px(width) << "\" height=\"" << px(height)
-      << "\" viewBox=\"0 0 " << px(width) << " " << px(height)
+void writeHeader(std::ostream& out, const Plot& plot, const PlotArea& a, const std::string& clip_id) {
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << px(plot.width) << "\" height=\"" << px(plot.height)
+      << "\" viewBox=\"0 0 " << px(plot.width) << " " << px(plot.height)
       << "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\">\n";
-  out << "<defs><clipPath id=\"" << clip_id << "\"><rect x=\"" << px(left) << "\" y=\"" << px(top)
-      << "\" width=\"" << px(pw) << "\" height=\"" << px(ph) << "\"/></clipPath></defs>\n";
-  out << "<rect x=\"0\" y=\"0\" width=\"" << px(width) << "\" height=\"" << px(height) << "\" fill=\"white\"/>\n";
-  if (!title.empty())
-    out << "<text x=\"" << px(left + pw / 2) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\" "
-        << "font-weight=\"bold\">" << escapeXml(title) << "</text>\n";
+  out << "<defs><clipPath id=\"" << clip_id << "\"><rect x=\"" << px(a.left) << "\" y=\"" << px(a.top)
+      << "\" width=\"" << px(a.pw) << "\" height=\"" << px(a.ph) << "\"/></clipPath></defs>\n";
+  out << "<rect x=\"0\" y=\"0\" width=\"" << px(plot.width) << "\" height=\"" << px(plot.height)
+      << "\" fill=\"white\"/>\n";
+  if (!plot.title.empty())
+    out << "<text x=\"" << px(a.left + a.pw / 2) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\" "
+        << "font-weight=\"bold\">" << escapeXml(plot.title) << "</text>\n";
+}
 
-  // Grid and ticks.
+void writeGrid(std::ostream& out, const PlotArea& a) {
   out << "<g stroke=\"#e4e4e4\" stroke-width=\"1\">\n";
-  for (double t : ax.ticks)
-    out << "<line x1=\"" << px(X(t)) << "\" y1=\"" << px(top) << "\" x2=\"" << px(X(t)) << "\" y2=\""
-        << px(top + ph) << "\"/>\n";
-  for (double t : ay.ticks)
-    out << "<line x1=\"" << px(left) << "\" y1=\"" << px(Y(t)) << "\" x2=\"" << px(left + pw) << "\" y2=\""
-        << px(Y(t)) << "\"/>\n";
+  for (double t : a.ax.ticks)
+    out << "<line x1=\"" << px(a.X(t)) << "\" y1=\"" << px(a.top) << "\" x2=\"" << px(a.X(t)) << "\" y2=\""
+        << px(a.top + a.ph) << "\"/>\n";
+  for (double t : a.ay.ticks)
+    out << "<line x1=\"" << px(a.left) << "\" y1=\"" << px(a.Y(t)) << "\" x2=\"" << px(a.left + a.pw) << "\" y2=\""
+        << px(a.Y(t)) << "\"/>\n";
   out << "</g>\n";
+}
 
-  out << "<g clip-path=\"url(#" << clip_id << ")\">\n";
-  // Heat map.
-  if (has_heat) {
-    const auto& hm = *heat_map;
-    const std::size_t nx = hm.x_edges.size() - 1, ny = hm.y_edges.size() - 1;
-    for (std::size_t j = 0; j < ny; ++j)
-      for (std::size_t i = 0; i < nx; ++i) {
-        const std::size_t k = j * nx + i;
-        if (k >= hm.values.size() || !std::isfinite(hm.values[k])) continue;
-        const double x0 = X(std::min(hm.x_edges[i], hm.x_edges[i + 1]));
-        const double x1 = X(std::max(hm.x_edges[i], hm.x_edges[i + 1]));
-        const double y0 = Y(std::max(hm.y_edges[j], hm.y_edges[j + 1]));
-        const double y1 = Y(std::min(hm.y_edges[j], hm.y_edges[j + 1]));
-        out << "<rect x=\"" << px(x0) << "\" y=\"" << px(y0) << "\" width=\"" << px(x1 - x0) << "\" height=\""
-            << px(y1 - y0) << "\" fill=\"" << colorOf(hm.values[k]) << "\"/>\n";
-      }
-  }
-  // Bands.
+void writeHeatMap(std::ostream& out, const HeatMap& hm, const PlotArea& a, const ColorScale& scale) {
+  const std::size_t nx = hm.x_edges.size() - 1, ny = hm.y_edges.size() - 1;
+  for (std::size_t j = 0; j < ny; ++j)
+    for (std::size_t i = 0; i < nx; ++i) {
+      const std::size_t k = j * nx + i;
+      if (k >= hm.values.size() || !std::isfinite(hm.values[k])) continue;
+      const double x0 = a.X(std::min(hm.x_edges[i], hm.x_edges[i + 1]));
+      const double x1 = a.X(std::max(hm.x_edges[i], hm.x_edges[i + 1]));
+      const double y0 = a.Y(std::max(hm.y_edges[j], hm.y_edges[j + 1]));
+      const double y1 = a.Y(std::min(hm.y_edges[j], hm.y_edges[j + 1]));
+      out << "<rect x=\"" << px(x0) << "\" y=\"" << px(y0) << "\" width=\"" << px(x1 - x0) << "\" height=\""
+          << px(y1 - y0) << "\" fill=\"" << scale.color(hm.values[k]) << "\"/>\n";
+    }
+}
+
+void writeBands(std::ostream& out, const std::vector<Band>& bands, const PlotArea& a) {
   for (const auto& b : bands) {
     const std::string color = b.color.empty() ? "#888888" : b.color;
-    double x0 = left, x1 = left + pw, y0 = top, y1 = top + ph;
+    double x0 = a.left, x1 = a.left + a.pw, y0 = a.top, y1 = a.top + a.ph;
     if (b.orientation == Band::x_range) {
-      x0 = X(std::min(b.from, b.to));
-      x1 = X(std::max(b.from, b.to));
+      x0 = a.X(std::min(b.from, b.to));
+      x1 = a.X(std::max(b.from, b.to));
     } else {
-      y0 = Y(std::max(b.from, b.to));
-      y1 = Y(std::min(b.from, b.to));
+      y0 = a.Y(std::max(b.from, b.to));
+      y1 = a.Y(std::min(b.from, b.to));
     }
     out << "<rect x=\"" << px(x0) << "\" y=\"" << px(y0) << "\" width=\"" << px(x1 - x0) << "\" height=\""
         << px(y1 - y0) << "\" fill=\"" << color << "\" fill-opacity=\"" << px(b.opacity) << "\"/>\n";
   }
-  // Series.
-  for (std::size_t si = 0; si < series.size(); ++si) {
-    const auto& s = series[si];
-    const std::string& color = series_colors[si];
-    const std::size_t n = std::min(s.x.size(), s.y.size());
-    if (s.line) {
-      std::string points;
-      const auto flush = [&]() {
-        if (points.empty()) return;
-        out << "<polyline fill=\"none\" stroke=\"" << color << "\" stroke-width=\"" << px(s.line_width) << "\""
-            << (s.dashed ? " stroke-dasharray=\"6 4\"" : "") << " points=\"" << points << "\"/>\n";
-        points.clear();
-      };
-      for (std::size_t i = 0; i < n; ++i) {
-        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
-          flush();
-          continue;
-        }
-        if (!points.empty()) points += ' ';
-        points += px(X(s.x[i])) + "," + px(Y(s.y[i]));
+}
+
+/// A series' polyline (broken at non-finite points) and its markers (filled by value when it has values).
+void writeSeries(std::ostream& out, const Series& s, const std::string& color, const PlotArea& a,
+                 const ColorScale& scale) {
+  const std::size_t n = std::min(s.x.size(), s.y.size());
+  if (s.line) {
+    std::string points;
+    const auto flush = [&]() {
+      if (points.empty()) return;
+      out << "<polyline fill=\"none\" stroke=\"" << color << "\" stroke-width=\"" << px(s.line_width) << "\""
+          << (s.dashed ? " stroke-dasharray=\"6 4\"" : "") << " points=\"" << points << "\"/>\n";
+      points.clear();
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+        flush();
+        continue;
       }
-      flush();
+      if (!points.empty()) points += ' ';
+      points += px(a.X(s.x[i])) + "," + px(a.Y(s.y[i]));
     }
-    if (s.marker != Marker::none) {
-      for (std::size_t i = 0; i < n; ++i) {
-        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-        const bool valued = i < s.values.size() && std::isfinite(s.values[i]);
-        const std::string fill = valued ? colorOf(s.values[i]) : color;
-        out << markerSvg(s.marker, X(s.x[i]), Y(s.y[i]), s.marker_size, fill, valued ? "#333333" : "white")
-            << "\n";
-      }
+    flush();
+  }
+  if (s.marker != Marker::none) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      const bool valued = i < s.values.size() && std::isfinite(s.values[i]);
+      const std::string fill = valued ? scale.color(s.values[i]) : color;
+      out << markerSvg(s.marker, a.X(s.x[i]), a.Y(s.y[i]), s.marker_size, fill, valued ? "#333333" : "white")
+          << "\n";
     }
   }
-  // Reference lines.
+}
+
+void writeReferenceLines(std::ostream& out, const std::vector<ReferenceLine>& lines, const PlotArea& a) {
   for (const auto& l : lines) {
     const std::string color = l.color.empty() ? "#444444" : l.color;
     double x0, x1, y0, y1;
     if (l.orientation == ReferenceLine::horizontal) {
-      x0 = left, x1 = left + pw, y0 = y1 = Y(l.position);
+      x0 = a.left, x1 = a.left + a.pw, y0 = y1 = a.Y(l.position);
     } else {
-      y0 = top, y1 = top + ph, x0 = x1 = X(l.position);
+      y0 = a.top, y1 = a.top + a.ph, x0 = x1 = a.X(l.position);
     }
     out << "<line x1=\"" << px(x0) << "\" y1=\"" << px(y0) << "\" x2=\"" << px(x1) << "\" y2=\"" << px(y1)
         << "\" stroke=\"" << color << "\" stroke-width=\"" << px(l.width) << "\""
         << (l.dashed ? " stroke-dasharray=\"6 4\"" : "") << "/>\n";
   }
-  out << "</g>\n";
+}
 
-  // Axes, tick labels, axis labels.
+/// The frame, the ticks with their labels, the axis labels.
+void writeAxes(std::ostream& out, const Plot& plot, const PlotArea& a) {
+  const double left = a.left, top = a.top, pw = a.pw, ph = a.ph;
   out << "<rect x=\"" << px(left) << "\" y=\"" << px(top) << "\" width=\"" << px(pw) << "\" height=\"" << px(ph)
       << "\" fill=\"none\" stroke=\"#333333\" stroke-width=\"1\"/>\n";
-  const double xstep = ax.ticks.size() > 1 ? ax.ticks[1] - ax.ticks[0] : 1.0;
-  const double ystep = ay.ticks.size() > 1 ? ay.ticks[1] - ay.ticks[0] : 1.0;
-  for (double t : ax.ticks) {
-    out << "<line x1=\"" << px(X(t)) << "\" y1=\"" << px(top + ph) << "\" x2=\"" << px(X(t)) << "\" y2=\""
+  const double xstep = a.ax.ticks.size() > 1 ? a.ax.ticks[1] - a.ax.ticks[0] : 1.0;
+  const double ystep = a.ay.ticks.size() > 1 ? a.ay.ticks[1] - a.ay.ticks[0] : 1.0;
+  for (double t : a.ax.ticks) {
+    out << "<line x1=\"" << px(a.X(t)) << "\" y1=\"" << px(top + ph) << "\" x2=\"" << px(a.X(t)) << "\" y2=\""
         << px(top + ph + 5) << "\" stroke=\"#333333\"/>";
-    out << "<text x=\"" << px(X(t)) << "\" y=\"" << px(top + ph + 18) << "\" text-anchor=\"middle\">"
+    out << "<text x=\"" << px(a.X(t)) << "\" y=\"" << px(top + ph + 18) << "\" text-anchor=\"middle\">"
         << escapeXml(tickLabel(t, xstep)) << "</text>\n";
   }
-  for (double t : ay.ticks) {
-    out << "<line x1=\"" << px(left - 5) << "\" y1=\"" << px(Y(t)) << "\" x2=\"" << px(left) << "\" y2=\""
-        << px(Y(t)) << "\" stroke=\"#333333\"/>";
-    out << "<text x=\"" << px(left - 8) << "\" y=\"" << px(Y(t) + 4) << "\" text-anchor=\"end\">"
+  for (double t : a.ay.ticks) {
+    out << "<line x1=\"" << px(left - 5) << "\" y1=\"" << px(a.Y(t)) << "\" x2=\"" << px(left) << "\" y2=\""
+        << px(a.Y(t)) << "\" stroke=\"#333333\"/>";
+    out << "<text x=\"" << px(left - 8) << "\" y=\"" << px(a.Y(t) + 4) << "\" text-anchor=\"end\">"
         << escapeXml(tickLabel(t, ystep)) << "</text>\n";
   }
-  if (!x_label.empty())
+  if (!plot.x_label.empty())
     out << "<text x=\"" << px(left + pw / 2) << "\" y=\"" << px(top + ph + 40) << "\" text-anchor=\"middle\">"
-        << escapeXml(x_label) << "</text>\n";
-  if (!y_label.empty())
+        << escapeXml(plot.x_label) << "</text>\n";
+  if (!plot.y_label.empty())
     out << "<text x=\"16\" y=\"" << px(top + ph / 2) << "\" text-anchor=\"middle\" transform=\"rotate(-90 16 "
-        << px(top + ph / 2) << ")\">" << escapeXml(y_label) << "</text>\n";
+        << px(top + ph / 2) << ")\">" << escapeXml(plot.y_label) << "</text>\n";
+}
 
-  // Colour bar.
-  double cursor = left + pw + 16;
-  if (has_colorbar) {
-    const double bar_w = 16, bar_top = top + 14, bar_h = std::min(ph - 14, 260.0);
-    const int steps = 32;
-    for (int i = 0; i < steps; ++i) {
-      const double t = (i + 0.5) / steps;
-      out << "<rect x=\"" << px(cursor) << "\" y=\"" << px(bar_top + bar_h * (1.0 - double(i + 1) / steps))
-          << "\" width=\"" << px(bar_w) << "\" height=\"" << px(bar_h / steps + 0.5) << "\" fill=\""
-          << scaleColor(t) << "\"/>\n";
-    }
-    out << "<rect x=\"" << px(cursor) << "\" y=\"" << px(bar_top) << "\" width=\"" << px(bar_w) << "\" height=\""
-        << px(bar_h) << "\" fill=\"none\" stroke=\"#333333\"/>\n";
-    const std::vector<double> cticks = niceTicks(vlo, vhi, 5);
-    const double cstep = cticks.size() > 1 ? cticks[1] - cticks[0] : 1.0;
-    for (double t : cticks) {
-      if (t < vlo - 1e-12 * (vhi - vlo) || t > vhi + 1e-12 * (vhi - vlo)) continue;
-      const double y = bar_top + bar_h * (1.0 - (t - vlo) / (vhi - vlo));
-      out << "<text x=\"" << px(cursor + bar_w + 4) << "\" y=\"" << px(y + 4) << "\">"
-          << escapeXml(tickLabel(t, cstep)) << "</text>\n";
-    }
-    if (!color_scale_label.empty())
-      out << "<text x=\"" << px(cursor) << "\" y=\"" << px(top + 6) << "\">" << escapeXml(color_scale_label)
-          << "</text>\n";
-    cursor += colorbar_width;
+/// The colour bar at x = cursor: 32 steps of the scale, its ticks and its title.
+void writeColorBar(std::ostream& out, const Plot& plot, const PlotArea& a, const ColorScale& scale, double cursor) {
+  const double vlo = scale.lo, vhi = scale.hi;
+  const double bar_w = 16, bar_top = a.top + 14, bar_h = std::min(a.ph - 14, 260.0);
+  const int steps = 32;
+  for (int i = 0; i < steps; ++i) {
+    const double t = (i + 0.5) / steps;
+    out << "<rect x=\"" << px(cursor) << "\" y=\"" << px(bar_top + bar_h * (1.0 - double(i + 1) / steps))
+        << "\" width=\"" << px(bar_w) << "\" height=\"" << px(bar_h / steps + 0.5) << "\" fill=\"" << scaleColor(t)
+        << "\"/>\n";
   }
+  out << "<rect x=\"" << px(cursor) << "\" y=\"" << px(bar_top) << "\" width=\"" << px(bar_w) << "\" height=\""
+      << px(bar_h) << "\" fill=\"none\" stroke=\"#333333\"/>\n";
+  const std::vector<double> cticks = niceTicks(vlo, vhi, 5);
+  const double cstep = cticks.size() > 1 ? cticks[1] - cticks[0] : 1.0;
+  for (double t : cticks) {
+    if (t < vlo - 1e-12 * (vhi - vlo) || t > vhi + 1e-12 * (vhi - vlo)) continue;
+    const double y = bar_top + bar_h * (1.0 - (t - vlo) / (vhi - vlo));
+    out << "<text x=\"" << px(cursor + bar_w + 4) << "\" y=\"" << px(y + 4) << "\">" << escapeXml(tickLabel(t, cstep))
+        << "</text>\n";
+  }
+  if (!plot.color_scale_label.empty())
+    out << "<text x=\"" << px(cursor) << "\" y=\"" << px(a.top + 6) << "\">" << escapeXml(plot.color_scale_label)
+        << "</text>\n";
+}
 
-  // Legend.
-  double ly = top + 12;
-  for (const auto& e : legend) {
+/// The legend at x = cursor, one entry per 19 px: a swatch (band) or a line and a marker, then the label.
+void writeLegend(std::ostream& out, const std::vector<LegendEntry>& entries, const PlotArea& a, double cursor) {
+  double ly = a.top + 12;
+  for (const auto& e : entries) {
     const double x0 = cursor, x1 = cursor + 24, yc = ly;
     if (e.kind == LegendEntry::band) {
-      out << "<rect x=\"" << px(x0) << "\" y=\"" << px(yc - 6) << "\" width=\"24\" height=\"12\" fill=\""
-          << e.color << "\" fill-opacity=\"" << px(e.opacity) << "\"/>";
+      out << "<rect x=\"" << px(x0) << "\" y=\"" << px(yc - 6) << "\" width=\"24\" height=\"12\" fill=\"" << e.color
+          << "\" fill-opacity=\"" << px(e.opacity) << "\"/>";
     } else {
       if (e.draw_line)
         out << "<line x1=\"" << px(x0) << "\" y1=\"" << px(yc) << "\" x2=\"" << px(x1) << "\" y2=\"" << px(yc)
-            << "\" stroke=\"" << e.color << "\" stroke-width=\"2\""
-            << (e.dashed ? " stroke-dasharray=\"6 4\"" : "") << "/>";
+            << "\" stroke=\"" << e.color << "\" stroke-width=\"2\"" << (e.dashed ? " stroke-dasharray=\"6 4\"" : "")
+            << "/>";
       out << markerSvg(e.marker, (x0 + x1) / 2, yc, 3.5, e.color, "white");
     }
     out << "<text x=\"" << px(x1 + 6) << "\" y=\"" << px(yc + 4) << "\">" << escapeXml(e.label) << "</text>\n";
     ly += 19;
   }
+}
+
+}  // namespace
+
+std::string Plot::svg() const {
+  const DataRanges data = dataRanges(*this);
+  const ColorScale scale = colorScale(*this, data.values);
+  const Legend legend = legendOf(*this);
+  const PlotArea area = plotArea(*this, data, legend, scale.present);
+  const std::string clip_id = clipId(*this);
+
+  std::ostringstream out;
+  writeHeader(out, *this, area, clip_id);
+  writeGrid(out, area);
+  // The data layers, clipped to the plot area: heat map, bands, series, reference lines.
+  out << "<g clip-path=\"url(#" << clip_id << ")\">\n";
+  if (data.has_heat) writeHeatMap(out, *heat_map, area, scale);
+  writeBands(out, bands, area);
+  for (std::size_t si = 0; si < series.size(); ++si)
+    writeSeries(out, series[si], legend.series_colors[si], area, scale);
+  writeReferenceLines(out, lines, area);
+  out << "</g>\n";
+  writeAxes(out, *this, area);
+
+  double cursor = area.left + area.pw + 16;
+  if (scale.present) {
+    writeColorBar(out, *this, area, scale, cursor);
+    cursor += area.colorbar_width;
+  }
+  writeLegend(out, legend.entries, area, cursor);
   out << "</svg>\n";
   return out.str();
 }
