@@ -34,7 +34,6 @@ class TimedTrajectory {
       energy_.push_back((j ? energy_.back() : 0.0) + e);
     }
   }
-  const Trajectory& trajectory() const { return trajectory_; }
   double duration() const { return t_.back(); }
 
   /// The state at local time tau (clamped to the trajectory), t = tau.
@@ -161,189 +160,223 @@ void recordFlownClearance(const Environment& env, const std::vector<FlownState>&
   m.mean_clearance_m /= static_cast<double>(flown.size());
 }
 
-}  // namespace
+/// The return home (goal -> start) for the energy still needed: a rope path (a straight line without one) flown
+/// at the return speed.
+double returnHomeEnergy(const PlanningProblem& problem, const PlannerSettings& first, const MissionSettings& settings) {
+  const double return_speed = settings.return_speed > 0 ? settings.return_speed : problem.limits.max_speed;
+  RopeSettings rope;
+  rope.node_spacing = first.node_spacing;
+  rope.seed = first.seed;
+  const RopePath home = planRopePath(*problem.environment, problem.goal.position, problem.start.position, rope);
+  const std::vector<Vec3> path =
+      home.status == SeedStatus::ok ? home.nodes : std::vector<Vec3>{problem.goal.position, problem.start.position};
+  return polylineEnergy(path, problem.energy, return_speed);
+}
 
-MissionResult flyMission(const PlanningProblem& problem, const PlannerSettings& first,
-                         const std::vector<TelemetrySample>& telemetry, const MissionSettings& settings) {
-  validate(settings);
-  require(!telemetry.empty(), "telemetry", "empty", "a mission needs at least one telemetry sample");
-  require(problem.environment != nullptr, "environment", "null", "a mission needs an environment");
-  const VehicleLimits& limits = problem.limits;
-  const double floor = limits.min_speed;
-  MissionResult out;
+/// What a planner without risk estimation would have flown: the same front selected with zero risks.
+TrajectoryMetrics calmChoice(const std::vector<PlannedTrajectory>& front, const MissionSettings& settings) {
+  return front[selectTrajectory(front, {}, settings.base_coefficients, settings.selection).index].metrics;
+}
 
-  // The return home (goal -> start) for the energy still needed: a rope path flown at the return speed.
-  const double return_speed = settings.return_speed > 0 ? settings.return_speed : limits.max_speed;
-  {
-    RopeSettings rope;
-    rope.node_spacing = first.node_spacing;
-    rope.seed = first.seed;
-    const RopePath home = planRopePath(*problem.environment, problem.goal.position, problem.start.position, rope);
-    const std::vector<Vec3> path = home.status == SeedStatus::ok
-                                       ? home.nodes
-                                       : std::vector<Vec3>{problem.goal.position, problem.start.position};
-    out.summary.return_home_J = polylineEnergy(path, problem.energy, return_speed);
+/// A replan's outcome copied from its plan.
+void recordPlan(const PlanResult& result, MissionReplan& r) {
+  r.status = result.status;
+  r.reason = result.reason;
+  r.generations_run = result.generations_run;
+  r.timing = result.timing;
+  r.front_size = result.pareto.size();
+}
+
+/// The simulated flight: the trajectory being flown, its front, and when the last plan was made.
+class MissionFlight {
+ public:
+  MissionFlight(const PlanningProblem& problem, const PlannerSettings& first,
+                const std::vector<TelemetrySample>& telemetry, const MissionSettings& settings, MissionResult& out)
+      : problem_(problem), first_(first), telemetry_(telemetry), settings_(settings), out_(out),
+        floor_(problem.limits.min_speed) {}
+
+  /// The first plan. Its battery risk needs the selected trajectory, which needs the vote: vote with the state of
+  /// charge alone, then once more with the selection's energy. False when the plan has no front.
+  bool planFirst() {
+    MissionReplan start;
+    start.t = 0;
+    start.trigger = "start";
+    start.start = problem_.start;
+    const TelemetrySample& sample0 = sampleAt(telemetry_, 0.0);
+    start.risks = estimateRisks(sample0, settings_.risks);
+    PlanResult result = plan(problem_, first_);
+    recordPlan(result, start);
+    if (result.pareto.empty()) {
+      out_.replans.push_back(start);
+      out_.first_plan = std::move(result);
+      return false;
+    }
+    Selection sel = selectTrajectory(result.pareto, start.risks, settings_.base_coefficients, settings_.selection);
+    start.risks = estimateRisks(sample0, settings_.risks,
+                                result.pareto[sel.index].metrics.energy_J + out_.summary.return_home_J);
+    sel = selectTrajectory(result.pareto, start.risks, settings_.base_coefficients, settings_.selection);
+    start.adopted = true;
+    start.selected = sel.index;
+    start.coefficients = sel.coefficients;
+    start.chosen = result.pareto[sel.index];
+    out_.first_selection = sel;
+    recordSpread(result.pareto, start);
+    start.calm_choice = calmChoice(result.pareto, settings_);
+    out_.replans.push_back(start);
+
+    out_.first_plan = result;
+    front_ = std::move(result.pareto);
+    chosen_ = sel.index;
+    flying_ = std::make_unique<TimedTrajectory>(front_[chosen_].trajectory, floor_, problem_.energy);
+    last_risks_ = start.risks;
+    record(0.0, flying_->at(0.0), start.risks, flying_->restEnergy(0.0) + out_.summary.return_home_J);
+    return true;
   }
 
-  // The first plan. Its battery risk needs the selected trajectory, which needs the vote: vote with the state
-  // of charge alone, then once more with the selection's energy.
-  MissionReplan start;
-  start.t = 0;
-  start.trigger = "start";
-  start.start = problem.start;
-  const TelemetrySample& sample0 = sampleAt(telemetry, 0.0);
-  start.risks = estimateRisks(sample0, settings.risks);
-  PlanResult result = plan(problem, first);
-  start.status = result.status;
-  start.reason = result.reason;
-  start.generations_run = result.generations_run;
-  start.timing = result.timing;
-  start.front_size = result.pareto.size();
-  if (result.pareto.empty()) {
-    out.replans.push_back(start);
-    out.first_plan = std::move(result);
-    return out;
+  /// Flies the trajectory at the control step, replanning on the way, until the goal (or a guard time: every plan
+  /// ends at the goal).
+  void fly() {
+    const double dt = settings_.control_step_s;
+    const double max_time = 100.0 * flying_->duration() + 3600.0;
+    double t = 0;
+    for (int step = 1;; ++step) {
+      double t_next = step * dt;
+      double tau = t_next - plan_start_t_;
+      const bool arriving = tau >= flying_->duration();
+      if (arriving) {
+        tau = flying_->duration();
+        t_next = plan_start_t_ + tau;
+      }
+      t = t_next;
+      const TrajectorySample state = flying_->at(tau);
+      const double needed = flying_->restEnergy(tau) + out_.summary.return_home_J;
+      const MissionRisks risks = estimateRisks(sampleAt(telemetry_, t), settings_.risks, needed);
+      record(t, state, risks, needed);
+      if (arriving) {
+        out_.summary.arrived = true;
+        break;
+      }
+      if (t > max_time) break;
+      const std::string trigger = replanTrigger(t, state, risks);
+      if (!trigger.empty()) replan(t, state, risks, trigger);
+    }
   }
-  Selection sel = selectTrajectory(result.pareto, start.risks, settings.base_coefficients, settings.selection);
-  start.risks = estimateRisks(sample0, settings.risks,
-                              result.pareto[sel.index].metrics.energy_J + out.summary.return_home_J);
-  sel = selectTrajectory(result.pareto, start.risks, settings.base_coefficients, settings.selection);
-  start.adopted = true;
-  start.selected = sel.index;
-  start.coefficients = sel.coefficients;
-  start.chosen = result.pareto[sel.index];
-  out.first_selection = sel;
-  // What a planner without risk estimation would have flown: the same front selected with zero risks.
-  const auto calmChoice = [&](const std::vector<PlannedTrajectory>& front) {
-    return front[selectTrajectory(front, {}, settings.base_coefficients, settings.selection).index].metrics;
-  };
-  recordSpread(result.pareto, start);
-  start.calm_choice = calmChoice(result.pareto);
-  out.replans.push_back(start);
 
-  out.first_plan = result;
-  std::vector<PlannedTrajectory> front = std::move(result.pareto);
-  std::size_t chosen = sel.index;
-  auto flying = std::make_unique<TimedTrajectory>(front[chosen].trajectory, floor, problem.energy);
-  int plan_index = 0;
-  double plan_start_t = 0;  // mission time at which the flown trajectory started
-  double last_attempt_t = 0;
-  MissionRisks last_risks = start.risks;
-
-  auto record = [&](double t, const TrajectorySample& s, const MissionRisks& risks, double needed) {
+ private:
+  void record(double t, const TrajectorySample& s, const MissionRisks& risks, double needed) {
     FlownState f;
     f.t = t;
     f.position = s.position;
     f.velocity = s.velocity;
     f.speed = s.speed;
-    f.plan = plan_index;
+    f.plan = plan_index_;
     f.risks = risks;
     f.energy_needed_J = needed;
-    out.flown.push_back(f);
-  };
-  record(0.0, flying->at(0.0), start.risks, flying->restEnergy(0.0) + out.summary.return_home_J);
+    out_.flown.push_back(f);
+  }
 
-  const double dt = settings.control_step_s;
-  const double max_time = 100.0 * flying->duration() + 3600.0;  // a guard: every plan ends at the goal
-  double t = 0;
-  for (int step = 1;; ++step) {
-    double t_next = step * dt;
-    double tau = t_next - plan_start_t;
-    const bool arriving = tau >= flying->duration();
-    if (arriving) {
-      tau = flying->duration();
-      t_next = plan_start_t + tau;
-    }
-    t = t_next;
-    const TrajectorySample state = flying->at(tau);
-    const double needed = flying->restEnergy(tau) + out.summary.return_home_J;
-    const MissionRisks risks = estimateRisks(sampleAt(telemetry, t), settings.risks, needed);
-    record(t, state, risks, needed);
-    if (arriving) {
-      out.summary.arrived = true;
-      break;
-    }
-    if (t > max_time) break;
-
-    // Replan? Periodically, or when a risk moved by more than the threshold since the last plan.
-    std::string trigger = riskTrigger(risks, last_risks, settings.risk_threshold);
-    if (trigger.empty() && settings.replan_period_s > 0 && t - last_attempt_t >= settings.replan_period_s - 1e-9)
+  /// Why to replan now, empty for not: a risk moved by more than the threshold since the last plan, or the
+  /// period is over; never closer to the goal than min_remaining_m.
+  std::string replanTrigger(double t, const TrajectorySample& state, const MissionRisks& risks) const {
+    std::string trigger = riskTrigger(risks, last_risks_, settings_.risk_threshold);
+    if (trigger.empty() && settings_.replan_period_s > 0 && t - last_attempt_t_ >= settings_.replan_period_s - 1e-9)
       trigger = "period";
-    if (trigger.empty()) continue;
-    if ((state.position - problem.goal.position).norm() < settings.min_remaining_m) continue;
+    if (trigger.empty()) return trigger;
+    if ((state.position - problem_.goal.position).norm() < settings_.min_remaining_m) return std::string();
+    return trigger;
+  }
 
+  /// A replan from the current state with the replan budget, warm-started from the front being flown; a front
+  /// that comes back is voted with the current risks and its choice flown from now on.
+  void replan(double t, const TrajectorySample& state, const MissionRisks& risks, const std::string& trigger) {
     MissionReplan r;
     r.t = t;
     r.trigger = trigger;
     r.risks = risks;
-    r.start = {state.position, std::clamp(state.speed, 0.0, limits.max_speed)};
+    r.start = {state.position, std::clamp(state.speed, 0.0, problem_.limits.max_speed)};
     if (state.velocity.norm() > 1e-6) r.start_direction = state.velocity.normalized();
-    PlanningProblem p = problem;
+    PlanningProblem p = problem_;
     p.start = r.start;
     p.start_direction = r.start_direction;
-    PlannerSettings s = first;
-    s.generations = settings.replan_generations;
-    s.stall_generations = settings.stall_generations;
-    s.stall_tolerance = settings.stall_tolerance;
-    s.seed = first.seed + static_cast<std::uint64_t>(out.replans.size());
-    if (settings.warm_start)
-      s.warm_start = warmStartPaths(front, chosen, r.start, floor, static_cast<std::size_t>(std::max(0, s.population - 1)));
+    PlannerSettings s = first_;
+    s.generations = settings_.replan_generations;
+    s.stall_generations = settings_.stall_generations;
+    s.stall_tolerance = settings_.stall_tolerance;
+    s.seed = first_.seed + static_cast<std::uint64_t>(out_.replans.size());
+    if (settings_.warm_start)
+      s.warm_start =
+          warmStartPaths(front_, chosen_, r.start, floor_, static_cast<std::size_t>(std::max(0, s.population - 1)));
     r.warm = !s.warm_start.empty();
     r.warm_designs = static_cast<int>(s.warm_start.size());
-    last_attempt_t = t;
-    last_risks = risks;
+    last_attempt_t_ = t;
+    last_risks_ = risks;
     try {
       PlanResult replanned = plan(p, s);
-      r.status = replanned.status;
-      r.reason = replanned.reason;
-      r.generations_run = replanned.generations_run;
-      r.timing = replanned.timing;
-      r.front_size = replanned.pareto.size();
+      recordPlan(replanned, r);
       if (!replanned.pareto.empty()) {
-        const Selection vote = selectTrajectory(replanned.pareto, risks, settings.base_coefficients, settings.selection);
+        const Selection vote =
+            selectTrajectory(replanned.pareto, risks, settings_.base_coefficients, settings_.selection);
         r.adopted = true;
         r.selected = vote.index;
         r.coefficients = vote.coefficients;
         r.chosen = replanned.pareto[vote.index];
         recordSpread(replanned.pareto, r);
-        r.calm_choice = calmChoice(replanned.pareto);
-        front = std::move(replanned.pareto);
-        chosen = vote.index;
-        flying = std::make_unique<TimedTrajectory>(front[chosen].trajectory, floor, problem.energy);
-        plan_start_t = t;
-        plan_index = static_cast<int>(out.replans.size());
+        r.calm_choice = calmChoice(replanned.pareto, settings_);
+        front_ = std::move(replanned.pareto);
+        chosen_ = vote.index;
+        flying_ = std::make_unique<TimedTrajectory>(front_[chosen_].trajectory, floor_, problem_.energy);
+        plan_start_t_ = t;
+        plan_index_ = static_cast<int>(out_.replans.size());
       }
     } catch (const InvalidInput& e) {
       // The current state cannot start a plan (e.g. too few rope nodes near the goal): keep flying.
       r.status = PlanStatus::no_path;
       r.reason = e.what();
     }
-    out.replans.push_back(std::move(r));
+    out_.replans.push_back(std::move(r));
   }
 
-  // Summary of the flown path.
-  MissionSummary& m = out.summary;
-  m.duration_s = out.flown.back().t;
+  const PlanningProblem& problem_;
+  const PlannerSettings& first_;
+  const std::vector<TelemetrySample>& telemetry_;
+  const MissionSettings& settings_;
+  MissionResult& out_;
+  const double floor_;
+  std::vector<PlannedTrajectory> front_;
+  std::size_t chosen_ = 0;
+  std::unique_ptr<TimedTrajectory> flying_;
+  int plan_index_ = 0;
+  double plan_start_t_ = 0;  ///< mission time at which the flown trajectory started
+  double last_attempt_t_ = 0;
+  MissionRisks last_risks_;
+};
+
+/// The planning times: the mean over every plan, the median over the replans after the first.
+void recordPlanningTimes(const std::vector<MissionReplan>& replans, MissionSummary& m) {
   std::vector<double> replan_ms;
   double all_ms = 0;
-  for (std::size_t i = 0; i < out.replans.size(); ++i) {
-    all_ms += out.replans[i].timing.total_ms;
+  for (std::size_t i = 0; i < replans.size(); ++i) {
+    all_ms += replans[i].timing.total_ms;
     if (i > 0) {
       ++m.replans;
-      m.adopted += out.replans[i].adopted;
-      replan_ms.push_back(out.replans[i].timing.total_ms);
+      m.adopted += replans[i].adopted;
+      replan_ms.push_back(replans[i].timing.total_ms);
     }
   }
-  m.mean_planning_ms = all_ms / out.replans.size();
+  m.mean_planning_ms = all_ms / replans.size();
   m.median_replan_ms = median(replan_ms);
-  recordFlownClearance(*problem.environment, out.flown, m);
-  for (std::size_t k = 1; k < out.flown.size(); ++k) {
-    const FlownState& a = out.flown[k - 1];
-    const FlownState& b = out.flown[k];
+}
+
+/// The flown path's length, energy (eq. energy_cost over the flown states), largest step and largest turn.
+void recordFlownPath(const std::vector<FlownState>& flown, const EnergyModel& energy, const VehicleLimits& limits,
+                     MissionSummary& m) {
+  for (std::size_t k = 1; k < flown.size(); ++k) {
+    const FlownState& a = flown[k - 1];
+    const FlownState& b = flown[k];
     const Vec3 chord = b.position - a.position;
     const double step_dt = b.t - a.t;
     m.length_m += chord.norm();
-    if (chord.squaredNorm() > 0) m.energy_J += problem.energy.power(chord, 0.5 * (a.speed + b.speed)) * step_dt;
+    if (chord.squaredNorm() > 0) m.energy_J += energy.power(chord, 0.5 * (a.speed + b.speed)) * step_dt;
     m.max_step_m = std::max(m.max_step_m, chord.norm());
     if (step_dt > 0) m.max_step_ratio = std::max(m.max_step_ratio, chord.norm() / (limits.max_speed * step_dt));
     // Turns at low speed (taking off, stopping at the goal) are not discontinuities: only above v_max / 4.
@@ -353,6 +386,26 @@ MissionResult flyMission(const PlanningProblem& problem, const PlannerSettings& 
       m.max_direction_change_deg = std::max(m.max_direction_change_deg, std::acos(c) * 180.0 / 3.14159265358979323846);
     }
   }
+}
+
+}  // namespace
+
+MissionResult flyMission(const PlanningProblem& problem, const PlannerSettings& first,
+                         const std::vector<TelemetrySample>& telemetry, const MissionSettings& settings) {
+  validate(settings);
+  require(!telemetry.empty(), "telemetry", "empty", "a mission needs at least one telemetry sample");
+  require(problem.environment != nullptr, "environment", "null", "a mission needs an environment");
+  MissionResult out;
+  out.summary.return_home_J = returnHomeEnergy(problem, first, settings);
+  MissionFlight flight(problem, first, telemetry, settings, out);
+  if (!flight.planFirst()) return out;
+  flight.fly();
+
+  MissionSummary& m = out.summary;
+  m.duration_s = out.flown.back().t;
+  recordPlanningTimes(out.replans, m);
+  recordFlownClearance(*problem.environment, out.flown, m);
+  recordFlownPath(out.flown, problem.energy, problem.limits, m);
   return out;
 }
 
