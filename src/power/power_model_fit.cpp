@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include <Eigen/Dense>
@@ -94,6 +95,161 @@ std::vector<SteadyFlight> selectAxisFlights(const std::vector<SteadyFlight>& fli
   return axes;
 }
 
+namespace {
+
+/// The indices of the flights along +x, -x, +y, -y, +z, -z when `flights` are exactly the six axis flights.
+std::optional<std::array<int, 6>> exactAxisFlights(const std::vector<SteadyFlight>& flights) {
+  if (flights.size() != 6) return std::nullopt;
+  std::array<int, 6> axis_of{};
+  std::array<bool, 6> seen{};
+  for (std::size_t i = 0; i < 6; ++i) {
+    const int h = halfAxisIndex(flights[i].velocity, 1e-12);  // exactly along the axis
+    if (h < 0 || seen[h]) return std::nullopt;
+    seen[h] = true, axis_of[h] = static_cast<int>(i);
+  }
+  return axis_of;
+}
+
+/// The closed form from the six axis flights: per axis a = -1/(P+ P-), g = (P+ - P-)/(P+ P-).
+QuadricPowerModel closedFormModel(const std::vector<SteadyFlight>& flights, const std::array<int, 6>& axis_of) {
+  AxisPowers p;
+  p.positive_x = flights[axis_of[0]].power;
+  p.negative_x = flights[axis_of[1]].power;
+  p.positive_y = flights[axis_of[2]].power;
+  p.negative_y = flights[axis_of[3]].power;
+  p.ascent = flights[axis_of[4]].power;
+  p.descent = flights[axis_of[5]].power;
+  return QuadricPowerModel::fromAxisPowers(p);
+}
+
+/// Every half-axis must have a flight near it, or its coefficients are not determined.
+void requireAxisCoverage(const std::vector<SteadyFlight>& flights, double axis_coverage) {
+  for (int h = 0; h < 6; ++h) {
+    const int axis = h / 2;
+    const double sign = h % 2 == 0 ? 1.0 : -1.0;
+    bool covered = false;
+    for (const auto& f : flights) covered = covered || sign * f.direction()[axis] >= axis_coverage;
+    if (!covered) {
+      std::ostringstream reason;
+      reason << "no flight along " << kAxisNames[h] << " (no direction with a component >= " << axis_coverage
+             << " along it): the quadric needs flights on both sides of each axis";
+      throw InvalidInput(reason.str());
+    }
+  }
+}
+
+/// The weighted flights in units of a reference power p_ref (so that the design matrix is O(1)): directions,
+/// powers P_i / p_ref and weights w_i (the durations when every flight has one and the options ask for it,
+/// normalised to mean 1).
+struct ScaledFlights {
+  std::size_t n;
+  Eigen::VectorXd w, p;
+  std::vector<Vec3> dirs;
+  double p_ref = 0.0;
+  bool by_duration;
+
+  ScaledFlights(const std::vector<SteadyFlight>& flights, bool weight_by_duration) : n(flights.size()) {
+    const Eigen::Index rows = static_cast<Eigen::Index>(n);
+    w = Eigen::VectorXd::Ones(rows);
+    by_duration = weight_by_duration;
+    for (const auto& f : flights) by_duration = by_duration && f.duration > 0.0 && std::isfinite(f.duration);
+    if (by_duration)
+      for (std::size_t i = 0; i < n; ++i) w[Eigen::Index(i)] = flights[i].duration;
+    w /= w.mean();
+    for (std::size_t i = 0; i < n; ++i) p_ref += w[Eigen::Index(i)] * flights[i].power;
+    p_ref /= static_cast<double>(n);
+    dirs.resize(n);
+    p.resize(rows);
+    for (std::size_t i = 0; i < n; ++i) {
+      dirs[i] = flights[i].direction();
+      p[Eigen::Index(i)] = flights[i].power / p_ref;
+    }
+  }
+
+  QuadricPowerModel model(const Vec6& theta) const {
+    return QuadricPowerModel({theta[0] / (p_ref * p_ref), theta[1] / (p_ref * p_ref), theta[2] / (p_ref * p_ref),
+                              theta[3] / p_ref, theta[4] / p_ref, theta[5] / p_ref});
+  }
+};
+
+/// Linear least squares on the algebraic residual sqrt(w_i) (terms(v̂_i, P_i) θ + 1) (SVD); refuses a rank-
+/// deficient design and a surface that is not closed.
+Vec6 algebraicFit(const ScaledFlights& f) {
+  const Eigen::Index rows = static_cast<Eigen::Index>(f.n);
+  Eigen::MatrixXd M(rows, 6);
+  Eigen::VectorXd rhs(rows);
+  for (std::size_t i = 0; i < f.n; ++i) {
+    const Eigen::Index r = Eigen::Index(i);
+    M.row(r) = std::sqrt(f.w[r]) * terms(f.dirs[i], f.p[r]).transpose();
+    rhs[r] = -std::sqrt(f.w[r]);
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const auto& sv = svd.singularValues();
+  if (!(sv[5] > 1e-9 * sv[0]))
+    throw InvalidInput("the " + std::to_string(f.n) +
+                       " flight directions do not determine the six quadric coefficients (rank-deficient "
+                       "design, singular value ratio " + describe(sv[5] / sv[0]) + "); fly more directions");
+  Vec6 theta = svd.solve(rhs);
+  if (!closedSurface(theta)) {
+    static const char* names[3] = {"a", "b", "c"};
+    static const char* axes[3] = {"x", "y", "z"};
+    int bad = theta[0] >= 0.0 ? 0 : theta[1] >= 0.0 ? 1 : 2;
+    throw InvalidInput("the least-squares quadric has " + std::string(names[bad]) + " = " +
+                       describe(theta[bad] / (f.p_ref * f.p_ref)) + " >= 0, so A >= 0 along " + axes[bad] +
+                       " and that direction has no unique positive power: the " + std::to_string(f.n) +
+                       " flights are not consistent with a closed quadric (check the powers along ±" + axes[bad] +
+                       ")");
+  }
+  return theta;
+}
+
+/// Levenberg–Marquardt on r_i = sqrt(w_i) (P(v̂_i; θ) - P_i) from `theta`; dP/dθ = terms(v̂, P) / sqrt(B² - 4A).
+/// Every step keeps the surface closed. Returns the iterations run.
+int powerResidualFit(const ScaledFlights& f, Vec6& theta) {
+  const Eigen::Index rows = static_cast<Eigen::Index>(f.n);
+  const auto evaluate = [&](const Vec6& th, Eigen::VectorXd& r, Eigen::MatrixXd* J) {
+    for (std::size_t i = 0; i < f.n; ++i) {
+      const Eigen::Index k = Eigen::Index(i);
+      double s = 0.0;
+      const double t = modelPower(th, f.dirs[i], &s);
+      r[k] = std::sqrt(f.w[k]) * (t - f.p[k]);
+      if (J) J->row(k) = std::sqrt(f.w[k]) / s * terms(f.dirs[i], t).transpose();
+    }
+    return r.squaredNorm();
+  };
+  Eigen::VectorXd r(rows), r_new(rows);
+  Eigen::MatrixXd J(rows, 6);
+  double cost = evaluate(theta, r, &J);
+  double lambda = 1e-3;
+  int iter = 0;
+  bool converged = false;
+  while (!converged && iter < 200 && cost > 1e-30) {
+    ++iter;
+    const Mat6 JtJ = J.transpose() * J;
+    const Vec6 g = J.transpose() * r;
+    bool accepted = false;
+    for (; lambda < 1e12; lambda *= 10.0) {
+      Mat6 H = JtJ;
+      H.diagonal() += lambda * JtJ.diagonal().cwiseMax(1e-12);
+      const Vec6 candidate = theta - H.ldlt().solve(g);
+      // A step must keep the surface closed (a, b, c < 0) and lower the cost.
+      if (!candidate.allFinite() || !closedSurface(candidate)) continue;
+      const double cost_new = evaluate(candidate, r_new, nullptr);
+      if (!(cost_new < cost)) continue;
+      converged = cost - cost_new <= 1e-15 * cost;
+      theta = candidate;
+      cost = evaluate(theta, r, &J);
+      lambda = std::max(lambda / 10.0, 1e-12);
+      accepted = true;
+      break;
+    }
+    if (!accepted) break;  // no step lowers the cost: at the minimum, to rounding
+  }
+  return iter;
+}
+
+}  // namespace
+
 QuadricFit fitQuadric(const std::vector<SteadyFlight>& all_flights, const QuadricFitOptions& options) {
   checkFlights(all_flights);
   const std::vector<SteadyFlight> flights = options.axes_only ? selectAxisFlights(all_flights) : all_flights;
@@ -102,131 +258,21 @@ QuadricFit fitQuadric(const std::vector<SteadyFlight>& all_flights, const Quadri
   QuadricFit fit;
   fit.flight_count = flights.size();
 
-  // Exactly the six axis flights: the closed form.
-  std::array<int, 6> axis_of{};
-  bool six_axes = flights.size() == 6;
-  if (six_axes) {
-    std::array<bool, 6> seen{};
-    for (std::size_t i = 0; i < 6 && six_axes; ++i) {
-      const int h = halfAxisIndex(flights[i].velocity, 1e-12);  // exactly along the axis
-      if (h < 0 || seen[h]) six_axes = false;
-      else seen[h] = true, axis_of[h] = static_cast<int>(i);
-    }
-  }
-  if (six_axes) {
-    AxisPowers p;
-    p.positive_x = flights[axis_of[0]].power;
-    p.negative_x = flights[axis_of[1]].power;
-    p.positive_y = flights[axis_of[2]].power;
-    p.negative_y = flights[axis_of[3]].power;
-    p.ascent = flights[axis_of[4]].power;
-    p.descent = flights[axis_of[5]].power;
-    fit.model = QuadricPowerModel::fromAxisPowers(p);
+  if (const auto axis_of = exactAxisFlights(flights)) {
+    fit.model = closedFormModel(flights, *axis_of);
     fit.method = "closed form (six axis flights)";
   } else {
-    // Every half-axis must have a flight near it, or its coefficients are not determined.
-    for (int h = 0; h < 6; ++h) {
-      const int axis = h / 2;
-      const double sign = h % 2 == 0 ? 1.0 : -1.0;
-      bool covered = false;
-      for (const auto& f : flights) covered = covered || sign * f.direction()[axis] >= options.axis_coverage;
-      if (!covered) {
-        std::ostringstream reason;
-        reason << "no flight along " << kAxisNames[h] << " (no direction with a component >= "
-               << options.axis_coverage << " along it): the quadric needs flights on both sides of each axis";
-        throw InvalidInput(reason.str());
-      }
-    }
-    // Weights: durations when all flights have one.
-    const std::size_t n = flights.size();
-    const Eigen::Index rows = static_cast<Eigen::Index>(n);
-    Eigen::VectorXd w = Eigen::VectorXd::Ones(rows);
-    bool by_duration = options.weight_by_duration;
-    for (const auto& f : flights) by_duration = by_duration && f.duration > 0.0 && std::isfinite(f.duration);
-    if (by_duration)
-      for (std::size_t i = 0; i < n; ++i) w[Eigen::Index(i)] = flights[i].duration;
-    w /= w.mean();
-    // Work in units of a reference power so that the design matrix is O(1).
-    double p_ref = 0.0;
-    for (std::size_t i = 0; i < n; ++i) p_ref += w[Eigen::Index(i)] * flights[i].power;
-    p_ref /= static_cast<double>(n);
-    Eigen::MatrixXd M(rows, 6);
-    Eigen::VectorXd rhs(rows);
-    std::vector<Vec3> dirs(n);
-    Eigen::VectorXd p(rows);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Index r = Eigen::Index(i);
-      dirs[i] = flights[i].direction();
-      p[r] = flights[i].power / p_ref;
-      M.row(r) = std::sqrt(w[r]) * terms(dirs[i], p[r]).transpose();
-      rhs[r] = -std::sqrt(w[r]);
-    }
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    const auto& sv = svd.singularValues();
-    if (!(sv[5] > 1e-9 * sv[0]))
-      throw InvalidInput("the " + std::to_string(n) +
-                         " flight directions do not determine the six quadric coefficients (rank-deficient "
-                         "design, singular value ratio " + describe(sv[5] / sv[0]) + "); fly more directions");
-    Vec6 theta = svd.solve(rhs);
-    if (!closedSurface(theta)) {
-      static const char* names[3] = {"a", "b", "c"};
-      static const char* axes[3] = {"x", "y", "z"};
-      int bad = theta[0] >= 0.0 ? 0 : theta[1] >= 0.0 ? 1 : 2;
-      throw InvalidInput("the least-squares quadric has " + std::string(names[bad]) + " = " +
-                         describe(theta[bad] / (p_ref * p_ref)) + " >= 0, so A >= 0 along " + axes[bad] +
-                         " and that direction has no unique positive power: the " + std::to_string(n) +
-                         " flights are not consistent with a closed quadric (check the powers along ±" +
-                         axes[bad] + ")");
-    }
-    fit.method = "least squares, algebraic residual (" + std::to_string(n) + " flights" +
-                 (by_duration ? ", duration-weighted" : "") + ")";
+    requireAxisCoverage(flights, options.axis_coverage);
+    const ScaledFlights scaled(flights, options.weight_by_duration);
+    Vec6 theta = algebraicFit(scaled);
+    const std::string flights_text =
+        std::to_string(scaled.n) + " flights" + (scaled.by_duration ? ", duration-weighted" : "");
+    fit.method = "least squares, algebraic residual (" + flights_text + ")";
     if (options.residual == FitResidual::power) {
-      // Levenberg–Marquardt on r_i = sqrt(w_i) (P(v̂_i; θ) - P_i); dP/dθ = terms(v̂, P) / sqrt(B² - 4A).
-      const auto evaluate = [&](const Vec6& th, Eigen::VectorXd& r, Eigen::MatrixXd* J) {
-        for (std::size_t i = 0; i < n; ++i) {
-          const Eigen::Index k = Eigen::Index(i);
-          double s = 0.0;
-          const double t = modelPower(th, dirs[i], &s);
-          r[k] = std::sqrt(w[k]) * (t - p[k]);
-          if (J) J->row(k) = std::sqrt(w[k]) / s * terms(dirs[i], t).transpose();
-        }
-        return r.squaredNorm();
-      };
-      Eigen::VectorXd r(rows), r_new(rows);
-      Eigen::MatrixXd J(rows, 6);
-      double cost = evaluate(theta, r, &J);
-      double lambda = 1e-3;
-      int iter = 0;
-      bool converged = false;
-      while (!converged && iter < 200 && cost > 1e-30) {
-        ++iter;
-        const Mat6 JtJ = J.transpose() * J;
-        const Vec6 g = J.transpose() * r;
-        bool accepted = false;
-        for (; lambda < 1e12; lambda *= 10.0) {
-          Mat6 H = JtJ;
-          H.diagonal() += lambda * JtJ.diagonal().cwiseMax(1e-12);
-          const Vec6 candidate = theta - H.ldlt().solve(g);
-          // A step must keep the surface closed (a, b, c < 0) and lower the cost.
-          if (!candidate.allFinite() || !closedSurface(candidate)) continue;
-          const double cost_new = evaluate(candidate, r_new, nullptr);
-          if (!(cost_new < cost)) continue;
-          converged = cost - cost_new <= 1e-15 * cost;
-          theta = candidate;
-          cost = evaluate(theta, r, &J);
-          lambda = std::max(lambda / 10.0, 1e-12);
-          accepted = true;
-          break;
-        }
-        if (!accepted) break;  // no step lowers the cost: at the minimum, to rounding
-      }
-      fit.iterations = iter;
-      fit.method = "least squares, power residual (" + std::to_string(n) + " flights" +
-                   (by_duration ? ", duration-weighted" : "") + ", Levenberg-Marquardt from the algebraic fit)";
+      fit.iterations = powerResidualFit(scaled, theta);
+      fit.method = "least squares, power residual (" + flights_text + ", Levenberg-Marquardt from the algebraic fit)";
     }
-    fit.model = QuadricPowerModel({theta[0] / (p_ref * p_ref), theta[1] / (p_ref * p_ref),
-                                   theta[2] / (p_ref * p_ref), theta[3] / p_ref, theta[4] / p_ref,
-                                   theta[5] / p_ref});
+    fit.model = scaled.model(theta);
   }
   double sum2 = 0.0;
   for (const auto& f : flights) {
