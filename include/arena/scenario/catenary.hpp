@@ -26,7 +26,6 @@ class Catenary {
 
   /// The catenary parameter a in metres (+infinity for a straight span).
   double parameter() const { return parameter_; }
-  double sag() const { return sag_; }
   double span() const { return span_; }  ///< horizontal distance between the two points
 
  private:
@@ -36,7 +35,6 @@ class Catenary {
   double sag_ = 0.0;
   double parameter_ = 0.0;  ///< a
   double vertex_ = 0.0;     ///< s0, horizontal position of the vertex from point a
-  double offset_ = 0.0;     ///< c
 
   double heightAt(double s) const;
 };
