@@ -14,6 +14,7 @@
 #include "arena/core/error.hpp"
 #include "arena/environment/distance_field.hpp"
 #include "arena/environment/octomap_io.hpp"
+#include "arena/environment/zone_detection.hpp"
 #include "arena/io/vehicle_profile_io.hpp"
 
 namespace arena {
@@ -221,8 +222,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
       const std::string v = top.node("vehicle").Scalar();
       const bool is_path = v.find('/') != std::string::npos || v.size() > 5;
       const std::string candidate = resolve(v);
-      std::error_code ec;  // a name too long for a path is no file (and no profile name either)
-      s.vehicle = loadVehicleProfile(is_path && fs::exists(candidate, ec) ? candidate : v);
+      s.vehicle = loadVehicleProfile(is_path && fs::exists(candidate) ? candidate : v);
     } else {
       YAML::Emitter out;
       out << top.node("vehicle");
@@ -256,8 +256,12 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
 
   if (top.has("zones")) {
     const YAML::Node zones = top.node("zones");
-    if (!zones.IsSequence()) top.fail("zones", "'" + Fields::describeNode(zones) + "'", "expected a list of boxes");
-    for (std::size_t i = 0; i < zones.size(); ++i) s.zones.push_back(readZone(zones[i], static_cast<int>(i), file));
+    if (zones.IsScalar() && zones.Scalar() == "auto") {  // found in the map by loadScenario
+      s.zones_auto = true;
+    } else {
+      if (!zones.IsSequence()) top.fail("zones", "'" + Fields::describeNode(zones) + "'", "expected a list of boxes");
+      for (std::size_t i = 0; i < zones.size(); ++i) s.zones.push_back(readZone(zones[i], static_cast<int>(i), file));
+    }
   }
 
   if (top.has("objectives")) {
@@ -437,7 +441,16 @@ Scenario loadScenario(const std::string& path) {
   if (!in) throw InvalidInput(path + ": cannot read the scenario file (missing or unreadable)");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return parseScenario(buffer.str(), path);
+  Scenario s = parseScenario(buffer.str(), path);
+  if (s.zones_auto) {
+    // `zones: auto`: the zones found in the map (docs/maps.md, "Zones found automatically").
+    try {
+      s.zones = zoneBoxes(detectZones(loadOctomap(s.map_file)));
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(path + ": zones: auto: " + e.what());
+    }
+  }
+  return s;
 }
 
 double defaultFieldResolution(double voxel_size) {

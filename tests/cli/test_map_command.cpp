@@ -9,8 +9,11 @@
 #include <sstream>
 #include <string>
 
+#include "arena/core/error.hpp"
 #include "arena/environment/octomap_io.hpp"
 #include "arena/environment/point_cloud_import.hpp"
+#include "arena/environment/zone_detection.hpp"
+#include "arena/io/scenario_io.hpp"
 #include "support/command.hpp"
 #include "support/scratch.hpp"
 
@@ -62,6 +65,29 @@ TEST(MapCommand, BadInputIsOneLineAndExitTwo) {
     EXPECT_EQ(run.code, 2) << args << "\n" << run.out;
     EXPECT_NE(run.out.find(part), std::string::npos) << args << "\n" << run.out;
     EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << run.out;
+  }
+}
+
+TEST(MapCommand, ZonesAutoInAScenario) {
+  const std::string path = test::scratchPath("auto.yaml");
+  std::ofstream(path) << "map: {file: " << ARENA_TEST_DATA_DIR << "/map_test_3.bt}\n"
+                      << "start: {position: [95.367, 15.637, 6.376], speed: 0.0}\n"
+                      << "goal:  {position: [59.367, -26.573, 44.997], speed: 0.0}\nzones: auto\n";
+  const Scenario s = loadScenario(path);
+  EXPECT_TRUE(s.zones_auto);
+  const std::vector<DetectedZone> found = detectZones(loadOctomap(std::string(ARENA_TEST_DATA_DIR) + "/map_test_3.bt"));
+  ASSERT_EQ(s.zones.size(), found.size());
+  ASSERT_FALSE(found.empty());
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    EXPECT_EQ(s.zones[i].label, found[i].box.label);
+    EXPECT_EQ(s.zones[i].center, found[i].box.center);
+  }
+  std::ofstream(path) << "map: {file: missing.bt}\nstart: {position: [0, 0, 1]}\ngoal: {position: [5, 0, 1]}\nzones: auto\n";
+  try {
+    loadScenario(path);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("zones: auto: octomap file"), std::string::npos) << e.what();
   }
 }
 

@@ -26,6 +26,7 @@ struct Scenario {
   VehicleLimits limits;
   Waypoint start, goal;
   std::vector<OrientedBox> zones;
+  bool zones_auto = false;  ///< `zones: auto`: loadScenario fills `zones` from the map (arena/environment/zone_detection.hpp)
   ObjectiveSettings objectives;
   PlannerSettings planner;
   MissionRisks risks;
