@@ -14,7 +14,6 @@
 #include "arena/core/error.hpp"
 #include "arena/environment/distance_field.hpp"
 #include "arena/environment/octomap_io.hpp"
-#include "arena/environment/zone_detection.hpp"
 #include "arena/io/vehicle_profile_io.hpp"
 
 namespace arena {
@@ -44,10 +43,6 @@ class Fields {
 
   double number(const std::string& key, double fallback) {
     if (!has(key)) return fallback;
-    return toNumber(node_[key], field(key));
-  }
-  double requiredNumber(const std::string& key) {
-    if (!has(key)) fail(field(key), "(missing)", "required");
     return toNumber(node_[key], field(key));
   }
   int integer(const std::string& key, int fallback) {
@@ -159,114 +154,255 @@ OrientedBox readZone(const YAML::Node& node, int index, const std::string& file)
   return box;
 }
 
-}  // namespace
+// planner: its keys in groups, in the order they are checked.
 
-Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw InvalidInput(path + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
-                       std::to_string(e.mark.column + 1) + ": " + e.msg);
+void readPlannerMethod(Fields& f, PlannerSettings& p) {
+  const std::string method = f.text("method", plannerMethodName(p.method));
+  if (method != "arena" && method != "paper") f.fail("planner.method", "'" + method + "'", "expected arena or paper");
+  p.method = parsePlannerMethod(method);
+}
+
+/// The curve and the budget: p, δ_rope, N_gen, N_pop (checked with the optimiser, checkPopulation), N_nurbs.
+void readPlannerBudget(Fields& f, PlannerSettings& p) {
+  p.degree = f.integer("degree", p.degree);
+  if (p.degree < 2 || p.degree > 5) f.fail("planner.degree", std::to_string(p.degree), "the paper allows degrees 2 to 5");
+  p.node_spacing = f.number("node_spacing", p.node_spacing);
+  positive(f, "node_spacing", p.node_spacing);
+  p.generations = f.integer("generations", p.generations);
+  if (p.generations < 1) f.fail("planner.generations", std::to_string(p.generations), "must be at least 1");
+  p.population = f.integer("population", p.population);
+  p.samples = f.integer("samples", p.samples);
+  if (p.samples < 2 || p.samples > 512) f.fail("planner.samples", std::to_string(p.samples), "must be between 2 and 512");
+}
+
+/// The initial population around the seed path: the Gaussian filter, the speed ladder, the other class's ropes,
+/// the seed clearing.
+void readPlannerInitialPopulation(Fields& f, PlannerSettings& p) {
+  p.position_sigma = f.number("position_sigma", p.position_sigma);
+  if (p.position_sigma < 0) f.fail("planner.position_sigma", describe(p.position_sigma), "must be >= 0");
+  p.speed_sigma = f.number("speed_sigma", -1.0);
+  if (f.has("speed_sigma") && p.speed_sigma < 0) f.fail("planner.speed_sigma", describe(p.speed_sigma), "must be >= 0");
+  p.seed_speed_levels = f.integer("seed_speed_levels", p.seed_speed_levels);
+  if (p.seed_speed_levels < 0) f.fail("planner.seed_speed_levels", std::to_string(p.seed_speed_levels), "must be >= 0");
+  p.seed_speed_generation = f.integer("seed_speed_generation", p.seed_speed_generation);
+  if (p.seed_speed_generation < 0)
+    f.fail("planner.seed_speed_generation", std::to_string(p.seed_speed_generation), "must be >= 0");
+  p.seed_other_ropes = f.integer("seed_other_ropes", p.seed_other_ropes);
+  if (p.seed_other_ropes < 0) f.fail("planner.seed_other_ropes", std::to_string(p.seed_other_ropes), "must be >= 0");
+  p.seed_other_rope_levels = f.integer("seed_other_rope_levels", p.seed_other_rope_levels);
+  if (p.seed_other_rope_levels < 0)
+    f.fail("planner.seed_other_rope_levels", std::to_string(p.seed_other_rope_levels), "must be >= 0");
+  p.seed_other_rope_step = f.number("seed_other_rope_step", p.seed_other_rope_step);
+  positive(f, "seed_other_rope_step", p.seed_other_rope_step);
+  p.seed_clearing_rounds = f.integer("seed_clearing_rounds", p.seed_clearing_rounds);
+  if (p.seed_clearing_rounds < 0)
+    f.fail("planner.seed_clearing_rounds", std::to_string(p.seed_clearing_rounds), "must be >= 0");
+  p.seed_clearing_step = f.number("seed_clearing_step", p.seed_clearing_step);
+  positive(f, "seed_clearing_step", p.seed_clearing_step);
+}
+
+/// The extreme refinement: offspring per generation and the fraction of N_gen where it starts.
+void readPlannerRefinement(Fields& f, PlannerSettings& p) {
+  p.refinement_offspring = f.integer("refinement_offspring", p.refinement_offspring);
+  if (p.refinement_offspring < 0)
+    f.fail("planner.refinement_offspring", std::to_string(p.refinement_offspring), "must be >= 0");
+  p.refinement_start = f.number("refinement_start", p.refinement_start);
+  if (!(p.refinement_start >= 0 && p.refinement_start <= 1))
+    f.fail("planner.refinement_start", describe(p.refinement_start),
+           "must be in [0, 1] (a fraction of planner.generations)");
+}
+
+/// The optimiser: the weights' bounds, SBX and polynomial mutation, the optimiser's name (parsed once every other
+/// key is checked, resolveOptimizer) and the constraint handling.
+void readPlannerOptimiser(Fields& f, PlannerSettings& p, std::string& optimizer_name) {
+  if (f.has("weight_bounds")) {
+    const YAML::Node wb = f.node("weight_bounds");
+    if (!wb.IsSequence() || wb.size() != 2) f.fail("planner.weight_bounds", "'" + Fields::describeNode(wb) + "'", "expected [min, max]");
+    p.min_weight = f.toNumber(wb[0], "planner.weight_bounds[0]");
+    p.max_weight = f.toNumber(wb[1], "planner.weight_bounds[1]");
+    if (!(p.min_weight > 0 && p.min_weight <= p.max_weight)) f.fail("planner.weight_bounds", describe(p.min_weight) + ", " + describe(p.max_weight), "weights must be positive with min <= max");
   }
-  if (!root.IsDefined() || root.IsNull()) throw InvalidInput(path + ": the file is empty");
-  const std::string& file = path;
-  Fields top(root, "", file);
-  Scenario s;
-  s.file = path;
-  // planner.optimizer: read with the other planner keys, parsed after every other check (parseOptimizer).
-  std::string optimizer_name = optimizerName(s.planner.optimizer);
-  const fs::path folder = fs::path(path).parent_path();
-  const auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (folder / p).lexically_normal().string(); };
+  p.crossover_probability = f.number("crossover_probability", p.crossover_probability);
+  p.crossover_distribution = f.number("crossover_distribution", p.crossover_distribution);
+  p.mutation_probability = f.number("mutation_probability", p.mutation_probability);
+  p.mutation_distribution = f.number("mutation_distribution", p.mutation_distribution);
+  if (p.crossover_probability < 0 || p.crossover_probability > 1) f.fail("planner.crossover_probability", describe(p.crossover_probability), "must be in [0, 1]");
+  if (p.mutation_probability < 0 || p.mutation_probability > 1) f.fail("planner.mutation_probability", describe(p.mutation_probability), "must be in [0, 1]");
+  optimizer_name = f.text("optimizer", optimizer_name);
+  const std::string handling = f.text("constraint_handling", "constrained_domination");
+  if (handling == "constrained_domination") p.constraint_handling = ConstraintHandling::constrained_domination;
+  else if (handling == "death_penalty") p.constraint_handling = ConstraintHandling::death_penalty;
+  else f.fail("planner.constraint_handling", "'" + handling + "'", "expected constrained_domination or death_penalty");
+}
 
-  const int version = top.integer("schema_version", 1);
-  if (version != 1) top.fail("schema_version", std::to_string(version), "this arena reads schema version 1");
-  s.name = top.text("name", fs::path(path).stem().string());
-  s.description = top.text("description", "");
+/// The seed path: RRT-Connect's time and runs, the ropes, the lattice candidate.
+void readPlannerSeedPath(Fields& f, PlannerSettings& p) {
+  p.seeding_time_limit = f.number("seeding_time_limit", p.seeding_time_limit);
+  positive(f, "seeding_time_limit", p.seeding_time_limit);
+  p.rrt_attempts = f.integer("rrt_attempts", p.rrt_attempts);
+  if (p.rrt_attempts < 1 || p.rrt_attempts > 1000)
+    f.fail("planner.rrt_attempts", std::to_string(p.rrt_attempts), "must be from 1 to 1000");
+  p.rope_candidates = f.integer("rope_candidates", p.rope_candidates);
+  if (p.rope_candidates < 1)
+    f.fail("planner.rope_candidates", std::to_string(p.rope_candidates), "must be at least 1");
+  p.lattice_spacing = f.number("lattice_spacing", p.lattice_spacing);
+  if (p.lattice_spacing < 0)
+    f.fail("planner.lattice_spacing", describe(p.lattice_spacing), "must be >= 0 (0 = no lattice candidate)");
+}
 
-  if (!top.has("map")) top.fail("map", "(missing)", "required {file: map.bt}");
-  {
-    Fields f(top.node("map"), "map", file);
+/// The run: the time limit, the threads, the dense check's samples.
+void readPlannerRun(Fields& f, PlannerSettings& p) {
+  p.time_limit = f.number("time_limit", p.time_limit);
+  if (p.time_limit < 0) f.fail("planner.time_limit", describe(p.time_limit), "must be >= 0 (0 = none)");
+  p.threads = f.integer("threads", p.threads);
+  if (p.threads < 1) f.fail("planner.threads", std::to_string(p.threads), "must be at least 1");
+  p.dense_samples = f.integer("dense_samples", p.dense_samples);
+  if (p.dense_samples < 1000 || p.dense_samples > 1000000)
+    f.fail("planner.dense_samples", std::to_string(p.dense_samples), "must be between 1000 and 1000000");
+}
+
+/// Reads a scenario one key group at a time, in a fixed order: when a file has several bad keys, the first
+/// group's is reported. A new key group is a new step in read().
+class ScenarioReader {
+ public:
+  ScenarioReader(const YAML::Node& root, const std::string& path)
+      : file_(path), folder_(fs::path(path).parent_path()), top_(root, "", path) {
+    s_.file = path;
+    optimizer_name_ = optimizerName(s_.planner.optimizer);
+  }
+
+  Scenario read() {
+    readHeader();
+    readMap();
+    readBounds();
+    readRobotRadius();
+    readDistanceField();
+    readVehicle();
+    readLimits();
+    readStartAndGoal();
+    readZones();
+    readObjectives();
+    readPlanner();
+    checkPopulation();
+    readSeed();
+    readRisks();
+    readSelection();
+    readBaseCoefficients();
+    top_.rejectUnknown();
+    resolveFieldMaxDistance();
+    resolveOptimizer();
+    return s_;
+  }
+
+ private:
+  std::string resolve(const std::string& p) const {
+    return fs::path(p).is_absolute() ? p : (folder_ / p).lexically_normal().string();
+  }
+
+  /// schema_version, name, description.
+  void readHeader() {
+    const int version = top_.integer("schema_version", 1);
+    if (version != 1) top_.fail("schema_version", std::to_string(version), "this arena reads schema version 1");
+    s_.name = top_.text("name", fs::path(file_).stem().string());
+    s_.description = top_.text("description", "");
+  }
+
+  void readMap() {
+    if (!top_.has("map")) top_.fail("map", "(missing)", "required {file: map.bt}");
+    Fields f(top_.node("map"), "map", file_);
     if (!f.has("file")) f.fail("map.file", "(missing)", "required: an Octomap .bt or .ot file");
-    s.map_file = resolve(f.text("file", ""));
+    s_.map_file = resolve(f.text("file", ""));
     const std::string unknown = f.text("unknown_space", "free");
-    if (unknown == "free") s.unknown_space = UnknownSpace::free;
-    else if (unknown == "occupied") s.unknown_space = UnknownSpace::occupied;
+    if (unknown == "free") s_.unknown_space = UnknownSpace::free;
+    else if (unknown == "occupied") s_.unknown_space = UnknownSpace::occupied;
     else f.fail("map.unknown_space", "'" + unknown + "'", "expected free or occupied");
     f.rejectUnknown();
   }
-  if (top.has("bounds")) {
-    Fields f(top.node("bounds"), "bounds", file);
+
+  void readBounds() {
+    if (!top_.has("bounds")) return;
+    Fields f(top_.node("bounds"), "bounds", file_);
     Box3 b{f.vector3("min"), f.vector3("max")};
     for (int a = 0; a < 3; ++a)
       if (!(b.min[a] < b.max[a])) f.fail("bounds.max[" + std::to_string(a) + "]", describe(b.max[a]), "must exceed bounds.min[" + std::to_string(a) + "] = " + describe(b.min[a]));
     f.rejectUnknown();
-    s.bounds = b;
+    s_.bounds = b;
   }
-  s.robot_radius = top.number("robot_radius", 0.5);
-  positive(top, "robot_radius", s.robot_radius);
-  if (top.has("distance_field")) {
-    Fields f(top.node("distance_field"), "distance_field", file);
-    s.field_resolution = f.number("resolution", s.field_resolution);
-    if (f.has("resolution")) positive(f, "resolution", s.field_resolution);  // left out: taken from the map
-    s.field_max_distance = f.number("max_distance", -1.0);
-    if (f.has("max_distance")) positive(f, "max_distance", s.field_max_distance);
+
+  void readRobotRadius() {
+    s_.robot_radius = top_.number("robot_radius", 0.5);
+    positive(top_, "robot_radius", s_.robot_radius);
+  }
+
+  void readDistanceField() {
+    if (!top_.has("distance_field")) return;
+    Fields f(top_.node("distance_field"), "distance_field", file_);
+    s_.field_resolution = f.number("resolution", s_.field_resolution);
+    if (f.has("resolution")) positive(f, "resolution", s_.field_resolution);  // left out: taken from the map
+    s_.field_max_distance = f.number("max_distance", -1.0);
+    if (f.has("max_distance")) positive(f, "max_distance", s_.field_max_distance);
     f.rejectUnknown();
   }
 
-  // Vehicle: a name, a path, or an inline profile.
-  try {
-    if (!top.has("vehicle")) {
-      s.vehicle = loadVehicleProfile("linedrone");
-    } else if (top.node("vehicle").IsScalar()) {
-      const std::string v = top.node("vehicle").Scalar();
-      const bool is_path = v.find('/') != std::string::npos || v.size() > 5;
-      const std::string candidate = resolve(v);
-      s.vehicle = loadVehicleProfile(is_path && fs::exists(candidate) ? candidate : v);
-    } else {
-      YAML::Emitter out;
-      out << top.node("vehicle");
-      s.vehicle = parseVehicleProfile(out.c_str(), file + ": vehicle");
+  /// A name, a path, or an inline profile; the vehicle's limits are the limits' defaults.
+  void readVehicle() {
+    try {
+      if (!top_.has("vehicle")) {
+        s_.vehicle = loadVehicleProfile("linedrone");
+      } else if (top_.node("vehicle").IsScalar()) {
+        const std::string v = top_.node("vehicle").Scalar();
+        const bool is_path = v.find('/') != std::string::npos || v.size() > 5;
+        const std::string candidate = resolve(v);
+        std::error_code ec;  // a name too long for a path is no file (and no profile name either)
+        s_.vehicle = loadVehicleProfile(is_path && fs::exists(candidate, ec) ? candidate : v);
+      } else {
+        YAML::Emitter out;
+        out << top_.node("vehicle");
+        s_.vehicle = parseVehicleProfile(out.c_str(), file_ + ": vehicle");
+      }
+    } catch (const InvalidInput& e) {
+      const std::string what = e.what();
+      // Messages that already name the file, or the field ("vehicle = ..."), get only what they lack.
+      if (what.rfind(file_, 0) == 0) throw;
+      throw InvalidInput(file_ + (what.rfind("vehicle", 0) == 0 ? ": " : ": vehicle: ") + what);
     }
-  } catch (const InvalidInput& e) {
-    const std::string what = e.what();
-    // Messages that already name the file, or the field ("vehicle = ..."), get only what they lack.
-    if (what.rfind(file, 0) == 0) throw;
-    throw InvalidInput(file + (what.rfind("vehicle", 0) == 0 ? ": " : ": vehicle: ") + what);
+    s_.limits.max_speed = s_.vehicle.max_speed;
+    s_.limits.max_acceleration = s_.vehicle.max_acceleration;
   }
-  s.limits.max_speed = s.vehicle.max_speed;
-  s.limits.max_acceleration = s.vehicle.max_acceleration;
-  if (top.has("limits")) {
-    Fields f(top.node("limits"), "limits", file);
-    s.limits.max_speed = f.number("max_speed", s.limits.max_speed);
-    s.limits.max_acceleration = f.number("max_acceleration", s.limits.max_acceleration);
-    s.limits.min_speed = f.number("min_speed", s.limits.min_speed);
-    positive(f, "max_speed", s.limits.max_speed);
-    positive(f, "max_acceleration", s.limits.max_acceleration);
-    positive(f, "min_speed", s.limits.min_speed);
-    if (s.limits.min_speed > s.limits.max_speed) f.fail("limits.min_speed", describe(s.limits.min_speed), "must not exceed max_speed");
+
+  void readLimits() {
+    if (!top_.has("limits")) return;
+    Fields f(top_.node("limits"), "limits", file_);
+    s_.limits.max_speed = f.number("max_speed", s_.limits.max_speed);
+    s_.limits.max_acceleration = f.number("max_acceleration", s_.limits.max_acceleration);
+    s_.limits.min_speed = f.number("min_speed", s_.limits.min_speed);
+    positive(f, "max_speed", s_.limits.max_speed);
+    positive(f, "max_acceleration", s_.limits.max_acceleration);
+    positive(f, "min_speed", s_.limits.min_speed);
+    if (s_.limits.min_speed > s_.limits.max_speed) f.fail("limits.min_speed", describe(s_.limits.min_speed), "must not exceed max_speed");
     f.rejectUnknown();
   }
 
-  s.start = readWaypoint(top, "start", file);
-  s.goal = readWaypoint(top, "goal", file);
-  if (s.start.speed > s.limits.max_speed) top.fail("start.speed", describe(s.start.speed), "exceeds max_speed " + describe(s.limits.max_speed));
-  if (s.goal.speed > s.limits.max_speed) top.fail("goal.speed", describe(s.goal.speed), "exceeds max_speed " + describe(s.limits.max_speed));
-  if ((s.start.position - s.goal.position).norm() < 1e-9) top.fail("goal.position", "start.position", "start and goal coincide");
-
-  if (top.has("zones")) {
-    const YAML::Node zones = top.node("zones");
-    if (zones.IsScalar() && zones.Scalar() == "auto") {  // found in the map by loadScenario
-      s.zones_auto = true;
-    } else {
-      if (!zones.IsSequence()) top.fail("zones", "'" + Fields::describeNode(zones) + "'", "expected a list of boxes");
-      for (std::size_t i = 0; i < zones.size(); ++i) s.zones.push_back(readZone(zones[i], static_cast<int>(i), file));
-    }
+  void readStartAndGoal() {
+    s_.start = readWaypoint(top_, "start", file_);
+    s_.goal = readWaypoint(top_, "goal", file_);
+    if (s_.start.speed > s_.limits.max_speed) top_.fail("start.speed", describe(s_.start.speed), "exceeds max_speed " + describe(s_.limits.max_speed));
+    if (s_.goal.speed > s_.limits.max_speed) top_.fail("goal.speed", describe(s_.goal.speed), "exceeds max_speed " + describe(s_.limits.max_speed));
+    if ((s_.start.position - s_.goal.position).norm() < 1e-9) top_.fail("goal.position", "start.position", "start and goal coincide");
   }
 
-  if (top.has("objectives")) {
-    Fields f(top.node("objectives"), "objectives", file);
-    auto& o = s.objectives;
+  void readZones() {
+    if (!top_.has("zones")) return;
+    const YAML::Node zones = top_.node("zones");
+    if (!zones.IsSequence()) top_.fail("zones", "'" + Fields::describeNode(zones) + "'", "expected a list of boxes");
+    for (std::size_t i = 0; i < zones.size(); ++i) s_.zones.push_back(readZone(zones[i], static_cast<int>(i), file_));
+  }
+
+  /// The safety cost's radii and weights (eqs. sdf_cost, convex_hull_cost) and how the zones add up.
+  void readObjectives() {
+    if (!top_.has("objectives")) return;
+    Fields f(top_.node("objectives"), "objectives", file_);
+    auto& o = s_.objectives;
     o.sdf_radius_min = f.number("sdf_radius_min", o.sdf_radius_min);
     o.sdf_radius_max = f.number("sdf_radius_max", o.sdf_radius_max);
     o.zone_radius = f.number("zone_radius", o.zone_radius);
@@ -285,155 +421,124 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
     f.rejectUnknown();
   }
 
-  if (top.has("planner")) {
-    Fields f(top.node("planner"), "planner", file);
-    auto& p = s.planner;
-    const std::string method = f.text("method", plannerMethodName(p.method));
-    if (method != "arena" && method != "paper") f.fail("planner.method", "'" + method + "'", "expected arena or paper");
-    p.method = parsePlannerMethod(method);
-    p.degree = f.integer("degree", p.degree);
-    if (p.degree < 2 || p.degree > 5) f.fail("planner.degree", std::to_string(p.degree), "the paper allows degrees 2 to 5");
-    p.node_spacing = f.number("node_spacing", p.node_spacing);
-    positive(f, "node_spacing", p.node_spacing);
-    p.generations = f.integer("generations", p.generations);
-    if (p.generations < 1) f.fail("planner.generations", std::to_string(p.generations), "must be at least 1");
-    p.population = f.integer("population", p.population);
-    p.samples = f.integer("samples", p.samples);
-    if (p.samples < 2 || p.samples > 512) f.fail("planner.samples", std::to_string(p.samples), "must be between 2 and 512");
-    p.position_sigma = f.number("position_sigma", p.position_sigma);
-    if (p.position_sigma < 0) f.fail("planner.position_sigma", describe(p.position_sigma), "must be >= 0");
-    p.speed_sigma = f.number("speed_sigma", -1.0);
-    if (f.has("speed_sigma") && p.speed_sigma < 0) f.fail("planner.speed_sigma", describe(p.speed_sigma), "must be >= 0");
-    p.seed_speed_levels = f.integer("seed_speed_levels", p.seed_speed_levels);
-    if (p.seed_speed_levels < 0) f.fail("planner.seed_speed_levels", std::to_string(p.seed_speed_levels), "must be >= 0");
-    p.seed_speed_generation = f.integer("seed_speed_generation", p.seed_speed_generation);
-    if (p.seed_speed_generation < 0)
-      f.fail("planner.seed_speed_generation", std::to_string(p.seed_speed_generation), "must be >= 0");
-    p.seed_other_ropes = f.integer("seed_other_ropes", p.seed_other_ropes);
-    if (p.seed_other_ropes < 0) f.fail("planner.seed_other_ropes", std::to_string(p.seed_other_ropes), "must be >= 0");
-    p.seed_other_rope_levels = f.integer("seed_other_rope_levels", p.seed_other_rope_levels);
-    if (p.seed_other_rope_levels < 0)
-      f.fail("planner.seed_other_rope_levels", std::to_string(p.seed_other_rope_levels), "must be >= 0");
-    p.seed_other_rope_step = f.number("seed_other_rope_step", p.seed_other_rope_step);
-    positive(f, "seed_other_rope_step", p.seed_other_rope_step);
-    p.seed_clearing_rounds = f.integer("seed_clearing_rounds", p.seed_clearing_rounds);
-    if (p.seed_clearing_rounds < 0)
-      f.fail("planner.seed_clearing_rounds", std::to_string(p.seed_clearing_rounds), "must be >= 0");
-    p.seed_clearing_step = f.number("seed_clearing_step", p.seed_clearing_step);
-    positive(f, "seed_clearing_step", p.seed_clearing_step);
-    p.refinement_offspring = f.integer("refinement_offspring", p.refinement_offspring);
-    if (p.refinement_offspring < 0)
-      f.fail("planner.refinement_offspring", std::to_string(p.refinement_offspring), "must be >= 0");
-    p.refinement_start = f.number("refinement_start", p.refinement_start);
-    if (!(p.refinement_start >= 0 && p.refinement_start <= 1))
-      f.fail("planner.refinement_start", describe(p.refinement_start),
-             "must be in [0, 1] (a fraction of planner.generations)");
-    if (f.has("weight_bounds")) {
-      const YAML::Node wb = f.node("weight_bounds");
-      if (!wb.IsSequence() || wb.size() != 2) f.fail("planner.weight_bounds", "'" + Fields::describeNode(wb) + "'", "expected [min, max]");
-      p.min_weight = f.toNumber(wb[0], "planner.weight_bounds[0]");
-      p.max_weight = f.toNumber(wb[1], "planner.weight_bounds[1]");
-      if (!(p.min_weight > 0 && p.min_weight <= p.max_weight)) f.fail("planner.weight_bounds", describe(p.min_weight) + ", " + describe(p.max_weight), "weights must be positive with min <= max");
-    }
-    p.crossover_probability = f.number("crossover_probability", p.crossover_probability);
-    p.crossover_distribution = f.number("crossover_distribution", p.crossover_distribution);
-    p.mutation_probability = f.number("mutation_probability", p.mutation_probability);
-    p.mutation_distribution = f.number("mutation_distribution", p.mutation_distribution);
-    if (p.crossover_probability < 0 || p.crossover_probability > 1) f.fail("planner.crossover_probability", describe(p.crossover_probability), "must be in [0, 1]");
-    if (p.mutation_probability < 0 || p.mutation_probability > 1) f.fail("planner.mutation_probability", describe(p.mutation_probability), "must be in [0, 1]");
-    optimizer_name = f.text("optimizer", optimizer_name);
-    const std::string handling = f.text("constraint_handling", "constrained_domination");
-    if (handling == "constrained_domination") p.constraint_handling = ConstraintHandling::constrained_domination;
-    else if (handling == "death_penalty") p.constraint_handling = ConstraintHandling::death_penalty;
-    else f.fail("planner.constraint_handling", "'" + handling + "'", "expected constrained_domination or death_penalty");
-    p.seeding_time_limit = f.number("seeding_time_limit", p.seeding_time_limit);
-    positive(f, "seeding_time_limit", p.seeding_time_limit);
-    p.rrt_attempts = f.integer("rrt_attempts", p.rrt_attempts);
-    if (p.rrt_attempts < 1 || p.rrt_attempts > 1000)
-      f.fail("planner.rrt_attempts", std::to_string(p.rrt_attempts), "must be from 1 to 1000");
-    p.rope_candidates = f.integer("rope_candidates", p.rope_candidates);
-    if (p.rope_candidates < 1)
-      f.fail("planner.rope_candidates", std::to_string(p.rope_candidates), "must be at least 1");
-    p.lattice_spacing = f.number("lattice_spacing", p.lattice_spacing);
-    if (p.lattice_spacing < 0)
-      f.fail("planner.lattice_spacing", describe(p.lattice_spacing), "must be >= 0 (0 = no lattice candidate)");
-    p.time_limit = f.number("time_limit", p.time_limit);
-    if (p.time_limit < 0) f.fail("planner.time_limit", describe(p.time_limit), "must be >= 0 (0 = none)");
-    p.threads = f.integer("threads", p.threads);
-    if (p.threads < 1) f.fail("planner.threads", std::to_string(p.threads), "must be at least 1");
-    p.dense_samples = f.integer("dense_samples", p.dense_samples);
-    if (p.dense_samples < 1000 || p.dense_samples > 1000000)
-      f.fail("planner.dense_samples", std::to_string(p.dense_samples), "must be between 1000 and 1000000");
+  void readPlanner() {
+    if (!top_.has("planner")) return;
+    Fields f(top_.node("planner"), "planner", file_);
+    PlannerSettings& p = s_.planner;
+    readPlannerMethod(f, p);
+    readPlannerBudget(f, p);
+    readPlannerInitialPopulation(f, p);
+    readPlannerRefinement(f, p);
+    readPlannerOptimiser(f, p, optimizer_name_);
+    readPlannerSeedPath(f, p);
+    readPlannerRun(f, p);
     f.rejectUnknown();
   }
-  {
-    const auto& p = s.planner;
-    const bool nsga = optimizer_name == "nsga2" || optimizer_name == "pagmo-nsga2";
+
+  /// N_pop against the optimiser and the keys bounded by it.
+  void checkPopulation() {
+    const auto& p = s_.planner;
+    const bool nsga = optimizer_name_ == "nsga2" || optimizer_name_ == "pagmo-nsga2";
     if (nsga && (p.population < 8 || p.population % 4 != 0))
-      top.fail("planner.population", std::to_string(p.population), "NSGA-II needs a multiple of 4, at least 8");
-    if (p.population < 2) top.fail("planner.population", std::to_string(p.population), "must be at least 2");
+      top_.fail("planner.population", std::to_string(p.population), "NSGA-II needs a multiple of 4, at least 8");
+    if (p.population < 2) top_.fail("planner.population", std::to_string(p.population), "must be at least 2");
     if (p.population > 100000)
-      top.fail("planner.population", std::to_string(p.population), "must be at most 100000");
+      top_.fail("planner.population", std::to_string(p.population), "must be at most 100000");
     if (p.seed_speed_levels > p.population)
-      top.fail("planner.seed_speed_levels", std::to_string(p.seed_speed_levels),
-               "must be at most planner.population (" + std::to_string(p.population) + ")");
+      top_.fail("planner.seed_speed_levels", std::to_string(p.seed_speed_levels),
+                "must be at most planner.population (" + std::to_string(p.population) + ")");
     if (p.refinement_offspring > p.population)
-      top.fail("planner.refinement_offspring", std::to_string(p.refinement_offspring),
-               "must be at most planner.population (" + std::to_string(p.population) + ")");
+      top_.fail("planner.refinement_offspring", std::to_string(p.refinement_offspring),
+                "must be at most planner.population (" + std::to_string(p.population) + ")");
   }
-  if (top.has("seed")) {
-    const double seed = top.number("seed", 1);
-    if (seed < 0 || seed != std::floor(seed) || seed > 9.0e15) top.fail("seed", describe(seed), "expected a non-negative integer");
-    s.planner.seed = static_cast<std::uint64_t>(seed);
+
+  void readSeed() {
+    if (!top_.has("seed")) return;
+    const double seed = top_.number("seed", 1);
+    if (seed < 0 || seed != std::floor(seed) || seed > 9.0e15) top_.fail("seed", describe(seed), "expected a non-negative integer");
+    s_.planner.seed = static_cast<std::uint64_t>(seed);
   }
-  if (top.has("risks")) {
-    Fields f(top.node("risks"), "risks", file);
-    s.risks.wind = f.number("wind", 0);
-    s.risks.communication = f.number("communication", 0);
-    s.risks.localization = f.number("localization", 0);
-    s.risks.battery = f.number("battery", 0);
+
+  void readRisks() {
+    if (!top_.has("risks")) return;
+    Fields f(top_.node("risks"), "risks", file_);
+    s_.risks.wind = f.number("wind", 0);
+    s_.risks.communication = f.number("communication", 0);
+    s_.risks.localization = f.number("localization", 0);
+    s_.risks.battery = f.number("battery", 0);
     f.rejectUnknown();
     try {
-      validateRisks(s.risks);
+      validateRisks(s_.risks);
     } catch (const InvalidInput& e) {
-      throw InvalidInput(file + ": " + e.what());
+      throw InvalidInput(file_ + ": " + e.what());
     }
   }
-  if (top.has("selection")) {
-    const std::string method = top.text("selection", "arena");
+
+  void readSelection() {
+    if (!top_.has("selection")) return;
+    const std::string method = top_.text("selection", "arena");
     const auto parsed = parseSelectionMethod(method);
-    if (!parsed) top.fail("selection", "'" + method + "'", "expected arena or paper");
-    s.selection = *parsed;
+    if (!parsed) top_.fail("selection", "'" + method + "'", "expected arena or paper");
+    s_.selection = *parsed;
   }
-  if (top.has("base_coefficients")) {
-    Fields f(top.node("base_coefficients"), "base_coefficients", file);
-    s.base_coefficients.time = f.number("time", s.base_coefficients.time);
-    s.base_coefficients.safety = f.number("safety", s.base_coefficients.safety);
-    s.base_coefficients.energy = f.number("energy", s.base_coefficients.energy);
-    for (const auto& [k, v] : {std::pair<const char*, double>{"time", s.base_coefficients.time}, {"safety", s.base_coefficients.safety}, {"energy", s.base_coefficients.energy}})
+
+  /// k_T0, k_S0, k_E0 of the vote (eq. voting_equation).
+  void readBaseCoefficients() {
+    if (!top_.has("base_coefficients")) return;
+    Fields f(top_.node("base_coefficients"), "base_coefficients", file_);
+    VotingCoefficients& c = s_.base_coefficients;
+    c.time = f.number("time", c.time);
+    c.safety = f.number("safety", c.safety);
+    c.energy = f.number("energy", c.energy);
+    for (const auto& [k, v] : {std::pair<const char*, double>{"time", c.time}, {"safety", c.safety}, {"energy", c.energy}})
       if (v < 0) f.fail(std::string("base_coefficients.") + k, describe(v), "must be >= 0");
-    if (!(s.base_coefficients.time + s.base_coefficients.safety + s.base_coefficients.energy > 0))
-      f.fail("base_coefficients", "0", "at least one coefficient must be positive");
+    if (!(c.time + c.safety + c.energy > 0)) f.fail("base_coefficients", "0", "at least one coefficient must be positive");
     f.rejectUnknown();
   }
-  top.rejectUnknown();
-  if (s.field_max_distance < 0) {
-    s.field_max_distance = s.objectives.sdf_radius_max + 1.0;
-  } else {
+
+  /// distance_field.max_distance, once the objectives are known: sdf_radius_max + 1 when left out.
+  void resolveFieldMaxDistance() {
+    if (s_.field_max_distance < 0) {
+      s_.field_max_distance = s_.objectives.sdf_radius_max + 1.0;
+      return;
+    }
     // The field is capped at max_distance: below r_sdf_max the safety cost (eq. sdf_cost) would read every free
     // sample as near an obstacle; at or below the robot radius every sample would collide.
-    if (s.field_max_distance < s.objectives.sdf_radius_max || s.field_max_distance <= s.robot_radius)
-      top.fail("distance_field.max_distance", describe(s.field_max_distance),
-               s.objectives.sdf_radius_max > s.robot_radius
-                   ? "must be at least objectives.sdf_radius_max = " + describe(s.objectives.sdf_radius_max)
-                   : "must exceed robot_radius = " + describe(s.robot_radius));
+    if (s_.field_max_distance < s_.objectives.sdf_radius_max || s_.field_max_distance <= s_.robot_radius)
+      top_.fail("distance_field.max_distance", describe(s_.field_max_distance),
+                s_.objectives.sdf_radius_max > s_.robot_radius
+                    ? "must be at least objectives.sdf_radius_max = " + describe(s_.objectives.sdf_radius_max)
+                    : "must exceed robot_radius = " + describe(s_.robot_radius));
   }
+
+  /// planner.optimizer, parsed after every other check.
+  void resolveOptimizer() {
+    try {
+      s_.planner.optimizer = parseOptimizer(optimizer_name_);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(file_ + ": " + e.what());
+    }
+  }
+
+  const std::string& file_;
+  const fs::path folder_;
+  Fields top_;
+  Scenario s_;
+  std::string optimizer_name_;
+};
+
+}  // namespace
+
+Scenario parseScenario(const std::string& yaml_text, const std::string& path) {
+  YAML::Node root;
   try {
-    s.planner.optimizer = parseOptimizer(optimizer_name);
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(file + ": " + e.what());
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InvalidInput(path + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
+                       std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
-  return s;
+  if (!root.IsDefined() || root.IsNull()) throw InvalidInput(path + ": the file is empty");
+  return ScenarioReader(root, path).read();
 }
 
 Scenario loadScenario(const std::string& path) {
@@ -441,16 +546,7 @@ Scenario loadScenario(const std::string& path) {
   if (!in) throw InvalidInput(path + ": cannot read the scenario file (missing or unreadable)");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  Scenario s = parseScenario(buffer.str(), path);
-  if (s.zones_auto) {
-    // `zones: auto`: the zones found in the map (docs/maps.md, "Zones found automatically").
-    try {
-      s.zones = zoneBoxes(detectZones(loadOctomap(s.map_file)));
-    } catch (const InvalidInput& e) {
-      throw InvalidInput(path + ": zones: auto: " + e.what());
-    }
-  }
-  return s;
+  return parseScenario(buffer.str(), path);
 }
 
 double defaultFieldResolution(double voxel_size) {
