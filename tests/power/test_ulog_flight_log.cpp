@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "arena/core/error.hpp"
+#include "arena/format/csv.hpp"
 #include "arena/format/ulog.hpp"
+#include "arena/io/vehicle_profile_io.hpp"
 #include "arena/power/flight_log.hpp"
 #include "support/command.hpp"
 #include "support/scratch.hpp"
@@ -145,3 +147,43 @@ TEST(ULogFlightLog, ExtractOnTheRealLogFindsItsGroundSegmentAndWritesThePage) {
 }
 
 }  // namespace
+
+// `arena power fit LOG.ulg --log` end to end: the synthetic flight protocol (42 directions, `arena power synth
+// --log`) written once as the CSV log and once as a ULog (battery_status at 50 V, vehicle_local_position in NED,
+// float32 as PX4 logs them); the two fits give the same vehicle to the float rounding of the log.
+TEST(ULogFlightLog, FitFromALogGivesTheModelOfTheSameFlightsAsCsv) {
+  const std::string csv = test::scratchPath("synth_log.csv");
+  const std::string flights = test::scratchPath("synth_flights.csv");
+  const auto synth = test::runArena("power synth --seed 3 -o " + flights + " --log " + csv);
+  ASSERT_EQ(synth.code, 0) << synth.out;
+  const CsvTable table = CsvTable::read(csv);
+  ASSERT_GT(table.rowCount(), 1000u);
+  Builder b;
+  b.format("battery_status:uint64_t timestamp;float voltage_v;float current_a;")
+      .format("vehicle_local_position:uint64_t timestamp;float vx;float vy;float vz;")
+      .subscribe(0, 1, "battery_status")
+      .subscribe(0, 2, "vehicle_local_position");
+  for (std::size_t r = 0; r < table.rowCount(); ++r) {
+    const auto t = static_cast<std::uint64_t>(std::llround(1e6 * table.number(r, "t"))) + 1000000;
+    b.data(2, cat({le<std::uint64_t>(t), le(static_cast<float>(table.number(r, "vy"))),  // north
+                   le(static_cast<float>(table.number(r, "vx"))),                         // east
+                   le(static_cast<float>(-table.number(r, "vz")))}));                     // down
+    b.data(1, cat({le<std::uint64_t>(t), le(static_cast<float>(table.number(r, "voltage"))),
+                   le(static_cast<float>(table.number(r, "current")))}));
+  }
+  const std::string ulg = test::scratchPath("synth_log.ulg");
+  test::writeBytes(ulg, b.bytes());
+  const std::string from_csv = test::scratchPath("from_csv.yaml"), from_ulog = test::scratchPath("from_ulog.yaml");
+  const auto a = test::runArena("power fit " + csv + " --log --mass 2.65 -o " + from_csv);
+  ASSERT_EQ(a.code, 0) << a.out;
+  const auto u = test::runArena("power fit " + ulg + " --log --mass 2.65 -o " + from_ulog);
+  ASSERT_EQ(u.code, 0) << u.out;
+  const VehicleProfile p = loadVehicleProfile(from_csv), q = loadVehicleProfile(from_ulog);
+  const Vec3 directions[] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {1, 1, 1}};
+  for (const Vec3& d : directions) {
+    const double expected = p.power_model.power(d);
+    EXPECT_GT(expected, 50.0);
+    // float32 velocities and currents: about 1e-7 relative per reading, averaged over each segment.
+    EXPECT_NEAR(q.power_model.power(d), expected, 1e-4 * expected) << d.transpose();
+  }
+}
