@@ -23,7 +23,7 @@ FileStream::FileStream(const std::string& path, const std::string& kind) : path_
   const auto bytes = std::filesystem::file_size(path, ec);
   if (ec) fail("has no size (not a regular file?)");
   size_ = bytes;
-  buffer_.resize(kBufferBytes);
+  buffer_.resize(static_cast<std::size_t>(std::min<std::uint64_t>(kBufferBytes, std::max<std::uint64_t>(bytes, 1))));
 }
 
 FileStream::~FileStream() {

@@ -36,7 +36,7 @@ double loadScalar(Scalar type, const unsigned char* p, bool big_endian);
 /// Collects points and hands them to the sink kBatchSize at a time; counts them into `info.points`.
 class PointBatch {
  public:
-  PointBatch(const PointSink& sink, CloudInfo& info) : sink_(sink), info_(info) { points_.reserve(kBatchSize); }
+  PointBatch(const PointSink& sink, CloudInfo& info) : sink_(sink), info_(info) {}
   /// False when a coordinate is NaN or infinite (the caller names the byte or line).
   bool add(const Point& p) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;

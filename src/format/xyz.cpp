@@ -26,6 +26,7 @@ CloudInfo readXyz(const std::string& path, const PointSink& sink) {
     if (start == std::string::npos) continue;
     if (line[start] == '#' || line.compare(start, 2, "//") == 0) continue;
     detail::splitTokens(line, " \t,;", tokens);
+    if (tokens.empty()) continue;  // separators only
     double v[3];
     bool numeric = tokens.size() >= 3;
     for (int a = 0; a < 3 && numeric; ++a) numeric = detail::parseNumber(tokens[a], v[a]);

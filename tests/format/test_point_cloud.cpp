@@ -509,6 +509,8 @@ TEST(Xyz, CloudCompareCsvAndHandWrittenText) {
   EXPECT_EQ(r.points[2].x, 7);
   EXPECT_EQ(r.points[2].z, -9.5);
   expectError(writeScratch("bad.xyz", "1 2 3\n4 5\n"), "line 2: expected x y z");
+  // A line of separators only is blank (found by fuzz_xyz: "//\377\0\0+/\n,").
+  EXPECT_EQ(readAll(writeScratch("commas.xyz", ",\n1,2,3\n ; ,\n")).points.size(), 1u);
   expectError(writeScratch("late-header.xyz", "1 2 3\nx y z\n"), "line 2: expected x y z");
   expectError(writeScratch("nan.txt", "1 2 3\n4 nan 6\n"), "line 2: a non-finite coordinate");
   expectError(writeScratch("inf.csv", "1,2,1e999\n"), "line 1: expected x y z");
