@@ -14,6 +14,7 @@
 #include "arena/core/error.hpp"
 #include "arena/environment/distance_field.hpp"
 #include "arena/environment/octomap_io.hpp"
+#include "arena/environment/zone_detection.hpp"
 #include "arena/io/vehicle_profile_io.hpp"
 
 namespace arena {
@@ -394,6 +395,10 @@ class ScenarioReader {
   void readZones() {
     if (!top_.has("zones")) return;
     const YAML::Node zones = top_.node("zones");
+    if (zones.IsScalar() && zones.Scalar() == "auto") {  // found in the map by loadScenario
+      s_.zones_auto = true;
+      return;
+    }
     if (!zones.IsSequence()) top_.fail("zones", "'" + Fields::describeNode(zones) + "'", "expected a list of boxes");
     for (std::size_t i = 0; i < zones.size(); ++i) s_.zones.push_back(readZone(zones[i], static_cast<int>(i), file_));
   }
@@ -546,7 +551,16 @@ Scenario loadScenario(const std::string& path) {
   if (!in) throw InvalidInput(path + ": cannot read the scenario file (missing or unreadable)");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return parseScenario(buffer.str(), path);
+  Scenario s = parseScenario(buffer.str(), path);
+  if (s.zones_auto) {
+    // `zones: auto`: the zones found in the map (docs/maps.md, "Zones found automatically").
+    try {
+      s.zones = zoneBoxes(detectZones(loadOctomap(s.map_file)));
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(path + ": zones: auto: " + e.what());
+    }
+  }
+  return s;
 }
 
 double defaultFieldResolution(double voxel_size) {
