@@ -144,8 +144,16 @@ std::vector<std::string> analyse(const std::vector<StudyRecord>& records, const 
   return written;
 }
 
-int runStudy(StudyKind kind, const StudyOptions& o) {
-  Scenario scenario = loadScenario(o.scenario);
+/// What every run of a study shares: its seed, the budgets of its plans and benchmark runs, the vote's base and
+/// rule. The scenario takes --method and --selection.
+struct StudySettings {
+  std::uint64_t study_seed;
+  PlannerSettings plans, benchmarks;
+  VotingCoefficients base;
+  SelectionMethod selection;
+};
+
+StudySettings studySettings(Scenario& scenario, const StudyOptions& o) {
   if (!o.method.empty()) scenario.planner.method = parsePlannerMethod(o.method);
   const std::uint64_t study_seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.planner.seed;
   PlannerSettings plan_settings = scenario.planner;
@@ -173,9 +181,11 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
       o.base.empty() ? scenario.base_coefficients : parseCoefficients(o.base, scenario.base_coefficients);
   // The rule of the votes; parameters.json records it (its `plans.selection`).
   if (!o.selection.empty()) scenario.selection = *parseSelectionMethod(o.selection);
-  const SelectionMethod selection = scenario.selection;
+  return {study_seed, plan_settings, benchmark_settings, base, scenario.selection};
+}
 
-  std::vector<StudyTask> tasks;
+/// The study's runs: each objective alone R times, the simplex of coefficients, or each risk's levels.
+std::vector<StudyTask> studyTasks(StudyKind kind, const StudyOptions& o, const StudySettings& settings) {
   switch (kind) {
     case StudyKind::benchmark: {
       std::vector<Objective> objectives;
@@ -184,69 +194,52 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
         if (std::count(objectives.begin(), objectives.end(), objectives.back()) > 1)
           throw InvalidInput("--objectives = '" + o.objectives + "': " + name + " is given twice");
       }
-      tasks = benchmarkTasks(o.runs > 0 ? o.runs : 3, study_seed, objectives, budgetTag(benchmark_settings));
-      break;
+      return benchmarkTasks(o.runs > 0 ? o.runs : 3, settings.study_seed, objectives, budgetTag(settings.benchmarks));
     }
-    case StudyKind::sensitivity: tasks = sensitivityTasks(o.runs > 0 ? o.runs : 3, o.step, study_seed); break;
+    case StudyKind::sensitivity: return sensitivityTasks(o.runs > 0 ? o.runs : 3, o.step, settings.study_seed);
     case StudyKind::risks:
-      tasks = riskTasks(o.runs > 0 ? o.runs : 1, o.step, splitList(o.risks), study_seed, o.shared_fronts);
-      break;
+      return riskTasks(o.runs > 0 ? o.runs : 1, o.step, splitList(o.risks), settings.study_seed, o.shared_fronts);
   }
-  const bool sharded = !o.shard.empty();
-  std::string runs_name = "runs.jsonl";
-  if (sharded) {
-    const auto [index, count] = parseShard(o.shard);
-    tasks = shardTasks(tasks, index, count, o.shared_fronts);
-    runs_name = "runs-shard-" + std::to_string(index) + "-of-" + std::to_string(count) + ".jsonl";
-  }
-  const fs::path out = o.out.empty() ? fs::path("study-" + std::string(toString(kind))) : fs::path(o.out);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw InvalidInput("--out = " + out.string() + ": cannot create the folder (" + ec.message() + ")");
-  const fs::path runs_path = out / runs_name;
+  return {};
+}
 
-  // --resume: keep the runs already in the file (they must be runs of this study).
+/// --resume: the keys of the runs already in the runs file, which must be runs of this study (the same seeds,
+/// selection and method); otherwise the file is emptied.
+std::set<std::string> runsDone(StudyKind kind, const StudyOptions& o, const std::vector<StudyTask>& tasks,
+                               const fs::path& out, const fs::path& runs_path, const std::string& scenario,
+                               const StudySettings& settings) {
   std::set<std::string> done;
   if (o.resume && fs::exists(runs_path)) {
     std::map<std::string, std::uint64_t> seeds;
     for (const auto& t : tasks) seeds[t.key] = t.seed;
     for (const auto& r : readRecords(runs_path.string())) {
-      if (r.task.kind != kind || r.scenario != scenario.name) continue;
+      if (r.task.kind != kind || r.scenario != scenario) continue;
       const auto it = seeds.find(r.task.key);
       if (it != seeds.end() && it->second != r.task.seed)
         throw InvalidInput(runs_path.string() + ": run '" + r.task.key + "' has seed " + std::to_string(r.task.seed) +
                            ", this study gives it " + std::to_string(it->second) + " (another --seed?)");
-      if (kind != StudyKind::benchmark && r.selection != selection)
+      if (kind != StudyKind::benchmark && r.selection != settings.selection)
         throw InvalidInput(runs_path.string() + ": run '" + r.task.key + "' was voted with the " +
-                           toString(r.selection) + " selection, this study votes with " + toString(selection) +
+                           toString(r.selection) + " selection, this study votes with " + toString(settings.selection) +
                            " (another --selection? use another --out)");
-      if (kind != StudyKind::benchmark && r.method != plan_settings.method)
+      if (kind != StudyKind::benchmark && r.method != settings.plans.method)
         throw InvalidInput(runs_path.string() + ": run '" + r.task.key + "' was planned with method " +
                            plannerMethodName(r.method) + ", this study plans with " +
-                           plannerMethodName(plan_settings.method) + " (another --method? use another --out)");
+                           plannerMethodName(settings.plans.method) + " (another --method? use another --out)");
       done.insert(r.task.key);
     }
   } else {
     std::ofstream truncate(runs_path, std::ios::trunc);
     if (!truncate) throw InvalidInput("--out = " + out.string() + ": cannot write " + runs_path.string());
   }
-  std::vector<StudyTask> todo;
-  for (const auto& t : tasks)
-    if (!done.count(t.key)) todo.push_back(t);
+  return done;
+}
 
-  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (!o.quiet)
-    std::cerr << "arena: " << toString(kind) << " study of " << scenario.name
-              << (kind == StudyKind::benchmark ? std::string() : std::string(" (selection ") + toString(selection) + ")")
-              << ": " << todo.size() << " runs to do (" << tasks.size() - todo.size() << " already in "
-              << runs_path.string() << "), " << threads << " threads; loading the map and building the distance field\n";
-  const LoadedEnvironment loaded = buildEnvironment(scenario, threads);
-  const PlanningProblem problem = planningProblem(scenario, loaded.environment);
-  // Every setting the runs use, beside their records (which carry each run's seed and budget only).
-  writeText(out / "parameters.json",
-            studyParametersJson(toString(kind), scenario, study_seed, plan_settings, benchmark_settings,
-                                loaded.environment->settings().field_resolution));
-
+/// Plans the runs `todo` on `threads` threads, appending each record to the runs file as it finishes (with a
+/// progress line); returns how many finished.
+std::size_t runAndRecord(StudyKind kind, const StudyOptions& o, const std::vector<StudyTask>& todo, int threads,
+                         const Scenario& scenario, const PlanningProblem& problem, const StudySettings& settings,
+                         const fs::path& out, const fs::path& runs_path) {
   std::ofstream lines(runs_path, std::ios::app);
   if (!lines) throw InvalidInput("--out = " + out.string() + ": cannot append to " + runs_path.string());
   std::size_t finished = 0;
@@ -262,9 +255,9 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
       [&](const std::vector<StudyTask>& group) {
         try {
           if (group.size() > 1)
-            return runSharedFront(group, problem, plan_settings, base, selection, scenario.name);
-          return std::vector<StudyRecord>{
-              runTask(group.front(), problem, plan_settings, benchmark_settings, base, selection, scenario.name)};
+            return runSharedFront(group, problem, settings.plans, settings.base, settings.selection, scenario.name);
+          return std::vector<StudyRecord>{runTask(group.front(), problem, settings.plans, settings.benchmarks,
+                                                  settings.base, settings.selection, scenario.name)};
         } catch (const InvalidInput& e) {
           throw InvalidInput(scenario.file + ": " + e.what());
         }
@@ -285,6 +278,44 @@ int runStudy(StudyKind kind, const StudyOptions& o) {
       });
   if (!lines) throw InvalidInput(runs_path.string() + ": write failed");
   lines.close();
+  return finished;
+}
+
+int runStudy(StudyKind kind, const StudyOptions& o) {
+  Scenario scenario = loadScenario(o.scenario);
+  const StudySettings settings = studySettings(scenario, o);
+  std::vector<StudyTask> tasks = studyTasks(kind, o, settings);
+  const bool sharded = !o.shard.empty();
+  std::string runs_name = "runs.jsonl";
+  if (sharded) {
+    const auto [index, count] = parseShard(o.shard);
+    tasks = shardTasks(tasks, index, count, o.shared_fronts);
+    runs_name = "runs-shard-" + std::to_string(index) + "-of-" + std::to_string(count) + ".jsonl";
+  }
+  const fs::path out = o.out.empty() ? fs::path("study-" + std::string(toString(kind))) : fs::path(o.out);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw InvalidInput("--out = " + out.string() + ": cannot create the folder (" + ec.message() + ")");
+  const fs::path runs_path = out / runs_name;
+  const std::set<std::string> done = runsDone(kind, o, tasks, out, runs_path, scenario.name, settings);
+  std::vector<StudyTask> todo;
+  for (const auto& t : tasks)
+    if (!done.count(t.key)) todo.push_back(t);
+
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (!o.quiet)
+    std::cerr << "arena: " << toString(kind) << " study of " << scenario.name
+              << (kind == StudyKind::benchmark ? std::string()
+                                               : std::string(" (selection ") + toString(settings.selection) + ")")
+              << ": " << todo.size() << " runs to do (" << tasks.size() - todo.size() << " already in "
+              << runs_path.string() << "), " << threads << " threads; loading the map and building the distance field\n";
+  const LoadedEnvironment loaded = buildEnvironment(scenario, threads);
+  const PlanningProblem problem = planningProblem(scenario, loaded.environment);
+  // Every setting the runs use, beside their records (which carry each run's seed and budget only).
+  writeText(out / "parameters.json",
+            studyParametersJson(toString(kind), scenario, settings.study_seed, settings.plans, settings.benchmarks,
+                                loaded.environment->settings().field_resolution));
+  const std::size_t finished = runAndRecord(kind, o, todo, threads, scenario, problem, settings, out, runs_path);
   std::printf("%s: %zu runs (%zu new)\n", runs_path.string().c_str(), tasks.size() - todo.size() + finished, finished);
   if (sharded) {
     std::printf("  shard only: merge the shards with `arena study merge %s/runs-shard-*.jsonl --out DIR`\n",
