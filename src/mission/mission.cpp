@@ -238,16 +238,14 @@ class MissionFlight {
   void fly() {
     const double dt = settings_.control_step_s;
     const double max_time = 100.0 * flying_->duration() + 3600.0;
-    double t = 0;
     for (int step = 1;; ++step) {
-      double t_next = step * dt;
-      double tau = t_next - plan_start_t_;
+      double t = step * dt;
+      double tau = t - plan_start_t_;
       const bool arriving = tau >= flying_->duration();
       if (arriving) {
         tau = flying_->duration();
-        t_next = plan_start_t_ + tau;
+        t = plan_start_t_ + tau;
       }
-      t = t_next;
       const TrajectorySample state = flying_->at(tau);
       const double needed = flying_->restEnergy(tau) + out_.summary.return_home_J;
       const MissionRisks risks = estimateRisks(sampleAt(telemetry_, t), settings_.risks, needed);
