@@ -17,6 +17,7 @@
 
 #include "arena/core/error.hpp"
 #include "arena/format/csv.hpp"
+#include "arena/power/steady_flight.hpp"
 #include "io/data_directory.hpp"
 #include "io/vehicle_profile_yaml.hpp"
 
@@ -93,8 +94,13 @@ QuadricPowerModel quadricFrom(const Context& ctx, const YAML::Node& map, const s
                                                   "negative_y", "ascent",     "descent"};
     checkKeys(ctx, axis, p, keys);
     double v[6];
-    for (int i = 0; i < 6; ++i)
+    for (int i = 0; i < 6; ++i) {
       v[i] = positive(ctx, requireKey(ctx, axis, p, keys[i]), joinPath(p, keys[i]), "W");
+      // As the flight tables (steady_flight.hpp): beyond any multirotor, and the model's power overflows to inf.
+      if (v[i] > kMaxFlightPower)
+        ctx.fail(axis[keys[i]], joinPath(p, keys[i]),
+                 describe(v[i]) + " W: must be at most " + describe(kMaxFlightPower) + " W");
+    }
     return QuadricPowerModel::fromAxisPowers({v[0], v[1], v[2], v[3], v[4], v[5]});
   }
   const std::string p = joinPath(path, "power_model");

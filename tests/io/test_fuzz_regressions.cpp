@@ -12,6 +12,7 @@
 #include "arena/environment/octomap_io.hpp"
 #include "arena/io/result_io.hpp"
 #include "arena/io/scenario_io.hpp"
+#include "arena/io/vehicle_profile_io.hpp"
 #include "support/error_of.hpp"
 
 namespace {
@@ -81,6 +82,14 @@ TEST(FuzzRegressions, ScenarioVehicleNameTooLongForAPath) {
   const std::string error = arena::test::errorOf([&] { arena::parseScenario(bytesOf(file), file); });
   EXPECT_EQ(error.rfind(file + ": vehicle = \"" + std::string(300, 'a') + "\": no profile of that name in ", 0), 0u)
       << error;
+}
+
+// An axis power of 4.8e40 W was accepted and the profile's power along +y was inf (fuzz_vehicle_profile). Axis
+// powers are held to kMaxFlightPower, as the flight tables' are.
+TEST(FuzzRegressions, VehicleProfileAxisPowerBeyondAnyMultirotor) {
+  const std::string file = kDir + "vehicle_profile/axis-power-4.8e40.yaml";
+  EXPECT_EQ(arena::test::errorOf([&] { arena::parseVehicleProfile(bytesOf(file), "quad.yaml"); }),
+            "quad.yaml:6: axis_powers.positive_y: 4.777777777777778e+40 W: must be at most 100000000 W");
 }
 
 }  // namespace
